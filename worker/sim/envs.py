@@ -1,0 +1,360 @@
+"""The three tasks as Gymnasium environments (spec sections 3-5).
+
+One class, :class:`AntTaskEnv`, parametrised by a frozen :class:`TaskConfig`; the
+three registered ids differ only in that config. The env also keeps the high-level
+window bookkeeping (period tau, window start position, subgoal-triggered decisions)
+so that hierarchical architectures can read ``info["hl_decision"]`` and the
+``window_progress`` term instead of re-deriving them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any, Final
+
+import gymnasium
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from worker.sim import constants as C
+from worker.sim import model as M
+from worker.sim import rewards as R
+from worker.sim import terrain
+
+NAVIGATE_ID: Final = "hddrl/Navigate-v0"
+SEEK_ID: Final = "hddrl/Seek-v0"
+MAZE_ID: Final = "hddrl/Maze-v0"
+TASK_IDS: Final[dict[int, str]] = {1: NAVIGATE_ID, 2: SEEK_ID, 3: MAZE_ID}
+
+SUCCESS_RADIUS: Final = 0.25
+
+
+@dataclass(frozen=True)
+class Region:
+    """Axis-aligned maze cell (edges included)."""
+
+    x: tuple[float, float]
+    y: tuple[float, float]
+
+    def contains(self, px: float, py: float) -> bool:
+        return self.x[0] <= px <= self.x[1] and self.y[0] <= py <= self.y[1]
+
+
+def _cell_region(symbol: str) -> Region:
+    (cx, cy) = M.maze_cells(symbol)[0]
+    h = M.MAZE_SCALING / 2
+    return Region((cx - h, cx + h), (cy - h, cy + h))
+
+
+@dataclass(frozen=True)
+class TaskConfig:
+    """Everything that distinguishes the three tasks.
+
+    Attributes:
+        task: 1 (navigate, dense), 2 (seek, sparse) or 3 (maze).
+        max_steps: time limit in environment steps (each = 5 physics steps of 0.01 s).
+        target_range: (min, max) start-to-target distance; targets are drawn uniformly
+            in the square [-max, max]^2 and rejected until the distance fits.
+        sparse: success bonus form; dense weight (t_max - t), sparse weight (1 - t/t_max).
+        bonus_weight: flat / low-level success bonus weight (Task 1: 0.2).
+        hl_bonus_weight: high-level success bonus weight (Task 1: 0.02, Task 2: 1).
+        ctrl_cost_weight: control cost weight per squared action (Task 1: 0.05).
+        start_xy: nominal torso start position.
+        maze: the Task-3 model, regions and subgoals.
+    """
+
+    task: int
+    max_steps: int
+    target_range: tuple[float, float] = (0.5, 5.0)
+    sparse: bool = False
+    bonus_weight: float = 0.2
+    hl_bonus_weight: float = 0.02
+    ctrl_cost_weight: float = 0.05
+    start_xy: tuple[float, float] = (0.0, 0.0)
+    maze: bool = False
+    subgoal_regions: tuple[Region, ...] = field(default_factory=tuple)
+
+
+TASKS: Final[dict[int, TaskConfig]] = {
+    1: TaskConfig(task=1, max_steps=300),
+    2: TaskConfig(task=2, max_steps=1000, target_range=(0.5, 10.0), sparse=True,
+                  bonus_weight=1.0, hl_bonus_weight=1.0, ctrl_cost_weight=0.0),  # fmt: skip
+    3: TaskConfig(task=3, max_steps=1600, sparse=True, bonus_weight=0.0, hl_bonus_weight=0.0,
+                  ctrl_cost_weight=0.0, start_xy=M.maze_cells("r")[0], maze=True,
+                  subgoal_regions=(_cell_region("f"), _cell_region("s"), _cell_region("g"))),
+}  # fmt: skip
+"""Per-task defaults (spec section 4)."""
+
+MAZE_GOAL_XY: Final = M.maze_cells("g")[0]
+
+
+def _validate_smoothness(value: object) -> float:
+    try:
+        return terrain.validate_smoothness(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"smoothness: {exc}") from None
+
+
+class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
+    """The heavy Ant on a height field, walking to a target (Tasks 1, 2) or through a maze (3).
+
+    Args:
+        task: 1, 2 or 3 (the registered ids pass it).
+        smoothness: terrain smoothness in [0, 1]; 1.0 is exactly flat.
+        resample_terrain: draw a fresh terrain at every reset (evaluation protocol);
+            otherwise a terrain is drawn at the first reset and at every seeded reset.
+        bootstrap_timeouts: report the time limit as ``truncated`` (SB3 then bootstraps)
+            instead of the reference's terminal ``terminated``.
+        hl_period: high-level period tau in environment steps.
+        model_config: fidelity switches of the robot model.
+        task_config: override the task's defaults (advanced).
+    """
+
+    metadata: dict[str, Any] = {"render_modes": []}  # noqa: RUF012
+
+    def __init__(
+        self,
+        task: int = 1,
+        smoothness: float = 1.0,
+        resample_terrain: bool = False,
+        bootstrap_timeouts: bool = False,
+        hl_period: int = 5,
+        model_config: M.ModelConfig | None = None,
+        task_config: TaskConfig | None = None,
+    ) -> None:
+        if task not in TASKS:
+            raise ValueError(f"task must be one of {sorted(TASKS)}, got {task!r}")
+        if isinstance(hl_period, bool) or not isinstance(hl_period, int) or hl_period < 1:
+            raise ValueError(f"hl_period must be a positive integer, got {hl_period!r}")
+        self.cfg = task_config or TASKS[task]
+        self.smoothness = _validate_smoothness(smoothness)
+        self.resample_terrain = bool(resample_terrain)
+        self.bootstrap_timeouts = bool(bootstrap_timeouts)
+        self.hl_period = hl_period
+        mcfg = model_config or M.ModelConfig()
+        self.model = M.build_model(replace(mcfg, maze=self.cfg.maze))
+        self.data = mujoco.MjData(self.model)
+        self._sampler = terrain.TerrainSampler()
+
+        obs_dim = C.MAZE_OBS_DIM if self.cfg.maze else C.OBS_DIM
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(obs_dim,), dtype=np.float64)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(C.NU,), dtype=np.float32)
+
+        self._ids_goal = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, C.GOAL_BODY)
+        self._ids_floor = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, C.FLOOR_GEOM)
+        self._hfield_id = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
+        self._marker_ids = [
+            mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, n)
+            for n in C.MAZE_MARKER_BODIES
+        ] if self.cfg.maze else []  # fmt: skip
+        self._act_to_joint = np.array(C.ACTUATOR_TO_JOINT)
+        self._obs = np.zeros(obs_dim)
+        self._terrain_drawn = False
+        self.terrain_offset = 0.0
+        self.target_xy = np.zeros(2)
+        self.t = 0
+        self._xy = np.zeros(2)
+        self._window_start = np.zeros(2)
+        self._window_left = 0
+        self._armed = [True, True, True]
+
+    # ------------------------------------------------------------------ terrain
+    def set_terrain(self, data: np.ndarray, offset: float) -> None:
+        """Install height-field data (in [0, 1], row-major) and the floor's z offset."""
+        adr = self.model.hfield_adr[self._hfield_id]
+        n = terrain.NROW * terrain.NCOL
+        self.model.hfield_data[adr : adr + n] = data
+        self.model.geom_pos[self._ids_floor, 2] = offset
+        self.terrain_offset = float(offset)
+
+    def draw_terrain(self) -> None:
+        """Draw a fresh terrain of the env's smoothness from its RNG."""
+        data, offset = self._sampler.sample(self.np_random, self.smoothness)
+        self.set_terrain(data, offset)
+        self._terrain_drawn = True
+
+    def ground_height(self, x: float, y: float) -> float:
+        """Terrain surface height at (x, y), bilinear between grid points."""
+        adr = self.model.hfield_adr[self._hfield_id]
+        grid = self.model.hfield_data[adr : adr + terrain.NROW * terrain.NCOL].reshape(
+            terrain.NROW, terrain.NCOL
+        )
+        c = (x + terrain.SIZE_X) / (2 * terrain.SIZE_X) * (terrain.NCOL - 1)
+        r = (y + terrain.SIZE_Y) / (2 * terrain.SIZE_Y) * (terrain.NROW - 1)
+        c0, r0 = int(math.floor(c)), int(math.floor(r))
+        fc, fr = c - c0, r - r0
+        z = (
+            grid[r0, c0] * (1 - fc) * (1 - fr) + grid[r0, c0 + 1] * fc * (1 - fr)
+            + grid[r0 + 1, c0] * (1 - fc) * fr + grid[r0 + 1, c0 + 1] * fc * fr
+        )  # fmt: skip
+        return float(z) * terrain.ELEVATION_Z + self.terrain_offset
+
+    # ---------------------------------------------------------------- episodes
+    def _sample_target(self, start: np.ndarray) -> np.ndarray:
+        if self.cfg.maze:
+            return np.array(MAZE_GOAL_XY, dtype=np.float64)
+        lo, hi = self.cfg.target_range
+        rng = self.np_random
+        while True:
+            t = rng.uniform(-hi, hi, size=2)
+            d = math.hypot(t[0] - start[0], t[1] - start[1])
+            if lo <= d <= hi:
+                return t
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        if self.smoothness != 1.0 and (
+            self.resample_terrain or seed is not None or not self._terrain_drawn
+        ):
+            self.draw_terrain()
+        m, d, rng = self.model, self.data, self.np_random
+        mujoco.mj_resetData(m, d)
+        qpos = m.qpos0.copy()
+        qpos[0], qpos[1] = self.cfg.start_xy
+        qpos += rng.uniform(-C.RESET_NOISE, C.RESET_NOISE, size=C.NQ)
+        yaw = rng.uniform(-math.pi, math.pi)
+        qpos[3:7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        d.qpos[:] = qpos
+        d.qvel[:] = C.RESET_NOISE * rng.standard_normal(C.NV)
+        self.target_xy = self._sample_target(qpos[:2])
+        m.body_pos[self._ids_goal, :2] = self.target_xy
+        if self.cfg.maze:
+            for bid, sym in zip(self._marker_ids, "rfs", strict=True):
+                m.body_pos[bid] = (*M.maze_cells(sym)[0], 0.0)
+        mujoco.mj_forward(m, d)
+        self.t = 0
+        self._xy = d.qpos[:2].copy()
+        self._armed = [True, True, True]
+        self._window_start = self._xy.copy()
+        self._window_left = self.hl_period
+        obs = self._observe()
+        info = {
+            "target_xy": self.target_xy.copy(),
+            "distance": self._distance(),
+            "success": False,
+            "hl_decision": True,
+            "t": 0,
+        }
+        return obs, info
+
+    def _distance(self) -> float:
+        return math.hypot(self.target_xy[0] - self._xy[0], self.target_xy[1] - self._xy[1])
+
+    def _observe(self) -> np.ndarray:
+        d, o = self.data, self._obs
+        o[0:15] = d.qpos
+        o[15:29] = d.qvel
+        o[29:37] = d.qfrc_smooth[6:14] + d.qfrc_constraint[6:14]
+        o[37:45] = d.ctrl
+        w, x, y, z = d.qpos[3:7]
+        yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        theta = math.atan2(self.target_xy[1] - d.qpos[1], self.target_xy[0] - d.qpos[0]) - yaw
+        if theta >= math.pi:
+            theta -= 2 * math.pi
+        elif theta <= -math.pi:
+            theta += 2 * math.pi
+        o[45] = theta
+        if self.cfg.maze:
+            o[46] = yaw
+        return o.copy()
+
+    def _check_action(self, action: np.ndarray) -> np.ndarray:
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != (C.NU,):
+            raise ValueError(f"action must have shape ({C.NU},), got {a.shape}")
+        if not np.isfinite(a).all():
+            raise ValueError(f"action must be finite, got {a.tolist()}")
+        return np.clip(a, -1.0, 1.0)
+
+    def _subgoal_reward(self) -> tuple[float, bool, bool]:
+        """(reward, entered a cell, reached the goal) for the current position."""
+        if not self.cfg.maze:
+            return 0.0, False, False
+        px, py = self._xy
+        reward, entered, goal = 0.0, False, False
+        for k, region in enumerate(self.cfg.subgoal_regions):
+            if self._armed[k] and region.contains(px, py):
+                self._armed[k] = False
+                reward += 1.0
+                entered = True
+                if k == 2:
+                    goal = True
+                else:  # visual only: sink the reached marker
+                    self.model.body_pos[self._marker_ids[k + 1], 2] = -1.0
+        return reward, entered, goal
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        a = self._check_action(action)
+        m, d, cfg = self.model, self.data, self.cfg
+        d.ctrl[:] = a
+        before = self._xy
+        mujoco.mj_step(m, d, C.FRAME_SKIP)
+        self.t += 1
+        t = self.t
+        after = d.qpos[:2].copy()
+        self._xy = after
+        target = self.target_xy
+
+        subgoal, entered, reached_goal = self._subgoal_reward()
+        success = reached_goal if cfg.maze else self._distance() < SUCCESS_RADIUS
+        z = d.qpos[2]
+        finite = bool(np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all())
+        fell = not (C.HEALTHY_Z[0] <= z <= C.HEALTHY_Z[1]) or not finite
+        timeout = t >= cfg.max_steps
+        ended = success or fell or timeout
+
+        self._window_left -= 1
+        window_end = self._window_left <= 0 or ended or entered
+        progress = R.window_progress(self._window_start, after, target) if window_end else 0.0
+        if window_end:
+            self._window_start = after.copy()
+            self._window_left = self.hl_period
+
+        w = cfg.ctrl_cost_weight
+        terms = {
+            R.VELOCITY: R.velocity_to_target(before, after, target, C.DT),
+            R.SUCCESS_BONUS: R.success_bonus(success, t, cfg.max_steps, cfg.bonus_weight,
+                                             cfg.sparse),
+            R.HL_SUCCESS_BONUS: R.success_bonus(success, t, cfg.max_steps,
+                                                cfg.hl_bonus_weight, cfg.sparse),
+            R.WINDOW_PROGRESS: progress,
+            R.SUBGOAL: subgoal,
+            R.CTRL_COST["FL"]: R.ctrl_cost(a[2:4], w),
+            R.CTRL_COST["HL"]: R.ctrl_cost(a[4:6], w),
+            R.CTRL_COST["HR"]: R.ctrl_cost(a[6:8], w),
+            R.CTRL_COST["FR"]: R.ctrl_cost(a[0:2], w),
+        }  # fmt: skip
+        reward = R.level_reward(terms, cfg.task, R.FLAT, C.LEGS, 1)
+        obs = self._observe()
+        terminated = success or fell or (timeout and not self.bootstrap_timeouts)
+        truncated = timeout and not terminated
+        info = {
+            "target_xy": target.copy(),
+            "distance": self._distance(),
+            "success": bool(success),
+            "fell": bool(fell),
+            "timeout": bool(timeout and not success and not fell),
+            "power": R.power(a[self._act_to_joint], d.qvel[6:14]),
+            "reward_terms": terms,
+            "hl_decision": bool(window_end and not ended),
+            "t": t,
+        }
+        return obs, reward, bool(terminated), bool(truncated), info
+
+
+def _make(task: int) -> Any:
+    def factory(**kwargs: Any) -> AntTaskEnv:
+        return AntTaskEnv(task=task, **kwargs)
+
+    return factory
+
+
+def register_envs() -> None:
+    """Register the three task ids with Gymnasium (idempotent)."""
+    for task, env_id in TASK_IDS.items():
+        if env_id not in gymnasium.registry:
+            gymnasium.register(id=env_id, entry_point=_make(task), disable_env_checker=True)

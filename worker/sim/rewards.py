@@ -1,0 +1,117 @@
+"""Reward terms as named, small pure functions (spec section 7).
+
+The environment reports every term each step in ``info["reward_terms"]``; each
+architecture builds its controllers' rewards from them with :data:`ROUTES`:
+``shared`` terms are divided by the number of controllers at that level, the
+``ctrl_cost_<leg>`` terms go to the controller that drives that leg.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Final
+
+import numpy as np
+
+from worker.sim import constants as C
+
+VELOCITY: Final = "velocity"
+"""Torso velocity projected on the direction to the target (m/s), post-step direction."""
+SUCCESS_BONUS: Final = "success_bonus"
+"""Flat / low-level bonus on the success step (Task 1: 0.2 (300 - t); Task 2: 1 - t/1000)."""
+HL_SUCCESS_BONUS: Final = "hl_success_bonus"
+"""High-level bonus on the success step (Task 1: 0.02 (300 - t); Task 2: 1 - t/1000)."""
+WINDOW_PROGRESS: Final = "window_progress"
+"""High-level window displacement projected on the start-of-window target direction (m)."""
+SUBGOAL: Final = "subgoal"
+"""Task 3: 1 on first entry into each of first subgoal, second subgoal and goal."""
+CTRL_COST: Final[dict[str, str]] = {leg: f"ctrl_cost_{leg}" for leg in C.LEGS}
+"""Per-leg control cost, already weighted and negative: -w ||a_leg||^2."""
+
+TERM_NAMES: Final[tuple[str, ...]] = (
+    VELOCITY,
+    SUCCESS_BONUS,
+    HL_SUCCESS_BONUS,
+    WINDOW_PROGRESS,
+    SUBGOAL,
+    *CTRL_COST.values(),
+)
+
+FLAT: Final = "flat"
+LOW: Final = "low"
+HIGH: Final = "high"
+LEVELS: Final = (FLAT, LOW, HIGH)
+
+_CTRL = tuple(CTRL_COST.values())
+ROUTES: Final[dict[tuple[int, str], tuple[str, ...]]] = {
+    # Task 1: dense. Flat and LLC: (v_g + B)/N - w ||a_k||^2. HLC: window progress + bonus.
+    (1, FLAT): (VELOCITY, SUCCESS_BONUS, *_CTRL),
+    (1, LOW): (VELOCITY, SUCCESS_BONUS, *_CTRL),
+    (1, HIGH): (WINDOW_PROGRESS, HL_SUCCESS_BONUS),
+    # Task 2: sparse. LLC rewards are 0 (frozen low levels).
+    (2, FLAT): (SUCCESS_BONUS, *_CTRL),
+    (2, LOW): (),
+    (2, HIGH): (HL_SUCCESS_BONUS,),
+    # Task 3: subgoal events only.
+    (3, FLAT): (SUBGOAL, *_CTRL),
+    (3, LOW): (),
+    (3, HIGH): (SUBGOAL,),
+}
+"""Terms each level's reward is built from, per task."""
+
+
+def velocity_to_target(xy_before: np.ndarray, xy_after: np.ndarray, target: np.ndarray,
+                       dt: float) -> float:  # fmt: skip
+    """v . (g - p) / ||g - p|| with v = (p_after - p_before) / dt and p = p_after."""
+    vx = (xy_after[0] - xy_before[0]) / dt
+    vy = (xy_after[1] - xy_before[1]) / dt
+    dx = target[0] - xy_after[0]
+    dy = target[1] - xy_after[1]
+    norm = math.hypot(dx, dy)
+    if norm == 0.0:
+        return 0.0
+    return float((vx * dx + vy * dy) / norm)
+
+
+def ctrl_cost(action_leg: np.ndarray, weight: float) -> float:
+    """-weight * ||a_leg||^2 over one leg's (clipped) actions."""
+    return -weight * float(action_leg[0] * action_leg[0] + action_leg[1] * action_leg[1])
+
+
+def success_bonus(success: bool, t: int, t_max: int, weight: float, sparse: bool) -> float:
+    """Dense: weight (t_max - t); sparse: weight (1 - t / t_max); 0 unless success."""
+    if not success:
+        return 0.0
+    return weight * (1.0 - t / t_max) if sparse else weight * (t_max - t)
+
+
+def window_progress(start: np.ndarray, end: np.ndarray, target: np.ndarray) -> float:
+    """(p_end - p_start) . (g - p_start) / ||g - p_start||, 0 if p_start == g."""
+    dx = target[0] - start[0]
+    dy = target[1] - start[1]
+    norm = math.hypot(dx, dy)
+    if norm == 0.0:
+        return 0.0
+    return float(((end[0] - start[0]) * dx + (end[1] - start[1]) * dy) / norm)
+
+
+def power(ctrl_joint_order: np.ndarray, hinge_qvel: np.ndarray) -> float:
+    """Sum of |ctrl_i * qdot_i| over the 8 hinges, both in joint order (spec 9)."""
+    return float(np.abs(ctrl_joint_order * hinge_qvel).sum())
+
+
+def level_reward(terms: dict[str, float], task: int, level: str, legs: tuple[str, ...],
+                 n_controllers: int) -> float:  # fmt: skip
+    """Reward of one controller at ``level`` that drives ``legs`` (spec 7).
+
+    Shared terms are divided by ``n_controllers``; control costs are summed over the
+    controller's own legs (a high-level controller drives no legs).
+    """
+    total = 0.0
+    for name in ROUTES[(task, level)]:
+        if name.startswith("ctrl_cost_"):
+            if name[len("ctrl_cost_") :] in legs:
+                total += terms[name]
+        else:
+            total += terms[name] / n_controllers
+    return total
