@@ -154,6 +154,7 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         self._terrain_drawn = False
         self.terrain_offset = 0.0
         self.target_xy = np.zeros(2)
+        self._target = [0.0, 0.0]
         self.t = 0
         self._xy = np.zeros(2)
         self._window_start = np.zeros(2)
@@ -221,6 +222,7 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         d.qpos[:] = qpos
         d.qvel[:] = C.RESET_NOISE * rng.standard_normal(C.NV)
         self.target_xy = self._sample_target(qpos[:2])
+        self._target = self.target_xy.tolist()
         m.body_pos[self._ids_goal, :2] = self.target_xy
         if self.cfg.maze:
             for bid, sym in zip(self._marker_ids, "rfs", strict=True):
@@ -242,17 +244,18 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         return obs, info
 
     def _distance(self) -> float:
-        return math.hypot(self.target_xy[0] - self._xy[0], self.target_xy[1] - self._xy[1])
+        (tx, ty), (px, py) = self._target, self._xy
+        return math.hypot(tx - px, ty - py)
 
     def _observe(self) -> np.ndarray:
         d, o = self.data, self._obs
         o[0:15] = d.qpos
         o[15:29] = d.qvel
-        o[29:37] = d.qfrc_smooth[6:14] + d.qfrc_constraint[6:14]
+        np.add(d.qfrc_smooth[6:14], d.qfrc_constraint[6:14], out=o[29:37])
         o[37:45] = d.ctrl
-        w, x, y, z = d.qpos[3:7]
+        px, py, _, w, x, y, z = o[0:7].tolist()
         yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-        theta = math.atan2(self.target_xy[1] - d.qpos[1], self.target_xy[0] - d.qpos[0]) - yaw
+        theta = math.atan2(self._target[1] - py, self._target[0] - px) - yaw
         if theta >= math.pi:
             theta -= 2 * math.pi
         elif theta <= -math.pi:
@@ -266,9 +269,9 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         a = np.asarray(action, dtype=np.float64)
         if a.shape != (C.NU,):
             raise ValueError(f"action must have shape ({C.NU},), got {a.shape}")
-        if not np.isfinite(a).all():
+        if not math.isfinite(a.sum()):
             raise ValueError(f"action must be finite, got {a.tolist()}")
-        return np.clip(a, -1.0, 1.0)
+        return np.minimum(np.maximum(a, -1.0), 1.0)
 
     def _subgoal_reward(self) -> tuple[float, bool, bool]:
         """(reward, entered a cell, reached the goal) for the current position."""
@@ -295,14 +298,14 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         mujoco.mj_step(m, d, C.FRAME_SKIP)
         self.t += 1
         t = self.t
-        after = d.qpos[:2].copy()
+        after = d.qpos[:2].tolist()
         self._xy = after
-        target = self.target_xy
+        self._target = target = self.target_xy.tolist()
 
         subgoal, entered, reached_goal = self._subgoal_reward()
         success = reached_goal if cfg.maze else self._distance() < SUCCESS_RADIUS
-        z = d.qpos[2]
-        finite = bool(np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all())
+        z = float(d.qpos[2])
+        finite = math.isfinite(float(d.qpos.sum()) + float(d.qvel.sum()))
         fell = not (C.HEALTHY_Z[0] <= z <= C.HEALTHY_Z[1]) or not finite
         timeout = t >= cfg.max_steps
         ended = success or fell or timeout
@@ -311,39 +314,41 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         window_end = self._window_left <= 0 or ended or entered
         progress = R.window_progress(self._window_start, after, target) if window_end else 0.0
         if window_end:
-            self._window_start = after.copy()
+            self._window_start = after
             self._window_left = self.hl_period
 
         w = cfg.ctrl_cost_weight
+        al = a.tolist()
+        velocity = R.velocity_to_target(before, after, target, C.DT)
+        bonus = R.success_bonus(success, t, cfg.max_steps, cfg.bonus_weight, cfg.sparse)
         terms = {
-            R.VELOCITY: R.velocity_to_target(before, after, target, C.DT),
-            R.SUCCESS_BONUS: R.success_bonus(success, t, cfg.max_steps, cfg.bonus_weight,
-                                             cfg.sparse),
+            R.VELOCITY: velocity,
+            R.SUCCESS_BONUS: bonus,
             R.HL_SUCCESS_BONUS: R.success_bonus(success, t, cfg.max_steps,
                                                 cfg.hl_bonus_weight, cfg.sparse),
             R.WINDOW_PROGRESS: progress,
             R.SUBGOAL: subgoal,
-            R.CTRL_COST["FL"]: R.ctrl_cost(a[2:4], w),
-            R.CTRL_COST["HL"]: R.ctrl_cost(a[4:6], w),
-            R.CTRL_COST["HR"]: R.ctrl_cost(a[6:8], w),
-            R.CTRL_COST["FR"]: R.ctrl_cost(a[0:2], w),
+            R.CTRL_COST["FL"]: R.ctrl_cost(al[2:4], w),
+            R.CTRL_COST["HL"]: R.ctrl_cost(al[4:6], w),
+            R.CTRL_COST["HR"]: R.ctrl_cost(al[6:8], w),
+            R.CTRL_COST["FR"]: R.ctrl_cost(al[0:2], w),
         }  # fmt: skip
         reward = R.level_reward(terms, cfg.task, R.FLAT, C.LEGS, 1)
         obs = self._observe()
         terminated = success or fell or (timeout and not self.bootstrap_timeouts)
         truncated = timeout and not terminated
         info = {
-            "target_xy": target.copy(),
+            "target_xy": self.target_xy.copy(),
             "distance": self._distance(),
-            "success": bool(success),
-            "fell": bool(fell),
-            "timeout": bool(timeout and not success and not fell),
+            "success": success,
+            "fell": fell,
+            "timeout": timeout and not success and not fell,
             "power": R.power(a[self._act_to_joint], d.qvel[6:14]),
             "reward_terms": terms,
-            "hl_decision": bool(window_end and not ended),
+            "hl_decision": window_end and not ended,
             "t": t,
         }
-        return obs, reward, bool(terminated), bool(truncated), info
+        return obs, reward, terminated, truncated, info
 
 
 def _make(task: int) -> Any:

@@ -9,11 +9,15 @@ architecture builds its controllers' rewards from them with :data:`ROUTES`:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Final
 
 import numpy as np
 
 from worker.sim import constants as C
+
+Vec2 = Sequence[float] | np.ndarray
+"""A 2-vector: a list (fast in pure-Python arithmetic) or an array."""
 
 VELOCITY: Final = "velocity"
 """Torso velocity projected on the direction to the target (m/s), post-step direction."""
@@ -60,8 +64,7 @@ ROUTES: Final[dict[tuple[int, str], tuple[str, ...]]] = {
 """Terms each level's reward is built from, per task."""
 
 
-def velocity_to_target(xy_before: np.ndarray, xy_after: np.ndarray, target: np.ndarray,
-                       dt: float) -> float:  # fmt: skip
+def velocity_to_target(xy_before: Vec2, xy_after: Vec2, target: Vec2, dt: float) -> float:
     """v . (g - p) / ||g - p|| with v = (p_after - p_before) / dt and p = p_after."""
     vx = (xy_after[0] - xy_before[0]) / dt
     vy = (xy_after[1] - xy_before[1]) / dt
@@ -73,7 +76,7 @@ def velocity_to_target(xy_before: np.ndarray, xy_after: np.ndarray, target: np.n
     return float((vx * dx + vy * dy) / norm)
 
 
-def ctrl_cost(action_leg: np.ndarray, weight: float) -> float:
+def ctrl_cost(action_leg: Vec2, weight: float) -> float:
     """-weight * ||a_leg||^2 over one leg's (clipped) actions."""
     return -weight * float(action_leg[0] * action_leg[0] + action_leg[1] * action_leg[1])
 
@@ -85,7 +88,7 @@ def success_bonus(success: bool, t: int, t_max: int, weight: float, sparse: bool
     return weight * (1.0 - t / t_max) if sparse else weight * (t_max - t)
 
 
-def window_progress(start: np.ndarray, end: np.ndarray, target: np.ndarray) -> float:
+def window_progress(start: Vec2, end: Vec2, target: Vec2) -> float:
     """(p_end - p_start) . (g - p_start) / ||g - p_start||, 0 if p_start == g."""
     dx = target[0] - start[0]
     dy = target[1] - start[1]
@@ -97,7 +100,7 @@ def window_progress(start: np.ndarray, end: np.ndarray, target: np.ndarray) -> f
 
 def power(ctrl_joint_order: np.ndarray, hinge_qvel: np.ndarray) -> float:
     """Sum of |ctrl_i * qdot_i| over the 8 hinges, both in joint order (spec 9)."""
-    return float(np.abs(ctrl_joint_order * hinge_qvel).sum())
+    return float(np.abs(ctrl_joint_order * hinge_qvel).sum())  # both (8,) arrays
 
 
 def level_reward(terms: dict[str, float], task: int, level: str, legs: tuple[str, ...],
