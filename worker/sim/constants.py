@@ -123,9 +123,9 @@ ANGLE_OBS: Final[tuple[int, ...]] = (OBS_ANGLE,)
 ALL_LEGS_OBS: Final[tuple[int, ...]] = tuple(i for leg in LEGS for i in LEG_OBS[leg])
 """The four leg blocks in joint-order legs (FL, HL, HR, FR): 32 values."""
 
-CENTRAL_LLC_OBS: Final[tuple[int, ...]] = tuple(range(OBS_JOINT_POS.start, OBS_JOINT_POS.stop)) + tuple(
-    range(OBS_JOINT_VEL.start, OBS_LAST_CTRL.stop)
-)
+CENTRAL_LLC_OBS: Final[tuple[int, ...]] = tuple(
+    range(OBS_JOINT_POS.start, OBS_JOINT_POS.stop)
+) + tuple(range(OBS_JOINT_VEL.start, OBS_LAST_CTRL.stop))
 """C_C / D_C low level: indices 7-14 then 21-44 (32 values)."""
 
 LATENT_DIM: Final = 8

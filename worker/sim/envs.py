@@ -80,11 +80,11 @@ class TaskConfig:
 TASKS: Final[dict[int, TaskConfig]] = {
     1: TaskConfig(task=1, max_steps=300),
     2: TaskConfig(task=2, max_steps=1000, target_range=(0.5, 10.0), sparse=True,
-                  bonus_weight=1.0, hl_bonus_weight=1.0, ctrl_cost_weight=0.0),  # fmt: skip
+                  bonus_weight=1.0, hl_bonus_weight=1.0, ctrl_cost_weight=0.0),
     3: TaskConfig(task=3, max_steps=1600, sparse=True, bonus_weight=0.0, hl_bonus_weight=0.0,
                   ctrl_cost_weight=0.0, start_xy=M.maze_cells("r")[0], maze=True,
                   subgoal_regions=(_cell_region("f"), _cell_region("s"), _cell_region("g"))),
-}  # fmt: skip
+}
 """Per-task defaults (spec section 4)."""
 
 MAZE_GOAL_XY: Final = M.maze_cells("g")[0]
@@ -148,7 +148,7 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         self._marker_ids = [
             mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, n)
             for n in C.MAZE_MARKER_BODIES
-        ] if self.cfg.maze else []  # fmt: skip
+        ] if self.cfg.maze else []
         self._act_to_joint = np.array(C.ACTUATOR_TO_JOINT)
         self._obs = np.zeros(obs_dim)
         self._terrain_drawn = False
@@ -172,8 +172,11 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
 
     def draw_terrain(self) -> None:
         """Draw a fresh terrain of the env's smoothness from its RNG."""
-        data, offset = self._sampler.sample(self.np_random, self.smoothness)
-        self.set_terrain(data, offset)
+        adr = self.model.hfield_adr[self._hfield_id]
+        out = self.model.hfield_data[adr : adr + terrain.NROW * terrain.NCOL]
+        _, offset = self._sampler.sample(self.np_random, self.smoothness, out=out)
+        self.model.geom_pos[self._ids_floor, 2] = offset
+        self.terrain_offset = float(offset)
         self._terrain_drawn = True
 
     def ground_height(self, x: float, y: float) -> float:
@@ -184,12 +187,12 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         )
         c = (x + terrain.SIZE_X) / (2 * terrain.SIZE_X) * (terrain.NCOL - 1)
         r = (y + terrain.SIZE_Y) / (2 * terrain.SIZE_Y) * (terrain.NROW - 1)
-        c0, r0 = int(math.floor(c)), int(math.floor(r))
+        c0, r0 = math.floor(c), math.floor(r)
         fc, fr = c - c0, r - r0
         z = (
             grid[r0, c0] * (1 - fc) * (1 - fr) + grid[r0, c0 + 1] * fc * (1 - fr)
             + grid[r0 + 1, c0] * (1 - fc) * fr + grid[r0 + 1, c0 + 1] * fc * fr
-        )  # fmt: skip
+        )
         return float(z) * terrain.ELEVATION_Z + self.terrain_offset
 
     # ---------------------------------------------------------------- episodes
@@ -332,7 +335,7 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
             R.CTRL_COST["HL"]: R.ctrl_cost(al[4:6], w),
             R.CTRL_COST["HR"]: R.ctrl_cost(al[6:8], w),
             R.CTRL_COST["FR"]: R.ctrl_cost(al[0:2], w),
-        }  # fmt: skip
+        }
         reward = R.level_reward(terms, cfg.task, R.FLAT, C.LEGS, 1)
         obs = self._observe()
         terminated = success or fell or (timeout and not self.bootstrap_timeouts)

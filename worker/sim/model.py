@@ -75,7 +75,7 @@ ROBOT_GEOMS: Final[tuple[str, ...]] = (
     "aux_2_geom", "right_leg_geom", "right_ankle_geom",
     "aux_3_geom", "back_leg_geom", "third_ankle_geom",
     "aux_4_geom", "rightback_leg_geom", "fourth_ankle_geom",
-)  # fmt: skip
+)
 """The 13 robot geoms of the stock asset."""
 
 
@@ -119,12 +119,12 @@ def _add_marker(spec: mujoco.MjSpec, name: str, rgba: list[float], box: bool) ->
         body.add_geom(
             name=geom_name, type=mujoco.mjtGeom.mjGEOM_BOX, size=list(MARKER_HALF),
             pos=[0.0, 0.0, 0.05], rgba=rgba,
-        )  # fmt: skip
+        )
     else:
         body.add_geom(
             name=geom_name, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.25, 0.06, 0.0],
             pos=[0.0, 0.0, 0.05], rgba=rgba,
-        )  # fmt: skip
+        )
 
 
 def _add_maze(spec: mujoco.MjSpec) -> None:
@@ -151,7 +151,7 @@ def build_spec(config: ModelConfig) -> mujoco.MjSpec:
     _name_unnamed(spec)
     _add_floor(spec)
     _add_marker(spec, C.GOAL_BODY, [1.0, 0.0, 0.0, 0.5] if config.maze else [0.6, 0.3, 0.3, 1.0],
-                box=config.maze)  # fmt: skip
+                box=config.maze)
     if config.maze:
         _add_marker(spec, "start", [0.0, 1.0, 0.0, 0.5], box=True)
         _add_marker(spec, "firs", [0.0, 0.0, 1.0, 0.5], box=True)

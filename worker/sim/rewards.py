@@ -104,7 +104,7 @@ def power(ctrl_joint_order: np.ndarray, hinge_qvel: np.ndarray) -> float:
 
 
 def level_reward(terms: dict[str, float], task: int, level: str, legs: tuple[str, ...],
-                 n_controllers: int) -> float:  # fmt: skip
+                 n_controllers: int) -> float:
     """Reward of one controller at ``level`` that drives ``legs`` (spec 7).
 
     Shared terms are divided by ``n_controllers``; control costs are summed over the

@@ -43,16 +43,14 @@ SIZE_Y: Final = 40.0
 """Half-extent in y (m): the field spans 80 m."""
 BASE_Z: Final = 0.1
 """MuJoCo hfield base depth (m)."""
-ELEVATION_Z: Final = 2.0
+ELEVATION_Z: Final = 2.4
 """MuJoCo hfield elevation scale (m): the surface is ``data * ELEVATION_Z + z_offset``.
 
 The spline interpolant of coarse values in [s, 1] spans at most ``(1 - s) * LAMBDA``
 (LAMBDA ~ 2.399, the 2-D Lebesgue constant of the interpolation), and the blur and shift
-cannot widen the span. So the span is at most 2.0 m for every s >= 0.17, and below that
-only adversarial coarse values could exceed it: 2000 random draws at s = 0 spanned
-1.51 +- 0.04 m, at most 1.65 m (docs/terrain.md). 2.0 thus keeps the data in [0, 1] for
-any smoothness with a wide margin (a span above it raises ValueError rather than leaving
-[0, 1]), and float32 data still resolve ~1e-7 m.
+cannot widen the span. 2.4 m therefore bounds the span for every smoothness in [0, 1]
+(random draws at s = 0 span 1.51 +- 0.04 m, at most 1.65 m; docs/terrain.md), so the
+data always stay in [0, 1]; float32 data still resolve ~1e-7 m.
 """
 
 COARSE_RES: Final = 400

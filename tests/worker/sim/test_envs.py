@@ -13,7 +13,6 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import worker.sim  # noqa: F401  (registers the ids)
-from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.sim.envs import TASK_IDS, AntTaskEnv
 
@@ -265,5 +264,5 @@ def test_robot_stands_on_bumpy_terrain() -> None:
     geomid = np.zeros(1, dtype=np.int32)
     x, y = 3.3, -2.1
     dist = mujoco.mj_ray(env.model, env.data, np.array([x, y, 5.0]), np.array([0, 0, -1.0]),
-                         None, 1, -1, geomid)  # fmt: skip
+                         None, 1, -1, geomid)
     assert 5.0 - dist == pytest.approx(env.ground_height(x, y), abs=0.02)

@@ -62,10 +62,10 @@ def test_floor_is_height_field() -> None:
 def test_maze_model() -> None:
     m = M.build_model(M.ModelConfig(maze=True))
     walls = [i for i in range(m.ngeom)
-             if _name(m, mujoco.mjtObj.mjOBJ_GEOM, i).startswith(C.WALL_GEOM_PREFIX)]  # fmt: skip
+             if _name(m, mujoco.mjtObj.mjOBJ_GEOM, i).startswith(C.WALL_GEOM_PREFIX)]
     assert len(walls) == 17
     centres = {(round(float(m.geom_pos[i][0]), 3), round(float(m.geom_pos[i][1]), 3))
-               for i in walls}  # fmt: skip
+               for i in walls}
     expected = {(x, 3.0) for x in (-3.0, 0.0, 3.0, 6.0, 9.0)} | {(9.0, 0.0)}
     expected |= {(x, -3.0) for x in (-3.0, 0.0, 3.0, 9.0)} | {(-3.0, -6.0), (9.0, -6.0)}
     expected |= {(x, -9.0) for x in (-3.0, 0.0, 3.0, 6.0, 9.0)}
@@ -101,5 +101,5 @@ def test_observation_index_lists_match_spec() -> None:
         "FR": (13, 14, 27, 28, 35, 36, 37, 38),
     }
     assert C.GLOBAL_OBS == (0, 1, 2, 3, 4, 5, 6, 15, 16, 17, 18, 19, 20, 45)
-    assert C.CENTRAL_LLC_OBS == (*range(7, 15), *range(21, 45))
+    assert (*range(7, 15), *range(21, 45)) == C.CENTRAL_LLC_OBS
     assert len(C.ALL_LEGS_OBS) == 32

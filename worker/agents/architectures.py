@@ -1,0 +1,176 @@
+"""The six architectures as small declarative descriptions (spec sections 5.3 and 6.1).
+
+An architecture is one or two levels; a level is G controllers of identical shape
+(so one grouped learner trains them all). Each controller says which entries of the
+environment observation (and of the latent, for a low level) it reads, which slice of
+the action (or of the latent, for a high level) it writes, and which legs it drives,
+which routes the per-leg control-cost terms to it. Nothing here is a class per variant.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Final
+
+from worker.sim import constants as C
+from worker.sim import rewards as R
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """One controller (one independent learner).
+
+    Attributes:
+        name: the reference's policy id, e.g. ``low_level_FL_policy``.
+        obs: indices into the environment observation, in input order.
+        latent: indices into the latent vector appended after ``obs`` (low levels only).
+        out: slice of the 8-d action (flat / low) or of the latent (high) it writes.
+        legs: legs whose control cost goes to this controller.
+    """
+
+    name: str
+    obs: tuple[int, ...]
+    latent: tuple[int, ...]
+    out: slice
+    legs: tuple[str, ...]
+
+    @property
+    def obs_dim(self) -> int:
+        return len(self.obs) + len(self.latent)
+
+    @property
+    def act_dim(self) -> int:
+        return int(self.out.stop - self.out.start)
+
+
+@dataclass(frozen=True)
+class LevelSpec:
+    """G controllers of identical shape at one level (``flat``, ``high`` or ``low``)."""
+
+    level: str
+    controllers: tuple[ControllerSpec, ...]
+
+    def __post_init__(self) -> None:
+        shapes = {(c.obs_dim, c.act_dim) for c in self.controllers}
+        if len(shapes) != 1:
+            raise ValueError(f"controllers of level {self.level} differ in shape: {shapes}")
+
+    @property
+    def n_groups(self) -> int:
+        return len(self.controllers)
+
+    @property
+    def obs_dim(self) -> int:
+        return self.controllers[0].obs_dim
+
+    @property
+    def act_dim(self) -> int:
+        return self.controllers[0].act_dim
+
+
+@dataclass(frozen=True)
+class Architecture:
+    """An architecture instantiated for one task."""
+
+    code: str
+    label: str
+    task: int
+    levels: tuple[LevelSpec, ...]
+
+    @property
+    def hierarchical(self) -> bool:
+        return len(self.levels) == 2
+
+    def level(self, name: str) -> LevelSpec:
+        for lv in self.levels:
+            if lv.level == name:
+                return lv
+        raise KeyError(f"architecture {self.label} has no {name} level")
+
+
+ARCH_CODES: Final[tuple[str, ...]] = ("cen", "dec", "cc", "cd", "dd", "dc")
+ARCH_LABELS: Final[dict[str, str]] = {
+    "cen": "Cen", "dec": "Dec", "cc": "C_C", "cd": "C_D", "dd": "D_D", "dc": "D_C",
+}
+HIERARCHICAL: Final[frozenset[str]] = frozenset({"cc", "cd", "dd", "dc"})
+TASKS: Final[tuple[int, ...]] = (1, 2, 3)
+
+_ALL = slice(0, C.NU)
+_LATENT_ALL = tuple(range(C.LATENT_DIM))
+
+
+def _global(task: int) -> tuple[int, ...]:
+    """What a flat or high-level controller sees of the global state."""
+    return C.ANGLE_OBS if task == 1 else C.GLOBAL_OBS
+
+
+def _leg_latent(leg: str) -> tuple[int, ...]:
+    sl = C.LEG_LATENT_SLICE[leg]
+    return tuple(range(sl.start, sl.stop))
+
+
+def _central_flat(task: int) -> LevelSpec:
+    return LevelSpec(R.FLAT, (ControllerSpec(
+        "central_policy", _global(task) + C.ALL_LEGS_OBS, (), _ALL, C.LEGS),))
+
+
+def _leg_flat(task: int) -> LevelSpec:
+    return LevelSpec(R.FLAT, tuple(
+        ControllerSpec(f"policy_{leg}", _global(task) + C.LEG_OBS[leg], (),
+                       C.LEG_ACTION_SLICE[leg], (leg,))
+        for leg in C.LEGS))
+
+
+def _central_high(task: int) -> LevelSpec:
+    return LevelSpec(R.HIGH, (ControllerSpec(
+        "high_level_policy", _global(task), (), slice(0, C.LATENT_DIM), ()),))
+
+
+def _leg_high(task: int) -> LevelSpec:
+    return LevelSpec(R.HIGH, tuple(
+        ControllerSpec(f"high_level_{leg}_policy", _global(task), (),
+                       C.LEG_LATENT_SLICE[leg], ())
+        for leg in C.LEGS))
+
+
+def _central_low() -> LevelSpec:
+    return LevelSpec(R.LOW, (ControllerSpec(
+        "low_level_policy", C.CENTRAL_LLC_OBS, _LATENT_ALL, _ALL, C.LEGS),))
+
+
+def _leg_low() -> LevelSpec:
+    return LevelSpec(R.LOW, tuple(
+        ControllerSpec(f"low_level_{leg}_policy", C.LEG_OBS[leg], _leg_latent(leg),
+                       C.LEG_ACTION_SLICE[leg], (leg,))
+        for leg in C.LEGS))
+
+
+def validate_arch(code: object) -> str:
+    if code not in ARCH_CODES:
+        raise ValueError(f"arch must be one of {', '.join(ARCH_CODES)}; got {code!r}")
+    return str(code)
+
+
+def validate_task(task: object) -> int:
+    if isinstance(task, bool) or task not in TASKS:
+        raise ValueError(f"task must be one of 1, 2, 3; got {task!r}")
+    return int(task)  # type: ignore[call-overload,unused-ignore]
+
+
+def architecture(code: str, task: int) -> Architecture:
+    """The architecture ``code`` (cen, dec, cc, cd, dd, dc) instantiated for ``task``."""
+    code, task = validate_arch(code), validate_task(task)
+    levels: tuple[LevelSpec, ...]
+    if code == "cen":
+        levels = (_central_flat(task),)
+    elif code == "dec":
+        levels = (_leg_flat(task),)
+    elif code == "cc":
+        levels = (_central_high(task), _central_low())
+    elif code == "cd":
+        levels = (_central_high(task), _leg_low())
+    elif code == "dd":
+        levels = (_leg_high(task), _leg_low())
+    else:  # dc
+        levels = (_leg_high(task), _central_low())
+    return Architecture(code, ARCH_LABELS[code], task, levels)

@@ -1,0 +1,902 @@
+"""Grouped PPO: the G identically shaped controllers of one level as one learner.
+
+A level of an architecture (the 4 leg controllers of Dec, the central policy of
+Cen, the HLCs of D_D, ...) is one :class:`GroupedPPO`. Every parameter carries a
+leading group axis and forward passes are batched matmuls, but the controllers
+stay independent learners (spec 6.1): own actor, critic, normaliser, advantages,
+reward, KL coefficient and optimiser moments, no parameter sharing. The total
+loss is the sum of the per-group losses, so each group's gradient is exactly
+its own; gradient clipping is per group and Adam is elementwise, so one step
+equals G separate PPO steps.
+
+Public tensors are batch-major, ``(B, G, ...)``; the networks work group-major,
+``(G, B, ...)``, internally. The module knows nothing about environments: an
+external collector normalises observations with :class:`GroupedRunningMeanStd`,
+fills :class:`GroupedRolloutBuffer` and calls :meth:`GroupedPPO.train`.
+
+RLlib 1.x PPO behaviour reproduced (spec 8.1, 13.5): adaptive KL penalty,
+absolute value clipping in the max form, whole-batch advantage standardisation,
+state-dependent log-std head, 0.01-scaled Glorot heads, Adam epsilon 1e-8.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Generator, Iterator
+from dataclasses import asdict, dataclass
+from typing import Any, ClassVar, NamedTuple
+
+import numpy as np
+import numpy.typing as npt
+import torch as th
+from gymnasium import spaces
+from stable_baselines3 import PPO
+from stable_baselines3.common.buffers import BaseBuffer
+from stable_baselines3.common.logger import Logger
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.type_aliases import Schedule
+from stable_baselines3.common.utils import FloatSchedule
+from stable_baselines3.common.vec_env import VecNormalize
+from torch import nn
+
+FloatArray = npt.NDArray[np.floating[Any]]
+BoolArray = npt.NDArray[np.bool_]
+IntArray = npt.NDArray[np.integer[Any]]
+
+LOG_2PI = math.log(2.0 * math.pi)
+STD_EPS = 1e-8
+"""Added to the running std before dividing (RLlib MeanStdFilter)."""
+ADV_STD_MIN = 1e-4
+"""Lower bound of the advantage std in standardisation (RLlib ``standardized``)."""
+CLIP_EPS = 1e-6
+"""Added to the gradient norm in the clip coefficient, as ``torch.nn.utils.clip_grad_norm_``."""
+
+STAT_NAMES: tuple[str, ...] = (
+    "policy_loss",
+    "value_loss",
+    "kl",
+    "entropy",
+    "clip_fraction",
+    "grad_norm",
+)
+"""Per-minibatch statistics accumulated in :meth:`GroupedPPO.train` (in this order)."""
+
+
+@dataclass(frozen=True)
+class PPOSettings:
+    """PPO hyperparameters of one level; defaults reproduce RLlib 1.x PPO (spec 8.1, 13.5)."""
+
+    lr: float = 3e-4
+    """Adam learning rate (constant); spec: 3e-4 in Task 1, 3e-5 in Tasks 2 and 3."""
+    n_epochs: int = 10
+    """SGD passes over the train batch per iteration (RLlib ``num_sgd_iter``)."""
+    minibatch_size: int = 128
+    """Transitions per minibatch (RLlib ``sgd_minibatch_size``); recurrent: time steps."""
+    gamma: float = 0.99
+    """Discount per decision of this level (a high level discounts per window)."""
+    gae_lambda: float = 0.95
+    """GAE lambda."""
+    clip_range: float = 0.2
+    """PPO ratio clip (RLlib ``clip_param``)."""
+    vf_coef: float = 0.5
+    """Value loss weight (RLlib ``vf_loss_coeff``); the value loss has no 1/2 factor."""
+    ent_coef: float = 0.0
+    """Entropy bonus weight (RLlib ``entropy_coeff``)."""
+    max_grad_norm: float = 0.5
+    """Per-group global gradient norm clip (RLlib ``grad_clip``)."""
+    kl_coeff: float = 0.2
+    """Initial coefficient of the KL(old || new) penalty added to the loss."""
+    kl_target: float = 0.01
+    """KL target of the adaptive coefficient."""
+    adaptive_kl: bool = True
+    """After each iteration: coeff x1.5 if KL > 2 target, x0.5 if KL < target / 2."""
+    vf_clip: float | None = 10.0
+    """Absolute clip of the value change around the old value; the loss is
+    max(unclipped, clipped) squared error. None: unclipped squared error."""
+    normalize_advantage: bool = True
+    """Standardise advantages per group over the whole train batch."""
+    state_dependent_std: bool = True
+    """Actor head outputs 2 * act_dim (mean, log-std); False: a free log-std per group."""
+    glorot_init: bool = True
+    """Hidden xavier_uniform gain 1, both heads gain 0.1 (RLlib's 0.01-scaled
+    VarianceScaling), zero biases. False: SB3 orthogonal init (sqrt 2, 0.01, 1)."""
+    adam_eps: float = 1e-8
+    """Adam epsilon (TF1 default)."""
+    hidden: tuple[int, ...] = (64, 64)
+    """Hidden layer widths of actor and critic (tanh)."""
+    recurrent: bool = False
+    """Dense-Dense-LSTM-head actor and a separate critic of the same layout (spec 8.2)."""
+    lstm_size: int = 64
+    """LSTM cell size of the recurrent variant."""
+    seq_len: int = 20
+    """Truncated BPTT sequence length of the recurrent variant (RLlib ``max_seq_len``)."""
+
+
+# --------------------------------------------------------------------------- normaliser
+
+
+class GroupedRunningMeanStd:
+    """Running mean / variance per group and input, shape (G, obs_dim) (RLlib MeanStdFilter).
+
+    ``normalize`` is (x - mean) / (sqrt(var) + 1e-8) with no clipping. The
+    variance is the population variance of everything seen so far (numpy's
+    ``var``); batches are merged with Chan's parallel update.
+    """
+
+    def __init__(self, n_groups: int, obs_dim: int) -> None:
+        self.mean: npt.NDArray[np.float64] = np.zeros((n_groups, obs_dim))
+        self.var: npt.NDArray[np.float64] = np.ones((n_groups, obs_dim))
+        self.count = 0.0
+        self.frozen = False
+        """True: ``update`` does nothing (evaluation, frozen transferred controllers)."""
+
+    def update(self, x: FloatArray) -> None:
+        """Merge a batch ``x`` of shape (N, G, obs_dim) into the statistics."""
+        if self.frozen or x.shape[0] == 0:
+            return
+        x64 = np.asarray(x, dtype=np.float64).reshape(-1, *self.mean.shape)
+        n = float(x64.shape[0])
+        batch_mean = x64.mean(axis=0)
+        batch_var = x64.var(axis=0)
+        total = self.count + n
+        delta = batch_mean - self.mean
+        m2 = self.var * self.count + batch_var * n + delta * delta * (self.count * n / total)
+        self.mean = self.mean + delta * (n / total)
+        self.var = m2 / total
+        self.count = total
+
+    def normalize(self, x: FloatArray) -> npt.NDArray[np.float32]:
+        """(x - mean) / (std + 1e-8) for x of shape (..., G, obs_dim), as float32."""
+        return ((x - self.mean) / (np.sqrt(self.var) + STD_EPS)).astype(np.float32)
+
+    def state_dict(self) -> dict[str, Any]:
+        """Copies of mean, var (numpy, (G, obs_dim)) and count."""
+        return {"mean": self.mean.copy(), "var": self.var.copy(), "count": self.count}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Restore from :meth:`state_dict` (the frozen flag is left as it is)."""
+        mean = np.asarray(state["mean"], dtype=np.float64)
+        if mean.shape != self.mean.shape:
+            raise ValueError(f"normaliser shape {mean.shape} != {self.mean.shape}")
+        self.mean = mean.copy()
+        self.var = np.asarray(state["var"], dtype=np.float64).copy()
+        self.count = float(state["count"])
+
+
+# --------------------------------------------------------------------------- math
+
+
+def gaussian_log_prob(actions: th.Tensor, mean: th.Tensor, log_std: th.Tensor) -> th.Tensor:
+    """Diagonal Gaussian log-density, summed over the last (action) axis."""
+    z = (actions - mean) * th.exp(-log_std)
+    return -(0.5 * z.square() + log_std).sum(-1) - 0.5 * LOG_2PI * actions.shape[-1]
+
+
+def gaussian_entropy(log_std: th.Tensor) -> th.Tensor:
+    """Diagonal Gaussian entropy, summed over the last axis."""
+    return (log_std + 0.5 * (1.0 + LOG_2PI)).sum(-1)
+
+
+def gaussian_kl(
+    mean0: th.Tensor, log_std0: th.Tensor, mean1: th.Tensor, log_std1: th.Tensor
+) -> th.Tensor:
+    """KL(p0 || p1) of diagonal Gaussians in closed form, summed over the last axis.
+
+    RLlib's PPO penalty is ``prev_dist.kl(curr_dist)``: p0 = old, p1 = new.
+    """
+    var_ratio = th.exp(2.0 * (log_std0 - log_std1))
+    mahalanobis = (mean0 - mean1).square() * th.exp(-2.0 * log_std1)
+    return (log_std1 - log_std0 + 0.5 * (var_ratio + mahalanobis) - 0.5).sum(-1)
+
+
+def clipped_value_error(
+    values: th.Tensor, old_values: th.Tensor, returns: th.Tensor, clip: float | None
+) -> th.Tensor:
+    """Elementwise RLlib value error: max((V - R)^2, (V_clipped - R)^2), no 1/2 factor.
+
+    V_clipped = V_old + clip(V - V_old, -clip, clip) (absolute, not relative).
+    """
+    error = (values - returns).square()
+    if clip is None:
+        return error
+    clipped = old_values + (values - old_values).clamp(-clip, clip)
+    return th.maximum(error, (clipped - returns).square())
+
+
+def adapt_kl_coeff(
+    coeff: npt.NDArray[np.float64], kl: FloatArray, target: float
+) -> npt.NDArray[np.float64]:
+    """RLlib ``update_kl`` per group: x1.5 if kl > 2 target, x0.5 if kl < target / 2."""
+    kl64 = np.asarray(kl, dtype=np.float64)
+    factor = np.where(kl64 > 2.0 * target, 1.5, np.where(kl64 < 0.5 * target, 0.5, 1.0))
+    return np.asarray(coeff * factor, dtype=np.float64)
+
+
+def standardize_per_group(advantages: th.Tensor) -> th.Tensor:
+    """(A - mean) / max(std, 1e-4) over axis 0 (RLlib ``standardized``, population std)."""
+    mean = advantages.mean(0, keepdim=True)
+    std = advantages.std(0, correction=0, keepdim=True).clamp_min(ADV_STD_MIN)
+    return (advantages - mean) / std
+
+
+def explained_variance_per_group(values: th.Tensor, returns: th.Tensor) -> npt.NDArray[np.float64]:
+    """1 - Var(R - V) / Var(R) over axis 0 of (N, G) tensors; NaN where Var(R) = 0."""
+    var_r = returns.var(0, correction=0)
+    ev = 1.0 - (returns - values).var(0, correction=0) / var_r
+    ev = th.where(var_r == 0, th.full_like(ev, float("nan")), ev)
+    return ev.double().cpu().numpy()
+
+
+def minibatch_indices(
+    n: int, batch_size: int | None, generator: np.random.Generator
+) -> Iterator[th.Tensor]:
+    """One shuffled pass over range(n) in minibatches (the last one may be smaller)."""
+    size = n if batch_size is None else batch_size
+    perm = th.from_numpy(generator.permutation(n))
+    for start in range(0, n, size):
+        yield perm[start : start + size]
+
+
+# --------------------------------------------------------------------------- networks
+
+
+class GroupedLinear(nn.Module):
+    """G independent affine maps: weight (G, in, out), bias (G, 1, out); x (G, B, in)."""
+
+    def __init__(self, n_groups: int, in_features: int, out_features: int) -> None:
+        super().__init__()
+        self.weight = nn.Parameter(th.empty(n_groups, in_features, out_features))
+        self.bias = nn.Parameter(th.zeros(n_groups, 1, out_features))
+
+    def forward(self, x: th.Tensor) -> th.Tensor:
+        """(G, B, in) -> (G, B, out)."""
+        return th.baddbmm(self.bias, x, self.weight)
+
+    def reset_parameters(self, glorot: bool, gain: float) -> None:
+        """Per group: xavier-uniform (glorot) or orthogonal weights with ``gain``; zero bias."""
+        with th.no_grad():
+            for w in self.weight:
+                if glorot:
+                    nn.init.xavier_uniform_(w, gain=gain)
+                else:
+                    # Orthogonal on the (out, in) layout of nn.Linear, as SB3.
+                    nn.init.orthogonal_(w.T, gain=gain)
+            self.bias.zero_()
+
+
+class GroupedMLP(nn.Module):
+    """tanh MLP body followed by a linear head, all grouped."""
+
+    def __init__(
+        self, n_groups: int, in_features: int, hidden: tuple[int, ...], out_features: int
+    ) -> None:
+        super().__init__()
+        sizes = (in_features, *hidden)
+        self.body = nn.ModuleList(
+            GroupedLinear(n_groups, a, b) for a, b in itertools.pairwise(sizes)
+        )
+        self.head = GroupedLinear(n_groups, sizes[-1], out_features)
+
+    def features(self, x: th.Tensor) -> th.Tensor:
+        """(G, B, in) -> (G, B, hidden[-1]) (the body alone)."""
+        for layer in self.body:
+            x = th.tanh(layer(x))
+        return x
+
+    def forward(self, x: th.Tensor) -> th.Tensor:
+        """(G, B, in) -> (G, B, out)."""
+        out: th.Tensor = self.head(self.features(x))
+        return out
+
+    def reset_parameters(self, glorot: bool, head_gain: float) -> None:
+        """Glorot gain 1 (or orthogonal sqrt 2) body; ``head_gain`` head; zero biases."""
+        for layer in self.body:
+            assert isinstance(layer, GroupedLinear)
+            layer.reset_parameters(glorot, 1.0 if glorot else math.sqrt(2.0))
+        self.head.reset_parameters(glorot, head_gain)
+
+
+class GroupedEvaluation(NamedTuple):
+    """Everything the PPO loss needs from one pass of the networks, batch-major."""
+
+    values: th.Tensor  # (B, G)
+    log_prob: th.Tensor  # (B, G)
+    entropy: th.Tensor  # (B, G)
+    mean: th.Tensor  # (B, G, A)
+    log_std: th.Tensor  # (B, G, A)
+
+
+def _head_gains(settings: PPOSettings) -> tuple[float, float]:
+    """(actor head gain, critic head gain) of the chosen initialisation."""
+    return (0.1, 0.1) if settings.glorot_init else (0.01, 1.0)
+
+
+class GroupedActorCriticPolicy(BasePolicy):
+    """G separate Gaussian actors and critics (tanh MLPs), evaluated in one batched pass.
+
+    Observation space Box(G, obs_dim), action space Box(G, act_dim) in [-1, 1].
+    Actions are unclipped Gaussian samples; SB3's ``predict`` clips them.
+    """
+
+    def __init__(
+        self,
+        observation_space: spaces.Box,
+        action_space: spaces.Box,
+        lr_schedule: Schedule,
+        settings: PPOSettings | None = None,
+        use_sde: bool = False,
+    ) -> None:
+        if use_sde:
+            raise ValueError("gSDE is not supported by the grouped policy")
+        self.settings = settings or PPOSettings()
+        super().__init__(
+            observation_space,
+            action_space,
+            optimizer_kwargs={"eps": self.settings.adam_eps},
+            squash_output=False,
+        )
+        self.n_groups, self.obs_dim = (int(s) for s in observation_space.shape)
+        self.act_dim = int(action_space.shape[1])
+        self._build()
+        self.reset_parameters()
+        self.optimizer = th.optim.Adam(
+            self.parameters(), lr=lr_schedule(1), eps=self.settings.adam_eps
+        )
+
+    def _build(self) -> None:
+        """Create actor, critic and (free) log-std."""
+        s, g, a = self.settings, self.n_groups, self.act_dim
+        self.actor = GroupedMLP(g, self.obs_dim, s.hidden, 2 * a if s.state_dependent_std else a)
+        self.critic = GroupedMLP(g, self.obs_dim, s.hidden, 1)
+        self.log_std = None if s.state_dependent_std else nn.Parameter(th.zeros(g, 1, a))
+
+    def reset_parameters(self) -> None:
+        """Initialise as ``settings.glorot_init`` says (spec 8.2); free log-std 0."""
+        actor_gain, critic_gain = _head_gains(self.settings)
+        self.actor.reset_parameters(self.settings.glorot_init, actor_gain)
+        self.critic.reset_parameters(self.settings.glorot_init, critic_gain)
+        if self.log_std is not None:
+            with th.no_grad():
+                self.log_std.zero_()
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        data = super()._get_constructor_parameters()
+        data.update(lr_schedule=self._dummy_schedule, settings=self.settings)
+        return data
+
+    # group-major internals: (G, B, ...)
+
+    def _split_head(self, out: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
+        """Actor head output (G, B, 2A or A) -> mean, log_std (G, B, A)."""
+        if self.log_std is None:
+            return out[..., : self.act_dim], out[..., self.act_dim :]
+        return out, self.log_std.expand_as(out)
+
+    def _distribution_gm(self, obs_gm: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
+        return self._split_head(self.actor(obs_gm))
+
+    def _values_gm(self, obs_gm: th.Tensor) -> th.Tensor:
+        values: th.Tensor = self.critic(obs_gm)
+        return values.squeeze(-1)
+
+    # batch-major API: (B, G, ...)
+
+    def distribution_params(self, obs: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
+        """Gaussian mean and log-std, each (B, G, A), for observations (B, G, obs_dim)."""
+        mean, log_std = self._distribution_gm(obs.transpose(0, 1))
+        return mean.transpose(0, 1), log_std.transpose(0, 1)
+
+    def forward(
+        self, obs: th.Tensor, deterministic: bool = False
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
+        """Actions (B, G, A) (unclipped sample, or the mean), values (B, G), log-prob (B, G)."""
+        obs_gm = obs.transpose(0, 1)
+        mean, log_std = self._distribution_gm(obs_gm)
+        actions = mean if deterministic else mean + th.exp(log_std) * th.randn_like(mean)
+        log_prob = gaussian_log_prob(actions, mean, log_std)
+        values = self._values_gm(obs_gm)
+        return actions.transpose(0, 1), values.T, log_prob.T
+
+    def evaluate(self, obs: th.Tensor, actions: th.Tensor) -> GroupedEvaluation:
+        """Values, log-prob, entropy and distribution parameters of ``actions`` (B, G, A)."""
+        obs_gm = obs.transpose(0, 1)
+        mean, log_std = self._distribution_gm(obs_gm)
+        actions_gm = actions.transpose(0, 1)
+        return GroupedEvaluation(
+            values=self._values_gm(obs_gm).T,
+            log_prob=gaussian_log_prob(actions_gm, mean, log_std).T,
+            entropy=gaussian_entropy(log_std).T,
+            mean=mean.transpose(0, 1),
+            log_std=log_std.transpose(0, 1),
+        )
+
+    def evaluate_actions(
+        self, obs: th.Tensor, actions: th.Tensor
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
+        """Values, log-prob and entropy, each (B, G), of ``actions`` (B, G, A)."""
+        ev = self.evaluate(obs, actions)
+        return ev.values, ev.log_prob, ev.entropy
+
+    def predict_values(self, obs: th.Tensor) -> th.Tensor:
+        """Values (B, G) for observations (B, G, obs_dim)."""
+        return self._values_gm(obs.transpose(0, 1)).T
+
+    def _predict(self, observation: th.Tensor, deterministic: bool = False) -> th.Tensor:  # type: ignore[override]
+        actions: th.Tensor = self(observation, deterministic)[0]
+        return actions
+
+    # per-group access (tests, transfer)
+
+    def group_state(self, group: int) -> dict[str, th.Tensor]:
+        """Copies of every parameter's slice for ``group`` (leading axis kept, size 1)."""
+        return {k: v[group : group + 1].detach().clone() for k, v in self.state_dict().items()}
+
+    def load_group_state(self, group: int, state: dict[str, th.Tensor]) -> None:
+        """Write one group's parameters (as from :meth:`group_state`) into slot ``group``."""
+        own = self.state_dict()
+        with th.no_grad():
+            for k, v in state.items():
+                own[k][group : group + 1].copy_(v.reshape(own[k][group : group + 1].shape))
+
+
+# --------------------------------------------------------------------------- buffer
+
+
+class GroupedRolloutSamples(NamedTuple):
+    """A minibatch of transitions, batch-major; the same transitions for every group."""
+
+    observations: th.Tensor  # (B, G, obs_dim), normalised
+    actions: th.Tensor  # (B, G, A), unclipped
+    old_values: th.Tensor  # (B, G)
+    old_log_prob: th.Tensor  # (B, G)
+    advantages: th.Tensor  # (B, G), raw GAE
+    returns: th.Tensor  # (B, G)
+
+
+class GroupedRolloutBuffer(BaseBuffer):
+    """Transitions of ``n_envs`` environments whose decisions need not be synchronous.
+
+    Each env has its own sequence of this level's decisions: ``add`` opens a
+    pending transition for some envs, ``set_outcome`` closes it with the reward
+    received until the env's next decision. Arrays are preallocated as
+    (capacity_per_env, n_envs, G, ...) with one counter per env.
+    """
+
+    observation_space: spaces.Box
+    action_space: spaces.Box
+
+    def __init__(
+        self,
+        buffer_size: int,
+        observation_space: spaces.Box,
+        action_space: spaces.Box,
+        device: th.device | str = "cpu",
+        gamma: float = 0.99,
+        gae_lambda: float = 0.95,
+        n_envs: int = 1,
+    ) -> None:
+        super().__init__(buffer_size, observation_space, action_space, device=device, n_envs=n_envs)
+        self.gamma = gamma
+        self.gae_lambda = gae_lambda
+        self.n_groups, self.obs_dim = (int(s) for s in observation_space.shape)
+        self.act_dim = int(action_space.shape[1])
+        self.generator = np.random.default_rng()
+        """Default minibatch shuffling of :meth:`get` (the learner passes its own)."""
+        cap, e, g = buffer_size, n_envs, self.n_groups
+        self.observations = np.zeros((cap, e, g, self.obs_dim), dtype=np.float32)
+        self.actions = np.zeros((cap, e, g, self.act_dim), dtype=np.float32)
+        self.values = np.zeros((cap, e, g), dtype=np.float32)
+        self.log_probs = np.zeros((cap, e, g), dtype=np.float32)
+        self.rewards = np.zeros((cap, e, g), dtype=np.float32)
+        self.advantages = np.zeros((cap, e, g), dtype=np.float32)
+        self.returns = np.zeros((cap, e, g), dtype=np.float32)
+        self.episode_starts = np.zeros((cap, e), dtype=bool)
+        self.dones = np.zeros((cap, e), dtype=bool)
+        self.opened = np.zeros(e, dtype=np.int64)
+        """Transitions opened per env (closed ones plus the pending one, if any)."""
+        self.pending = np.zeros(e, dtype=bool)
+        """Whether each env's last opened transition still waits for its outcome."""
+        self._batch: GroupedRolloutSamples | None = None
+
+    def reset(self) -> None:
+        """Forget all transitions (the arrays are reused)."""
+        super().reset()
+        self.opened[:] = 0
+        self.pending[:] = False
+        self._batch = None
+
+    def closed_counts(self) -> IntArray:
+        """Closed (complete) transitions per env, shape (n_envs,)."""
+        return self.opened - self.pending
+
+    def size(self) -> int:
+        """Number of valid (closed) transitions over all envs."""
+        return int(self.closed_counts().sum())
+
+    def add(
+        self,
+        env_ids: IntArray,
+        obs: FloatArray,
+        actions: FloatArray,
+        values: FloatArray,
+        log_probs: FloatArray,
+        episode_start: BoolArray,
+    ) -> None:
+        """Open a pending transition for each env in ``env_ids`` (k,).
+
+        obs (k, G, obs_dim) already normalised, actions (k, G, A) unclipped,
+        values and log_probs (k, G), episode_start (k,) bool.
+        """
+        env_ids = np.asarray(env_ids, dtype=np.int64)
+        if np.any(self.pending[env_ids]):
+            raise RuntimeError(f"envs {env_ids[self.pending[env_ids]]} have a pending transition")
+        t = self.opened[env_ids]
+        if np.any(t >= self.buffer_size):
+            raise RuntimeError(f"buffer full for envs {env_ids[t >= self.buffer_size]}")
+        self.observations[t, env_ids] = obs
+        self.actions[t, env_ids] = actions
+        self.values[t, env_ids] = values
+        self.log_probs[t, env_ids] = log_probs
+        self.episode_starts[t, env_ids] = episode_start
+        self.opened[env_ids] += 1
+        self.pending[env_ids] = True
+        self._batch = None
+
+    def set_outcome(self, env_ids: IntArray, rewards: FloatArray, dones: BoolArray) -> None:
+        """Close the pending transition of each env in ``env_ids`` (k,).
+
+        rewards (k, G); dones (k,) bool, True = terminal (no bootstrap). To
+        bootstrap a timeout, the caller adds gamma * V(final obs) to the reward
+        and passes done = True.
+        """
+        env_ids = np.asarray(env_ids, dtype=np.int64)
+        if not np.all(self.pending[env_ids]):
+            raise RuntimeError(f"envs {env_ids[~self.pending[env_ids]]} have no pending transition")
+        t = self.opened[env_ids] - 1
+        self.rewards[t, env_ids] = rewards
+        self.dones[t, env_ids] = dones
+        self.pending[env_ids] = False
+        self._batch = None
+
+    def compute_returns_and_advantage(self, last_values: FloatArray, last_dones: BoolArray) -> None:
+        """GAE per env over its closed transitions, gamma / lambda per decision.
+
+        Pending transitions are ignored (discarded). An env's last closed
+        transition bootstraps with ``last_values`` (n_envs, G), the value of
+        the observation after it, unless it is done or ``last_dones`` (n_envs,)
+        says that observation starts a new episode. Inside an env's sequence, a
+        done or a following episode start cuts the bootstrap.
+        """
+        n = self.closed_counts()
+        e, g = self.n_envs, self.n_groups
+        last_v = np.asarray(last_values, dtype=np.float32).reshape(e, g)
+        last_d = np.asarray(last_dones, dtype=bool).reshape(e)
+        gl = self.gamma * self.gae_lambda
+        last_gae = np.zeros((e, g), dtype=np.float32)
+        self.advantages[:] = 0.0
+        for t in range(int(n.max(initial=0)) - 1, -1, -1):
+            is_last = n - 1 == t
+            if t + 1 < self.buffer_size:
+                next_values = np.where(is_last[:, None], last_v, self.values[t + 1])
+                cut = self.dones[t] | np.where(is_last, last_d, self.episode_starts[t + 1])
+            else:
+                next_values, cut = last_v, self.dones[t] | last_d
+            non_terminal = (~cut).astype(np.float32)[:, None]
+            delta = self.rewards[t] + self.gamma * non_terminal * next_values - self.values[t]
+            last_gae = delta + gl * non_terminal * last_gae
+            last_gae *= (t < n)[:, None]  # envs with fewer transitions start later
+            self.advantages[t] = last_gae
+        self.returns = self.advantages + self.values
+        self._batch = None
+
+    def valid_indices(self) -> tuple[IntArray, IntArray]:
+        """(time, env) indices of all closed transitions, env-major (env 0 first, in time order)."""
+        n = self.closed_counts()
+        t_idx = np.concatenate([np.arange(k, dtype=np.int64) for k in n])
+        e_idx = np.repeat(np.arange(self.n_envs, dtype=np.int64), n)
+        return t_idx, e_idx
+
+    def training_batch(self) -> GroupedRolloutSamples:
+        """All closed transitions as one batch of tensors (N, G, ...), built once and cached."""
+        if self._batch is None:
+            t, e = self.valid_indices()
+            arrays = (
+                self.observations,
+                self.actions,
+                self.values,
+                self.log_probs,
+                self.advantages,
+                self.returns,
+            )
+            self._batch = GroupedRolloutSamples(
+                *(self.to_torch(a[t, e], copy=False) for a in arrays)
+            )
+        return self._batch
+
+    def get(
+        self, batch_size: int | None = None, generator: np.random.Generator | None = None
+    ) -> Generator[GroupedRolloutSamples, None, None]:
+        """Shuffled minibatches over all closed transitions; the same indices for all groups."""
+        batch = self.training_batch()
+        for idx in minibatch_indices(self.size(), batch_size, generator or self.generator):
+            yield GroupedRolloutSamples(*(x[idx] for x in batch))
+
+    def _get_samples(  # type: ignore[override]
+        self, batch_inds: IntArray, env: VecNormalize | None = None
+    ) -> GroupedRolloutSamples:
+        idx = th.as_tensor(batch_inds, dtype=th.long)
+        return GroupedRolloutSamples(*(x[idx] for x in self.training_batch()))
+
+
+# --------------------------------------------------------------------------- algorithm
+
+
+class GroupedTrainingSamples(NamedTuple):
+    """A training minibatch: buffer fields plus the old policy's distribution, batch-major."""
+
+    observations: th.Tensor  # (B, G, obs_dim)
+    actions: th.Tensor  # (B, G, A)
+    old_values: th.Tensor  # (B, G)
+    old_log_prob: th.Tensor  # (B, G)
+    advantages: th.Tensor  # (B, G), standardised if configured
+    returns: th.Tensor  # (B, G)
+    old_mean: th.Tensor  # (B, G, A)
+    old_log_std: th.Tensor  # (B, G, A)
+
+
+class GroupedPPO(PPO):
+    """SB3 PPO for one level of G independent controllers, fed by an external collector.
+
+    There is no env: spaces are Box(G, obs_dim) and Box(G, act_dim). The
+    collector fills :attr:`rollout_buffer` (normalising observations with
+    :attr:`obs_rms`), calls ``rollout_buffer.compute_returns_and_advantage``
+    and then :meth:`train`; ``collect_rollouts`` / ``learn`` are not used.
+
+    :attr:`trainable` is a per-group mask: a frozen group's parameters, Adam
+    moments and KL coefficient are left bit-identical by :meth:`train`. Adam's
+    step counter is per parameter tensor and therefore shared by the groups;
+    it only differs from G separate Adams once some group has been frozen
+    while others trained (bias correction of that group is then off).
+    """
+
+    policy: GroupedActorCriticPolicy  # type: ignore[assignment]
+    rollout_buffer: GroupedRolloutBuffer  # type: ignore[assignment]
+    observation_space: spaces.Box
+    action_space: spaces.Box
+    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {}
+
+    def __init__(
+        self,
+        n_groups: int,
+        obs_dim: int,
+        act_dim: int,
+        n_envs: int,
+        capacity_per_env: int,
+        settings: PPOSettings,
+        seed: int,
+        device: th.device | str = "cpu",
+    ) -> None:
+        self.settings = settings
+        policy_class: type[BasePolicy] = GroupedActorCriticPolicy
+        if settings.recurrent:
+            from worker.agents.recurrent import GroupedRecurrentActorCriticPolicy
+
+            policy_class = GroupedRecurrentActorCriticPolicy
+        super().__init__(
+            policy_class,  # type: ignore[arg-type]
+            None,  # type: ignore[arg-type]  # no env: spaces are set below
+            learning_rate=settings.lr,
+            n_steps=capacity_per_env,
+            batch_size=settings.minibatch_size,
+            n_epochs=settings.n_epochs,
+            gamma=settings.gamma,
+            gae_lambda=settings.gae_lambda,
+            clip_range=settings.clip_range,
+            clip_range_vf=None,  # value clipping: settings.vf_clip, RLlib max form
+            normalize_advantage=settings.normalize_advantage,
+            ent_coef=settings.ent_coef,
+            vf_coef=settings.vf_coef,
+            max_grad_norm=settings.max_grad_norm,
+            policy_kwargs={"settings": settings},
+            seed=seed,
+            device=device,
+            _init_setup_model=False,
+        )
+        self.n_groups = n_groups
+        self.observation_space = spaces.Box(-np.inf, np.inf, (n_groups, obs_dim), np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (n_groups, act_dim), np.float32)
+        self.n_envs = n_envs
+        self.set_logger(Logger(folder=None, output_formats=[]))
+        self._setup_model()
+
+    def _setup_model(self) -> None:
+        self._setup_lr_schedule()
+        self.set_random_seed(self.seed)
+        buffer_class: type[GroupedRolloutBuffer] = GroupedRolloutBuffer
+        if self.settings.recurrent:
+            from worker.agents.recurrent import GroupedRecurrentRolloutBuffer
+
+            buffer_class = GroupedRecurrentRolloutBuffer
+        self.rollout_buffer = buffer_class(
+            self.n_steps,
+            self.observation_space,
+            self.action_space,
+            device=self.device,
+            gamma=self.gamma,
+            gae_lambda=self.gae_lambda,
+            n_envs=self.n_envs,
+        )
+        self.policy = self.policy_class(  # type: ignore[assignment]
+            self.observation_space, self.action_space, self.lr_schedule, **self.policy_kwargs
+        )
+        self.policy = self.policy.to(self.device)
+        self.clip_range = FloatSchedule(self.clip_range)
+        g = self.n_groups
+        self.obs_rms = GroupedRunningMeanStd(g, self.observation_space.shape[1])
+        """Observation normaliser of this level (applied and updated by the collector)."""
+        self.kl_coeff: npt.NDArray[np.float64] = np.full(g, self.settings.kl_coeff)
+        """Current KL penalty coefficient per group."""
+        self.trainable: BoolArray = np.ones(g, dtype=bool)
+        """Per-group mask; False = frozen (no update at all)."""
+        self.minibatch_rng = np.random.default_rng(self.seed)
+        """Draws the minibatch permutation of every epoch (seeded: reproducible, testable)."""
+
+    # ---------------------------------------------------------------- training
+
+    def _training_data(self) -> GroupedTrainingSamples:
+        """The whole batch as tensors, with the old distribution and processed advantages."""
+        batch = self.rollout_buffer.training_batch()
+        with th.no_grad():
+            # The data was collected by the current parameters, so this pass
+            # reproduces the sampling distribution (RLlib stores it instead).
+            old_mean, old_log_std = self.policy.distribution_params(batch.observations)
+        adv = batch.advantages
+        if self.settings.normalize_advantage:
+            adv = standardize_per_group(adv)
+        return GroupedTrainingSamples(*batch[:4], adv, batch.returns, old_mean, old_log_std)
+
+    def _minibatch_loss(
+        self,
+        mb: GroupedTrainingSamples,
+        ev: GroupedEvaluation,
+        clip_range: float,
+        kl_coeff: th.Tensor,
+    ) -> tuple[th.Tensor, th.Tensor]:
+        """Per-group losses (G,) and statistics (len(STAT_NAMES) - 1, G) of one minibatch."""
+        s = self.settings
+        ratio = th.exp(ev.log_prob - mb.old_log_prob)  # (B, G)
+        surrogate = th.minimum(
+            mb.advantages * ratio, mb.advantages * ratio.clamp(1 - clip_range, 1 + clip_range)
+        )
+        policy_loss = -surrogate.mean(0)  # (G,)
+        kl = gaussian_kl(mb.old_mean, mb.old_log_std, ev.mean, ev.log_std).mean(0)
+        value_loss = clipped_value_error(ev.values, mb.old_values, mb.returns, s.vf_clip).mean(0)
+        entropy = ev.entropy.mean(0)
+        loss = policy_loss + kl_coeff * kl + s.vf_coef * value_loss - s.ent_coef * entropy
+        with th.no_grad():
+            clip_fraction = ((ratio - 1.0).abs() > clip_range).float().mean(0)
+            stats = th.stack([policy_loss, value_loss, kl, entropy, clip_fraction])
+        return loss, stats
+
+    def _clip_grad_per_group(self, params: list[nn.Parameter]) -> th.Tensor:
+        """Scale each group's gradients to a global norm <= max_grad_norm; returns norms (G,)."""
+        grads = [p.grad for p in params if p.grad is not None]
+        g = self.n_groups
+        norms: th.Tensor = th.linalg.vector_norm(
+            th.cat([x.reshape(g, -1) for x in grads], 1), dim=1
+        )
+        coef = (self.max_grad_norm / (norms + CLIP_EPS)).clamp(max=1.0)
+        for x in grads:
+            x.mul_(coef.view(g, *([1] * (x.dim() - 1))))
+        return norms
+
+    def _group_snapshot(self, groups: IntArray) -> list[tuple[th.Tensor, dict[str, th.Tensor]]]:
+        """Copies of the given groups' slices of every parameter and its Adam moments."""
+        idx = th.as_tensor(groups, dtype=th.long)
+        snapshot = []
+        for p in self.policy.parameters():
+            state = self.policy.optimizer.state.get(p, {})
+            moments = {k: v[idx].clone() for k, v in state.items() if k != "step"}
+            snapshot.append((p.detach()[idx].clone(), moments))
+        return snapshot
+
+    def _restore_groups(
+        self, groups: IntArray, snapshot: list[tuple[th.Tensor, dict[str, th.Tensor]]]
+    ) -> None:
+        idx = th.as_tensor(groups, dtype=th.long)
+        with th.no_grad():
+            for p, (values, moments) in zip(self.policy.parameters(), snapshot, strict=True):
+                p[idx] = values
+                state = self.policy.optimizer.state.get(p, {})
+                for k, v in moments.items():
+                    state[k][idx] = v
+
+    def train(self) -> dict[str, npt.NDArray[np.float64]]:  # type: ignore[override]
+        """One PPO update on the whole buffer; per-group statistics, each of shape (G,).
+
+        Keys: policy_loss, value_loss, entropy, clip_fraction, grad_norm (pre-clip)
+        are means over all minibatches of all epochs (as SB3 logs them); kl is
+        the mean over the last epoch's minibatches, the value RLlib 1.x feeds to
+        ``update_kl`` (``do_minibatch_sgd`` returns the averages of the last
+        ``num_sgd_iter`` pass); kl_coeff is the coefficient used in this update
+        (adapted afterwards); explained_variance uses the rollout values.
+        """
+        self.policy.set_training_mode(True)
+        self._update_learning_rate(self.policy.optimizer)
+        clip_range = float(self.clip_range(self._current_progress_remaining))  # type: ignore[operator]
+        data = self._training_data()
+        kl_used = self.kl_coeff.copy()
+        frozen = np.flatnonzero(~self.trainable)
+        snapshot = self._group_snapshot(frozen) if frozen.size else None
+        params = list(self.policy.parameters())
+        kl_coeff = th.as_tensor(kl_used, dtype=th.float32, device=self.device)
+        mask = th.as_tensor(self.trainable, dtype=th.float32, device=self.device)
+        n = data.observations.shape[0]
+        n_mb = math.ceil(n / self.batch_size)
+        stats = th.zeros(self.n_epochs, n_mb, len(STAT_NAMES), self.n_groups)
+        if self.trainable.any():
+            for epoch in range(self.n_epochs):
+                for i, idx in enumerate(minibatch_indices(n, self.batch_size, self.minibatch_rng)):
+                    mb = GroupedTrainingSamples(*(x[idx] for x in data))
+                    ev = self.policy.evaluate(mb.observations, mb.actions)
+                    loss, mb_stats = self._minibatch_loss(mb, ev, clip_range, kl_coeff)
+                    self.policy.optimizer.zero_grad(set_to_none=False)
+                    th.autograd.backward((loss * mask).sum())
+                    norms = self._clip_grad_per_group(params)
+                    self.policy.optimizer.step()
+                    stats[epoch, i, :-1] = mb_stats
+                    stats[epoch, i, -1] = norms
+                self._n_updates += 1
+        if snapshot is not None:
+            self._restore_groups(frozen, snapshot)
+        return self._finish_train(stats, kl_used, data.old_values, data.returns)
+
+    def _finish_train(
+        self,
+        stats: th.Tensor,
+        kl_used: npt.NDArray[np.float64],
+        old_values: th.Tensor,
+        returns: th.Tensor,
+    ) -> dict[str, npt.NDArray[np.float64]]:
+        """Reduce minibatch statistics, adapt the KL coefficients, log and return."""
+        means = stats.mean(dim=(0, 1)).double().numpy()
+        out = {name: means[i] for i, name in enumerate(STAT_NAMES)}
+        out["kl"] = stats[-1, :, STAT_NAMES.index("kl")].mean(0).double().numpy()
+        if not self.trainable.any():
+            out = {k: np.full(self.n_groups, np.nan) for k in out}
+        out["kl_coeff"] = kl_used
+        out["explained_variance"] = explained_variance_per_group(old_values, returns)
+        if self.settings.adaptive_kl:
+            adapted = adapt_kl_coeff(self.kl_coeff, out["kl"], self.settings.kl_target)
+            self.kl_coeff = np.where(self.trainable, adapted, self.kl_coeff)
+        for name, values in out.items():
+            for g, v in enumerate(values):
+                self.logger.record(
+                    f"train/{name}" if self.n_groups == 1 else f"train/{name}/{g}", float(v)
+                )
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        return out
+
+    # ---------------------------------------------------------------- state
+
+    def state_dict(self) -> dict[str, Any]:
+        """Everything needed to resume this learner: networks, Adam, normaliser, KL, masks, RNG."""
+        return {
+            "settings": asdict(self.settings),
+            "policy": self.policy.state_dict(),
+            "optimizer": self.policy.optimizer.state_dict(),
+            "obs_rms": self.obs_rms.state_dict(),
+            "kl_coeff": self.kl_coeff.copy(),
+            "trainable": self.trainable.copy(),
+            "minibatch_rng": self.minibatch_rng.bit_generator.state,
+        }
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Restore from :meth:`state_dict` (settings are not changed)."""
+        self.policy.load_state_dict(state["policy"])
+        self.policy.optimizer.load_state_dict(state["optimizer"])
+        self.obs_rms.load_state_dict(state["obs_rms"])
+        self.kl_coeff = np.asarray(state["kl_coeff"], dtype=np.float64).copy()
+        self.trainable = np.asarray(state["trainable"], dtype=bool).copy()
+        self.minibatch_rng.bit_generator.state = state["minibatch_rng"]
