@@ -54,8 +54,8 @@ CLIP_EPS = 1e-6
 
 STAT_NAMES: tuple[str, ...] = (
     "policy_loss",
-    "value_loss",
     "kl",
+    "value_loss",
     "entropy",
     "clip_fraction",
     "grad_norm",
@@ -251,6 +251,8 @@ class GroupedLinear(nn.Module):
 
     def forward(self, x: th.Tensor) -> th.Tensor:
         """(G, B, in) -> (G, B, out)."""
+        if self.weight.shape[0] == 1:  # a plain GEMM is about twice as fast as bmm on CPU
+            return th.addmm(self.bias[0], x[0], self.weight[0]).unsqueeze(0)
         return th.baddbmm(self.bias, x, self.weight)
 
     def reset_parameters(self, glorot: bool, gain: float) -> None:
@@ -297,14 +299,19 @@ class GroupedMLP(nn.Module):
         self.head.reset_parameters(glorot, head_gain)
 
 
-class GroupedEvaluation(NamedTuple):
-    """Everything the PPO loss needs from one pass of the networks, batch-major."""
+class SequenceInfo(NamedTuple):
+    """Layout of a recurrent minibatch: S sequences of L steps, flattened time-major (L * S)."""
 
-    values: th.Tensor  # (B, G)
-    log_prob: th.Tensor  # (B, G)
-    entropy: th.Tensor  # (B, G)
-    mean: th.Tensor  # (B, G, A)
-    log_std: th.Tensor  # (B, G, A)
+    initial_states: tuple[th.Tensor, ...]  # actor h, c, critic h, c; each (G, S, H)
+    episode_starts: th.Tensor  # (L, S) float, 1 = reset the state before this step
+    mask: th.Tensor  # (L * S,) float, 1 = real transition, 0 = padding
+
+
+class Minibatch(NamedTuple):
+    """Which rows of the training data form one minibatch."""
+
+    indices: th.Tensor  # (B,) long; recurrent: (L * S,) time-major, padding rows point at 0
+    sequences: SequenceInfo | None  # recurrent layout; None for the feed-forward policy
 
 
 def _head_gains(settings: PPOSettings) -> tuple[float, float]:
@@ -340,8 +347,9 @@ class GroupedActorCriticPolicy(BasePolicy):
         self.act_dim = int(action_space.shape[1])
         self._build()
         self.reset_parameters()
+        # Fused Adam: the same elementwise update in one kernel (about 4x faster on CPU).
         self.optimizer = th.optim.Adam(
-            self.parameters(), lr=lr_schedule(1), eps=self.settings.adam_eps
+            self.parameters(), lr=lr_schedule(1), eps=self.settings.adam_eps, fused=True
         )
 
     def _build(self) -> None:
@@ -365,62 +373,51 @@ class GroupedActorCriticPolicy(BasePolicy):
         data.update(lr_schedule=self._dummy_schedule, settings=self.settings)
         return data
 
-    # group-major internals: (G, B, ...)
-
     def _split_head(self, out: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
         """Actor head output (G, B, 2A or A) -> mean, log_std (G, B, A)."""
         if self.log_std is None:
             return out[..., : self.act_dim], out[..., self.act_dim :]
         return out, self.log_std.expand_as(out)
 
-    def _distribution_gm(self, obs_gm: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
-        return self._split_head(self.actor(obs_gm))
+    def evaluate_group_major(
+        self, obs: th.Tensor, sequences: SequenceInfo | None = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
+        """Mean, log-std (G, B, A) and values (G, B) for group-major observations (G, B, obs_dim).
 
-    def _values_gm(self, obs_gm: th.Tensor) -> th.Tensor:
-        values: th.Tensor = self.critic(obs_gm)
-        return values.squeeze(-1)
-
-    # batch-major API: (B, G, ...)
+        The training loop's entry point; ``sequences`` is for the recurrent variant.
+        """
+        if sequences is not None:
+            raise ValueError("the feed-forward policy takes no sequences")
+        mean, log_std = self._split_head(self.actor(obs))
+        values: th.Tensor = self.critic(obs)
+        return mean, log_std, values.squeeze(-1)
 
     def distribution_params(self, obs: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
         """Gaussian mean and log-std, each (B, G, A), for observations (B, G, obs_dim)."""
-        mean, log_std = self._distribution_gm(obs.transpose(0, 1))
+        mean, log_std = self._split_head(self.actor(obs.transpose(0, 1)))
         return mean.transpose(0, 1), log_std.transpose(0, 1)
 
     def forward(
         self, obs: th.Tensor, deterministic: bool = False
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
         """Actions (B, G, A) (unclipped sample, or the mean), values (B, G), log-prob (B, G)."""
-        obs_gm = obs.transpose(0, 1)
-        mean, log_std = self._distribution_gm(obs_gm)
+        mean, log_std, values = self.evaluate_group_major(obs.transpose(0, 1))
         actions = mean if deterministic else mean + th.exp(log_std) * th.randn_like(mean)
         log_prob = gaussian_log_prob(actions, mean, log_std)
-        values = self._values_gm(obs_gm)
         return actions.transpose(0, 1), values.T, log_prob.T
-
-    def evaluate(self, obs: th.Tensor, actions: th.Tensor) -> GroupedEvaluation:
-        """Values, log-prob, entropy and distribution parameters of ``actions`` (B, G, A)."""
-        obs_gm = obs.transpose(0, 1)
-        mean, log_std = self._distribution_gm(obs_gm)
-        actions_gm = actions.transpose(0, 1)
-        return GroupedEvaluation(
-            values=self._values_gm(obs_gm).T,
-            log_prob=gaussian_log_prob(actions_gm, mean, log_std).T,
-            entropy=gaussian_entropy(log_std).T,
-            mean=mean.transpose(0, 1),
-            log_std=log_std.transpose(0, 1),
-        )
 
     def evaluate_actions(
         self, obs: th.Tensor, actions: th.Tensor
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
         """Values, log-prob and entropy, each (B, G), of ``actions`` (B, G, A)."""
-        ev = self.evaluate(obs, actions)
-        return ev.values, ev.log_prob, ev.entropy
+        mean, log_std, values = self.evaluate_group_major(obs.transpose(0, 1))
+        log_prob = gaussian_log_prob(actions.transpose(0, 1), mean, log_std)
+        return values.T, log_prob.T, gaussian_entropy(log_std).T
 
     def predict_values(self, obs: th.Tensor) -> th.Tensor:
         """Values (B, G) for observations (B, G, obs_dim)."""
-        return self._values_gm(obs.transpose(0, 1)).T
+        values: th.Tensor = self.critic(obs.transpose(0, 1))
+        return values.squeeze(-1).T
 
     def _predict(self, observation: th.Tensor, deterministic: bool = False) -> th.Tensor:  # type: ignore[override]
         actions: th.Tensor = self(observation, deterministic)[0]
@@ -622,6 +619,17 @@ class GroupedRolloutBuffer(BaseBuffer):
         for idx in minibatch_indices(self.size(), batch_size, generator or self.generator):
             yield GroupedRolloutSamples(*(x[idx] for x in batch))
 
+    def minibatch_plan(
+        self, batch_size: int, generator: np.random.Generator
+    ) -> Iterator[Minibatch]:
+        """One epoch of shuffled minibatches over the closed transitions (for the learner)."""
+        for idx in minibatch_indices(self.size(), batch_size, generator):
+            yield Minibatch(idx, None)
+
+    def full_plan(self) -> Minibatch:
+        """All closed transitions in order, as one minibatch."""
+        return Minibatch(th.arange(self.size()), None)
+
     def _get_samples(  # type: ignore[override]
         self, batch_inds: IntArray, env: VecNormalize | None = None
     ) -> GroupedRolloutSamples:
@@ -632,17 +640,109 @@ class GroupedRolloutBuffer(BaseBuffer):
 # --------------------------------------------------------------------------- algorithm
 
 
-class GroupedTrainingSamples(NamedTuple):
-    """A training minibatch: buffer fields plus the old policy's distribution, batch-major."""
+class LossInputs(NamedTuple):
+    """Per-transition constants of the PPO loss, group-major (G, B, ...).
 
-    observations: th.Tensor  # (B, G, obs_dim)
-    actions: th.Tensor  # (B, G, A)
-    old_values: th.Tensor  # (B, G)
-    old_log_prob: th.Tensor  # (B, G)
-    advantages: th.Tensor  # (B, G), standardised if configured
-    returns: th.Tensor  # (B, G)
-    old_mean: th.Tensor  # (B, G, A)
-    old_log_std: th.Tensor  # (B, G, A)
+    The old distribution enters only through these precomputed columns, so
+    the loss needs few tensor operations (see :func:`ppo_terms`).
+    """
+
+    observations: th.Tensor  # (G, B, obs_dim)
+    targets: th.Tensor  # (G, B, 2, A): [action taken, old mean]
+    offsets: th.Tensor  # (G, B, 2, A): [0, old variance]
+    old_log_prob: th.Tensor  # (G, B): old log-prob + A log(2 pi) / 2
+    kl_offset: th.Tensor  # (G, B): -sum(old log-std) - A / 2
+    value_low: th.Tensor  # (G, B): V_old - vf_clip (-inf without clipping)
+    value_high: th.Tensor  # (G, B): V_old + vf_clip (+inf without clipping)
+    returns: th.Tensor  # (G, B)
+    advantages: th.Tensor  # (G, B), standardised if configured
+
+
+def loss_inputs(
+    observations: th.Tensor,
+    actions: th.Tensor,
+    old_mean: th.Tensor,
+    old_log_std: th.Tensor,
+    old_log_prob: th.Tensor,
+    old_values: th.Tensor,
+    returns: th.Tensor,
+    advantages: th.Tensor,
+    vf_clip: float | None,
+) -> LossInputs:
+    """Build :class:`LossInputs` from group-major tensors (G, N, ...)."""
+    act_dim = actions.shape[-1]
+    clip = math.inf if vf_clip is None else vf_clip
+    return LossInputs(
+        observations=observations,
+        targets=th.stack([actions, old_mean], dim=-2),
+        offsets=th.stack([th.zeros_like(old_mean), th.exp(2.0 * old_log_std)], dim=-2),
+        old_log_prob=old_log_prob + 0.5 * LOG_2PI * act_dim,
+        kl_offset=-old_log_std.sum(-1) - 0.5 * act_dim,
+        value_low=old_values - clip,
+        value_high=old_values + clip,
+        returns=returns,
+        advantages=advantages,
+    )
+
+
+def ppo_terms(
+    x: LossInputs,
+    mean: th.Tensor,
+    log_std: th.Tensor,
+    values: th.Tensor,
+    clip_range: float,
+    mask: th.Tensor | None = None,
+) -> tuple[th.Tensor, th.Tensor]:
+    """Minibatch means of the PPO loss terms, (4, G), and the clip fraction, (G,).
+
+    Rows: -min(r A, clip(r) A); KL(old || new); max((V - R)^2, (V_clip - R)^2);
+    sum of log-std (the entropy up to a constant). ``mean``, ``log_std``
+    (G, B, A) and ``values`` (G, B) come from the current networks; ``mask``
+    (B,) weights the transitions (recurrent padding). Equal to the readable
+    :func:`gaussian_log_prob`, :func:`gaussian_kl`, :func:`clipped_value_error`.
+    """
+    log_std_sum = log_std.sum(-1)  # (G, B)
+    inv_var = th.exp(-2.0 * log_std).unsqueeze(-2)  # (G, B, 1, A)
+    # Squared Mahalanobis terms of the action (log-prob) and old mean + variance (KL).
+    maha = (((x.targets - mean.unsqueeze(-2)).square() + x.offsets) * inv_var).sum(-1)
+    log_ratio = -0.5 * maha[..., 0] - log_std_sum - x.old_log_prob  # (G, B)
+    kl = 0.5 * maha[..., 1] + log_std_sum + x.kl_offset
+    ratio = th.exp(log_ratio)
+    surrogate = th.minimum(
+        ratio * x.advantages, ratio.clamp(1 - clip_range, 1 + clip_range) * x.advantages
+    )
+    clipped = th.clamp(values, x.value_low, x.value_high)
+    value_error = th.maximum((values - x.returns).square(), (clipped - x.returns).square())
+    terms = th.stack([-surrogate, kl, value_error, log_std_sum])  # (4, G, B)
+    with th.no_grad():
+        clipped_ratio = ((ratio - 1.0).abs() > clip_range).float()
+    if mask is None:
+        return terms.mean(-1), clipped_ratio.mean(-1)
+    weight = mask / mask.sum()
+    return terms @ weight, clipped_ratio @ weight
+
+
+class PackedSamples:
+    """:class:`LossInputs` packed into one (G, N, F) tensor: a minibatch is one ``index_select``."""
+
+    def __init__(self, inputs: LossInputs) -> None:
+        g, n = inputs.returns.shape
+        self._shapes = [x.shape[2:] for x in inputs]
+        columns = [x.reshape(g, n, -1) for x in inputs]
+        self._widths = [c.shape[-1] for c in columns]
+        self.data = th.cat(columns, dim=-1)
+
+    def __len__(self) -> int:
+        return int(self.data.shape[1])
+
+    def take(self, idx: th.Tensor) -> LossInputs:
+        """The transitions ``idx`` (a 1-D long tensor), as views of one gathered tensor."""
+        rows = self.data.index_select(1, idx)
+        g, b = rows.shape[:2]
+        parts = rows.split(self._widths, dim=-1)
+        return LossInputs(
+            *(p.reshape(g, b, *shape) for p, shape in zip(parts, self._shapes, strict=True))
+        )
 
 
 class GroupedPPO(PPO):
@@ -744,40 +844,40 @@ class GroupedPPO(PPO):
 
     # ---------------------------------------------------------------- training
 
-    def _training_data(self) -> GroupedTrainingSamples:
-        """The whole batch as tensors, with the old distribution and processed advantages."""
-        batch = self.rollout_buffer.training_batch()
+    def _training_data(self, batch: GroupedRolloutSamples) -> PackedSamples:
+        """The whole batch, group-major, with the old distribution and processed advantages."""
+        obs = batch.observations.transpose(0, 1).contiguous()  # (G, N, obs_dim)
+        everything = self.rollout_buffer.full_plan()
+        old_mean = th.zeros(*obs.shape[:2], self.action_space.shape[1])
+        old_log_std = th.zeros_like(old_mean)
         with th.no_grad():
-            # The data was collected by the current parameters, so this pass
+            # The data was collected with the current parameters, so this pass
             # reproduces the sampling distribution (RLlib stores it instead).
-            old_mean, old_log_std = self.policy.distribution_params(batch.observations)
-        adv = batch.advantages
+            mean, log_std, _ = self.policy.evaluate_group_major(
+                obs.index_select(1, everything.indices), everything.sequences
+            )
+        if everything.sequences is None:
+            old_mean, old_log_std = mean, log_std
+        else:  # scatter the real (unpadded) steps back to transition order
+            real = everything.sequences.mask.bool()
+            old_mean[:, everything.indices[real]] = mean[:, real]
+            old_log_std[:, everything.indices[real]] = log_std[:, real]
+        adv = batch.advantages  # (N, G)
         if self.settings.normalize_advantage:
             adv = standardize_per_group(adv)
-        return GroupedTrainingSamples(*batch[:4], adv, batch.returns, old_mean, old_log_std)
-
-    def _minibatch_loss(
-        self,
-        mb: GroupedTrainingSamples,
-        ev: GroupedEvaluation,
-        clip_range: float,
-        kl_coeff: th.Tensor,
-    ) -> tuple[th.Tensor, th.Tensor]:
-        """Per-group losses (G,) and statistics (len(STAT_NAMES) - 1, G) of one minibatch."""
-        s = self.settings
-        ratio = th.exp(ev.log_prob - mb.old_log_prob)  # (B, G)
-        surrogate = th.minimum(
-            mb.advantages * ratio, mb.advantages * ratio.clamp(1 - clip_range, 1 + clip_range)
+        return PackedSamples(
+            loss_inputs(
+                observations=obs,
+                actions=batch.actions.transpose(0, 1),
+                old_mean=old_mean,
+                old_log_std=old_log_std,
+                old_log_prob=batch.old_log_prob.T,
+                old_values=batch.old_values.T,
+                returns=batch.returns.T,
+                advantages=adv.T,
+                vf_clip=self.settings.vf_clip,
+            )
         )
-        policy_loss = -surrogate.mean(0)  # (G,)
-        kl = gaussian_kl(mb.old_mean, mb.old_log_std, ev.mean, ev.log_std).mean(0)
-        value_loss = clipped_value_error(ev.values, mb.old_values, mb.returns, s.vf_clip).mean(0)
-        entropy = ev.entropy.mean(0)
-        loss = policy_loss + kl_coeff * kl + s.vf_coef * value_loss - s.ent_coef * entropy
-        with th.no_grad():
-            clip_fraction = ((ratio - 1.0).abs() > clip_range).float().mean(0)
-            stats = th.stack([policy_loss, value_loss, kl, entropy, clip_fraction])
-        return loss, stats
 
     def _clip_grad_per_group(self, params: list[nn.Parameter]) -> th.Tensor:
         """Scale each group's gradients to a global norm <= max_grad_norm; returns norms (G,)."""
@@ -818,63 +918,72 @@ class GroupedPPO(PPO):
         Keys: policy_loss, value_loss, entropy, clip_fraction, grad_norm (pre-clip)
         are means over all minibatches of all epochs (as SB3 logs them); kl is
         the mean over the last epoch's minibatches, the value RLlib 1.x feeds to
-        ``update_kl`` (``do_minibatch_sgd`` returns the averages of the last
-        ``num_sgd_iter`` pass); kl_coeff is the coefficient used in this update
-        (adapted afterwards); explained_variance uses the rollout values.
+        ``update_kl`` (``do_minibatch_sgd`` returns the averages of the last of
+        its ``num_sgd_iter`` passes); kl_coeff is the coefficient used in this
+        update (adapted afterwards); explained_variance uses the rollout values.
         """
+        s = self.settings
         self.policy.set_training_mode(True)
         self._update_learning_rate(self.policy.optimizer)
         clip_range = float(self.clip_range(self._current_progress_remaining))  # type: ignore[operator]
-        data = self._training_data()
+        batch = self.rollout_buffer.training_batch()
+        data = self._training_data(batch)
         kl_used = self.kl_coeff.copy()
         frozen = np.flatnonzero(~self.trainable)
         snapshot = self._group_snapshot(frozen) if frozen.size else None
         params = list(self.policy.parameters())
-        kl_coeff = th.as_tensor(kl_used, dtype=th.float32, device=self.device)
-        mask = th.as_tensor(self.trainable, dtype=th.float32, device=self.device)
-        n = data.observations.shape[0]
-        n_mb = math.ceil(n / self.batch_size)
-        stats = th.zeros(self.n_epochs, n_mb, len(STAT_NAMES), self.n_groups)
-        if self.trainable.any():
-            for epoch in range(self.n_epochs):
-                for i, idx in enumerate(minibatch_indices(n, self.batch_size, self.minibatch_rng)):
-                    mb = GroupedTrainingSamples(*(x[idx] for x in data))
-                    ev = self.policy.evaluate(mb.observations, mb.actions)
-                    loss, mb_stats = self._minibatch_loss(mb, ev, clip_range, kl_coeff)
-                    self.policy.optimizer.zero_grad(set_to_none=False)
-                    th.autograd.backward((loss * mask).sum())
-                    norms = self._clip_grad_per_group(params)
-                    self.policy.optimizer.step()
-                    stats[epoch, i, :-1] = mb_stats
-                    stats[epoch, i, -1] = norms
-                self._n_updates += 1
+        # Loss weights per term and group; frozen groups get zero weight (no gradient).
+        weights = th.tensor([[1.0], [0.0], [s.vf_coef], [-s.ent_coef]]).repeat(1, self.n_groups)
+        weights[1] = th.as_tensor(kl_used, dtype=th.float32)
+        weights *= th.as_tensor(self.trainable, dtype=th.float32)
+        weights = weights.to(self.device)
+        per_epoch: list[list[th.Tensor]] = []
+        for _ in range(self.n_epochs if self.trainable.any() else 0):
+            epoch_stats = []
+            for mb in self.rollout_buffer.minibatch_plan(self.batch_size, self.minibatch_rng):
+                x = data.take(mb.indices)
+                mean, log_std, values = self.policy.evaluate_group_major(
+                    x.observations, mb.sequences
+                )
+                mask = None if mb.sequences is None else mb.sequences.mask
+                terms, clip_fraction = ppo_terms(x, mean, log_std, values, clip_range, mask)
+                for p in params:
+                    p.grad = None
+                th.autograd.backward((terms * weights).sum())
+                norms = self._clip_grad_per_group(params)
+                self.policy.optimizer.step()
+                epoch_stats.append(th.cat([terms.detach(), clip_fraction[None], norms[None]]))
+            per_epoch.append(epoch_stats)
+            self._n_updates += 1
         if snapshot is not None:
             self._restore_groups(frozen, snapshot)
-        return self._finish_train(stats, kl_used, data.old_values, data.returns)
+        return self._finish_train(per_epoch, kl_used, batch.old_values, batch.returns)
 
     def _finish_train(
         self,
-        stats: th.Tensor,
+        per_epoch: list[list[th.Tensor]],
         kl_used: npt.NDArray[np.float64],
         old_values: th.Tensor,
         returns: th.Tensor,
     ) -> dict[str, npt.NDArray[np.float64]]:
         """Reduce minibatch statistics, adapt the KL coefficients, log and return."""
-        means = stats.mean(dim=(0, 1)).double().numpy()
-        out = {name: means[i] for i, name in enumerate(STAT_NAMES)}
-        out["kl"] = stats[-1, :, STAT_NAMES.index("kl")].mean(0).double().numpy()
-        if not self.trainable.any():
-            out = {k: np.full(self.n_groups, np.nan) for k in out}
+        g = self.n_groups
+        if per_epoch:
+            stats = th.stack([th.stack(e) for e in per_epoch]).double()  # (epochs, mb, 6, G)
+            means = stats.mean(dim=(0, 1)).cpu().numpy()
+            out = {name: means[i] for i, name in enumerate(STAT_NAMES)}
+            out["kl"] = stats[-1, :, STAT_NAMES.index("kl")].mean(0).cpu().numpy()
+            out["entropy"] = out["entropy"] + 0.5 * (1.0 + LOG_2PI) * self.action_space.shape[1]
+        else:  # every group frozen: nothing trained
+            out = {name: np.full(g, np.nan) for name in STAT_NAMES}
         out["kl_coeff"] = kl_used
         out["explained_variance"] = explained_variance_per_group(old_values, returns)
-        if self.settings.adaptive_kl:
+        if self.settings.adaptive_kl and per_epoch:
             adapted = adapt_kl_coeff(self.kl_coeff, out["kl"], self.settings.kl_target)
             self.kl_coeff = np.where(self.trainable, adapted, self.kl_coeff)
         for name, values in out.items():
-            for g, v in enumerate(values):
-                self.logger.record(
-                    f"train/{name}" if self.n_groups == 1 else f"train/{name}/{g}", float(v)
-                )
+            for i, v in enumerate(values):
+                self.logger.record(f"train/{name}" if g == 1 else f"train/{name}/{i}", float(v))
         self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
         return out
 
