@@ -72,6 +72,9 @@ class TrainConfig:
         freeze_llc_normalizer: keep a transferred low level's normaliser fixed (rec. 10).
         legacy_capsule_mass, stale_invweight: model fidelity switches (spec 1.3).
         torch_threads: intra-op threads for PyTorch.
+        env_workers: processes that step the environments (1: in this process); None
+            picks one per core (at most n_envs / 2). Results do not depend on it. Default 1:
+            on a 2-core machine the learner and the workers compete and it did not pay.
         steps_rule: how total_steps was chosen (recorded in the run).
     """
 
@@ -106,6 +109,7 @@ class TrainConfig:
     legacy_capsule_mass: bool = True
     stale_invweight: bool = True
     torch_threads: int = 1
+    env_workers: int | None = 1
     steps_rule: str = field(default="")
 
     @property
@@ -141,6 +145,8 @@ class TrainConfig:
         _int(cfg, "n_envs", 1, MAX_ENVS)
         _int(cfg, "hl_period", 1, 1000)
         _int(cfg, "torch_threads", 1, 256)
+        if cfg.env_workers is not None:
+            _int(cfg, "env_workers", 1, 256)
         if cfg.batch_size < cfg.n_envs:
             raise ConfigError(
                 f"batch_size ({cfg.batch_size}) must be at least n_envs ({cfg.n_envs})"

@@ -15,6 +15,7 @@ import os
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any, Final, Protocol
 
@@ -29,13 +30,15 @@ from worker.config import ConfigError, TrainConfig
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.model import ModelConfig
+from worker.sim.vector import make_vector_env
 
 CHECKPOINT: Final = Path("checkpoints") / "latest.pt"
 CONFIG_FILE: Final = "config.json"
 RUN_FILE: Final = "run.json"
 METRICS_FILE: Final = "metrics.jsonl"
 CHECKPOINT_VERSION: Final = 1
-RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", "torch_threads"})
+RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", "torch_threads",
+                                     "env_workers"})
 """Config fields that may change when a run is resumed in the same directory."""
 
 
@@ -122,6 +125,14 @@ def make_env(cfg: TrainConfig, smoothness: float | None = None,
             legacy_capsule_mass=cfg.legacy_capsule_mass, stale_invweight=cfg.stale_invweight
         ),
     )
+
+
+def resolve_env_workers(env_workers: int | None, n_envs: int) -> int:
+    """Worker processes for stepping environments: None = one per core, at most 2 per env."""
+    if env_workers is not None:
+        return env_workers
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return max(1, min(cores or 1, n_envs // 2))
 
 
 def steps_per_env(cfg: TrainConfig) -> int:
@@ -285,8 +296,9 @@ class Trainer:
         th.manual_seed(cfg.seed)
         self.n_envs = cfg.n_envs
         self.T = steps_per_env(cfg)
-        self.envs = [make_env(cfg) for _ in range(self.n_envs)]
-        self.obs_dim_env = int(self.envs[0].observation_space.shape[0])
+        self.vec = make_vector_env([partial(make_env, cfg) for _ in range(self.n_envs)],
+                                   resolve_env_workers(cfg.env_workers, self.n_envs))
+        self.obs_dim_env = self.vec.obs_dim
         self.learners = make_learners(cfg, self.arch, self.n_envs, self.T)
         self.levels = build_levels(self.arch, self.learners, self.obs_dim_env)
         self.low = self.levels.get(R.LOW) or self.levels[R.FLAT]
@@ -323,8 +335,7 @@ class Trainer:
     # -- environments --------------------------------------------------------------------
     def _reset_envs(self, seed_base: int) -> None:
         e = self.n_envs
-        obs = [env.reset(seed=seed_base + i)[0] for i, env in enumerate(self.envs)]
-        self.obs = np.stack(obs)
+        self.obs = self.vec.reset([seed_base + i for i in range(e)])
         self.latent = np.zeros((e, LATENT_WIDTH))
         self.need_hl = np.ones(e, dtype=bool)
         self.starts = np.ones(e, dtype=bool)  # next decision starts an episode
@@ -367,9 +378,6 @@ class Trainer:
         e = self.n_envs
         ids_all = np.arange(e)
         env_actions = np.zeros((e, 8))
-        power = np.zeros(e)
-        terms = np.zeros((e, len(R.TERM_NAMES)))
-        dones = np.zeros(e, dtype=bool)
         for lv in self.levels.values():
             lv.learner.rollout_buffer.reset()
         self.hl_open[:] = False
@@ -388,28 +396,17 @@ class Trainer:
                 low.learner.rollout_buffer.add(ids_all, xn, a, values.numpy(), logp.numpy(),
                                                self.starts)
             self.starts[:] = False
-            truncated = np.zeros(e, dtype=bool)
-            final_obs: dict[int, np.ndarray] = {}
-            successes: dict[int, bool] = {}
-            for i, env in enumerate(self.envs):
-                obs, _, term, trunc, info = env.step(env_actions[i])
-                t = info["reward_terms"]
-                terms[i] = [t[n] for n in R.TERM_NAMES]
-                power[i] = info["power"]
-                dones[i] = term or trunc
-                truncated[i] = trunc
-                if high is not None and (info["hl_decision"] or dones[i]):
-                    self.need_hl[i] = True
-                if dones[i]:
-                    final_obs[i] = obs
-                    successes[i] = bool(info["success"])
-                    obs, _ = env.reset()
-                self.obs[i] = obs
+            batch = self.vec.step(env_actions)
+            terms, power, truncated = batch.terms, batch.power, batch.truncated
+            dones = batch.terminated | batch.truncated
+            if high is not None:
+                self.need_hl |= batch.hl_decision | dones
+            self.obs = batch.obs
             r_low = terms @ low.rewards.T
             r_high = terms @ high.rewards.T if high is not None else None
             self.tracker.step(r_low, r_high, terms, power)
             if truncated.any():
-                self._bootstrap(truncated, final_obs, r_low, r_high)
+                self._bootstrap(truncated, batch.final_obs, r_low, r_high)
             if low_train:
                 low.learner.rollout_buffer.set_outcome(ids_all, r_low, dones)
             if high is not None and r_high is not None:
@@ -420,7 +417,7 @@ class Trainer:
                         closing, self.hl_reward[closing], dones[closing])
                     self.hl_open[closing] = False
             for i in np.flatnonzero(dones):
-                self.tracker.end(int(i), successes[int(i)])
+                self.tracker.end(int(i), bool(batch.success[i]))
                 self.starts[i] = True
                 self.hl_starts[i] = True
                 self.latent[i] = 0.0
@@ -429,12 +426,12 @@ class Trainer:
             self.physics_steps += e
         self._finish_buffers()
 
-    def _bootstrap(self, truncated: npt.NDArray[np.bool_], final_obs: dict[int, np.ndarray],
+    def _bootstrap(self, truncated: npt.NDArray[np.bool_], final_obs: npt.NDArray[np.float64],
                    r_low: npt.NDArray[np.float64], r_high: npt.NDArray[np.float64] | None,
                    ) -> None:
         """Timeouts as truncation (option): add gamma V(final obs) to each level's reward."""
         ids = np.flatnonzero(truncated)
-        fin = np.stack([final_obs[int(i)] for i in ids])
+        fin = final_obs[ids]
         low, high = self.low, self.high
         x = low.inputs(np.concatenate([fin, self.latent[ids]], axis=1) if high else fin)
         v = low.values(low.learner.obs_rms.normalize(x), ids)
@@ -490,6 +487,9 @@ class Trainer:
                 "steps; the last good checkpoint is kept"
             )
         return out
+
+    def close(self) -> None:
+        self.vec.close()
 
     # -- checkpoints ---------------------------------------------------------------------
     def checkpoint_state(self) -> dict[str, Any]:
@@ -587,9 +587,13 @@ def train(
     out_dir = Path(out_dir)
     resume = _prepare_dir(cfg, out_dir)
     trainer = Trainer(cfg, out_dir)
-    if resume:
-        trainer.restore(load_checkpoint(out_dir))
-        _truncate_metrics(out_dir / METRICS_FILE, trainer.physics_steps)
+    try:
+        if resume:
+            trainer.restore(load_checkpoint(out_dir))
+            _truncate_metrics(out_dir / METRICS_FILE, trainer.physics_steps)
+    except BaseException:
+        trainer.close()
+        raise
     total = int(cfg.total_steps or 0)
     sinks: list[MetricsSink] = [JsonlSink(out_dir / METRICS_FILE)]
     if sink is not None:
@@ -611,6 +615,7 @@ def train(
                 _advance(bar, trainer, metrics, total)
     finally:
         out.close()
+        trainer.close()
         if bar is not None:
             bar.close()
     if status == "finished":

@@ -739,7 +739,7 @@ class PackedSamples:
         """The transitions ``idx`` (a 1-D long tensor), as views of one gathered tensor."""
         rows = self.data.index_select(1, idx)
         g, b = rows.shape[:2]
-        parts = rows.split(self._widths, dim=-1)
+        parts = th.split(rows, self._widths, dim=-1)
         return LossInputs(
             *(p.reshape(g, b, *shape) for p, shape in zip(parts, self._shapes, strict=True))
         )
@@ -856,8 +856,8 @@ class GroupedPPO(PPO):
             mean, log_std, _ = self.policy.evaluate_group_major(
                 obs.index_select(1, everything.indices), everything.sequences
             )
-        if everything.sequences is None:
-            old_mean, old_log_std = mean, log_std
+        if everything.sequences is None:  # (views of a free log-std still require grad)
+            old_mean, old_log_std = mean.detach(), log_std.detach()
         else:  # scatter the real (unpadded) steps back to transition order
             real = everything.sequences.mask.bool()
             old_mean[:, everything.indices[real]] = mean[:, real]

@@ -1,0 +1,244 @@
+"""Batches of task environments stepped together, in-process or in worker processes.
+
+Both kinds return the same :class:`StepBatch` arrays (no per-step info dicts) and reset
+finished episodes automatically, so the trainer and the evaluator run unchanged on either.
+Environments are seeded identically in both, so they give bit-identical trajectories.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import subprocess
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from worker.sim import rewards as R
+from worker.sim.envs import AntTaskEnv
+
+F64 = npt.NDArray[np.float64]
+Bools = npt.NDArray[np.bool_]
+EnvFactory = Callable[[], AntTaskEnv]
+
+
+@dataclass
+class StepBatch:
+    """One step of every environment (E envs)."""
+
+    obs: F64
+    """(E, D) observation after the step; the first of a new episode where one ended."""
+    terms: F64
+    """(E, n_terms) reward terms in :data:`R.TERM_NAMES` order."""
+    power: F64
+    """(E,) this step's power."""
+    terminated: Bools
+    truncated: Bools
+    success: Bools
+    fell: Bools
+    hl_decision: Bools
+    length: npt.NDArray[np.int64]
+    """(E,) the episode's step counter after this step (its length where it ended)."""
+    final_obs: F64
+    """(E, D) the last observation of the episode that ended (rows of others: unused)."""
+    qpos: F64
+    """(E, 15) qpos after the step (before any reset)."""
+
+
+def _step_one(env: AntTaskEnv, action: F64) -> tuple[Any, ...]:
+    obs, _, term, trunc, info = env.step(action)
+    t = info["reward_terms"]
+    terms = [t[n] for n in R.TERM_NAMES]
+    qpos = env.data.qpos.copy()
+    final = obs
+    if term or trunc:
+        obs, _ = env.reset()
+    return (obs, terms, info["power"], term, trunc, info["success"], info["fell"],
+            info["hl_decision"], info["t"], final, qpos)
+
+
+def _pack(rows: Sequence[tuple[Any, ...]]) -> StepBatch:
+    cols = list(zip(*rows, strict=True))
+    return StepBatch(
+        obs=np.stack(cols[0]), terms=np.asarray(cols[1], dtype=np.float64),
+        power=np.asarray(cols[2], dtype=np.float64),
+        terminated=np.asarray(cols[3], dtype=bool), truncated=np.asarray(cols[4], dtype=bool),
+        success=np.asarray(cols[5], dtype=bool), fell=np.asarray(cols[6], dtype=bool),
+        hl_decision=np.asarray(cols[7], dtype=bool), length=np.asarray(cols[8], dtype=np.int64),
+        final_obs=np.stack(cols[9]), qpos=np.stack(cols[10]),
+    )
+
+
+class SerialVectorEnv:
+    """Environments stepped one after the other in this process."""
+
+    def __init__(self, factories: Sequence[EnvFactory]) -> None:
+        self.envs = [f() for f in factories]
+        self.n = len(self.envs)
+        self.obs_dim = int(self.envs[0].observation_space.shape[0])
+
+    def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
+        """Reset envs ``ids`` (all by default) with ``seeds``; their first observations."""
+        ids = list(range(self.n)) if ids is None else list(ids)
+        return np.stack([self.envs[i].reset(seed=s)[0] for i, s in zip(ids, seeds, strict=True)])
+
+    def qpos(self, ids: Sequence[int]) -> F64:
+        return np.stack([self.envs[i].data.qpos.copy() for i in ids])
+
+    def step(self, actions: F64, ids: Sequence[int] | None = None) -> StepBatch:
+        """Step envs ``ids`` (all by default) with ``actions`` (len(ids), 8)."""
+        ids = list(range(self.n)) if ids is None else list(ids)
+        return _pack([_step_one(self.envs[i], actions[k]) for k, i in enumerate(ids)])
+
+    def close(self) -> None:
+        self.envs = []
+
+
+def _serve(conn: Connection) -> None:
+    factories: Sequence[EnvFactory] = conn.recv()
+    envs = [f() for f in factories]
+    try:
+        while True:
+            cmd, payload = conn.recv()
+            if cmd == "step":
+                ids, actions = payload
+                conn.send([_step_one(envs[i], actions[k]) for k, i in enumerate(ids)])
+            elif cmd == "reset":
+                ids, seeds = payload
+                conn.send([envs[i].reset(seed=s)[0] for i, s in zip(ids, seeds, strict=True)])
+            elif cmd == "qpos":
+                conn.send([envs[i].data.qpos.copy() for i in payload])
+            elif cmd == "dim":
+                conn.send(int(envs[0].observation_space.shape[0]))
+            else:
+                break
+    except (EOFError, KeyboardInterrupt):
+        pass
+    finally:
+        conn.close()
+
+
+class ProcessVectorEnv:
+    """Environments split over ``n_workers`` processes (contiguous blocks), stepped in parallel.
+
+    Each worker is a fresh interpreter (``python -m worker.sim.vector FD``) that receives
+    its environment factories over a pipe: no fork of a process holding PyTorch's threads,
+    and no re-import of the caller's main script (which multiprocessing's spawn would do).
+    """
+
+    def __init__(self, factories: Sequence[EnvFactory], n_workers: int) -> None:
+        self.n = len(factories)
+        n_workers = max(1, min(n_workers, self.n))
+        bounds = np.linspace(0, self.n, n_workers + 1).round().astype(int)
+        self.blocks = [list(range(bounds[k], bounds[k + 1])) for k in range(n_workers)]
+        self.conns: list[Connection] = []
+        self.procs: list[subprocess.Popen[bytes]] = []
+        try:
+            for block in self.blocks:
+                parent, child = mp.Pipe()
+                fd = child.fileno()
+                proc = subprocess.Popen(
+                    [sys.executable, "-m", "worker.sim.vector", str(fd)], pass_fds=(fd,),
+                    stdin=subprocess.DEVNULL,
+                )
+                child.close()
+                parent.send([factories[i] for i in block])
+                self.conns.append(parent)
+                self.procs.append(proc)
+            self.owner = [(w, j) for w, block in enumerate(self.blocks) for j in range(len(block))]
+            self.conns[0].send(("dim", None))
+            self.obs_dim = int(self._recv(0))
+        except BaseException:
+            self.close()
+            raise
+
+    def _recv(self, w: int) -> Any:
+        try:
+            return self.conns[w].recv()
+        except (EOFError, OSError):
+            code = self.procs[w].poll()
+            raise RuntimeError(f"environment worker {w} died (exit code {code})") from None
+
+    def _split(self, ids: Sequence[int]) -> list[list[tuple[int, int]]]:
+        per: list[list[tuple[int, int]]] = [[] for _ in self.blocks]
+        for k, i in enumerate(ids):
+            w, j = self.owner[i]
+            per[w].append((k, j))
+        return per
+
+    def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
+        ids = list(range(self.n)) if ids is None else list(ids)
+        per = self._split(ids)
+        for w, items in enumerate(per):
+            if items:
+                self.conns[w].send(("reset", ([j for _, j in items],
+                                              [seeds[k] for k, _ in items])))
+        out: list[Any] = [None] * len(ids)
+        for w, items in enumerate(per):
+            if items:
+                for (k, _), obs in zip(items, self._recv(w), strict=True):
+                    out[k] = obs
+        return np.stack(out)
+
+    def qpos(self, ids: Sequence[int]) -> F64:
+        per = self._split(ids)
+        for w, items in enumerate(per):
+            if items:
+                self.conns[w].send(("qpos", [j for _, j in items]))
+        out: list[Any] = [None] * len(ids)
+        for w, items in enumerate(per):
+            if items:
+                for (k, _), q in zip(items, self._recv(w), strict=True):
+                    out[k] = q
+        return np.stack(out)
+
+    def step(self, actions: F64, ids: Sequence[int] | None = None) -> StepBatch:
+        ids = list(range(self.n)) if ids is None else list(ids)
+        per = self._split(ids)
+        for w, items in enumerate(per):
+            if items:
+                self.conns[w].send(("step", ([j for _, j in items],
+                                             np.stack([actions[k] for k, _ in items]))))
+        rows: list[Any] = [None] * len(ids)
+        for w, items in enumerate(per):
+            if items:
+                for (k, _), row in zip(items, self._recv(w), strict=True):
+                    rows[k] = row
+        return _pack(rows)
+
+    def close(self) -> None:
+        for conn in self.conns:
+            try:
+                conn.send(("close", None))
+                conn.close()
+            except (BrokenPipeError, OSError):
+                pass
+        for proc in self.procs:
+            try:
+                proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        self.conns, self.procs = [], []
+
+    def __del__(self) -> None:
+        if getattr(self, "procs", None):
+            self.close()
+
+
+VectorEnv = SerialVectorEnv | ProcessVectorEnv
+
+
+def make_vector_env(factories: Sequence[EnvFactory], workers: int) -> VectorEnv:
+    """In-process for ``workers`` <= 1, else that many worker processes."""
+    if workers <= 1:
+        return SerialVectorEnv(factories)
+    return ProcessVectorEnv(factories, workers)
+
+
+if __name__ == "__main__":
+    _serve(Connection(int(sys.argv[1])))
