@@ -76,6 +76,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--n-envs", type=_positive_int, default=None)
     t.add_argument("--lr", type=_number, default=None)
     t.add_argument("--smoothness", type=_number, default=None)
+    t.add_argument("--env-workers", type=_positive_int, default=None,
+                   help="processes stepping the environments (default 1: in this process)")
     t.add_argument("--bootstrap-timeouts", action="store_true")
     t.add_argument("--no-progress", action="store_true")
 
@@ -120,7 +122,7 @@ def _train(args: argparse.Namespace) -> int:
         k: v for k, v in {
             "batch_size": args.batch_size, "minibatch_size": args.minibatch_size,
             "epochs": args.epochs, "n_envs": args.n_envs, "lr": args.lr,
-            "smoothness": args.smoothness,
+            "smoothness": args.smoothness, "env_workers": args.env_workers,
         }.items() if v is not None
     }
     if args.bootstrap_timeouts:
@@ -176,7 +178,8 @@ def _inspect(args: argparse.Namespace) -> int:
 def _worker(args: argparse.Namespace) -> int:
     from worker.jobs import run_worker
 
-    return run_worker(args.server, args.token_file, name=args.name, max_jobs=args.max_jobs)
+    code: int = run_worker(args.server, args.token_file, name=args.name, max_jobs=args.max_jobs)
+    return code
 
 
 def _up(args: argparse.Namespace) -> int:
@@ -200,7 +203,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         args = build_parser().parse_args(argv)
-        return COMMANDS[args.command](args)
+        return int(COMMANDS[args.command](args))
     except (CliError, ConfigError, TrainingError) as exc:
         sys.stderr.write(f"error: {exc}\n")
         return EXIT_USAGE

@@ -24,6 +24,7 @@ from worker.agents.architectures import architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
+from worker.sim.vector import obs_dim
 from worker.train import (
     RUN_FILE,
     TrainingError,
@@ -83,7 +84,7 @@ class Policy:
             learner.load_state_dict(ckpt["levels"][name])
             learner.obs_rms.frozen = True
         probe = make_env(self.cfg)
-        self.obs_dim = int(probe.observation_space.shape[0])
+        self.obs_dim = obs_dim(probe)
         self.levels = build_levels(self.arch, learners, self.obs_dim)
         self.low: LevelRuntime = self.levels.get(R.LOW) or self.levels[R.FLAT]
         self.high: LevelRuntime | None = self.levels.get(R.HIGH)
@@ -145,7 +146,7 @@ def _run_cell(policy: Policy, cfg: EvalConfig, smoothness: float,
     envs = [make_env(policy.cfg, smoothness=smoothness) for _ in range(n)]
     episodes: list[dict[str, Any]] = []
     next_index = 0
-    slot_index = [-1] * n
+    slot_index: list[int] = [-1] * n
     obs = np.zeros((n, policy.obs_dim))
     latent = np.zeros((n, LATENT_WIDTH))
     need_hl = np.zeros(n, dtype=bool)
@@ -181,12 +182,12 @@ def _run_cell(policy: Policy, cfg: EvalConfig, smoothness: float,
             if ids.size:
                 latent[ids] = policy.decide_high(obs, ids, starts, cfg.deterministic)
                 need_hl[ids] = False
-                for i in ids:
-                    rec[i].latent_t.append(len(rec[i].actions))
-                    rec[i].latents.append(latent[i].copy())
+                for j in ids.tolist():
+                    rec[j].latent_t.append(len(rec[j].actions))
+                    rec[j].latents.append(latent[j].copy())
         actions = policy.act_low(obs, latent, starts, cfg.deterministic)
         starts[:] = False
-        for i in np.flatnonzero(active):
+        for i in np.flatnonzero(active).tolist():
             env: AntTaskEnv = envs[i]
             o, _, term, trunc, info = env.step(actions[i])
             terms = np.array([info["reward_terms"][k] for k in R.TERM_NAMES])
@@ -229,7 +230,7 @@ def _run_cell(policy: Policy, cfg: EvalConfig, smoothness: float,
                     ep["replay"] = name
                 episodes.append(ep)
                 tick()
-                start(int(i))
+                start(i)
     episodes.sort(key=lambda e: int(e["index"]))
     return episodes
 

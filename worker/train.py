@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 import torch as th
 
-from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble, build_levels
+from worker.agents.agent import LATENT_WIDTH, assemble, build_levels
 from worker.agents.architectures import Architecture, architecture
 from worker.agents.grouped import GroupedPPO, PPOSettings
 from worker.config import ConfigError, TrainConfig
@@ -46,7 +46,7 @@ class TrainingError(RuntimeError):
     """Training could not run; the message says why."""
 
 
-class TrainingDiverged(TrainingError):
+class TrainingDiverged(TrainingError):  # noqa: N818  (public name of the contract)
     """A loss or a parameter became NaN or infinite; the last good checkpoint is kept."""
 
 
@@ -579,7 +579,7 @@ def train(
     should_stop: Callable[[], bool] | None = None,
     progress: bool = False,
 ) -> TrainResult:
-    """Train ``config`` in ``out_dir`` until ``total_steps`` physics steps (resuming if possible)."""
+    """Train ``config`` in ``out_dir`` for ``total_steps`` physics steps, resuming if possible."""
     try:
         cfg = config.resolve()
     except ConfigError as exc:

@@ -163,7 +163,7 @@ def test_reward_routing_matches_spec() -> None:
     terms = np.zeros(len(R.TERM_NAMES))
     for name, value in (("velocity", 2.0), ("success_bonus", 40.0), ("window_progress", 0.3),
                         ("hl_success_bonus", 4.0), ("ctrl_cost_FL", -0.1),
-                        ("ctrl_cost_FR", -0.2)):  # noqa: E501
+                        ("ctrl_cost_FR", -0.2)):
         terms[R.TERM_NAMES.index(name)] = value
     dec = reward_matrix(architecture("dec", 1).level("flat"), 1) @ terms
     assert dec.tolist() == pytest.approx([(42) / 4 - 0.1, 42 / 4, 42 / 4, 42 / 4 - 0.2])

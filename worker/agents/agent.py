@@ -11,6 +11,7 @@ physics step*; there is no zero-reward dummy low-level transition at the boundar
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -72,19 +73,19 @@ class LevelRuntime:
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
         """(actions unclipped (k, G, A), values (k, G), log-prob (k, G)) for normalised x."""
         obs = th.from_numpy(x)
-        policy = self.learner.policy
+        policy: Any = self.learner.policy
         with th.no_grad():
             if self.recurrent:
-                return policy.step(obs, env_ids, starts, deterministic)  # type: ignore[no-any-return,operator]
+                return policy.step(obs, env_ids, starts, deterministic)  # type: ignore[no-any-return]
             return policy(obs, deterministic)  # type: ignore[no-any-return]
 
     def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64]) -> F64:
         """V (k, G) of normalised inputs, without advancing recurrent state."""
         obs = th.from_numpy(x)
-        policy = self.learner.policy
+        policy: Any = self.learner.policy
         with th.no_grad():
             if self.recurrent:
-                v = policy.peek_values(obs, env_ids)  # type: ignore[operator]
+                v = policy.peek_values(obs, env_ids)
             else:
                 v = policy.predict_values(obs)
         return np.asarray(v.numpy(), dtype=np.float64)
@@ -107,7 +108,7 @@ def assemble(spec: LevelSpec, actions: F64, out: F64) -> None:
 
 
 def action_width(spec: LevelSpec) -> int:
-    return max(c.out.stop for c in spec.controllers)
+    return max(int(c.out.stop) for c in spec.controllers)
 
 
 LATENT_WIDTH = C.LATENT_DIM

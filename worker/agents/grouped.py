@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from abc import abstractmethod
 from collections.abc import Generator, Iterator
 from dataclasses import asdict, dataclass
 from typing import Any, ClassVar, NamedTuple
@@ -319,11 +320,14 @@ def _head_gains(settings: PPOSettings) -> tuple[float, float]:
     return (0.1, 0.1) if settings.glorot_init else (0.01, 1.0)
 
 
-class GroupedActorCriticPolicy(BasePolicy):
-    """G separate Gaussian actors and critics (tanh MLPs), evaluated in one batched pass.
+class GroupedPolicyBase(BasePolicy):
+    """What the feed-forward and recurrent grouped policies share.
 
-    Observation space Box(G, obs_dim), action space Box(G, act_dim) in [-1, 1].
-    Actions are unclipped Gaussian samples; SB3's ``predict`` clips them.
+    Observation space Box(G, obs_dim), action space Box(G, act_dim) in [-1, 1];
+    a Gaussian actor (state-dependent or free log-std) and a separate critic
+    per group; one fused Adam over all parameters (elementwise, so it is G
+    independent Adams). Subclasses build the networks and implement
+    :meth:`evaluate_group_major`, the training loop's entry point.
     """
 
     def __init__(
@@ -335,35 +339,39 @@ class GroupedActorCriticPolicy(BasePolicy):
         use_sde: bool = False,
     ) -> None:
         if use_sde:
-            raise ValueError("gSDE is not supported by the grouped policy")
+            raise ValueError("gSDE is not supported by the grouped policies")
         self.settings = settings or PPOSettings()
-        super().__init__(
-            observation_space,
-            action_space,
-            optimizer_kwargs={"eps": self.settings.adam_eps},
-            squash_output=False,
-        )
+        super().__init__(observation_space, action_space, squash_output=False)
         self.n_groups, self.obs_dim = (int(s) for s in observation_space.shape)
         self.act_dim = int(action_space.shape[1])
+        s, g, a = self.settings, self.n_groups, self.act_dim
+        self.actor_out = 2 * a if s.state_dependent_std else a
+        self.log_std = None if s.state_dependent_std else nn.Parameter(th.zeros(g, 1, a))
         self._build()
         self.reset_parameters()
         # Fused Adam: the same elementwise update in one kernel (about 4x faster on CPU).
         self.optimizer = th.optim.Adam(
-            self.parameters(), lr=lr_schedule(1), eps=self.settings.adam_eps, fused=True
+            self.parameters(), lr=lr_schedule(1), eps=s.adam_eps, fused=True
         )
 
+    @abstractmethod
     def _build(self) -> None:
-        """Create actor, critic and (free) log-std."""
-        s, g, a = self.settings, self.n_groups, self.act_dim
-        self.actor = GroupedMLP(g, self.obs_dim, s.hidden, 2 * a if s.state_dependent_std else a)
-        self.critic = GroupedMLP(g, self.obs_dim, s.hidden, 1)
-        self.log_std = None if s.state_dependent_std else nn.Parameter(th.zeros(g, 1, a))
+        """Create the actor and critic networks."""
 
+    @abstractmethod
     def reset_parameters(self) -> None:
         """Initialise as ``settings.glorot_init`` says (spec 8.2); free log-std 0."""
-        actor_gain, critic_gain = _head_gains(self.settings)
-        self.actor.reset_parameters(self.settings.glorot_init, actor_gain)
-        self.critic.reset_parameters(self.settings.glorot_init, critic_gain)
+
+    @abstractmethod
+    def evaluate_group_major(
+        self, obs: th.Tensor, sequences: SequenceInfo | None = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
+        """Mean, log-std (G, B, A) and values (G, B) for group-major observations (G, B, obs_dim).
+
+        The training loop's entry point; ``sequences`` gives the recurrent layout.
+        """
+
+    def _reset_log_std(self) -> None:
         if self.log_std is not None:
             with th.no_grad():
                 self.log_std.zero_()
@@ -379,13 +387,40 @@ class GroupedActorCriticPolicy(BasePolicy):
             return out[..., : self.act_dim], out[..., self.act_dim :]
         return out, self.log_std.expand_as(out)
 
+    def group_state(self, group: int) -> dict[str, th.Tensor]:
+        """Copies of every parameter's slice for ``group`` (leading axis kept, size 1)."""
+        return {k: v[group : group + 1].detach().clone() for k, v in self.state_dict().items()}
+
+    def load_group_state(self, group: int, state: dict[str, th.Tensor]) -> None:
+        """Write one group's parameters (as from :meth:`group_state`) into slot ``group``."""
+        own = self.state_dict()
+        with th.no_grad():
+            for k, v in state.items():
+                own[k][group : group + 1].copy_(v.reshape(own[k][group : group + 1].shape))
+
+
+class GroupedActorCriticPolicy(GroupedPolicyBase):
+    """G separate Gaussian actors and critics, tanh MLPs, evaluated in one batched pass.
+
+    Actions are unclipped Gaussian samples; SB3's ``predict`` clips them.
+    """
+
+    def _build(self) -> None:
+        s, g = self.settings, self.n_groups
+        self.actor = GroupedMLP(g, self.obs_dim, s.hidden, self.actor_out)
+        self.critic = GroupedMLP(g, self.obs_dim, s.hidden, 1)
+
+    def reset_parameters(self) -> None:
+        """Initialise as ``settings.glorot_init`` says (spec 8.2); free log-std 0."""
+        actor_gain, critic_gain = _head_gains(self.settings)
+        self.actor.reset_parameters(self.settings.glorot_init, actor_gain)
+        self.critic.reset_parameters(self.settings.glorot_init, critic_gain)
+        self._reset_log_std()
+
     def evaluate_group_major(
         self, obs: th.Tensor, sequences: SequenceInfo | None = None
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
-        """Mean, log-std (G, B, A) and values (G, B) for group-major observations (G, B, obs_dim).
-
-        The training loop's entry point; ``sequences`` is for the recurrent variant.
-        """
+        """Mean, log-std (G, B, A) and values (G, B) for observations (G, B, obs_dim)."""
         if sequences is not None:
             raise ValueError("the feed-forward policy takes no sequences")
         mean, log_std = self._split_head(self.actor(obs))
@@ -422,19 +457,6 @@ class GroupedActorCriticPolicy(BasePolicy):
     def _predict(self, observation: th.Tensor, deterministic: bool = False) -> th.Tensor:  # type: ignore[override]
         actions: th.Tensor = self(observation, deterministic)[0]
         return actions
-
-    # per-group access (tests, transfer)
-
-    def group_state(self, group: int) -> dict[str, th.Tensor]:
-        """Copies of every parameter's slice for ``group`` (leading axis kept, size 1)."""
-        return {k: v[group : group + 1].detach().clone() for k, v in self.state_dict().items()}
-
-    def load_group_state(self, group: int, state: dict[str, th.Tensor]) -> None:
-        """Write one group's parameters (as from :meth:`group_state`) into slot ``group``."""
-        own = self.state_dict()
-        with th.no_grad():
-            for k, v in state.items():
-                own[k][group : group + 1].copy_(v.reshape(own[k][group : group + 1].shape))
 
 
 # --------------------------------------------------------------------------- buffer
@@ -760,7 +782,7 @@ class GroupedPPO(PPO):
     while others trained (bias correction of that group is then off).
     """
 
-    policy: GroupedActorCriticPolicy  # type: ignore[assignment]
+    policy: GroupedPolicyBase  # type: ignore[assignment]
     rollout_buffer: GroupedRolloutBuffer  # type: ignore[assignment]
     observation_space: spaces.Box
     action_space: spaces.Box
@@ -813,20 +835,25 @@ class GroupedPPO(PPO):
     def _setup_model(self) -> None:
         self._setup_lr_schedule()
         self.set_random_seed(self.seed)
-        buffer_class: type[GroupedRolloutBuffer] = GroupedRolloutBuffer
+        common = (self.n_steps, self.observation_space, self.action_space, self.device)
         if self.settings.recurrent:
             from worker.agents.recurrent import GroupedRecurrentRolloutBuffer
 
-            buffer_class = GroupedRecurrentRolloutBuffer
-        self.rollout_buffer = buffer_class(
-            self.n_steps,
-            self.observation_space,
-            self.action_space,
-            device=self.device,
-            gamma=self.gamma,
-            gae_lambda=self.gae_lambda,
-            n_envs=self.n_envs,
-        )
+            self.rollout_buffer = GroupedRecurrentRolloutBuffer(
+                *common,
+                gamma=self.gamma,
+                gae_lambda=self.gae_lambda,
+                n_envs=self.n_envs,
+                lstm_size=self.settings.lstm_size,
+                seq_len=self.settings.seq_len,
+            )
+        else:
+            self.rollout_buffer = GroupedRolloutBuffer(
+                *common,
+                gamma=self.gamma,
+                gae_lambda=self.gae_lambda,
+                n_envs=self.n_envs,
+            )
         self.policy = self.policy_class(  # type: ignore[assignment]
             self.observation_space, self.action_space, self.lr_schedule, **self.policy_kwargs
         )

@@ -49,6 +49,12 @@ class StepBatch:
     """(E, 15) qpos after the step (before any reset)."""
 
 
+def obs_dim(env: AntTaskEnv) -> int:
+    shape = env.observation_space.shape
+    assert shape is not None
+    return int(shape[0])
+
+
 def _step_one(env: AntTaskEnv, action: F64) -> tuple[Any, ...]:
     obs, _, term, trunc, info = env.step(action)
     t = info["reward_terms"]
@@ -79,7 +85,7 @@ class SerialVectorEnv:
     def __init__(self, factories: Sequence[EnvFactory]) -> None:
         self.envs = [f() for f in factories]
         self.n = len(self.envs)
-        self.obs_dim = int(self.envs[0].observation_space.shape[0])
+        self.obs_dim = obs_dim(self.envs[0])
 
     def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
         """Reset envs ``ids`` (all by default) with ``seeds``; their first observations."""
@@ -113,7 +119,7 @@ def _serve(conn: Connection) -> None:
             elif cmd == "qpos":
                 conn.send([envs[i].data.qpos.copy() for i in payload])
             elif cmd == "dim":
-                conn.send(int(envs[0].observation_space.shape[0]))
+                conn.send(obs_dim(envs[0]))
             else:
                 break
     except (EOFError, KeyboardInterrupt):

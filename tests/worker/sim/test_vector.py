@@ -1,0 +1,36 @@
+"""Vector envs: worker processes give exactly the in-process trajectories."""
+
+from __future__ import annotations
+
+from functools import partial
+
+import numpy as np
+
+from worker.config import TrainConfig
+from worker.sim.vector import ProcessVectorEnv, SerialVectorEnv
+from worker.train import make_env
+
+
+def test_process_and_serial_vector_envs_agree() -> None:
+    cfg = TrainConfig(task=1, arch="cd", smoothness=0.8).resolve()
+    factories = [partial(make_env, cfg) for _ in range(3)]
+    serial = SerialVectorEnv(factories)
+    procs = ProcessVectorEnv(factories, 2)
+    try:
+        np.testing.assert_array_equal(serial.reset([1, 2, 3]), procs.reset([1, 2, 3]))
+        rng = np.random.default_rng(0)
+        ended = 0
+        for _ in range(400):
+            a = rng.uniform(-1, 1, size=(3, 8))
+            s, p = serial.step(a), procs.step(a)
+            for field in ("obs", "terms", "power", "terminated", "truncated", "hl_decision",
+                          "length", "qpos"):
+                np.testing.assert_array_equal(getattr(s, field), getattr(p, field))
+            ended += int((s.terminated | s.truncated).sum())
+        assert ended >= 3  # auto-reset exercised (time limit 300)
+        np.testing.assert_array_equal(serial.qpos([2, 0]), procs.qpos([2, 0]))
+        sub = serial.step(np.zeros((1, 8)), ids=[1]), procs.step(np.zeros((1, 8)), ids=[1])
+        np.testing.assert_array_equal(sub[0].obs, sub[1].obs)
+    finally:
+        procs.close()
+    assert all(p.poll() is not None for p in procs.procs) or not procs.procs
