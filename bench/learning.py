@@ -56,7 +56,8 @@ def main() -> None:
             print(f"   {step:>9d}: {ratio:.3f}  {ret if ret is None else round(ret, 1)}")
         ev = r["eval"]
         print(f"   final eval (flat, {ev['episodes']} episodes): "
-              f"success {ev['success_ratio']:.3f}, return {ev['return_mean']:.1f} ({ev['return_std']:.1f})")
+              f"success {ev['success_ratio']:.3f}, "
+              f"return {ev['return_mean']:.1f} ({ev['return_std']:.1f})")
         summary[name] = {"final_train_success": r["curve"][-1][1] if r["curve"] else None,
                          "eval_success": ev["success_ratio"], "eval_return": ev["return_mean"]}
     summary["steps"] = a.steps
