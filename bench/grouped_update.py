@@ -4,6 +4,8 @@
 G = 1 (a central policy: 33 inputs, 8 actions) is compared with one SB3 PPO
 on the same sizes; G = 4 (leg controllers: 9 inputs, 2 actions each) with one
 and with four SB3 PPOs (four separate learners is the work it replaces).
+The recurrent variant (no SB3 counterpart) is timed for information on a
+Task-3 high-level batch: G = 1, 3,200 decisions (16,000 physics steps / 5).
 Prints a table; the last line is one JSON object with the figures.
 """
 
@@ -22,6 +24,10 @@ from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 from worker.agents.grouped import GroupedPPO, PPOSettings
+from worker.agents.recurrent import (
+    GroupedRecurrentActorCriticPolicy,
+    GroupedRecurrentRolloutBuffer,
+)
 
 N_ENVS = 8
 STEPS_PER_ENV = 2000  # 16,000 transitions
@@ -33,16 +39,17 @@ class _BoxEnv(gymnasium.Env[np.ndarray, np.ndarray]):
     """Spaces only; SB3 needs an env to build PPO, the buffer is filled directly."""
 
     def __init__(self, obs_dim: int, act_dim: int) -> None:
+        self.obs_dim = obs_dim
         self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (act_dim,), np.float32)
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
-        return np.zeros(self.observation_space.shape, np.float32), {}
+        return np.zeros(self.obs_dim, np.float32), {}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        return np.zeros(self.observation_space.shape, np.float32), 0.0, False, False, {}
+        return np.zeros(self.obs_dim, np.float32), 0.0, False, False, {}
 
 
 def sb3_time(obs_dim: int, act_dim: int, rng: np.random.Generator) -> float:
@@ -73,14 +80,27 @@ def sb3_time(obs_dim: int, act_dim: int, rng: np.random.Generator) -> float:
     return time.perf_counter() - t0
 
 
-def grouped_time(g: int, obs_dim: int, act_dim: int, rng: np.random.Generator) -> float:
-    """Seconds of one GroupedPPO.train() on 16,000 random transitions per group."""
-    settings = PPOSettings(minibatch_size=MINIBATCH, n_epochs=EPOCHS)
-    learner = GroupedPPO(g, obs_dim, act_dim, N_ENVS, STEPS_PER_ENV, settings, seed=0)
+def grouped_time(
+    g: int,
+    obs_dim: int,
+    act_dim: int,
+    rng: np.random.Generator,
+    steps: int = STEPS_PER_ENV,
+    recurrent: bool = False,
+) -> float:
+    """Seconds of one GroupedPPO.train() on ``steps`` x 8 random transitions per group."""
+    settings = PPOSettings(minibatch_size=MINIBATCH, n_epochs=EPOCHS, recurrent=recurrent)
+    learner = GroupedPPO(g, obs_dim, act_dim, N_ENVS, steps, settings, seed=0)
     buf = learner.rollout_buffer
+    policy = learner.policy
+    states = (
+        policy.initial_state(N_ENVS)
+        if isinstance(policy, GroupedRecurrentActorCriticPolicy)
+        else None
+    )
     envs = np.arange(N_ENVS)
-    for _ in range(STEPS_PER_ENV):
-        buf.add(
+    for _ in range(steps):
+        args = (
             envs,
             rng.normal(size=(N_ENVS, g, obs_dim)),
             rng.normal(size=(N_ENVS, g, act_dim)),
@@ -88,6 +108,10 @@ def grouped_time(g: int, obs_dim: int, act_dim: int, rng: np.random.Generator) -
             rng.normal(size=(N_ENVS, g)) - act_dim,
             rng.random(N_ENVS) < 0.01,
         )
+        if isinstance(buf, GroupedRecurrentRolloutBuffer):
+            buf.add(*args, lstm_states=states)
+        else:
+            buf.add(*args)
         buf.set_outcome(envs, rng.normal(size=(N_ENVS, g)), rng.random(N_ENVS) < 0.01)
     buf.compute_returns_and_advantage(np.zeros((N_ENVS, g)), np.zeros(N_ENVS, dtype=bool))
     t0 = time.perf_counter()
@@ -111,6 +135,7 @@ def main() -> None:
         times["sb3_9x2"].append(sb3_time(9, 2, rng))
         times["g4"].append(grouped_time(4, 9, 2, rng))
     best = {k: min(v) for k, v in times.items()}
+    best["recurrent_hlc"] = grouped_time(1, 15, 8, rng, steps=400, recurrent=True)
     results = {f"{k}_s": round(v, 3) for k, v in best.items()}
     results["g1_over_sb3"] = round(best["g1"] / best["sb3_33x8"], 3)
     results["g4_over_sb3"] = round(best["g4"] / best["sb3_9x2"], 3)
@@ -121,6 +146,7 @@ def main() -> None:
     print(f"{'GroupedPPO G=1, 33 in / 8 out':<34}{best['g1']:>10.3f}")
     print(f"{'SB3 PPO.train, 9 in / 2 out':<34}{best['sb3_9x2']:>10.3f}")
     print(f"{'GroupedPPO G=4, 9 in / 2 out':<34}{best['g4']:>10.3f}")
+    print(f"{'recurrent G=1, 3,200 decisions':<34}{best['recurrent_hlc']:>10.3f}")
     print(
         f"ratios: G=1/SB3 {results['g1_over_sb3']}, G=4/SB3 {results['g4_over_sb3']}, "
         f"G=4/(4 x SB3) {results['g4_over_4x_sb3']}"

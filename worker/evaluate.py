@@ -90,8 +90,7 @@ class Policy:
         self.high: LevelRuntime | None = self.levels.get(R.HIGH)
         self.n_envs = n_envs
         for lv in self.levels.values():
-            if lv.recurrent:
-                lv.learner.policy.reset_states(n_envs)  # type: ignore[operator]
+            lv.reset_states(n_envs)
 
     def decide_high(self, obs: npt.NDArray[np.float64], ids: npt.NDArray[np.int64],
                     starts: npt.NDArray[np.bool_], deterministic: bool) -> np.ndarray:

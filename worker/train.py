@@ -26,6 +26,7 @@ import torch as th
 from worker.agents.agent import LATENT_WIDTH, assemble, build_levels
 from worker.agents.architectures import Architecture, architecture
 from worker.agents.grouped import GroupedPPO, PPOSettings
+from worker.agents.recurrent import GroupedLSTMStates
 from worker.config import ConfigError, TrainConfig
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
@@ -219,6 +220,17 @@ def check_transfer_source(src: Path, cfg: TrainConfig) -> TrainConfig:
     return src_cfg
 
 
+def _add(learner: GroupedPPO, ids: npt.NDArray[np.int64], obs: npt.NDArray[np.float32],
+         actions: npt.NDArray[np.float32], values: npt.NDArray[np.float32],
+         logp: npt.NDArray[np.float32], starts: npt.NDArray[np.bool_],
+         states: GroupedLSTMStates | None) -> None:
+    buf: Any = learner.rollout_buffer
+    if states is None:
+        buf.add(ids, obs, actions, values, logp, starts)
+    else:
+        buf.add(ids, obs, actions, values, logp, starts, lstm_states=states)
+
+
 # ---------------------------------------------------------------------------- episodes
 
 
@@ -343,8 +355,7 @@ class Trainer:
         self.hl_open = np.zeros(e, dtype=bool)
         self.hl_reward = np.zeros((e, self.high.spec.n_groups if self.high else 0))
         for lv in self.levels.values():
-            if lv.recurrent:
-                lv.learner.policy.reset_states(e)  # type: ignore[operator]
+            lv.reset_states(e)
 
     # -- one iteration -------------------------------------------------------------------
     def _high_decisions(self, buffers: bool) -> None:
@@ -358,11 +369,11 @@ class Trainer:
         if learner.trainable.any():
             learner.obs_rms.update(x)
         xn = learner.obs_rms.normalize(x)
-        actions, values, logp = high.act(xn, ids, self.hl_starts[ids], deterministic=False)
+        actions, values, logp, states = high.act(xn, ids, self.hl_starts[ids],
+                                                 deterministic=False)
         a = actions.numpy()
         if buffers and learner.trainable.any():
-            learner.rollout_buffer.add(ids, xn, a, values.numpy(), logp.numpy(),
-                                       self.hl_starts[ids])
+            _add(learner, ids, xn, a, values.numpy(), logp.numpy(), self.hl_starts[ids], states)
             self.hl_open[ids] = True
         lat = np.zeros((ids.size, LATENT_WIDTH))
         assemble(high.spec, np.clip(a, -1.0, 1.0).astype(np.float64), lat)
@@ -379,8 +390,10 @@ class Trainer:
         ids_all = np.arange(e)
         env_actions = np.zeros((e, 8))
         for lv in self.levels.values():
-            lv.learner.rollout_buffer.reset()
-        self.hl_open[:] = False
+            # A high-level decision still open at the cut stays pending into this batch.
+            lv.learner.rollout_buffer.reset(carry_pending=True)
+        if self.high is not None:
+            self.hl_open &= self.high.learner.rollout_buffer.pending
         for _ in range(self.T):
             if high is not None:
                 self._high_decisions(buffers=True)
@@ -389,12 +402,13 @@ class Trainer:
             if low_train or not low.learner.obs_rms.frozen:
                 low.learner.obs_rms.update(x)
             xn = low.learner.obs_rms.normalize(x)
-            actions, values, logp = low.act(xn, ids_all, self.starts, deterministic=False)
+            actions, values, logp, states = low.act(xn, ids_all, self.starts,
+                                                    deterministic=False)
             a = actions.numpy()
             assemble(low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), env_actions)
             if low_train:
-                low.learner.rollout_buffer.add(ids_all, xn, a, values.numpy(), logp.numpy(),
-                                               self.starts)
+                _add(low.learner, ids_all, xn, a, values.numpy(), logp.numpy(), self.starts,
+                     states)
             self.starts[:] = False
             batch = self.vec.step(env_actions)
             terms, power, truncated = batch.terms, batch.power, batch.truncated
@@ -450,7 +464,8 @@ class Trainer:
             if lv is self.high:
                 # Bootstrap with V at the pending decision (if any) or at the current obs.
                 x = lv.inputs(self.obs)
-                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs))
+                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs),
+                                   self.hl_starts)
                 pend = np.flatnonzero(buf.pending)
                 if pend.size:
                     last_v[pend] = buf.values[buf.opened[pend] - 1, pend]
@@ -459,7 +474,8 @@ class Trainer:
                 full = (np.concatenate([self.obs, self.latent], axis=1)
                         if self.high is not None else self.obs)
                 x = lv.inputs(full)
-                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs))
+                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs),
+                                   self.starts)
                 last_d = self.starts.copy()
             buf.compute_returns_and_advantage(last_v, last_d)
 

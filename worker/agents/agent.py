@@ -19,6 +19,7 @@ import torch as th
 
 from worker.agents.architectures import Architecture, LevelSpec
 from worker.agents.grouped import GroupedPPO
+from worker.agents.recurrent import GroupedLSTMStates
 from worker.sim import constants as C
 from worker.sim import rewards as R
 
@@ -50,8 +51,8 @@ class LevelRuntime:
     rewards: F64 = field(init=False)
     gather: npt.NDArray[np.int64] = field(init=False)
     """(G, k) indices into the concatenation [env obs, latent]."""
-    hidden: tuple[th.Tensor, ...] | None = None
-    """Recurrent state per env (recurrent levels only)."""
+    states: GroupedLSTMStates | None = None
+    """Recurrent states of every env, each (G, E, H) (recurrent levels only)."""
 
     def __post_init__(self) -> None:
         d = self.obs_dim_env
@@ -63,36 +64,62 @@ class LevelRuntime:
     def recurrent(self) -> bool:
         return self.learner.settings.recurrent
 
+    def reset_states(self, n_envs: int) -> None:
+        """Zero recurrent states for ``n_envs`` environments (recurrent levels only)."""
+        if self.recurrent:
+            policy: Any = self.learner.policy
+            self.states = policy.initial_state(n_envs)
+
     def inputs(self, obs_latent: F64) -> F64:
         """Raw controller inputs (E, G, k) from (E, D + latent)."""
         return obs_latent[:, self.gather]
 
+    def _states(self, env_ids: npt.NDArray[np.int64]) -> GroupedLSTMStates:
+        return GroupedLSTMStates(*(s[:, env_ids] for s in self.states))
+
     def act(
-        self, x: FloatArray, env_ids: npt.NDArray[np.int64], starts: npt.NDArray[np.bool_],
+        self,
+        x: FloatArray,
+        env_ids: npt.NDArray[np.int64],
+        starts: npt.NDArray[np.bool_],
         deterministic: bool,
-    ) -> tuple[th.Tensor, th.Tensor, th.Tensor]:
-        """(actions unclipped (k, G, A), values (k, G), log-prob (k, G)) for normalised x."""
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None]:
+        """Actions unclipped (k, G, A), values (k, G), log-prob (k, G) for normalised x, and
+        (recurrent levels) the input states of this step, which the buffer stores."""
         obs = th.from_numpy(x)
         policy: Any = self.learner.policy
         with th.no_grad():
-            if self.recurrent:
-                return policy.step(obs, env_ids, starts, deterministic)  # type: ignore[no-any-return]
-            return policy(obs, deterministic)  # type: ignore[no-any-return]
+            if not self.recurrent:
+                actions, values, logp = policy(obs, deterministic)
+                return actions, values, logp, None
+            ids = th.from_numpy(env_ids)
+            before = self._states(env_ids)
+            starts_t = th.from_numpy(starts.astype(np.float32))
+            actions, values, logp, after = policy(obs, before, starts_t, deterministic)
+            for store, new in zip(self.states, after, strict=True):
+                store[:, ids] = new
+            return actions, values, logp, before
 
-    def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64]) -> F64:
+    def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64],
+               starts: npt.NDArray[np.bool_] | None = None) -> F64:
         """V (k, G) of normalised inputs, without advancing recurrent state."""
         obs = th.from_numpy(x)
         policy: Any = self.learner.policy
         with th.no_grad():
             if self.recurrent:
-                v = policy.peek_values(obs, env_ids)
+                st = np.zeros(len(env_ids), dtype=np.float32) if starts is None else starts
+                v = policy.predict_values(obs, self._states(env_ids),
+                                          th.from_numpy(st.astype(np.float32)))
             else:
                 v = policy.predict_values(obs)
         return np.asarray(v.numpy(), dtype=np.float64)
 
 
-def build_levels(arch: Architecture, learners: dict[str, GroupedPPO], obs_dim_env: int,
-                 ) -> dict[str, LevelRuntime]:
+def build_levels(
+    arch: Architecture,
+    learners: dict[str, GroupedPPO],
+    obs_dim_env: int,
+) -> dict[str, LevelRuntime]:
     levels = {}
     for spec in arch.levels:
         rt = LevelRuntime(spec, learners[spec.level], obs_dim_env)

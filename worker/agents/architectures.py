@@ -90,7 +90,12 @@ class Architecture:
 
 ARCH_CODES: Final[tuple[str, ...]] = ("cen", "dec", "cc", "cd", "dd", "dc")
 ARCH_LABELS: Final[dict[str, str]] = {
-    "cen": "Cen", "dec": "Dec", "cc": "C_C", "cd": "C_D", "dd": "D_D", "dc": "D_C",
+    "cen": "Cen",
+    "dec": "Dec",
+    "cc": "C_C",
+    "cd": "C_D",
+    "dd": "D_D",
+    "dc": "D_C",
 }
 HIERARCHICAL: Final[frozenset[str]] = frozenset({"cc", "cd", "dd", "dc"})
 TASKS: Final[tuple[int, ...]] = (1, 2, 3)
@@ -110,39 +115,63 @@ def _leg_latent(leg: str) -> tuple[int, ...]:
 
 
 def _central_flat(task: int) -> LevelSpec:
-    return LevelSpec(R.FLAT, (ControllerSpec(
-        "central_policy", _global(task) + C.ALL_LEGS_OBS, (), _ALL, C.LEGS),))
+    return LevelSpec(
+        R.FLAT,
+        (ControllerSpec("central_policy", _global(task) + C.ALL_LEGS_OBS, (), _ALL, C.LEGS),),
+    )
 
 
 def _leg_flat(task: int) -> LevelSpec:
-    return LevelSpec(R.FLAT, tuple(
-        ControllerSpec(f"policy_{leg}", _global(task) + C.LEG_OBS[leg], (),
-                       C.LEG_ACTION_SLICE[leg], (leg,))
-        for leg in C.LEGS))
+    return LevelSpec(
+        R.FLAT,
+        tuple(
+            ControllerSpec(
+                f"policy_{leg}", _global(task) + C.LEG_OBS[leg], (), C.LEG_ACTION_SLICE[leg], (leg,)
+            )
+            for leg in C.LEGS
+        ),
+    )
 
 
 def _central_high(task: int) -> LevelSpec:
-    return LevelSpec(R.HIGH, (ControllerSpec(
-        "high_level_policy", _global(task), (), slice(0, C.LATENT_DIM), ()),))
+    return LevelSpec(
+        R.HIGH,
+        (ControllerSpec("high_level_policy", _global(task), (), slice(0, C.LATENT_DIM), ()),),
+    )
 
 
 def _leg_high(task: int) -> LevelSpec:
-    return LevelSpec(R.HIGH, tuple(
-        ControllerSpec(f"high_level_{leg}_policy", _global(task), (),
-                       C.LEG_LATENT_SLICE[leg], ())
-        for leg in C.LEGS))
+    return LevelSpec(
+        R.HIGH,
+        tuple(
+            ControllerSpec(
+                f"high_level_{leg}_policy", _global(task), (), C.LEG_LATENT_SLICE[leg], ()
+            )
+            for leg in C.LEGS
+        ),
+    )
 
 
 def _central_low() -> LevelSpec:
-    return LevelSpec(R.LOW, (ControllerSpec(
-        "low_level_policy", C.CENTRAL_LLC_OBS, _LATENT_ALL, _ALL, C.LEGS),))
+    return LevelSpec(
+        R.LOW, (ControllerSpec("low_level_policy", C.CENTRAL_LLC_OBS, _LATENT_ALL, _ALL, C.LEGS),)
+    )
 
 
 def _leg_low() -> LevelSpec:
-    return LevelSpec(R.LOW, tuple(
-        ControllerSpec(f"low_level_{leg}_policy", C.LEG_OBS[leg], _leg_latent(leg),
-                       C.LEG_ACTION_SLICE[leg], (leg,))
-        for leg in C.LEGS))
+    return LevelSpec(
+        R.LOW,
+        tuple(
+            ControllerSpec(
+                f"low_level_{leg}_policy",
+                C.LEG_OBS[leg],
+                _leg_latent(leg),
+                C.LEG_ACTION_SLICE[leg],
+                (leg,),
+            )
+            for leg in C.LEGS
+        ),
+    )
 
 
 def validate_arch(code: object) -> str:

@@ -242,6 +242,14 @@ def minibatch_indices(
 # --------------------------------------------------------------------------- networks
 
 
+def grouped_affine(x: th.Tensor, weight: th.Tensor, bias: th.Tensor) -> th.Tensor:
+    """x (G, B, in) @ weight (G, in, out) + bias (G, 1, out), one batched matmul."""
+    if weight.shape[0] == 1:  # a plain GEMM is about twice as fast as bmm on CPU
+        # squeeze rather than [0]: its backward is a view, not a zero-filled copy
+        return th.addmm(bias.squeeze(0), x.squeeze(0), weight.squeeze(0)).unsqueeze(0)
+    return th.baddbmm(bias, x, weight)
+
+
 class GroupedLinear(nn.Module):
     """G independent affine maps: weight (G, in, out), bias (G, 1, out); x (G, B, in)."""
 
@@ -252,9 +260,7 @@ class GroupedLinear(nn.Module):
 
     def forward(self, x: th.Tensor) -> th.Tensor:
         """(G, B, in) -> (G, B, out)."""
-        if self.weight.shape[0] == 1:  # a plain GEMM is about twice as fast as bmm on CPU
-            return th.addmm(self.bias[0], x[0], self.weight[0]).unsqueeze(0)
-        return th.baddbmm(self.bias, x, self.weight)
+        return grouped_affine(x, self.weight, self.bias)
 
     def reset_parameters(self, glorot: bool, gain: float) -> None:
         """Per group: xavier-uniform (glorot) or orthogonal weights with ``gain``; zero bias."""
@@ -315,7 +321,7 @@ class Minibatch(NamedTuple):
     sequences: SequenceInfo | None  # recurrent layout; None for the feed-forward policy
 
 
-def _head_gains(settings: PPOSettings) -> tuple[float, float]:
+def head_gains(settings: PPOSettings) -> tuple[float, float]:
     """(actor head gain, critic head gain) of the chosen initialisation."""
     return (0.1, 0.1) if settings.glorot_init else (0.01, 1.0)
 
@@ -384,7 +390,8 @@ class GroupedPolicyBase(BasePolicy):
     def _split_head(self, out: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
         """Actor head output (G, B, 2A or A) -> mean, log_std (G, B, A)."""
         if self.log_std is None:
-            return out[..., : self.act_dim], out[..., self.act_dim :]
+            mean, log_std = out.chunk(2, dim=-1)
+            return mean, log_std
         return out, self.log_std.expand_as(out)
 
     def group_state(self, group: int) -> dict[str, th.Tensor]:
@@ -412,7 +419,7 @@ class GroupedActorCriticPolicy(GroupedPolicyBase):
 
     def reset_parameters(self) -> None:
         """Initialise as ``settings.glorot_init`` says (spec 8.2); free log-std 0."""
-        actor_gain, critic_gain = _head_gains(self.settings)
+        actor_gain, critic_gain = head_gains(self.settings)
         self.actor.reset_parameters(self.settings.glorot_init, actor_gain)
         self.critic.reset_parameters(self.settings.glorot_init, critic_gain)
         self._reset_log_std()
@@ -518,12 +525,28 @@ class GroupedRolloutBuffer(BaseBuffer):
         """Whether each env's last opened transition still waits for its outcome."""
         self._batch: GroupedRolloutSamples | None = None
 
-    def reset(self) -> None:
-        """Forget all transitions (the arrays are reused)."""
+    def reset(self, carry_pending: bool = True) -> None:
+        """Forget the closed transitions (the arrays are reused).
+
+        By default each env's pending transition moves to slot 0: a decision
+        taken before the rollout cut is closed by ``set_outcome`` in the next
+        rollout. ``carry_pending=False`` empties the buffer completely.
+        """
         super().reset()
-        self.opened[:] = 0
-        self.pending[:] = False
+        if carry_pending:
+            envs = np.flatnonzero(self.pending)
+            t = self.opened[envs] - 1
+            for array in self._opened_arrays():
+                array[0, envs] = array[t, envs]
+            self.opened[:] = self.pending
+        else:
+            self.opened[:] = 0
+            self.pending[:] = False
         self._batch = None
+
+    def _opened_arrays(self) -> list[npt.NDArray[Any]]:
+        """The per-transition arrays that ``add`` fills (what a pending transition holds)."""
+        return [self.observations, self.actions, self.values, self.log_probs, self.episode_starts]
 
     def closed_counts(self) -> IntArray:
         """Closed (complete) transitions per env, shape (n_envs,)."""
@@ -726,9 +749,11 @@ def ppo_terms(
     log_std_sum = log_std.sum(-1)  # (G, B)
     inv_var = th.exp(-2.0 * log_std).unsqueeze(-2)  # (G, B, 1, A)
     # Squared Mahalanobis terms of the action (log-prob) and old mean + variance (KL).
-    maha = (((x.targets - mean.unsqueeze(-2)).square() + x.offsets) * inv_var).sum(-1)
-    log_ratio = -0.5 * maha[..., 0] - log_std_sum - x.old_log_prob  # (G, B)
-    kl = 0.5 * maha[..., 1] + log_std_sum + x.kl_offset
+    maha_action, maha_old = (
+        (((x.targets - mean.unsqueeze(-2)).square() + x.offsets) * inv_var).sum(-1).unbind(-1)
+    )
+    log_ratio = -0.5 * maha_action - log_std_sum - x.old_log_prob  # (G, B)
+    kl = 0.5 * maha_old + log_std_sum + x.kl_offset
     ratio = th.exp(log_ratio)
     surrogate = th.minimum(
         ratio * x.advantages, ratio.clamp(1 - clip_range, 1 + clip_range) * x.advantages
@@ -759,7 +784,7 @@ class PackedSamples:
 
     def take(self, idx: th.Tensor) -> LossInputs:
         """The transitions ``idx`` (a 1-D long tensor), as views of one gathered tensor."""
-        rows = self.data.index_select(1, idx)
+        rows = self.data.index_select(1, idx.to(self.data.device))
         g, b = rows.shape[:2]
         parts = th.split(rows, self._widths, dim=-1)
         return LossInputs(
@@ -770,10 +795,12 @@ class PackedSamples:
 class GroupedPPO(PPO):
     """SB3 PPO for one level of G independent controllers, fed by an external collector.
 
-    There is no env: spaces are Box(G, obs_dim) and Box(G, act_dim). The
-    collector fills :attr:`rollout_buffer` (normalising observations with
-    :attr:`obs_rms`), calls ``rollout_buffer.compute_returns_and_advantage``
-    and then :meth:`train`; ``collect_rollouts`` / ``learn`` are not used.
+    There is no env: spaces are Box(G, obs_dim) and Box(G, act_dim);
+    ``collect_rollouts`` / ``learn`` are not used. An external collector, per
+    iteration: normalises inputs with :attr:`obs_rms` (``update`` then
+    ``normalize``), acts with :attr:`policy` and fills :attr:`rollout_buffer`
+    (``add`` / ``set_outcome``), calls ``compute_returns_and_advantage``, then
+    :meth:`train`, then ``rollout_buffer.reset()`` (pending decisions carry over).
 
     :attr:`trainable` is a per-group mask: a frozen group's parameters, Adam
     moments and KL coefficient are left bit-identical by :meth:`train`. Adam's
@@ -875,20 +902,21 @@ class GroupedPPO(PPO):
         """The whole batch, group-major, with the old distribution and processed advantages."""
         obs = batch.observations.transpose(0, 1).contiguous()  # (G, N, obs_dim)
         everything = self.rollout_buffer.full_plan()
-        old_mean = th.zeros(*obs.shape[:2], self.action_space.shape[1])
+        old_mean = th.zeros(*obs.shape[:2], self.action_space.shape[1], device=obs.device)
         old_log_std = th.zeros_like(old_mean)
         with th.no_grad():
             # The data was collected with the current parameters, so this pass
             # reproduces the sampling distribution (RLlib stores it instead).
             mean, log_std, _ = self.policy.evaluate_group_major(
-                obs.index_select(1, everything.indices), everything.sequences
+                obs.index_select(1, everything.indices.to(obs.device)), everything.sequences
             )
         if everything.sequences is None:  # (views of a free log-std still require grad)
             old_mean, old_log_std = mean.detach(), log_std.detach()
         else:  # scatter the real (unpadded) steps back to transition order
             real = everything.sequences.mask.bool()
-            old_mean[:, everything.indices[real]] = mean[:, real]
-            old_log_std[:, everything.indices[real]] = log_std[:, real]
+            rows = everything.indices.to(obs.device)[real]
+            old_mean[:, rows] = mean[:, real].detach()
+            old_log_std[:, rows] = log_std[:, real].detach()
         adv = batch.advantages  # (N, G)
         if self.settings.normalize_advantage:
             adv = standardize_per_group(adv)
@@ -920,7 +948,7 @@ class GroupedPPO(PPO):
 
     def _group_snapshot(self, groups: IntArray) -> list[tuple[th.Tensor, dict[str, th.Tensor]]]:
         """Copies of the given groups' slices of every parameter and its Adam moments."""
-        idx = th.as_tensor(groups, dtype=th.long)
+        idx = th.as_tensor(groups, dtype=th.long, device=self.device)
         snapshot = []
         for p in self.policy.parameters():
             state = self.policy.optimizer.state.get(p, {})
@@ -931,7 +959,7 @@ class GroupedPPO(PPO):
     def _restore_groups(
         self, groups: IntArray, snapshot: list[tuple[th.Tensor, dict[str, th.Tensor]]]
     ) -> None:
-        idx = th.as_tensor(groups, dtype=th.long)
+        idx = th.as_tensor(groups, dtype=th.long, device=self.device)
         with th.no_grad():
             for p, (values, moments) in zip(self.policy.parameters(), snapshot, strict=True):
                 p[idx] = values
@@ -953,6 +981,8 @@ class GroupedPPO(PPO):
         self.policy.set_training_mode(True)
         self._update_learning_rate(self.policy.optimizer)
         clip_range = float(self.clip_range(self._current_progress_remaining))  # type: ignore[operator]
+        if self.rollout_buffer.size() == 0:
+            raise ValueError("train() on an empty buffer: no closed transitions")
         batch = self.rollout_buffer.training_batch()
         data = self._training_data(batch)
         kl_used = self.kl_coeff.copy()
@@ -996,10 +1026,11 @@ class GroupedPPO(PPO):
         """Reduce minibatch statistics, adapt the KL coefficients, log and return."""
         g = self.n_groups
         if per_epoch:
-            stats = th.stack([th.stack(e) for e in per_epoch]).double()  # (epochs, mb, 6, G)
-            means = stats.mean(dim=(0, 1)).cpu().numpy()
+            every = th.stack([mb for epoch in per_epoch for mb in epoch]).double()  # (n, 6, G)
+            means = every.mean(0).cpu().numpy()
             out = {name: means[i] for i, name in enumerate(STAT_NAMES)}
-            out["kl"] = stats[-1, :, STAT_NAMES.index("kl")].mean(0).cpu().numpy()
+            last = th.stack(per_epoch[-1]).double()  # (n_last, 6, G)
+            out["kl"] = last[:, STAT_NAMES.index("kl")].mean(0).cpu().numpy()
             out["entropy"] = out["entropy"] + 0.5 * (1.0 + LOG_2PI) * self.action_space.shape[1]
         else:  # every group frozen: nothing trained
             out = {name: np.full(g, np.nan) for name in STAT_NAMES}

@@ -10,7 +10,9 @@ import torch as th
 from torch.distributions import Normal, kl_divergence
 
 from worker.agents.grouped import (
+    GroupedActorCriticPolicy,
     GroupedPPO,
+    GroupedRolloutBuffer,
     GroupedRunningMeanStd,
     PPOSettings,
     adapt_kl_coeff,
@@ -21,6 +23,12 @@ from worker.agents.grouped import (
     loss_inputs,
     ppo_terms,
 )
+from worker.agents.recurrent import (
+    GroupedLSTM,
+    GroupedLSTMStates,
+    GroupedRecurrentActorCriticPolicy,
+    GroupedRecurrentRolloutBuffer,
+)
 
 OBS, ACT = 5, 2
 SMALL = PPOSettings(lr=1e-2, n_epochs=3, minibatch_size=16, hidden=(16, 16))
@@ -28,6 +36,38 @@ SMALL = PPOSettings(lr=1e-2, n_epochs=3, minibatch_size=16, hidden=(16, 16))
 
 def _learner(g: int, settings: PPOSettings = SMALL, n_envs: int = 2, cap: int = 40) -> GroupedPPO:
     return GroupedPPO(g, OBS, ACT, n_envs, cap, settings, seed=0)
+
+
+def _ff(learner: GroupedPPO) -> GroupedActorCriticPolicy:
+    assert isinstance(learner.policy, GroupedActorCriticPolicy)
+    return learner.policy
+
+
+def _rec(learner: GroupedPPO) -> GroupedRecurrentActorCriticPolicy:
+    assert isinstance(learner.policy, GroupedRecurrentActorCriticPolicy)
+    return learner.policy
+
+
+def _add(buf: GroupedRolloutBuffer, states: GroupedLSTMStates | None, *args: np.ndarray) -> None:
+    """Add to either buffer kind (the recurrent one also takes the input LSTM states)."""
+    env_ids, obs, act, val, logp, start = args
+    if states is None:
+        buf.add(env_ids, obs, act, val, logp, start)
+    else:
+        assert isinstance(buf, GroupedRecurrentRolloutBuffer)
+        buf.add(env_ids, obs, act, val, logp, start, lstm_states=states)
+
+
+def _act(
+    learner: GroupedPPO, obs: np.ndarray, states: GroupedLSTMStates | None, start: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, GroupedLSTMStates | None]:
+    policy = learner.policy
+    with th.no_grad():
+        if states is None:
+            act, val, logp = policy(th.as_tensor(obs))
+            return act.numpy(), val.numpy(), logp.numpy(), None
+        act, val, logp, states = policy(th.as_tensor(obs), states, th.as_tensor(start))
+    return act.numpy(), val.numpy(), logp.numpy(), states
 
 
 def _rollout(
@@ -40,29 +80,31 @@ def _rollout(
     e, g = buf.n_envs, learner.n_groups
     scale = np.ones(g) if reward_scale is None else reward_scale
     envs = np.arange(e)
-    rec: dict[str, list[np.ndarray]] = {k: [] for k in ("obs", "act", "val", "logp", "rew")}
+    keys = ("obs", "act", "val", "logp", "rew", "done", "start", "states")
+    rec: dict[str, list[np.ndarray]] = {k: [] for k in keys}
+    recurrent = learner.settings.recurrent
+    states = _rec(learner).initial_state(e) if recurrent else None
     start = np.ones(e, dtype=bool)
-    done_rec, start_rec = [], []
     for _ in range(steps):
         obs = (rng.normal(size=(e, g, OBS)) * (1 + np.arange(g))[:, None]).astype(np.float32)
-        with th.no_grad():
-            act, val, logp = learner.policy(th.as_tensor(obs))
+        act, val, logp, next_states = _act(learner, obs, states, start)
         rew = rng.normal(size=(e, g)) * scale
         done = rng.random(e) < 0.15
-        buf.add(envs, obs, act.numpy(), val.numpy(), logp.numpy(), start)
+        _add(buf, states, envs, obs, act, val, logp, start)
+        if states is not None:
+            rec["states"].append(th.stack(states).numpy())  # (4, G, E, H)
         buf.set_outcome(envs, rew, done)
-        for k, v in zip(rec, (obs, act.numpy(), val.numpy(), logp.numpy(), rew), strict=True):
+        for k, v in (("obs", obs), ("act", act), ("val", val), ("logp", logp), ("rew", rew)):
             rec[k].append(v)
-        done_rec.append(done)
-        start_rec.append(start)
-        start = done
+        rec["done"].append(done)
+        rec["start"].append(start)
+        states, start = next_states, done
     # A pending transition at the end: discarded by GAE, its value is the bootstrap.
     last_obs = rng.normal(size=(e, g, OBS)).astype(np.float32)
-    with th.no_grad():
-        act, val, logp = learner.policy(th.as_tensor(last_obs))
-    buf.add(envs, last_obs, act.numpy(), val.numpy(), logp.numpy(), start)
-    out = {k: np.stack(v) for k, v in rec.items()}
-    out.update(done=np.stack(done_rec), start=np.stack(start_rec), last_val=val.numpy())
+    act, val, logp, _ = _act(learner, last_obs, states, start)
+    _add(buf, states, envs, last_obs, act, val, logp, start)
+    out = {k: np.stack(v) for k, v in rec.items() if v}
+    out["last_val"] = val
     return out
 
 
@@ -72,7 +114,7 @@ def _feed(learner: GroupedPPO, data: dict[str, np.ndarray], group: int) -> None:
     envs = np.arange(buf.n_envs)
     sl = slice(group, group + 1)
     for t in range(data["obs"].shape[0]):
-        buf.add(
+        args = (
             envs,
             data["obs"][t][:, sl],
             data["act"][t][:, sl],
@@ -80,6 +122,10 @@ def _feed(learner: GroupedPPO, data: dict[str, np.ndarray], group: int) -> None:
             data["logp"][t][:, sl],
             data["start"][t],
         )
+        states = None
+        if "states" in data:
+            states = GroupedLSTMStates(*th.as_tensor(data["states"][t][:, sl]))
+        _add(buf, states, *args)
         buf.set_outcome(envs, data["rew"][t][:, sl], data["done"][t])
     buf.compute_returns_and_advantage(data["last_val"][:, sl], np.zeros(buf.n_envs, dtype=bool))
 
@@ -94,6 +140,7 @@ VARIANTS = {
         ent_coef=0.01,
         glorot_init=False,
     ),
+    "recurrent": dataclasses.replace(SMALL, recurrent=True, lstm_size=8, seq_len=4),
 }
 
 
@@ -139,6 +186,8 @@ def test_grouped_equals_separate_learners(name: str) -> None:
         "grad_norm",
     }
     np.testing.assert_array_equal(stats["kl_coeff"], settings.kl_coeff)
+    if name == "free_std_no_vf_clip_raw_adv":  # reward scales differ: so does the KL adaptation
+        assert len(set(grouped.kl_coeff.tolist())) > 1
 
 
 def test_gae_two_time_scales() -> None:
@@ -152,11 +201,11 @@ def test_gae_two_time_scales() -> None:
     hl_values, hl_rewards = [1.0, 2.0, 3.0], [0.5, 1.0, 2.0]
     for t in range(12):
         if t % 5 == 0:  # high-level decision
-            high.add(env, obs, act, [[hl_values[t // 5]]], one, np.array([t == 0]))
+            high.add(env, obs, act, np.array([[hl_values[t // 5]]]), one, np.array([t == 0]))
         low.add(env, obs, act, one, one, np.array([t == 0]))  # V = 1, reward 1
         low.set_outcome(env, one, np.array([t == 11]))
         if t in (4, 9, 11):  # window end, or episode end after step 11
-            high.set_outcome(env, [[hl_rewards[t // 5]]], np.array([t == 11]))
+            high.set_outcome(env, np.array([[hl_rewards[t // 5]]]), np.array([t == 11]))
     # Next episode starts: both levels open a transition that stays pending (discarded).
     high.add(env, obs, act, one, one, np.array([True]))
     low.add(env, obs, act, one, one, np.array([True]))
@@ -244,6 +293,17 @@ def test_asynchronous_envs_pending_and_bootstrap() -> None:
     assert batch.observations.shape == (7, 2, OBS)
     np.testing.assert_allclose(batch.returns.numpy(), batch.advantages.numpy())
 
+    # Next rollout: env 0's pending decision is carried over and closes there.
+    buf.reset()
+    assert buf.size() == 0
+    np.testing.assert_array_equal(buf.opened, [1, 0])
+    assert buf.observations[0, 0, 0, 0] == 99.0
+    close(0, 5.0, False)
+    add(1, 20.0, False)
+    assert buf.size() == 1 and buf.rewards[0, 0, 1] == 10.0
+    buf.reset(carry_pending=False)
+    assert buf.size() == 0 and not buf.pending.any()
+
 
 def test_frozen_group_is_bit_identical() -> None:
     learner = _learner(3)
@@ -303,7 +363,7 @@ def test_normaliser_matches_numpy_and_freezes() -> None:
 
 
 def test_initialisation() -> None:
-    policy = _learner(2, PPOSettings()).policy
+    policy = _ff(_learner(2, PPOSettings()))
     sd = policy.state_dict()
     for net in ("actor", "critic"):
         for key in (f"{net}.body.0.weight", f"{net}.body.1.weight", f"{net}.head.weight"):
@@ -364,13 +424,15 @@ def test_gaussian_math_and_fused_terms_match_references() -> None:
         th.randn(shape, generator=gen) * 0.5 for _ in range(5)
     )
     new, old = Normal(mean, log_std.exp()), Normal(old_mean, old_log_std.exp())
-    th.testing.assert_close(gaussian_log_prob(act, mean, log_std), new.log_prob(act).sum(-1))
-    th.testing.assert_close(gaussian_entropy(log_std), new.entropy().sum(-1))
+    new_log_prob = new.log_prob(act)  # type: ignore[no-untyped-call]
+    new_entropy = new.entropy()  # type: ignore[no-untyped-call]
+    th.testing.assert_close(gaussian_log_prob(act, mean, log_std), new_log_prob.sum(-1))
+    th.testing.assert_close(gaussian_entropy(log_std), new_entropy.sum(-1))
     th.testing.assert_close(
         gaussian_kl(old_mean, old_log_std, mean, log_std), kl_divergence(old, new).sum(-1)
     )
 
-    old_logp = old.log_prob(act).sum(-1)
+    old_logp = old.log_prob(act).sum(-1)  # type: ignore[no-untyped-call]
     old_v, ret, adv, values = (th.randn(3, 7, generator=gen) * 5 for _ in range(4))
     x = loss_inputs(
         th.zeros(3, 7, OBS), act, old_mean, old_log_std, old_logp, old_v, ret, adv, vf_clip=2.0
@@ -396,8 +458,7 @@ def test_gaussian_math_and_fused_terms_match_references() -> None:
 
 
 def test_policy_api_shapes_and_predict_clips() -> None:
-    learner = _learner(4)
-    policy = learner.policy
+    policy = _ff(_learner(4))
     obs = th.randn(6, 4, OBS)
     actions, values, log_prob = policy(obs)
     assert actions.shape == (6, 4, ACT) and values.shape == (6, 4) and log_prob.shape == (6, 4)
@@ -428,3 +489,113 @@ def test_state_dict_round_trip() -> None:
     np.testing.assert_array_equal(b.kl_coeff, a.kl_coeff)
     np.testing.assert_array_equal(b.obs_rms.mean, a.obs_rms.mean)
     assert b.minibatch_rng.integers(1 << 30) == a.minibatch_rng.integers(1 << 30)
+
+
+# --------------------------------------------------------------------------- recurrent
+
+RECURRENT = VARIANTS["recurrent"]
+
+
+def test_grouped_lstm_matches_torch_lstm() -> None:
+    lstm = GroupedLSTM(2, 3, 4)
+    lstm.reset_parameters()
+    with th.no_grad():
+        lstm.bias.normal_()
+    x = th.randn(2, 6, 5, 3)  # (G, L, S, in)
+    h0, c0 = th.randn(2, 5, 4), th.randn(2, 5, 4)
+    out, (h, c) = lstm(x, (h0, c0), th.zeros(6, 5))
+    for g in range(2):
+        ref = th.nn.LSTM(3, 4)
+        weights = {
+            "weight_ih_l0": lstm.weight_ih[g].T,
+            "weight_hh_l0": lstm.weight_hh[g].T,
+            "bias_ih_l0": lstm.bias[g, 0],
+            "bias_hh_l0": th.zeros(16),
+        }
+        ref.load_state_dict({k: v.detach() for k, v in weights.items()})
+        with th.no_grad():
+            expected, (he, ce) = ref(x[g], (h0[g : g + 1], c0[g : g + 1]))
+        th.testing.assert_close(out[g], expected)
+        th.testing.assert_close(h[g], he[0])
+        th.testing.assert_close(c[g], ce[0])
+    # Keras init: forget-gate bias 1, orthogonal recurrent kernel.
+    lstm.reset_parameters()
+    assert th.equal(lstm.bias[0, 0, 4:8], th.ones(4)) and th.count_nonzero(lstm.bias) == 2 * 4
+    w = lstm.weight_hh[0]  # (H, 4H), orthonormal rows
+    th.testing.assert_close(w @ w.T, th.eye(4))
+
+
+def test_recurrent_reset_at_episode_start() -> None:
+    policy = _rec(_learner(2, RECURRENT))
+    obs = th.randn(3, 2, OBS)
+    random_states = GroupedLSTMStates(*(th.randn(2, 3, 8) for _ in range(4)))
+    zero = policy.initial_state(3)
+    starts = th.tensor([1.0, 0.0, 1.0])
+    a, v, lp, _ = policy(obs, random_states, starts, deterministic=True)
+    a0, v0, lp0, _ = policy(obs, zero, starts, deterministic=True)
+    th.testing.assert_close(a[[0, 2]], a0[[0, 2]])
+    th.testing.assert_close(v[[0, 2]], v0[[0, 2]])
+    assert not th.allclose(a[1], a0[1])  # env 1 kept its (random) state
+    actions, state = policy.predict(obs.numpy() * 100.0, None, np.ones(3))
+    assert actions.shape == (3, 2, ACT) and np.abs(actions).max() <= 1.0
+    assert len(state) == 4 and state[0].shape == (2, 3, 8)
+
+
+def test_sequence_table_cuts_at_length_and_episode_starts() -> None:
+    learner = GroupedPPO(1, OBS, ACT, 2, 20, dataclasses.replace(RECURRENT, seq_len=3), seed=0)
+    buf = learner.rollout_buffer
+    assert isinstance(buf, GroupedRecurrentRolloutBuffer)
+    states = _rec(learner).initial_state(1)
+    zero = np.zeros((1, 1))
+    # env 0: 8 transitions, episode starts at 0 and 5; env 1: 4 transitions, no start.
+    for env, n, starts in ((0, 8, {0, 5}), (1, 4, set())):
+        for t in range(n):
+            marker = np.full((1, 1, OBS), 10.0 * env + t)
+            e = np.array([env])
+            buf.add(e, marker, np.zeros((1, 1, ACT)), zero, zero, np.array([t in starts]), states)
+            buf.set_outcome(e, zero, np.array([t + 1 in starts]))
+    table = buf.sequence_table()
+    # flat (env-major) index: env 0 -> 0..7, env 1 -> 8..11
+    np.testing.assert_array_equal(table.first, [0, 3, 5, 8, 11])
+    np.testing.assert_array_equal(table.lengths, [3, 2, 3, 3, 1])
+    mb = buf.full_plan()
+    assert mb.sequences is not None
+    steps, n_seq = mb.sequences.episode_starts.shape
+    assert (steps, n_seq) == (3, 5)
+    mask = mb.sequences.mask.view(steps, n_seq)
+    np.testing.assert_array_equal(mask.sum(0).numpy(), [3, 2, 3, 3, 1])
+    obs = buf.training_batch().observations[:, 0, 0]
+    marks = obs[mb.indices].view(steps, n_seq)
+    np.testing.assert_array_equal(marks[:, 0].numpy(), [0, 1, 2])
+    np.testing.assert_array_equal(marks[:, 2].numpy(), [5, 6, 7])
+    np.testing.assert_array_equal(mb.sequences.episode_starts[0].numpy(), [1, 0, 1, 0, 0])
+
+    generator = np.random.default_rng(0)
+    seen: list[float] = []
+    sizes = []
+    for batch in buf.minibatch_plan(4, generator):
+        assert batch.sequences is not None
+        real = batch.sequences.mask.bool()
+        sizes.append(int(real.sum()))
+        seen.extend(obs[batch.indices[real]].tolist())
+    assert min(sizes[:-1]) >= 4  # a minibatch closes once it has >= 4 steps (the last may not)
+    assert sorted(seen) == sorted(obs.tolist())  # every transition exactly once
+
+
+def test_recurrent_training_replays_rollout_distribution() -> None:
+    """Stored states at sequence starts + recomputation inside sequences = rollout outputs."""
+    learner = _learner(2, RECURRENT)
+    _rollout(learner, steps=25)
+    buf = learner.rollout_buffer
+    batch = buf.training_batch()
+    plan = buf.full_plan()
+    assert plan.sequences is not None
+    obs = batch.observations.transpose(0, 1).index_select(1, plan.indices)
+    with th.no_grad():
+        mean, log_std, values = learner.policy.evaluate_group_major(obs, plan.sequences)
+    real = plan.sequences.mask.bool()
+    rows = plan.indices[real]
+    actions = batch.actions.transpose(0, 1)[:, rows]
+    log_prob = gaussian_log_prob(actions, mean[:, real], log_std[:, real])
+    th.testing.assert_close(log_prob, batch.old_log_prob.T[:, rows], atol=1e-5, rtol=0)
+    th.testing.assert_close(values[:, real], batch.old_values.T[:, rows], atol=1e-5, rtol=0)

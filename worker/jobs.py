@@ -1,0 +1,687 @@
+"""The worker: takes jobs from the experiment service over HTTP and runs them.
+
+Only HTTP (httpx) connects a worker to the service, so the same worker runs beside the
+service or on another machine. Nothing here imports the web stack.
+
+What makes it lose nothing:
+
+* Metrics are queued in memory and sent by a background thread; while the service is
+  unreachable the engine keeps training and the queue grows, and is delivered when the
+  service is back. Appends are idempotent on the server (run, key, step).
+* A checkpoint is uploaded only after every metric up to its step was acknowledged, and
+  a new attempt always resumes from the server's checkpoint. So whatever attempt runs
+  next, the points before its starting step are stored, and the points after it are
+  produced again.
+* A heartbeat thread keeps the lease; its reply carries the cancel flag. A worker that
+  lost its lease (the service requeued the job) stops without writing anything more.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import threading
+import time
+from collections import deque
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import FrameType
+from typing import Any, Final
+
+import httpx
+
+log = logging.getLogger("hddrl.worker")
+
+CHECKPOINT: Final = "checkpoints/latest.pt"
+RUN_FILES: Final = ("config.json", "run.json", CHECKPOINT)
+"""What another machine needs of a run directory to resume, transfer or evaluate it."""
+MAX_POINTS_PER_BATCH: Final = 20_000
+MAX_RECORDS_PER_BATCH: Final = 5_000
+RETRY_STATUS: Final = frozenset({429, 500, 502, 503, 504})
+
+
+class WorkerError(Exception):
+    """The worker cannot go on with this job."""
+
+
+class LeaseLostError(WorkerError):
+    """The service gave this job to another attempt (or ended it)."""
+
+
+class StoppedError(WorkerError):
+    """The worker is shutting down."""
+
+
+@dataclass(frozen=True)
+class WorkerOptions:
+    """Everything the worker needs, read once from the command line and the environment.
+
+    Attributes:
+        server: base URL of the service, e.g. http://127.0.0.1:8000.
+        token: bearer token (from the token file).
+        name: worker name the service records with each job.
+        work_dir: local run directories (``HDDRL_WORK_DIR``).
+        checkpoint_interval_s: least time between checkpoint uploads during training
+            (``HDDRL_CHECKPOINT_INTERVAL_S``); the final one is always sent.
+        poll_s: wait between claims when the queue is empty (``HDDRL_POLL_S``).
+        retry_max_s: longest wait between retries while the service is unreachable.
+        timeout_s: HTTP timeout of one request.
+        drain_on_stop_s: how long a stopping worker keeps trying to deliver its reports.
+        parent_pid: stop when this process is no longer the parent (``hddrl up`` died).
+    """
+
+    server: str
+    token: str
+    name: str
+    work_dir: Path
+    checkpoint_interval_s: float = 15.0
+    poll_s: float = 2.0
+    retry_max_s: float = 10.0
+    timeout_s: float = 30.0
+    drain_on_stop_s: float = 8.0
+    parent_pid: int | None = None
+
+    @classmethod
+    def from_env(cls, server: str, token_file: str, name: str | None) -> WorkerOptions:
+        path = Path(token_file)
+        try:
+            token = path.read_text(encoding="utf-8").strip()
+        except OSError as exc:
+            raise WorkerError(f"cannot read token file {path}: {exc}") from None
+        if not token:
+            raise WorkerError(f"token file {path} is empty")
+        env = os.environ
+        parent = env.get("HDDRL_WORKER_PARENT_PID")
+        return cls(
+            server=server.rstrip("/"), token=token, name=name or default_name(),
+            work_dir=Path(env.get("HDDRL_WORK_DIR") or path.resolve().parent / "work"),
+            checkpoint_interval_s=_env_float("HDDRL_CHECKPOINT_INTERVAL_S", 15.0),
+            poll_s=_env_float("HDDRL_POLL_S", 2.0),
+            retry_max_s=_env_float("HDDRL_RETRY_MAX_S", 10.0),
+            parent_pid=int(parent) if parent and parent.isdigit() else None,
+        )
+
+
+def _env_float(name: str, default: float) -> float:
+    raw = os.environ.get(name)
+    if raw is None or raw == "":
+        return default
+    try:
+        value = float(raw)
+    except ValueError:
+        raise WorkerError(f"{name} must be a number, got {raw!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise WorkerError(f"{name} must be a non-negative number, got {raw!r}")
+    return value
+
+
+def default_name() -> str:
+    raw = f"{socket.gethostname()}-{os.getpid()}"
+    return re.sub(r"[^A-Za-z0-9_.:@-]", "-", raw)[:200]
+
+
+# ---------------------------------------------------------------------------- HTTP
+
+
+class Api:
+    """The service, seen from a worker; retries while it is unreachable."""
+
+    def __init__(self, opts: WorkerOptions, gone: Callable[[], bool]) -> None:
+        self.opts = opts
+        self.gone = gone
+        self.client = httpx.Client(
+            base_url=opts.server, timeout=opts.timeout_s,
+            headers={"Authorization": f"Bearer {opts.token}"},
+        )
+
+    def close(self) -> None:
+        self.client.close()
+
+    def request(self, method: str, path: str, *, retry: bool = True,
+                deadline: float | None = None, **kwargs: Any) -> httpx.Response:
+        """Send until the service answers (not 5xx); 409 raises LeaseLostError.
+
+        ``retry=False`` makes one attempt and raises ``httpx.TransportError`` if it fails.
+        """
+        delay = 0.5
+        while True:
+            try:
+                resp = self.client.request(method, path, **kwargs)
+            except httpx.TransportError:
+                if not retry:
+                    raise
+                resp = None
+            if resp is not None and resp.status_code not in RETRY_STATUS:
+                if resp.status_code == 409:
+                    raise LeaseLostError(_detail(resp))
+                if resp.status_code >= 400:
+                    raise WorkerError(f"{method} {path}: {resp.status_code} {_detail(resp)}")
+                return resp
+            if resp is not None and not retry:
+                raise httpx.TransportError(f"{method} {path}: {resp.status_code}")
+            if self.gone() or (deadline is not None and time.monotonic() > deadline):
+                raise StoppedError(f"gave up on {method} {path}: service unreachable")
+            time.sleep(delay)
+            delay = min(delay * 2, self.opts.retry_max_s)
+
+    def download(self, artifact: Mapping[str, Any], dest: Path) -> None:
+        """Fetch an artifact to ``dest`` atomically, checking its sha256."""
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        tmp = dest.with_name(dest.name + ".download")
+        delay = 0.5
+        while True:
+            try:
+                h = hashlib.sha256()
+                with self.client.stream("GET", f"/api/artifacts/{artifact['id']}") as resp:
+                    if resp.status_code >= 400 and resp.status_code not in RETRY_STATUS:
+                        raise WorkerError(f"artifact {artifact['id']}: {resp.status_code}")
+                    if resp.status_code < 400:
+                        with tmp.open("wb") as fh:
+                            for chunk in resp.iter_bytes():
+                                h.update(chunk)
+                                fh.write(chunk)
+                        if h.hexdigest() != artifact["sha256"]:
+                            raise WorkerError(f"artifact {artifact['id']}: checksum mismatch")
+                        os.replace(tmp, dest)
+                        return
+            except httpx.TransportError:
+                pass
+            if self.gone():
+                raise StoppedError(f"gave up downloading artifact {artifact['id']}")
+            time.sleep(delay)
+            delay = min(delay * 2, self.opts.retry_max_s)
+
+
+def _detail(resp: httpx.Response) -> str:
+    try:
+        return str(resp.json().get("detail", resp.text))
+    except (ValueError, AttributeError):
+        return resp.text[:500]
+
+
+def metric_name(key: str) -> str:
+    """A metric key as the service accepts it (letters, digits and _ . / : < > [ ] -)."""
+    return re.sub(r"[^A-Za-z0-9_./:<>\[\]-]", "_", str(key))[:200] or "_"
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def finite(value: Any) -> Any:
+    """JSON-safe copy: numpy scalars to Python, non-finite floats to null."""
+    if isinstance(value, Mapping):
+        return {str(k): finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [finite(v) for v in value]
+    if hasattr(value, "item") and callable(value.item):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+# ---------------------------------------------------------------------------- one job
+
+
+@dataclass
+class Job:
+    """A claimed job and the flags that end it."""
+
+    data: dict[str, Any]
+    stopping: Callable[[], bool]
+    """True once the worker shuts down."""
+    cancelled: threading.Event = field(default_factory=threading.Event)
+    lost: threading.Event = field(default_factory=threading.Event)
+    steps: int = 0
+
+    @property
+    def id(self) -> int:
+        return int(self.data["job_id"])
+
+    @property
+    def lease(self) -> str:
+        return str(self.data["lease"])
+
+    @property
+    def run_id(self) -> int:
+        return int(self.data["run"]["id"])
+
+    def should_stop(self) -> bool:
+        return self.stopping() or self.cancelled.is_set() or self.lost.is_set()
+
+
+class Heartbeat(threading.Thread):
+    def __init__(self, opts: WorkerOptions, job: Job) -> None:
+        super().__init__(name=f"heartbeat-{job.id}", daemon=True)
+        self.job = job
+        self.api = Api(opts, gone=lambda: True)
+        self.interval = float(job.data.get("heartbeat_interval_s", 5.0))
+        self.done = threading.Event()
+
+    def run(self) -> None:
+        try:
+            while not self.done.wait(self.interval):
+                self.beat()
+        finally:
+            self.api.close()
+
+    def beat(self) -> None:
+        try:
+            resp = self.api.request(
+                "POST", f"/api/worker/jobs/{self.job.id}/heartbeat", retry=False,
+                json={"lease": self.job.lease, "steps": self.job.steps},
+            )
+        except LeaseLostError as exc:
+            log.warning("job %d: %s", self.job.id, exc)
+            self.job.lost.set()
+        except (httpx.TransportError, WorkerError) as exc:
+            log.info("job %d: heartbeat not delivered (%s); training goes on", self.job.id, exc)
+        else:
+            if resp.json().get("cancel"):
+                self.job.cancelled.set()
+
+
+@dataclass(frozen=True)
+class _Snapshot:
+    path: Path
+    step: int
+
+
+class ServiceSink:
+    """The engine's MetricsSink: queues metrics and checkpoints for a sender thread.
+
+    ``log`` never blocks on the network. The engine saves its checkpoint before it logs
+    an iteration, so at ``log(step)`` the checkpoint on disk is the one of ``step``; a
+    hard link freezes it for upload once the metrics up to ``step`` are acknowledged.
+    """
+
+    def __init__(self, opts: WorkerOptions, job: Job, out_dir: Path) -> None:
+        self.opts = opts
+        self.job = job
+        self.out_dir = out_dir
+        self.snap_dir = out_dir / ".upload"
+        shutil.rmtree(self.snap_dir, ignore_errors=True)
+        self.snap_dir.mkdir(parents=True)
+        self.queue: deque[dict[str, Any]] = deque()
+        self.delivered_step = -1
+        self.pending: _Snapshot | None = None
+        self.uploading: _Snapshot | None = None
+        self.frozen = 0
+        self.uploaded_step = -1
+        self.last_snapshot = 0.0
+        self.lock = threading.Condition()
+        self.closing = False
+        self.api = Api(opts, gone=self._give_up)
+        self.deadline: float | None = None
+        self.error: BaseException | None = None
+        self.thread = threading.Thread(target=self._send_loop, name=f"sender-{job.id}",
+                                       daemon=True)
+        self.thread.start()
+
+    # -- the engine's side ---------------------------------------------------------------
+    def log(self, step: int, metrics: Mapping[str, float], wall_time: float) -> None:
+        values = {metric_name(k): float(v) for k, v in metrics.items()
+                  if isinstance(v, int | float) and math.isfinite(v)}
+        now = time.monotonic()
+        snap = None
+        if now - self.last_snapshot >= self.opts.checkpoint_interval_s:
+            snap = self._freeze(step)
+            self.last_snapshot = now
+        with self.lock:
+            self.queue.append({"step": int(step), "wall_time": float(wall_time),
+                               "values": values})
+            if snap is not None:
+                self._replace_pending(snap)
+            self.job.steps = max(self.job.steps, int(step))
+            self.lock.notify_all()
+
+    def close(self) -> None:
+        """Called by the engine when training ends; delivery goes on until ``drain``."""
+
+    def drain(self, final_step: int | None, timeout: float | None) -> None:
+        """Deliver everything, then the checkpoint of ``final_step``; raise if that failed."""
+        with self.lock:
+            newest = max(self.uploaded_step, self.pending.step if self.pending else -1)
+        snap = None
+        if final_step is not None and final_step > newest:
+            snap = self._freeze(final_step)
+        with self.lock:
+            self._replace_pending(snap)
+            self.closing = True
+            self.deadline = None if timeout is None else time.monotonic() + timeout
+            self.lock.notify_all()
+        self.thread.join()
+        self.api.close()
+        if self.error is not None:
+            raise self.error
+
+    # -- the sender thread ---------------------------------------------------------------
+    def _give_up(self) -> bool:
+        if self.job.lost.is_set():
+            return True
+        return self.deadline is not None and time.monotonic() > self.deadline
+
+    def _send_loop(self) -> None:
+        try:
+            while True:
+                with self.lock:
+                    while not self.queue and self.pending is None and not self.closing:
+                        self.lock.wait(1.0)
+                    if self.closing and not self.queue and self.pending is None:
+                        return
+                self._send_metrics()
+                self._send_checkpoint()
+        except BaseException as exc:  # handed to the training thread by drain()
+            if isinstance(exc, LeaseLostError):
+                self.job.lost.set()
+            self.error = exc
+        finally:
+            shutil.rmtree(self.snap_dir, ignore_errors=True)
+
+    def _send_metrics(self) -> None:
+        with self.lock:
+            batch: list[dict[str, Any]] = []
+            n = 0
+            for rec in self.queue:
+                if batch and (n + len(rec["values"]) > MAX_POINTS_PER_BATCH
+                              or len(batch) >= MAX_RECORDS_PER_BATCH):
+                    break
+                batch.append(rec)
+                n += len(rec["values"])
+        if not batch:
+            return
+        self.api.request("POST", f"/api/worker/jobs/{self.job.id}/metrics",
+                         json={"lease": self.job.lease, "records": batch})
+        with self.lock:
+            for _ in batch:
+                self.queue.popleft()
+            self.delivered_step = max(self.delivered_step, max(r["step"] for r in batch))
+
+    def _send_checkpoint(self) -> None:
+        with self.lock:
+            snap = self.pending
+            # Never a checkpoint ahead of the metrics the service has acknowledged.
+            if snap is None or (snap.step > self.delivered_step and self.queue):
+                return
+            self.uploading = snap
+        try:
+            upload(self.api, self.job, snap.path, CHECKPOINT, "checkpoint", snap.step)
+        finally:
+            with self.lock:
+                self.uploading = None
+        with self.lock:
+            self.uploaded_step = max(self.uploaded_step, snap.step)
+            if self.pending is snap:
+                self.pending = None
+            else:
+                snap.path.unlink(missing_ok=True)
+
+    def _freeze(self, step: int) -> _Snapshot | None:
+        src = self.out_dir / CHECKPOINT
+        if not src.exists():
+            return None
+        # A new name each time: the sender may be reading an older snapshot right now.
+        self.frozen += 1
+        dst = self.snap_dir / f"latest-{step}-{self.frozen}.pt"
+        try:
+            os.link(src, dst)
+        except OSError:  # a file system without hard links
+            shutil.copy2(src, dst)
+        return _Snapshot(dst, step)
+
+    def _replace_pending(self, snap: _Snapshot | None) -> None:
+        if snap is None:
+            return
+        old, self.pending = self.pending, snap
+        if old is not None and old.path != snap.path and old is not self.uploading:
+            old.path.unlink(missing_ok=True)
+
+
+def upload(api: Api, job: Job, path: Path, name: str, kind: str, step: int | None) -> None:
+    params: dict[str, Any] = {"kind": kind}
+    if step is not None:
+        params["step"] = step
+    api.request("PUT", f"/api/worker/jobs/{job.id}/artifacts/{name}", params=params,
+                content=path.read_bytes(),
+                headers={"X-Lease": job.lease, "Content-Type": "application/octet-stream"})
+
+
+# ---------------------------------------------------------------------------- the loop
+
+
+class Worker:
+    def __init__(self, opts: WorkerOptions) -> None:
+        self.opts = opts
+        self.shutdown = threading.Event()
+        self.api = Api(opts, gone=self.stopping)
+
+    def stopping(self) -> bool:
+        if self.opts.parent_pid is not None and os.getppid() != self.opts.parent_pid:
+            self.shutdown.set()
+        return self.shutdown.is_set()
+
+    def run(self, max_jobs: int | None) -> int:
+        done = 0
+        try:
+            while not self.stopping() and (max_jobs is None or done < max_jobs):
+                try:
+                    resp = self.api.request("POST", "/api/worker/claim",
+                                            json={"worker": self.opts.name})
+                except StoppedError:
+                    break
+                if resp.status_code == 204:
+                    self.shutdown.wait(self.opts.poll_s)
+                    continue
+                self.run_job(Job(resp.json(), self.stopping))
+                done += 1
+        finally:
+            self.api.close()
+        return 0
+
+    def run_job(self, job: Job) -> None:
+        log.info("job %d: %s of run %d (attempt %d)", job.id, job.data["kind"], job.run_id,
+                 job.data["attempt"])
+        beat = Heartbeat(self.opts, job)
+        beat.start()
+        try:
+            if job.data["kind"] == "train":
+                self._train(job)
+            else:
+                self._evaluate(job)
+        except LeaseLostError as exc:
+            log.warning("job %d: lease lost (%s); dropping it", job.id, exc)
+        except StoppedError as exc:
+            log.warning("job %d: %s; handing it back", job.id, exc)
+            self._finish_quietly(job, "released", None)
+        except Exception as exc:  # a fault of this worker, not of the job: let it retry
+            log.exception("job %d: worker error", job.id)
+            self._finish_quietly(job, "retry", f"worker {self.opts.name}: "
+                                               f"{type(exc).__name__}: {exc}")
+        finally:
+            beat.done.set()
+            beat.join(5)
+
+    # -- training --------------------------------------------------------------------------
+    def _train(self, job: Job) -> None:
+        from worker.config import TrainConfig
+        from worker.train import TrainingDiverged, train
+
+        out_dir = self.opts.work_dir / f"run-{job.run_id}"
+        config = dict(job.data["run"]["config"])
+        try:
+            self._sync_run_dir(job, out_dir)
+            source = job.data["run"].get("llc_from")
+            if source is not None:
+                config["llc_from"] = str(self._fetch_run(int(source)))
+            cfg = TrainConfig.from_dict(config)
+        except (LeaseLostError, StoppedError):
+            raise
+        except Exception as exc:  # the job cannot start; say why instead of crashing
+            self._finish(job, "failed", error=f"could not prepare the run: {exc}")
+            return
+        sink = ServiceSink(self.opts, job, out_dir)
+        outcome, error, steps = "succeeded", None, None
+        try:
+            result = train(cfg, out_dir, sink=sink, should_stop=job.should_stop)
+            steps = result.steps
+            if result.status != "finished":
+                outcome = "cancelled" if job.cancelled.is_set() else "released"
+        except TrainingDiverged as exc:
+            outcome, error = "failed", f"training diverged: {exc}"
+        except Exception as exc:
+            outcome, error = "failed", f"{type(exc).__name__}: {exc}"
+        if job.lost.is_set():
+            raise LeaseLostError("lease lost while training")
+        stopping = outcome == "released"
+        final = _checkpoint_step(out_dir) if (out_dir / CHECKPOINT).exists() else None
+        # Metrics first, then the checkpoint they lead up to (the last good one on failure).
+        sink.drain(final, timeout=self.opts.drain_on_stop_s if stopping else None)
+        deadline = time.monotonic() + self.opts.drain_on_stop_s if stopping else None
+        for name in ("config.json", "run.json", "metrics.jsonl"):
+            path = out_dir / name
+            if path.exists():
+                self._upload(job, path, name, "file", None, deadline)
+        self._finish(job, outcome, error=error, steps=steps, deadline=deadline)
+        log.info("job %d: %s%s", job.id, outcome, f" ({error})" if error else "")
+
+    def _sync_run_dir(self, job: Job, out_dir: Path) -> None:
+        """Make the local run directory start where the service's checkpoint is."""
+        ckpt = job.data.get("checkpoint")
+        local = out_dir / CHECKPOINT
+        if ckpt is None:
+            # No checkpoint on the server: start from scratch, whatever is here.
+            for name in (CHECKPOINT, "run.json", "metrics.jsonl"):
+                (out_dir / name).unlink(missing_ok=True)
+            return
+        if local.exists() and sha256_file(local) == ckpt["sha256"]:
+            return
+        # The engine drops local metric lines past the checkpoint it resumes from.
+        self.api.download(ckpt, local)
+
+    def _fetch_run(self, run_id: int) -> Path:
+        """A finished run's files (a transfer source or the run to evaluate), cached."""
+        dest = self.opts.work_dir / "sources" / f"run-{run_id}"
+        resp = self.api.request("GET", f"/api/runs/{run_id}/artifacts")
+        by_name = {a["name"]: a for a in resp.json()}
+        for name in RUN_FILES:
+            art = by_name.get(name)
+            if art is None:
+                raise WorkerError(f"run {run_id} has no {name} on the service")
+            path = dest / name
+            if not path.exists() or sha256_file(path) != art["sha256"]:
+                self.api.download(art, path)
+        return dest
+
+    # -- evaluation --------------------------------------------------------------------------
+    def _evaluate(self, job: Job) -> None:
+        from worker.config import EvalConfig
+        from worker.evaluate import evaluate
+
+        ev_id = int(job.data["evaluation_id"])
+        try:
+            run_dir = self._fetch_run(job.run_id)
+            raw = dict(job.data["evaluation_config"])
+            cfg = EvalConfig(episodes=int(raw["episodes"]),
+                             smoothness=tuple(float(s) for s in raw["smoothness"]),
+                             deterministic=bool(raw.get("deterministic", False)),
+                             seed=int(raw.get("seed", 12345)))
+            replay_dir = self.opts.work_dir / "evaluations" / f"evaluation-{ev_id}"
+            shutil.rmtree(replay_dir, ignore_errors=True)
+            result = evaluate(run_dir, cfg, replay_dir=replay_dir)
+        except (LeaseLostError, StoppedError):
+            raise
+        except Exception as exc:
+            self._finish(job, "failed", error=f"{type(exc).__name__}: {exc}")
+            return
+        if replay_dir.is_dir():
+            for path in sorted(replay_dir.rglob("*.npz")):
+                rel = path.relative_to(replay_dir).as_posix()
+                self._upload(job, path, f"evaluations/{ev_id}/{rel}", "replay", None, None)
+        # Local paths mean nothing to the service; replays are artifacts of the run.
+        payload = finite({k: v for k, v in result.items() if k not in {"run_dir", "replay_dir"}})
+        self._finish(job, "succeeded", result=payload)
+        shutil.rmtree(replay_dir, ignore_errors=True)
+        log.info("job %d: evaluation %d stored", job.id, ev_id)
+
+    # -- reports -----------------------------------------------------------------------------
+    def _upload(self, job: Job, path: Path, name: str, kind: str, step: int | None,
+                deadline: float | None) -> None:
+        api = Api(self.opts, gone=lambda: job.lost.is_set() or (
+            deadline is not None and time.monotonic() > deadline))
+        try:
+            upload(api, job, path, name, kind, step)
+        finally:
+            api.close()
+
+    def _finish_quietly(self, job: Job, outcome: str, error: str | None) -> None:
+        """A last report that may fail (the service is gone): it will requeue the job."""
+        try:
+            self._finish(job, outcome, error=error, deadline=time.monotonic() + 5)
+        except WorkerError as exc:
+            log.warning("job %d: could not report %s (%s)", job.id, outcome, exc)
+
+    def _finish(self, job: Job, outcome: str, *, error: str | None = None,
+                steps: int | None = None, result: dict[str, Any] | None = None,
+                deadline: float | None = None) -> None:
+        body: dict[str, Any] = {"lease": job.lease, "outcome": outcome}
+        if error is not None:
+            body["error"] = error[:20_000]
+        if steps is not None:
+            body["steps"] = steps
+        if result is not None:
+            body["result"] = result
+        api = Api(self.opts, gone=lambda: job.lost.is_set() or (
+            deadline is not None and time.monotonic() > deadline))
+        try:
+            api.request("POST", f"/api/worker/jobs/{job.id}/finish", json=body)
+        finally:
+            api.close()
+
+
+def _checkpoint_step(out_dir: Path) -> int | None:
+    """The step of the checkpoint on disk, from run.json written beside it."""
+    try:
+        data = json.loads((out_dir / "run.json").read_text(encoding="utf-8"))
+        return int(data["steps"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def run_worker(server: str, token_file: str, name: str | None = None,
+               max_jobs: int | None = None) -> int:
+    """Take jobs from ``server`` until SIGTERM / Ctrl-C (or ``max_jobs`` jobs); exit code."""
+    if not logging.getLogger().handlers:
+        logging.basicConfig(level=logging.INFO,
+                            format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+        logging.getLogger("httpx").setLevel(logging.WARNING)
+    try:
+        opts = WorkerOptions.from_env(server, token_file, name)
+    except WorkerError as exc:
+        log.error("%s", exc)
+        return 2
+    opts.work_dir.mkdir(parents=True, exist_ok=True)
+    worker = Worker(opts)
+
+    def _stop(signum: int, _frame: FrameType | None) -> None:
+        log.info("worker %s: %s received; finishing the current iteration",
+                 opts.name, signal.Signals(signum).name)
+        worker.shutdown.set()
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _stop)
+        signal.signal(signal.SIGINT, _stop)
+    log.info("worker %s: taking jobs from %s", opts.name, opts.server)
+    return worker.run(max_jobs)
