@@ -75,6 +75,7 @@ class LevelRuntime:
         return obs_latent[:, self.gather]
 
     def _states(self, env_ids: npt.NDArray[np.int64]) -> GroupedLSTMStates:
+        assert self.states is not None, "reset_states() first"
         return GroupedLSTMStates(*(s[:, env_ids] for s in self.states))
 
     def act(
@@ -96,6 +97,7 @@ class LevelRuntime:
             before = self._states(env_ids)
             starts_t = th.from_numpy(starts.astype(np.float32))
             actions, values, logp, after = policy(obs, before, starts_t, deterministic)
+            assert self.states is not None
             for store, new in zip(self.states, after, strict=True):
                 store[:, ids] = new
             return actions, values, logp, before
