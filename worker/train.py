@@ -202,19 +202,19 @@ def load_checkpoint(run_dir: Path) -> dict[str, Any]:
     return ckpt
 
 
-def check_transfer_source(src: Path, cfg: TrainConfig) -> TrainConfig:
-    """Refuse a low-level source that does not fit ``cfg``; return its config."""
+def check_transfer_source(src: Path, cfg: TrainConfig, what: str = "llc_from") -> TrainConfig:
+    """Refuse a transfer source that does not fit ``cfg``; return its config."""
     src_cfg = load_run_config(src)
     if src_cfg.arch != cfg.arch:
         raise TrainingError(
-            f"llc_from: {src} is a {src_cfg.arch} run; a {cfg.arch} run needs a {cfg.arch} source"
+            f"{what}: {src} is a {src_cfg.arch} run; a {cfg.arch} run needs a {cfg.arch} source"
         )
     if src_cfg.task != 1:
-        raise TrainingError(f"llc_from: {src} is a Task-{src_cfg.task} run; use a Task-1 run")
+        raise TrainingError(f"{what}: {src} is a Task-{src_cfg.task} run; use a Task-1 run")
     run = read_json(src / RUN_FILE)
     if not run.get("finished"):
         raise TrainingError(
-            f"llc_from: {src} is unfinished ({run.get('steps', 0)} of "
+            f"{what}: {src} is unfinished ({run.get('steps', 0)} of "
             f"{src_cfg.total_steps} steps); finish it first"
         )
     return src_cfg
@@ -322,9 +322,7 @@ class Trainer:
         if cfg.llc_from is not None:
             self._load_low_level(Path(cfg.llc_from))
         if cfg.init_from is not None:
-            raise TrainingError(
-                "init_from: initialising a flat Task-3 run from Task 1 is not available yet"
-            )
+            self._init_flat_from(Path(cfg.init_from))
         self.tracker = EpisodeTracker(self.n_envs, self.arch.hierarchical)
         self._reset_envs(seed_base=cfg.seed * 100_003)
 
@@ -343,6 +341,44 @@ class Trainer:
             "steps": int(ckpt["physics_steps"]),
             "params_sha256": [params_sha256(low, g) for g in range(low.n_groups)],
         }
+
+    def _init_flat_from(self, src: Path) -> None:
+        """Flat Task-3 "TL" (recommendation 12): copy a Task-1 flat run's networks.
+
+        First dense layer: the columns of the shared inputs go to their positions in the
+        wider Task-3 input; the columns of the extra global inputs start at zero. Second
+        dense layer and both heads are copied; the LSTMs stay freshly initialised. The
+        normaliser statistics of the shared inputs are copied (new inputs: mean 0, var 1).
+        """
+        check_transfer_source(src, self.cfg, what="init_from")
+        ckpt = load_checkpoint(src)
+        state = ckpt["levels"][R.FLAT]
+        src_spec = architecture(self.cfg.arch, 1).level(R.FLAT)
+        dst_spec = self.arch.level(R.FLAT)
+        cols = [[dst.obs.index(o) for o in s.obs]
+                for s, dst in zip(src_spec.controllers, dst_spec.controllers, strict=True)]
+        learner = self.learners[R.FLAT]
+        own = learner.policy.state_dict()
+        theirs = state["policy"]
+        with th.no_grad():
+            for name, value in own.items():
+                if name not in theirs or ".lstm." in name:
+                    continue
+                src_v = theirs[name]
+                if name.endswith("body.0.weight"):
+                    value.zero_()
+                    for g, c in enumerate(cols):
+                        value[g, c, :] = src_v[g]
+                elif src_v.shape == value.shape:
+                    value.copy_(src_v)
+        learner.policy.load_state_dict(own)
+        rms = state["obs_rms"]
+        for g, c in enumerate(cols):
+            learner.obs_rms.mean[g, c] = rms["mean"][g]
+            learner.obs_rms.var[g, c] = rms["var"][g]
+        learner.obs_rms.count = float(rms["count"])
+        self.llc_source = {"run_dir": str(src.resolve()), "steps": int(ckpt["physics_steps"]),
+                           "kind": "init_from"}
 
     # -- environments --------------------------------------------------------------------
     def _reset_envs(self, seed_base: int) -> None:

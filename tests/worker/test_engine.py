@@ -269,3 +269,32 @@ def test_cli_train_evaluate_inspect(tmp_path: Path) -> None:
                     "power_success_mean", "power_success_std", "length_mean"):
             assert key in cell
     assert th.__version__.startswith("2.13")
+
+
+@pytest.mark.parametrize("arch", ["cen", "dec"])
+def test_flat_task3_init_from_task1(task1_runs: dict[str, Path], tmp_path: Path,
+                                    arch: str) -> None:
+    from worker.train import Trainer, load_checkpoint
+
+    cfg = _cfg(3, arch, init_from=str(task1_runs[arch])).resolve()
+    trainer = Trainer(cfg, tmp_path / "tl")
+    try:
+        src = load_checkpoint(task1_runs[arch])["levels"]["flat"]
+        own = trainer.learners["flat"].policy.state_dict()
+        spec1, spec3 = architecture(arch, 1).level("flat"), architecture(arch, 3).level("flat")
+        for g, (c1, c3) in enumerate(zip(spec1.controllers, spec3.controllers, strict=True)):
+            cols = [c3.obs.index(o) for o in c1.obs]
+            extra = [k for k in range(len(c3.obs)) if k not in cols]
+            w = own["actor.body.0.weight"][g]
+            assert th.equal(w[cols], src["policy"]["actor.body.0.weight"][g])
+            assert not w[extra].any()
+            rms = trainer.learners["flat"].obs_rms
+            np.testing.assert_array_equal(rms.mean[g, cols], src["obs_rms"]["mean"][g])
+        for name in ("actor.body.1.weight", "actor.head.weight", "critic.head.bias"):
+            assert th.equal(own[name], src["policy"][name])
+    finally:
+        trainer.close()
+    assert train(cfg, tmp_path / "tl2").status == "finished"
+    other = "cen" if arch == "dec" else "dec"
+    with pytest.raises(TrainingError, match=f"init_from: .* is a {other} run; a {arch} run"):
+        train(_cfg(3, arch, init_from=str(task1_runs[other])), tmp_path / "bad")
