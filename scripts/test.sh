@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up a virtual environment from nothing and run lint, types and the test suite.
+# Set up from nothing and run everything: lint, types, the Python suite (engine, service,
+# viewer) and the dashboard's unit and browser tests (Debian's chromium, never a download).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3.11}
@@ -9,6 +10,14 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/pip install -q --upgrade pip
 .venv/bin/pip install -q -e '.[dev]'
+if ! command -v chromium >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  else
+    echo "chromium is missing: sudo apt-get install chromium (needed by the browser tests)" >&2
+  fi
+fi
+(cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build)
 .venv/bin/ruff check .
 .venv/bin/mypy
 .venv/bin/python -m pytest "$@"

@@ -1,0 +1,42 @@
+"""Comparison of architectures per task, and the paper's reference values."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Query
+
+from backend.api.deps import CanRead, ServicesDep
+from backend.errors import InvalidInputError
+from backend.schemas import CompareResponse
+from backend.services import compare as compare_service
+from backend.services import reference
+
+router = APIRouter(prefix="/api", tags=["compare"])
+
+
+@router.get("/compare", dependencies=[CanRead])
+def compare(
+    task: Annotated[int, Query(ge=1, le=3, description="1, 2 or 3")],
+    services: ServicesDep,
+    curve_keys: Annotated[list[str] | None, Query(max_length=20)] = None,
+    grid_points: Annotated[int, Query(ge=2, le=1000)] = 100,
+) -> CompareResponse:
+    """The paper's table layout for ``task`` plus mean/std curves across seeds."""
+    keys = [k for raw in curve_keys for k in raw.split(",") if k] if curve_keys else list(
+        compare_service.DEFAULT_CURVE_KEYS)
+    if len(keys) > 20 or any(len(k) > 200 for k in keys):
+        raise InvalidInputError("curve_keys: at most 20 names of at most 200 characters",
+                           field="curve_keys")
+    return compare_service.compare(services.db, services.keys, services.compare_cache, task,
+                                   keys, grid_points)
+
+
+@router.get("/reference", dependencies=[CanRead])
+def paper_reference(task: Annotated[int | None, Query(ge=1, le=3)] = None) -> dict[str, Any]:
+    """Tables 1-3 of the paper (spec section 10), rows keyed by arch code and variant."""
+    data = reference.reference()
+    if task is None:
+        return data
+    return {**{k: v for k, v in data.items() if k != "tasks"},
+            "tasks": {str(task): reference.for_task(task)}}

@@ -1,0 +1,97 @@
+"""The worker protocol: claim, heartbeat, metric batches, artifact uploads, finish.
+
+Every call names the lease the claim handed out; a worker that lost its job gets 409.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi import Path as PathParam
+from starlette.concurrency import run_in_threadpool
+
+from backend.api.deps import Authorized, ServicesDep
+from backend.models import ArtifactKind
+from backend.schemas import (
+    MAX_ID,
+    ArtifactPublic,
+    ClaimedJob,
+    ClaimRequest,
+    Finish,
+    Heartbeat,
+    HeartbeatReply,
+    JobPublic,
+    Lease,
+    MetricAppendResult,
+    MetricBatch,
+)
+from backend.services import artifacts, jobs, metrics
+
+router = APIRouter(prefix="/api/worker", tags=["worker"], dependencies=[Authorized])
+
+JobId = Annotated[int, PathParam(ge=1, le=MAX_ID)]
+
+
+@router.post("/claim", response_model=None,
+             responses={200: {"model": ClaimedJob}, 204: {"description": "no job"}})
+def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
+    job = jobs.claim(services.db, services.settings, body.worker)
+    return job if job is not None else Response(status_code=204)
+
+
+@router.post("/jobs/{job_id}/heartbeat")
+def heartbeat(job_id: JobId, body: Heartbeat, services: ServicesDep) -> HeartbeatReply:
+    return HeartbeatReply(cancel=jobs.heartbeat(services.db, job_id, body.lease, body.steps))
+
+
+@router.post("/jobs/{job_id}/metrics")
+def append_metrics(job_id: JobId, body: MetricBatch, services: ServicesDep) -> MetricAppendResult:
+    received, inserted = metrics.append(services.db, services.keys, job_id, body.lease,
+                                        body.records)
+    return MetricAppendResult(received=received, inserted=inserted)
+
+
+@router.put("/jobs/{job_id}/artifacts/{name:path}", status_code=201,
+            openapi_extra={"requestBody": {"required": True, "content": {
+                "application/octet-stream": {"schema": {"type": "string",
+                                                        "format": "binary"}}}}})
+async def upload_artifact(
+    job_id: JobId,
+    name: str,
+    request: Request,
+    services: ServicesDep,
+    x_lease: Annotated[Lease, Header()],
+    kind: ArtifactKind = ArtifactKind.FILE,
+    step: Annotated[int | None, Query(ge=0, le=10**12)] = None,
+) -> ArtifactPublic:
+    """Stream a file of the job's run (its path in the run directory is ``name``)."""
+    artifacts.check_name(name)
+    job = await run_in_threadpool(_held, services, job_id, x_lease)
+    tmp, size, sha = await services.store.receive(
+        job.run_id, name, request.stream(), services.settings.max_artifact_bytes)
+    try:
+        return await run_in_threadpool(_commit, services, job_id, x_lease, tmp, name, kind,
+                                       size, sha, step)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _held(services: ServicesDep, job_id: int, lease: str) -> JobPublic:
+    with services.db.read() as s:
+        return jobs.public(jobs.held_job(s, job_id, lease))
+
+
+def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str,
+            kind: ArtifactKind, size: int, sha: str, step: int | None) -> ArtifactPublic:
+    with services.db.write() as s:
+        job = jobs.held_job(s, job_id, lease)
+        art = services.store.commit(s, tmp, job.run_id, name, kind, size, sha, step,
+                                    job.evaluation_id)
+        return artifacts.public(art)
+
+
+@router.post("/jobs/{job_id}/finish")
+def finish(job_id: JobId, body: Finish, services: ServicesDep) -> JobPublic:
+    return jobs.finish(services.db, job_id, body)

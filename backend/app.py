@@ -1,0 +1,86 @@
+"""The FastAPI application, built from one Settings object."""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+from collections.abc import AsyncIterator
+from pathlib import Path
+
+import sqlalchemy as sa
+from fastapi import FastAPI
+from starlette.concurrency import run_in_threadpool
+
+from backend.api.deps import Services
+from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
+from backend.api.routes import compare, evaluations, health, runs, studies, worker
+from backend.auth import ensure_token
+from backend.db import Database
+from backend.services import jobs
+from backend.services.artifacts import ArtifactStore
+from backend.settings import Settings
+from backend.static import mount_dashboard
+
+log = logging.getLogger(__name__)
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def build_services(settings: Settings) -> Services:
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    db = Database(settings)
+    with db.read() as s:
+        revision = s.execute(sa.text("SELECT version_num FROM alembic_version")).scalar()
+    return Services(settings=settings, db=db, token=ensure_token(settings.token_path),
+                    store=ArtifactStore(settings.artifact_dir), schema_revision=revision)
+
+
+async def _recover_forever(services: Services) -> None:
+    """Requeue jobs of lost workers even when no worker asks for work."""
+    while True:
+        await asyncio.sleep(services.settings.recovery_every_s)
+        try:
+            n = await run_in_threadpool(jobs.recover_stale, services.db, services.settings)
+        except Exception:  # a failed sweep must not end the loop; the next one retries
+            log.exception("stale job recovery failed")
+            continue
+        if n:
+            log.warning("requeued or ended %d job(s) whose worker stopped sending heartbeats", n)
+
+
+def create_app(settings: Settings) -> FastAPI:
+    """The app; the database must already be migrated (``backend.migrate.upgrade``)."""
+    services = build_services(settings)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(_app: FastAPI) -> AsyncIterator[None]:
+        refreshed = await run_in_threadpool(jobs.refresh_leases, services.db)
+        if refreshed:
+            log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
+        task = asyncio.create_task(_recover_forever(services))
+        try:
+            yield
+        finally:
+            task.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await task
+            services.db.dispose()
+
+    app = FastAPI(
+        title="hddrl experiment service",
+        version="0.1.0",
+        description="Queue training and evaluation runs, collect curves and results, compare "
+                    "architectures against the paper. Mutating and worker calls need "
+                    "'Authorization: Bearer <token>' (the token is in DATA_DIR/token).",
+        lifespan=lifespan,
+        default_response_class=SafeJSONResponse,
+    )
+    app.state.services = services
+    install_error_handlers(app)
+    for module in (health, runs, studies, evaluations, compare, worker):
+        app.include_router(module.router)
+    app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
+                       max_upload=settings.max_artifact_bytes)
+    # Last: the dashboard's catch-all route must not shadow an API route.
+    mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist")
+    return app

@@ -1,0 +1,54 @@
+"""The one exception hierarchy of the service.
+
+Services raise these; ``backend.api.errors`` maps them to HTTP responses in one place.
+Each class's docstring is its default message.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+
+class ServiceError(Exception):
+    """The request could not be served."""
+
+    status_code: ClassVar[int] = 400
+
+    def __init__(self, message: str | None = None, *, field: str | None = None) -> None:
+        self.message = message or (self.__doc__ or "").strip()
+        self.field = field
+        super().__init__(self.message)
+
+
+class InvalidInputError(ServiceError):
+    """A value in the request is invalid."""
+
+    status_code = 422
+
+
+class NotFoundError(ServiceError):
+    """No such resource."""
+
+    status_code = 404
+
+
+class ConflictError(ServiceError):
+    """The resource is not in a state that allows this."""
+
+    status_code = 409
+
+
+class LeaseLostError(ConflictError):
+    """This worker no longer holds the job (it was requeued, finished or cancelled)."""
+
+
+class UnauthorizedError(ServiceError):
+    """A valid 'Authorization: Bearer <token>' header is required."""
+
+    status_code = 401
+
+
+class PayloadTooLargeError(ServiceError):
+    """The request body is too large."""
+
+    status_code = 413

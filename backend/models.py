@@ -1,0 +1,219 @@
+"""Storage types (SQLAlchemy 2). The schema itself is created only by ``migrations/``."""
+
+from __future__ import annotations
+
+import enum
+from datetime import UTC, datetime
+from typing import Any, ClassVar
+
+import sqlalchemy as sa
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
+
+
+def utcnow() -> datetime:
+    return datetime.now(UTC)
+
+
+class UTCDateTime(sa.TypeDecorator[datetime]):
+    """Stored as naive UTC (SQLite has no time zones), returned aware."""
+
+    impl = sa.DateTime
+    cache_ok = True
+
+    def process_bind_param(self, value: datetime | None, dialect: sa.Dialect) -> datetime | None:
+        if value is None:
+            return None
+        if value.tzinfo is None:
+            raise ValueError("naive datetimes are ambiguous; pass an aware one")
+        return value.astimezone(UTC).replace(tzinfo=None)
+
+    def process_result_value(self, value: datetime | None, dialect: sa.Dialect) -> datetime | None:
+        return None if value is None else value.replace(tzinfo=UTC)
+
+
+class JobState(enum.StrEnum):
+    """A job's lifecycle: queued -> running -> succeeded | failed | cancelled.
+
+    A running job whose worker is lost goes back to queued (or to failed after the
+    maximum number of attempts).
+    """
+
+    QUEUED = "queued"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELLED = "cancelled"
+
+    @property
+    def terminal(self) -> bool:
+        return self in TERMINAL_STATES
+
+
+TERMINAL_STATES = frozenset({JobState.SUCCEEDED, JobState.FAILED, JobState.CANCELLED})
+
+
+class JobKind(enum.StrEnum):
+    TRAIN = "train"
+    EVALUATE = "evaluate"
+
+
+class ArtifactKind(enum.StrEnum):
+    CHECKPOINT = "checkpoint"
+    REPLAY = "replay"
+    FILE = "file"
+
+
+class Variant(enum.StrEnum):
+    """How a run starts: from scratch, or from a Task-1 run's weights (the paper's TL)."""
+
+    SCRATCH = "scratch"
+    TRANSFER = "transfer"
+
+
+def _enum(cls: type[enum.StrEnum]) -> sa.Enum:
+    return sa.Enum(
+        cls, native_enum=False, length=16, validate_strings=True,
+        values_callable=lambda e: [m.value for m in e],
+    )
+
+
+class Base(DeclarativeBase):
+    type_annotation_map: ClassVar[dict[Any, Any]] = {
+        datetime: UTCDateTime(), dict[str, Any]: sa.JSON(),
+    }
+
+
+class Study(Base):
+    __tablename__ = "studies"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    name: Mapped[str] = mapped_column(sa.String(200))
+    spec: Mapped[dict[str, Any]]
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class Run(Base):
+    __tablename__ = "runs"
+    __table_args__ = (sa.Index("ix_runs_task_arch_status", "task", "arch", "status"),)
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    study_id: Mapped[int | None] = mapped_column(sa.ForeignKey("studies.id"), index=True)
+    task: Mapped[int]
+    arch: Mapped[str] = mapped_column(sa.String(8))
+    seed: Mapped[int]
+    total_steps: Mapped[int] = mapped_column(sa.BigInteger)
+    variant: Mapped[Variant] = mapped_column(_enum(Variant))
+    config: Mapped[dict[str, Any]]
+    llc_from_run_id: Mapped[int | None] = mapped_column(sa.ForeignKey("runs.id"))
+    status: Mapped[JobState] = mapped_column(_enum(JobState), default=JobState.QUEUED)
+    attempts: Mapped[int] = mapped_column(default=0)
+    worker: Mapped[str | None] = mapped_column(sa.String(200))
+    steps_done: Mapped[int] = mapped_column(sa.BigInteger, default=0)
+    metrics_version: Mapped[int] = mapped_column(default=0)
+    """Bumped by every append that stored a new point; derived curves cache on it."""
+    error: Mapped[str | None] = mapped_column(sa.Text)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    started_at: Mapped[datetime | None]
+    finished_at: Mapped[datetime | None]
+
+
+class Job(Base):
+    __tablename__ = "jobs"
+    __table_args__ = (
+        sa.Index("ix_jobs_state_id", "state", "id"),
+        sa.Index("ix_jobs_state_heartbeat", "state", "heartbeat_at"),
+    )
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    kind: Mapped[JobKind] = mapped_column(_enum(JobKind))
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), index=True)
+    evaluation_id: Mapped[int | None] = mapped_column(sa.ForeignKey("evaluations.id"))
+    state: Mapped[JobState] = mapped_column(_enum(JobState), default=JobState.QUEUED)
+    attempts: Mapped[int] = mapped_column(default=0)
+    max_attempts: Mapped[int]
+    worker: Mapped[str | None] = mapped_column(sa.String(200))
+    lease: Mapped[str | None] = mapped_column(sa.String(64))
+    heartbeat_at: Mapped[datetime | None]
+    cancel_requested: Mapped[bool] = mapped_column(default=False)
+    error: Mapped[str | None] = mapped_column(sa.Text)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    started_at: Mapped[datetime | None]
+    finished_at: Mapped[datetime | None]
+
+
+class MetricKey(Base):
+    """Metric names, stored once; points refer to them by id."""
+
+    __tablename__ = "metric_keys"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    name: Mapped[str] = mapped_column(sa.String(200), unique=True)
+
+
+class MetricPoint(Base):
+    """One value of one metric of one run at one step; the key makes appends idempotent."""
+
+    __tablename__ = "metric_points"
+    __table_args__ = ({"sqlite_with_rowid": False},)
+
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), primary_key=True)
+    key_id: Mapped[int] = mapped_column(sa.ForeignKey("metric_keys.id"), primary_key=True)
+    step: Mapped[int] = mapped_column(sa.BigInteger, primary_key=True)
+    value: Mapped[float] = mapped_column(sa.Float)
+    wall_time: Mapped[float] = mapped_column(sa.Float)
+
+
+class Evaluation(Base):
+    __tablename__ = "evaluations"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), index=True)
+    status: Mapped[JobState] = mapped_column(_enum(JobState), default=JobState.QUEUED)
+    config: Mapped[dict[str, Any]]
+    result: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON)
+    """What the evaluation returned besides terrains and episodes (e.g. replay_dir)."""
+    error: Mapped[str | None] = mapped_column(sa.Text)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    finished_at: Mapped[datetime | None]
+
+
+class EvaluationCell(Base):
+    """The aggregate of one evaluation on one terrain (smoothness), as the engine reports it."""
+
+    __tablename__ = "evaluation_cells"
+
+    evaluation_id: Mapped[int] = mapped_column(sa.ForeignKey("evaluations.id"), primary_key=True)
+    smoothness: Mapped[str] = mapped_column(sa.String(16), primary_key=True)
+    stats: Mapped[dict[str, Any]]
+
+
+class EvaluationEpisode(Base):
+    __tablename__ = "evaluation_episodes"
+    # Clustered by evaluation: the comparison reads all episodes of many evaluations.
+    __table_args__ = ({"sqlite_with_rowid": False},)
+
+    evaluation_id: Mapped[int] = mapped_column(sa.ForeignKey("evaluations.id"), primary_key=True)
+    smoothness: Mapped[str] = mapped_column(sa.String(16), primary_key=True)
+    index: Mapped[int] = mapped_column(primary_key=True)
+    ret: Mapped[float] = mapped_column("return", sa.Float)
+    success: Mapped[bool]
+    power: Mapped[float | None] = mapped_column(sa.Float)
+    length: Mapped[int]
+    extra: Mapped[dict[str, Any]]
+
+
+class Artifact(Base):
+    """A file of a run under ``DATA_DIR/artifacts``; ``name`` is its path in the run directory."""
+
+    __tablename__ = "artifacts"
+    __table_args__ = (sa.UniqueConstraint("run_id", "name", name="uq_artifacts_run_name"),)
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"))
+    evaluation_id: Mapped[int | None] = mapped_column(sa.ForeignKey("evaluations.id"))
+    kind: Mapped[ArtifactKind] = mapped_column(_enum(ArtifactKind))
+    name: Mapped[str] = mapped_column(sa.String(400))
+    size: Mapped[int] = mapped_column(sa.BigInteger)
+    sha256: Mapped[str] = mapped_column(sa.String(64))
+    step: Mapped[int | None] = mapped_column(sa.BigInteger)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)

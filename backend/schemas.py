@@ -1,0 +1,347 @@
+"""Request and response types of the HTTP API (input, storage and output are separate types)."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Annotated, Any, Generic, Literal, TypeVar
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
+
+from backend.models import ArtifactKind, JobKind, JobState, Variant
+
+MAX_ID = 2**62
+MAX_STEPS = 10_000_000_000
+MAX_SEED = 2**31 - 1
+MAX_STUDY_RUNS = 500
+MAX_METRIC_RECORDS = 10_000
+MAX_METRIC_VALUES = 200_000
+MAX_EPISODES = 100_000
+
+ArchCode = Literal["cen", "dec", "cc", "cd", "dd", "dc"]
+TaskId = Literal[1, 2, 3]
+
+
+def _utf8(value: str) -> str:
+    # Lone surrogates parse from JSON escapes but cannot be stored.
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("text must be valid UTF-8") from None
+    return value
+
+
+Text = Annotated[str, StringConstraints(max_length=200), AfterValidator(_utf8)]
+LongText = Annotated[str, StringConstraints(max_length=20_000), AfterValidator(_utf8)]
+Id = Annotated[int, Field(ge=1, le=MAX_ID)]
+Lease = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")]
+WorkerName = Annotated[
+    str, StringConstraints(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_.:@-]+$")
+]
+MetricName = Annotated[
+    str, StringConstraints(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_./:<>\[\]-]+$")
+]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Smoothness = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
+
+
+class Input(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+# ---------------------------------------------------------------------------- runs
+
+
+class RunCreate(Input):
+    task: TaskId
+    arch: ArchCode
+    seed: int = Field(default=0, ge=0, le=MAX_SEED)
+    total_steps: int | None = Field(default=None, gt=0, le=MAX_STEPS)
+    """Physics steps; omitted: the engine's default (the paper's compute)."""
+    overrides: dict[Text, Any] = Field(default_factory=dict, max_length=64)
+    """Any other TrainConfig field, e.g. batch_size, minibatch_size, epochs, n_envs, lr."""
+    llc_from: Id | None = None
+    """A succeeded Task-1 run of the same hierarchical architecture whose low level is reused."""
+
+
+class RunPublic(BaseModel):
+    id: int
+    study_id: int | None
+    task: int
+    arch: str
+    label: str
+    seed: int
+    total_steps: int
+    variant: Variant
+    config: dict[str, Any]
+    llc_from: int | None
+    status: JobState
+    attempts: int
+    worker: str | None
+    steps_done: int
+    progress: float
+    error: str | None
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+
+
+T = TypeVar("T")
+
+
+class Page(BaseModel, Generic[T]):
+    items: list[T]
+    total: int
+    offset: int
+    limit: int
+
+
+class StudyCreate(Input):
+    name: Text = ""
+    tasks: list[TaskId] = Field(min_length=1, max_length=3)
+    archs: list[ArchCode] = Field(min_length=1, max_length=6)
+    seeds: list[Annotated[int, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1, max_length=100)
+    total_steps: int | None = Field(default=None, gt=0, le=MAX_STEPS)
+    overrides: dict[Text, Any] = Field(default_factory=dict, max_length=64)
+    llc_from: dict[ArchCode, Id] = Field(default_factory=dict)
+    """Per hierarchical architecture, the Task-1 run its Task-2/3 runs take the low level from."""
+
+
+class StudyPublic(BaseModel):
+    id: int
+    name: str
+    spec: dict[str, Any]
+    created_at: datetime
+    run_ids: list[int]
+    status_counts: dict[str, int]
+
+
+# ---------------------------------------------------------------------------- metrics
+
+
+class MetricRecord(Input):
+    """The metrics of one training iteration, as the engine hands them to its sink."""
+
+    step: int = Field(ge=0, le=MAX_STEPS * 10)
+    wall_time: Finite = 0.0
+    values: dict[MetricName, Finite] = Field(max_length=2_000)
+
+
+class MetricBatch(Input):
+    lease: Lease
+    records: list[MetricRecord] = Field(max_length=MAX_METRIC_RECORDS)
+
+
+class MetricAppendResult(BaseModel):
+    received: int
+    inserted: int
+    """Points that were new; the others were already stored (a retried batch)."""
+
+
+class Series(BaseModel):
+    steps: list[int]
+    values: list[float]
+
+
+# ---------------------------------------------------------------------------- evaluations
+
+
+class EvaluationCreate(Input):
+    episodes: int = Field(ge=1, le=MAX_EPISODES)
+    smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
+    deterministic: bool = False
+    seed: int = Field(default=12345, ge=0, le=MAX_SEED)
+
+
+class EvaluationPublic(BaseModel):
+    id: int
+    run_id: int
+    status: JobState
+    config: dict[str, Any]
+    terrains: dict[str, dict[str, Any]]
+    error: str | None
+    created_at: datetime
+    finished_at: datetime | None
+
+
+class EpisodeRecord(BaseModel):
+    model_config = ConfigDict(extra="allow", populate_by_name=True)
+
+    smoothness: Smoothness
+    index: int = Field(ge=0, le=10 * MAX_EPISODES)
+    return_: Finite = Field(alias="return")
+    success: bool
+    power: Finite | None = None
+    length: int = Field(ge=0, le=10**9)
+
+
+class EpisodePublic(BaseModel):
+    smoothness: str
+    index: int
+    return_: float = Field(serialization_alias="return")
+    success: bool
+    power: float | None
+    length: int
+    extra: dict[str, Any]
+
+
+class EvaluationResult(BaseModel):
+    """What ``worker.evaluate.evaluate`` returns, non-finite numbers as null."""
+
+    model_config = ConfigDict(extra="allow")
+
+    terrains: dict[Annotated[str, StringConstraints(max_length=16)], dict[Text, Any]] = Field(
+        max_length=10
+    )
+    episodes: list[EpisodeRecord] = Field(max_length=MAX_EPISODES)
+
+
+# ---------------------------------------------------------------------------- artifacts
+
+
+class ArtifactPublic(BaseModel):
+    id: int
+    run_id: int
+    evaluation_id: int | None
+    kind: ArtifactKind
+    name: str
+    size: int
+    sha256: str
+    step: int | None
+    created_at: datetime
+
+
+# ---------------------------------------------------------------------------- worker protocol
+
+
+class ClaimRequest(Input):
+    worker: WorkerName
+
+
+class ClaimedRun(BaseModel):
+    id: int
+    task: int
+    arch: str
+    seed: int
+    total_steps: int
+    config: dict[str, Any]
+    llc_from: int | None
+
+
+class ClaimedJob(BaseModel):
+    job_id: int
+    kind: JobKind
+    lease: str
+    attempt: int
+    max_attempts: int
+    heartbeat_interval_s: float
+    run: ClaimedRun
+    evaluation_id: int | None
+    evaluation_config: dict[str, Any] | None
+    checkpoint: ArtifactPublic | None
+    """The run's latest checkpoint on the server: where a requeued job resumes."""
+
+
+class Heartbeat(Input):
+    lease: Lease
+    steps: int | None = Field(default=None, ge=0, le=MAX_STEPS * 10)
+
+
+class HeartbeatReply(BaseModel):
+    cancel: bool
+    """True once the job was cancelled: checkpoint, then finish with outcome 'cancelled'."""
+
+
+class Finish(Input):
+    lease: Lease
+    outcome: Literal["succeeded", "failed", "cancelled", "released", "retry"]
+    """'released' hands the job back (the worker shuts down; the attempt is not counted);
+    'retry' requeues it after a fault of the worker (counted; failed after the maximum)."""
+    error: LongText | None = None
+    steps: int | None = Field(default=None, ge=0, le=MAX_STEPS * 10)
+    result: EvaluationResult | None = None
+
+
+class JobPublic(BaseModel):
+    id: int
+    kind: JobKind
+    run_id: int
+    evaluation_id: int | None
+    state: JobState
+    attempts: int
+    max_attempts: int
+    worker: str | None
+    heartbeat_at: datetime | None
+    cancel_requested: bool
+    error: str | None
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+
+
+# ---------------------------------------------------------------------------- comparison
+
+
+class Interval(BaseModel):
+    low: float | None
+    high: float | None
+
+
+class SeedSpread(BaseModel):
+    mean: float | None
+    std: float | None
+    n: int
+
+
+class TerrainStats(BaseModel):
+    """One cell of the paper's table, pooled over all episodes of all seeds (spec section 9)."""
+
+    episodes: int
+    return_mean: float | None
+    return_std: float | None
+    success_ratio: float | None
+    power_success_mean: float | None
+    power_success_std: float | None
+    length_mean: float | None
+    per_seed: dict[str, SeedSpread]
+    """Mean and std across seeds of each seed's own value."""
+    ci95: dict[str, Interval]
+    """95% percentile bootstrap intervals of the pooled values (seeds resampled)."""
+
+
+class CompareRow(BaseModel):
+    arch: str
+    variant: Variant
+    label: str
+    seeds: list[int]
+    runs: list[int]
+    terrains: dict[str, TerrainStats]
+    paper: dict[str, dict[str, float | None]] | None
+    """The paper's values for this row (Tables 1-3), when it reports one."""
+    paper_label: str | None
+
+
+class Curve(BaseModel):
+    arch: str
+    variant: Variant
+    label: str
+    runs: list[int]
+    steps: list[int]
+    mean: list[float | None]
+    std: list[float | None]
+    n: list[int]
+
+
+class CompareResponse(BaseModel):
+    task: int
+    rows: list[CompareRow]
+    curves: dict[str, list[Curve]]
+    ci_method: str
+    reference_source: str
+
+
+class Health(BaseModel):
+    status: Literal["ok"]
+    database: str
+    schema_revision: str | None
+    queued_jobs: int
+    running_jobs: int

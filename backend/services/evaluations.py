@@ -1,0 +1,178 @@
+"""Evaluations (spec section 9): queued per run, run by a worker, stored per terrain and episode."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import sqlalchemy as sa
+from sqlalchemy.orm import Session
+
+from backend.db import Database
+from backend.errors import ConflictError, InvalidInputError, NotFoundError
+from backend.models import (
+    Evaluation,
+    EvaluationCell,
+    EvaluationEpisode,
+    Job,
+    JobKind,
+    JobState,
+    utcnow,
+)
+from backend.schemas import (
+    MAX_EPISODES,
+    EpisodePublic,
+    EvaluationCreate,
+    EvaluationPublic,
+    EvaluationResult,
+)
+from backend.services.runs import get_run
+from backend.settings import Settings
+from worker.config import ConfigError, EvalConfig
+
+
+def smoothness_key(value: float | str) -> str:
+    """Terrain keys as the paper's tables write them: "1.0", "0.8", "0.6"."""
+    return str(float(value))
+
+
+def public(ev: Evaluation, cells: list[EvaluationCell]) -> EvaluationPublic:
+    return EvaluationPublic(
+        id=ev.id, run_id=ev.run_id, status=ev.status, config=ev.config,
+        terrains={c.smoothness: c.stats for c in cells}, error=ev.error,
+        created_at=ev.created_at, finished_at=ev.finished_at,
+    )
+
+
+def create(
+    db: Database, settings: Settings, run_id: int, body: EvaluationCreate,
+) -> EvaluationPublic:
+    if body.episodes * len(body.smoothness) > MAX_EPISODES:
+        raise InvalidInputError(
+            f"episodes: {body.episodes} episodes x {len(body.smoothness)} terrains is more than "
+            f"{MAX_EPISODES} episodes", field="episodes",
+        )
+    try:
+        cfg = EvalConfig(episodes=body.episodes, smoothness=tuple(body.smoothness),
+                         deterministic=body.deterministic, seed=body.seed).resolve()
+    except ConfigError as exc:
+        raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
+    with db.write() as s:
+        run = get_run(s, run_id)
+        if run.status in (JobState.FAILED, JobState.CANCELLED):
+            raise ConflictError(f"run {run_id} {run.status.value}; there is nothing to evaluate",
+                           field="run_id")
+        config: dict[str, Any] = {
+            "episodes": cfg.episodes, "smoothness": list(cfg.smoothness),
+            "deterministic": cfg.deterministic, "seed": cfg.seed,
+        }
+        ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
+        s.add(ev)
+        s.flush()
+        s.add(Job(kind=JobKind.EVALUATE, run_id=run_id, evaluation_id=ev.id,
+                  state=JobState.QUEUED, max_attempts=settings.max_attempts))
+        s.flush()
+        return public(ev, [])
+
+
+def list_for_run(db: Database, run_id: int) -> list[EvaluationPublic]:
+    with db.read() as s:
+        get_run(s, run_id)
+        evs = s.scalars(sa.select(Evaluation).where(Evaluation.run_id == run_id)
+                        .order_by(Evaluation.id)).all()
+        cells = _cells(s, [e.id for e in evs])
+        return [public(e, cells.get(e.id, [])) for e in evs]
+
+
+def read(db: Database, evaluation_id: int) -> EvaluationPublic:
+    with db.read() as s:
+        ev = _get(s, evaluation_id)
+        return public(ev, _cells(s, [ev.id]).get(ev.id, []))
+
+
+def episodes(db: Database, evaluation_id: int) -> list[EpisodePublic]:
+    with db.read() as s:
+        _get(s, evaluation_id)
+        rows = s.scalars(sa.select(EvaluationEpisode)
+                         .where(EvaluationEpisode.evaluation_id == evaluation_id)
+                         .order_by(EvaluationEpisode.smoothness.desc(),
+                                   EvaluationEpisode.index)).all()
+        return [EpisodePublic(smoothness=r.smoothness, index=r.index, return_=r.ret,
+                              success=r.success, power=r.power, length=r.length, extra=r.extra)
+                for r in rows]
+
+
+def _get(session: Session, evaluation_id: int) -> Evaluation:
+    ev = session.get(Evaluation, evaluation_id)
+    if ev is None:
+        raise NotFoundError(f"evaluation {evaluation_id} does not exist", field="evaluation_id")
+    return ev
+
+
+def _cells(session: Session, ids: list[int]) -> dict[int, list[EvaluationCell]]:
+    out: dict[int, list[EvaluationCell]] = {}
+    if not ids:
+        return out
+    for c in session.scalars(sa.select(EvaluationCell)
+                             .where(EvaluationCell.evaluation_id.in_(ids))
+                             .order_by(EvaluationCell.smoothness.desc())):
+        out.setdefault(c.evaluation_id, []).append(c)
+    return out
+
+
+def store_result(session: Session, ev: Evaluation, result: EvaluationResult) -> None:
+    """Cells and episodes of a finished evaluation (replacing a partial earlier attempt)."""
+    wanted = {smoothness_key(x) for x in ev.config["smoothness"]}
+    terrains = {smoothness_key(_parse_key(k)): v for k, v in result.terrains.items()}
+    missing = wanted - set(terrains)
+    if missing:
+        raise InvalidInputError(f"result.terrains: missing {', '.join(sorted(missing))}",
+                           field="result.terrains")
+    session.execute(sa.delete(EvaluationEpisode)
+                    .where(EvaluationEpisode.evaluation_id == ev.id))
+    session.execute(sa.delete(EvaluationCell).where(EvaluationCell.evaluation_id == ev.id))
+    session.add_all(EvaluationCell(evaluation_id=ev.id, smoothness=k, stats=_finite(v))
+                    for k, v in terrains.items())
+    seen: set[tuple[str, int]] = set()
+    rows = []
+    for ep in result.episodes:
+        key = (smoothness_key(ep.smoothness), ep.index)
+        if key in seen:
+            raise InvalidInputError(f"result.episodes: episode {key[1]} on terrain {key[0]} twice",
+                               field="result.episodes")
+        seen.add(key)
+        rows.append({"evaluation_id": ev.id, "smoothness": key[0], "index": ep.index,
+                     "ret": ep.return_, "success": ep.success, "power": ep.power,
+                     "length": ep.length, "extra": _finite(ep.model_extra or {})})
+    if rows:
+        session.execute(sa.insert(EvaluationEpisode), rows)
+    extra = {k: v for k, v in (result.model_extra or {}).items()}
+    ev.result = _finite(extra)
+
+
+def _parse_key(key: str) -> float:
+    try:
+        value = float(key)
+    except ValueError:
+        raise InvalidInputError(f"result.terrains: {key!r} is not a smoothness",
+                           field="result.terrains") from None
+    if not 0.0 <= value <= 1.0:
+        raise InvalidInputError(f"result.terrains: {key!r} is not in [0, 1]",
+                                field="result.terrains")
+    return value
+
+
+def _finite(value: Any) -> Any:
+    """JSON that any client can parse: non-finite numbers become null."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {str(k): _finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(v) for v in value]
+    return value
+
+
+def mark_ended(ev: Evaluation, state: JobState, error: str | None) -> None:
+    ev.status, ev.finished_at = state, utcnow()
+    ev.error = None if state == JobState.SUCCEEDED else error

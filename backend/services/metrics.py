@@ -1,0 +1,173 @@
+"""Metric points: idempotent batched appends and curve queries.
+
+A point is keyed by (run, key, step); appends use ``INSERT ... ON CONFLICT DO NOTHING``,
+so a batch the worker retries after a lost reply stores nothing twice. Metric names are
+stored once in ``metric_keys`` and cached per process.
+"""
+
+from __future__ import annotations
+
+import itertools
+import operator
+import threading
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import sqlalchemy as sa
+from sqlalchemy.orm import Session
+
+from backend.db import Database
+from backend.errors import InvalidInputError
+from backend.models import JobKind, MetricKey, Run
+from backend.schemas import MAX_METRIC_VALUES, MetricRecord
+from backend.services import jobs as jobs_service
+from backend.services.runs import get_run
+
+_INSERT_KEY = sa.text("INSERT INTO metric_keys (name) VALUES (:n) ON CONFLICT DO NOTHING")
+
+
+def _placeholder(session: Session) -> str:
+    """The DB-API parameter marker: rows go straight to ``executemany`` (fast path)."""
+    return "?" if session.get_bind().dialect.paramstyle == "qmark" else "%s"
+
+
+class KeyCache:
+    """name -> id of metric keys; ids never change once assigned."""
+
+    def __init__(self) -> None:
+        self._ids: dict[str, int] = {}
+        self._lock = threading.Lock()
+
+    def ids(self, session: Session, names: set[str]) -> dict[str, int]:
+        with self._lock:
+            missing = [n for n in names if n not in self._ids]
+        if missing:
+            session.execute(_INSERT_KEY, [{"n": n} for n in missing])
+            found = session.execute(sa.select(MetricKey.name, MetricKey.id)
+                                    .where(MetricKey.name.in_(missing))).all()
+            with self._lock:
+                self._ids.update({name: int(i) for name, i in found})
+        with self._lock:
+            return {n: self._ids[n] for n in names}
+
+    def lookup(self, session: Session, names: Sequence[str]) -> dict[str, int]:
+        """Ids of existing keys only (reads never create keys)."""
+        with self._lock:
+            known = {n: self._ids[n] for n in names if n in self._ids}
+        rest = [n for n in names if n not in known]
+        if rest:
+            for name, i in session.execute(sa.select(MetricKey.name, MetricKey.id)
+                                           .where(MetricKey.name.in_(rest))).all():
+                known[name] = int(i)
+        return known
+
+
+def append(
+    db: Database, keys: KeyCache, job_id: int, lease: str, records: Sequence[MetricRecord],
+) -> tuple[int, int]:
+    """Store a batch for the job's run; returns (points received, points new)."""
+    n = sum(len(r.values) for r in records)
+    if n > MAX_METRIC_VALUES:
+        raise InvalidInputError(f"records: {n} points in one batch; at most {MAX_METRIC_VALUES}",
+                                field="records")
+    if n == 0:
+        with db.read() as s:
+            jobs_service.held_job(s, job_id, lease)
+        return 0, 0
+    with db.write() as s:
+        job = jobs_service.held_job(s, job_id, lease)
+        if job.kind != JobKind.TRAIN:
+            raise InvalidInputError("records: only training jobs report metrics",
+                                    field="records")
+        ids = keys.ids(s, {k for r in records for k in r.values})
+        run_id = job.run_id
+        rows = [(run_id, ids[k], r.step, v, r.wall_time)
+                for r in records for k, v in r.values.items()]
+        rows.sort(key=lambda row: (row[1], row[2]))  # primary-key order: fewer page splits
+        p = _placeholder(s)
+        result = s.connection().exec_driver_sql(
+            "INSERT INTO metric_points (run_id, key_id, step, value, wall_time) "
+            f"VALUES ({p}, {p}, {p}, {p}, {p}) ON CONFLICT DO NOTHING", rows)
+        inserted = max(0, int(result.rowcount))
+        top = max(r.step for r in records)
+        if inserted:
+            s.execute(sa.update(Run).where(Run.id == run_id).values(
+                steps_done=sa.case((Run.steps_done < top, top), else_=Run.steps_done),
+                metrics_version=Run.metrics_version + 1,
+            ))
+        return n, inserted
+
+
+def list_keys(db: Database, run_id: int) -> list[str]:
+    with db.read() as s:
+        get_run(s, run_id)
+        rows = s.execute(sa.text(
+            "SELECT k.name FROM metric_keys k WHERE k.id IN "
+            "(SELECT DISTINCT key_id FROM metric_points WHERE run_id = :r) ORDER BY k.name"
+        ), {"r": run_id}).scalars().all()
+        return list(rows)
+
+
+def curves(
+    db: Database, keys: KeyCache, run_id: int, names: Sequence[str], max_points: int | None,
+) -> dict[str, dict[str, list[Any]]]:
+    """Per key, ``{"steps": [...], "values": [...]}`` in step order (downsampled if asked)."""
+    out: dict[str, dict[str, list[Any]]] = {n: {"steps": [], "values": []} for n in names}
+    with db.read() as s:
+        get_run(s, run_id)
+        ids = keys.lookup(s, names)
+        if not ids:
+            return out
+        by_id = {i: name for name, i in ids.items()}
+        p = _placeholder(s)
+        # The DB-API cursor directly: wrapping 50,000 rows in Result objects triples the time.
+        cursor = s.connection().connection.cursor()
+        try:
+            cursor.execute(
+                f"SELECT key_id, step, value FROM metric_points WHERE run_id = {p} AND key_id "
+                f"IN ({', '.join([p] * len(by_id))}) ORDER BY key_id, step", (run_id, *by_id))
+            rows = cursor.fetchall()
+        finally:
+            cursor.close()
+    for key_id, group in itertools.groupby(rows, key=operator.itemgetter(0)):
+        pts = list(group)
+        steps = [r[1] for r in pts]
+        values = [r[2] for r in pts]
+        if max_points is not None and len(steps) > max_points:
+            idx = lttb(np.asarray(steps, dtype=np.float64), np.asarray(values, dtype=np.float64),
+                       max_points)
+            steps = [steps[i] for i in idx]
+            values = [values[i] for i in idx]
+        out[by_id[key_id]] = {"steps": steps, "values": values}
+    return out
+
+
+def lttb(x: npt.NDArray[np.float64], y: npt.NDArray[np.float64], n_out: int) -> list[int]:
+    """Largest-Triangle-Three-Buckets: indices of ``n_out`` points that keep the curve's shape.
+
+    First and last points are kept; each bucket in between keeps the point forming the
+    largest triangle with the previously kept point and the mean of the next bucket, so
+    peaks and dips survive where plain striding would skip them.
+    """
+    n = len(x)
+    if n_out >= n or n <= 2:
+        return list(range(n))
+    if n_out < 3:
+        return [0, n - 1][:max(n_out, 1)]
+    edges = np.linspace(1, n - 1, n_out - 1).astype(np.int64)  # n_out - 2 inner buckets
+    keep = [0]
+    a = 0
+    for b in range(n_out - 2):
+        lo, hi = int(edges[b]), int(max(edges[b + 1], edges[b] + 1))
+        nlo, nhi = hi, int(edges[b + 2]) if b + 2 < len(edges) else n
+        if nlo >= nhi:  # the last bucket's "next" is the final point
+            nlo, nhi = n - 1, n
+        cx, cy = x[nlo:nhi].mean(), y[nlo:nhi].mean()
+        xs, ys = x[lo:hi], y[lo:hi]
+        area = np.abs((x[a] - cx) * (ys - y[a]) - (x[a] - xs) * (cy - y[a]))
+        a = lo + int(np.argmax(area))
+        keep.append(a)
+    keep.append(n - 1)
+    return keep

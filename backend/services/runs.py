@@ -1,0 +1,315 @@
+"""Runs and studies: validation against the engine's config, creation, listing, cancel."""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import fields
+from typing import Any, Final, TypeVar
+
+import sqlalchemy as sa
+from sqlalchemy.orm import Session
+
+from backend.db import Database
+from backend.errors import ConflictError, InvalidInputError, NotFoundError
+from backend.models import (
+    Evaluation,
+    Job,
+    JobKind,
+    JobState,
+    Run,
+    Study,
+    Variant,
+    utcnow,
+)
+from backend.schemas import (
+    MAX_STUDY_RUNS,
+    Page,
+    RunCreate,
+    RunPublic,
+    StudyCreate,
+    StudyPublic,
+)
+from backend.settings import Settings
+from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
+from worker.config import ConfigError, TrainConfig
+
+IDENTITY_FIELDS: Final = frozenset(
+    {"task", "arch", "seed", "total_steps", "llc_from", "init_from", "steps_rule"}
+)
+"""Config fields the request sets at the top level (or the service derives), not overrides."""
+CONFIG_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
+_T = TypeVar("_T")
+LLC_PREFIX: Final = "run:"
+"""Stored configs name a transfer source as ``run:<id>``; each worker maps it to a directory."""
+
+
+def public(run: Run) -> RunPublic:
+    return RunPublic(
+        id=run.id, study_id=run.study_id, task=run.task, arch=run.arch,
+        label=ARCH_LABELS.get(run.arch, run.arch), seed=run.seed, total_steps=run.total_steps,
+        variant=run.variant, config=run.config, llc_from=run.llc_from_run_id,
+        status=run.status, attempts=run.attempts, worker=run.worker, steps_done=run.steps_done,
+        progress=min(1.0, run.steps_done / run.total_steps) if run.total_steps else 0.0,
+        error=run.error, created_at=run.created_at, started_at=run.started_at,
+        finished_at=run.finished_at,
+    )
+
+
+def get_run(session: Session, run_id: int) -> Run:
+    run = session.get(Run, run_id)
+    if run is None:
+        raise NotFoundError(f"run {run_id} does not exist", field="run_id")
+    return run
+
+
+# ---------------------------------------------------------------------------- validation
+
+
+def check_llc_source(session: Session, src_id: int, task: int, arch: str) -> Run:
+    """The Task-1 run a Task-2/3 hierarchical run takes its frozen low level from."""
+    if arch not in HIERARCHICAL:
+        raise InvalidInputError(
+            f"llc_from: {arch} is a flat architecture and has no low level to load",
+            field="llc_from",
+        )
+    if task == 1:
+        raise InvalidInputError(
+            "llc_from: Task 1 trains its low level; transfer is for Tasks 2 and 3",
+            field="llc_from",
+        )
+    src = session.get(Run, src_id)
+    if src is None:
+        raise InvalidInputError(f"llc_from: run {src_id} does not exist", field="llc_from")
+    if src.task != 1:
+        raise InvalidInputError(
+            f"llc_from: run {src_id} is a Task-{src.task} run; the low level comes from a "
+            "Task-1 run", field="llc_from",
+        )
+    if src.arch != arch:
+        raise InvalidInputError(
+            f"llc_from: run {src_id} is a {src.arch} run; a {arch} run needs a {arch} source",
+            field="llc_from",
+        )
+    if src.status != JobState.SUCCEEDED:
+        raise InvalidInputError(
+            f"llc_from: run {src_id} is {src.status.value}; only a succeeded run can be a source",
+            field="llc_from",
+        )
+    return src
+
+
+def resolve_config(
+    task: int, arch: str, seed: int, total_steps: int | None,
+    overrides: Mapping[str, Any], llc_from: int | None,
+) -> TrainConfig:
+    """The engine's own validation, with errors naming the request field."""
+    for key in overrides:
+        if key in IDENTITY_FIELDS:
+            raise InvalidInputError(
+                f"overrides.{key}: set {key} at the top level of the request"
+                if key in {"task", "arch", "seed", "total_steps", "llc_from"}
+                else f"overrides.{key}: not settable through the service",
+                field=f"overrides.{key}",
+            )
+    unknown = sorted(set(overrides) - CONFIG_FIELDS)
+    if unknown:
+        settable = ", ".join(sorted(CONFIG_FIELDS - IDENTITY_FIELDS))
+        raise InvalidInputError(
+            f"overrides.{unknown[0]}: unknown config field(s) {', '.join(unknown)}; "
+            f"known: {settable}", field=f"overrides.{unknown[0]}",
+        )
+    data: dict[str, Any] = {**overrides, "task": task, "arch": arch, "seed": seed}
+    if total_steps is not None:
+        data["total_steps"] = total_steps
+    if llc_from is not None:
+        data["llc_from"] = f"{LLC_PREFIX}{llc_from}"
+    try:
+        return TrainConfig.from_dict(data).resolve()
+    except ConfigError as exc:
+        field = _config_field(str(exc), overrides)
+        message = str(exc) if field == str(exc).split(" ", 1)[0] else f"{field}: {exc}"
+        raise InvalidInputError(message, field=field) from None
+    except (TypeError, ValueError, OverflowError) as exc:
+        # Values of a type the dataclass checks do not anticipate (e.g. huge integers).
+        raise InvalidInputError(f"overrides: {exc}", field="overrides") from None
+
+
+def _config_field(message: str, overrides: Mapping[str, Any]) -> str:
+    head = message.split(" ", 1)[0].rstrip(":")
+    if head in overrides:
+        return f"overrides.{head}"
+    if head in CONFIG_FIELDS:
+        return head
+    return "overrides"
+
+
+# ---------------------------------------------------------------------------- creation
+
+
+def _new_run(
+    session: Session, settings: Settings, task: int, arch: str, seed: int,
+    total_steps: int | None, overrides: Mapping[str, Any], llc_from: int | None,
+    study_id: int | None = None,
+) -> Run:
+    if llc_from is not None:
+        check_llc_source(session, llc_from, task, arch)
+    cfg = resolve_config(task, arch, seed, total_steps, overrides, llc_from)
+    run = Run(
+        study_id=study_id, task=cfg.task, arch=cfg.arch, seed=cfg.seed,
+        total_steps=int(cfg.total_steps or 0), config=cfg.to_dict(),
+        variant=Variant.TRANSFER if llc_from is not None else Variant.SCRATCH,
+        llc_from_run_id=llc_from, status=JobState.QUEUED,
+    )
+    session.add(run)
+    session.flush()
+    session.add(Job(kind=JobKind.TRAIN, run_id=run.id, state=JobState.QUEUED,
+                    max_attempts=settings.max_attempts))
+    return run
+
+
+def create_run(db: Database, settings: Settings, body: RunCreate) -> RunPublic:
+    with db.write() as s:
+        run = _new_run(s, settings, body.task, body.arch, body.seed, body.total_steps,
+                       body.overrides, body.llc_from)
+        s.flush()
+        return public(run)
+
+
+def create_study(db: Database, settings: Settings, body: StudyCreate) -> StudyPublic:
+    """One run per (task, arch, seed); Task-2/3 hierarchical runs take ``llc_from[arch]``."""
+    tasks, archs, seeds = _unique(body.tasks), _unique(body.archs), _unique(body.seeds)
+    n = len(tasks) * len(archs) * len(seeds)
+    if n > MAX_STUDY_RUNS:
+        raise InvalidInputError(
+            f"seeds: a study may hold at most {MAX_STUDY_RUNS} runs; "
+            f"{len(tasks)} tasks x {len(archs)} archs x {len(seeds)} seeds = {n}",
+            field="seeds",
+        )
+    for arch in body.llc_from:
+        if arch not in archs:
+            raise InvalidInputError(f"llc_from.{arch}: {arch} is not among archs",
+                               field=f"llc_from.{arch}")
+    with db.write() as s:
+        study = Study(name=body.name or f"study {utcnow():%Y-%m-%d %H:%M}",
+                      spec=body.model_dump(mode="json"))
+        s.add(study)
+        s.flush()
+        runs = []
+        for task, arch, seed in itertools.product(tasks, archs, seeds):
+            src = body.llc_from.get(arch) if task != 1 else None
+            try:
+                runs.append(_new_run(s, settings, task, arch, seed, body.total_steps,
+                                     body.overrides, src, study_id=study.id))
+            except InvalidInputError as exc:
+                field = exc.field or ""
+                if field == "llc_from":
+                    field = f"llc_from.{arch}"
+                raise InvalidInputError(f"task {task}, {arch}, seed {seed}: {exc.message}",
+                                   field=field) from None
+        s.flush()
+        return _study_public(study, runs)
+
+
+def _unique(items: list[_T]) -> list[_T]:
+    return list(dict.fromkeys(items))
+
+
+def _study_public(study: Study, runs: list[Run]) -> StudyPublic:
+    counts: dict[str, int] = {}
+    for r in runs:
+        counts[r.status.value] = counts.get(r.status.value, 0) + 1
+    return StudyPublic(id=study.id, name=study.name, spec=study.spec,
+                       created_at=study.created_at, run_ids=[r.id for r in runs],
+                       status_counts=counts)
+
+
+def get_study(db: Database, study_id: int) -> StudyPublic:
+    with db.read() as s:
+        study = s.get(Study, study_id)
+        if study is None:
+            raise NotFoundError(f"study {study_id} does not exist", field="study_id")
+        runs = s.scalars(sa.select(Run).where(Run.study_id == study_id).order_by(Run.id)).all()
+        return _study_public(study, list(runs))
+
+
+def list_studies(db: Database, offset: int, limit: int) -> Page[StudyPublic]:
+    with db.read() as s:
+        total = s.scalar(sa.select(sa.func.count()).select_from(Study)) or 0
+        studies = s.scalars(sa.select(Study).order_by(Study.id.desc())
+                            .offset(offset).limit(limit)).all()
+        items = []
+        for study in studies:
+            runs = s.scalars(sa.select(Run).where(Run.study_id == study.id)).all()
+            items.append(_study_public(study, list(runs)))
+        return Page[StudyPublic](items=items, total=total, offset=offset, limit=limit)
+
+
+# ---------------------------------------------------------------------------- reading
+
+
+def read_run(db: Database, run_id: int) -> RunPublic:
+    with db.read() as s:
+        return public(get_run(s, run_id))
+
+
+def list_runs(
+    db: Database, *, task: int | None = None, arch: str | None = None,
+    status: JobState | None = None, study: int | None = None, offset: int = 0, limit: int = 50,
+) -> Page[RunPublic]:
+    conds: list[sa.ColumnElement[bool]] = []
+    if task is not None:
+        conds.append(Run.task == task)
+    if arch is not None:
+        conds.append(Run.arch == arch)
+    if status is not None:
+        conds.append(Run.status == status)
+    if study is not None:
+        conds.append(Run.study_id == study)
+    with db.read() as s:
+        total = s.scalar(sa.select(sa.func.count()).select_from(Run).where(*conds)) or 0
+        rows = s.scalars(sa.select(Run).where(*conds).order_by(Run.id.desc())
+                         .offset(offset).limit(limit)).all()
+        return Page[RunPublic](items=[public(r) for r in rows], total=total,
+                               offset=offset, limit=limit)
+
+
+# ---------------------------------------------------------------------------- cancel
+
+
+def cancel_run(db: Database, run_id: int) -> RunPublic:
+    """Queued: cancelled at once. Running: the worker is told on its next heartbeat."""
+    with db.write() as s:
+        run = get_run(s, run_id)
+        if run.status == JobState.CANCELLED:
+            return public(run)
+        if run.status.terminal:
+            raise ConflictError(f"run {run_id} already {run.status.value}; nothing to cancel",
+                           field="run_id")
+        job = s.scalars(sa.select(Job).where(Job.run_id == run_id,
+                                             Job.kind == JobKind.TRAIN)).one()
+        now = utcnow()
+        if job.state == JobState.QUEUED:
+            job.state, job.finished_at, job.error = JobState.CANCELLED, now, "cancelled"
+            mark_run_ended(s, run, JobState.CANCELLED, "cancelled before it started")
+        else:
+            job.cancel_requested = True
+        s.flush()
+        return public(run)
+
+
+def mark_run_ended(session: Session, run: Run, state: JobState, error: str | None) -> None:
+    """End a run; evaluations still waiting for it can never run, so they end too."""
+    run.status, run.finished_at = state, utcnow()
+    run.error = error if state != JobState.SUCCEEDED else None
+    if state == JobState.SUCCEEDED:
+        return
+    pending = session.scalars(sa.select(Evaluation).where(
+        Evaluation.run_id == run.id, Evaluation.status == JobState.QUEUED)).all()
+    reason = f"run {run.id} {state.value}"
+    for ev in pending:
+        ev.status, ev.error, ev.finished_at = JobState.CANCELLED, reason, utcnow()
+    if pending:
+        session.execute(sa.update(Job).where(
+            Job.evaluation_id.in_([e.id for e in pending]), Job.state == JobState.QUEUED,
+        ).values(state=JobState.CANCELLED, error=reason, finished_at=utcnow()))

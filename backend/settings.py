@@ -1,0 +1,91 @@
+"""The service's settings: one validated object, read once from ``HDDRL_*`` variables.
+
+Nothing imports a global settings instance; :func:`backend.app.create_app` receives one
+and the request handlers get it through ``SettingsDep``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any
+
+from pydantic import Field, field_validator, model_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+LOOPBACK_HOSTS = frozenset({"127.0.0.1", "::1", "localhost"})
+
+PositiveSeconds = Annotated[float, Field(gt=0, le=86_400)]
+
+
+class Settings(BaseSettings):
+    """Service configuration. Every field can be set as ``HDDRL_<FIELD>``."""
+
+    model_config = SettingsConfigDict(env_prefix="HDDRL_", frozen=True, extra="ignore")
+
+    data_dir: Path = Path("data")
+    """Database (by default), artifact store and the API token live here."""
+    database_url: str = ""
+    """Any SQLAlchemy URL; empty means the SQLite file ``DATA_DIR/hddrl.db``."""
+    heartbeat_timeout_s: PositiveSeconds = 60.0
+    """A running job whose last heartbeat is older than this is requeued."""
+    max_attempts: int = Field(default=3, ge=1, le=100)
+    """Claims of one job before a lost heartbeat fails it instead of requeueing it."""
+    recovery_interval_s: PositiveSeconds | None = None
+    """How often stale jobs are looked for; None means a quarter of the timeout."""
+    token_file: Path | None = None
+    """Bearer token file; None means ``DATA_DIR/token`` (created on first start)."""
+    open_local_reads: bool = True
+    """GET requests from a loopback address need no token."""
+    max_body_bytes: int = Field(default=16 * 2**20, ge=1024, le=2**31)
+    """Largest JSON request body."""
+    max_artifact_bytes: int = Field(default=4 * 2**30, ge=1024, le=2**40)
+    """Largest artifact upload (checkpoints, replays)."""
+    dashboard_dir: Path | None = None
+    """Built dashboard served at /; None means ``frontend/dist`` of the checkout, if built."""
+    sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
+
+    @field_validator("database_url")
+    @classmethod
+    def _url_has_scheme(cls, v: str) -> str:
+        if v and "://" not in v:
+            raise ValueError("database_url must be a SQLAlchemy URL such as sqlite:///path.db")
+        return v
+
+    @model_validator(mode="after")
+    def _recovery_below_timeout(self) -> Settings:
+        if self.recovery_interval_s is not None and (
+            self.recovery_interval_s > self.heartbeat_timeout_s
+        ):
+            raise ValueError("recovery_interval_s must not exceed heartbeat_timeout_s")
+        return self
+
+    @property
+    def db_url(self) -> str:
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'hddrl.db').resolve()}"
+
+    @property
+    def artifact_dir(self) -> Path:
+        return self.data_dir / "artifacts"
+
+    @property
+    def token_path(self) -> Path:
+        return self.token_file if self.token_file is not None else self.data_dir / "token"
+
+    @property
+    def recovery_every_s(self) -> float:
+        if self.recovery_interval_s is not None:
+            return self.recovery_interval_s
+        return self.heartbeat_timeout_s / 4
+
+    @property
+    def heartbeat_interval_s(self) -> float:
+        """What workers are told: several beats fit in one timeout."""
+        return min(5.0, self.heartbeat_timeout_s / 4)
+
+
+def load_settings(**overrides: Any) -> Settings:
+    """Settings from the environment, with explicit values (e.g. CLI flags) taking precedence."""
+    given = {k: v for k, v in overrides.items() if v is not None}
+    return Settings(**given)

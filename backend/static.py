@@ -1,0 +1,95 @@
+"""The built dashboard (``frontend/dist``), served at ``/`` by the API process itself.
+
+Unknown paths outside ``/api`` get ``index.html``, so the browser's own routes
+(``/runs/12``, ``/compare?task=2``) survive a reload. Hashed files under ``assets/`` are
+cached for good; ``index.html`` never is, so a rebuilt dashboard shows at once.
+
+The API token is never written into the page: the token file is readable by its owner
+only, and anything served to loopback clients is readable by every local user. The
+dashboard takes the token from the address fragment instead (``/#token=...``, which the
+browser never sends to a server; see :func:`login_url`) or from the user, and keeps it
+in the browser's local storage.
+"""
+
+from __future__ import annotations
+
+import html
+from pathlib import Path
+from typing import Final
+from urllib.parse import quote
+
+from fastapi import FastAPI, Request
+from fastapi.responses import FileResponse, HTMLResponse, Response
+
+from backend.errors import NotFoundError
+
+API_PREFIX: Final = "api"
+IMMUTABLE: Final = "public, max-age=31536000, immutable"
+"""Vite puts a content hash in every name under ``assets/``."""
+NO_CACHE: Final = "no-cache"
+
+
+def login_url(base_url: str, token: str) -> str:
+    """The dashboard address that signs the browser in (the token stays out of server logs)."""
+    return f"{base_url.rstrip('/')}/#token={quote(token, safe='')}"
+
+
+def mount_dashboard(app: FastAPI, dist_dir: Path) -> None:
+    """Serve ``dist_dir`` at ``/`` with a single-page-app fallback.
+
+    Call it after every API router is included: the catch-all route matches last. Without
+    a build, every page explains how to make one (status 503) and the API works as usual.
+    """
+    dist = dist_dir.resolve()
+
+    async def dashboard(path: str, request: Request) -> Response:
+        if path == API_PREFIX or path.startswith(API_PREFIX + "/"):
+            raise NotFoundError(f"no API route {request.method} /{path}")
+        index = dist / "index.html"
+        if not index.is_file():
+            return HTMLResponse(missing_build_page(dist), status_code=503,
+                                headers={"Cache-Control": NO_CACHE})
+        found = _file_in(dist, path)
+        if found is not None:
+            cache = IMMUTABLE if path.startswith("assets/") else NO_CACHE
+            return FileResponse(found, headers={"Cache-Control": cache})
+        if "." in path.rsplit("/", 1)[-1]:
+            # A missing file (an old asset, a typo), not a page of the app.
+            return Response(f"/{path} not found\n", status_code=404, media_type="text/plain")
+        return FileResponse(index, media_type="text/html", headers={"Cache-Control": NO_CACHE})
+
+    app.add_api_route("/{path:path}", dashboard, methods=["GET", "HEAD"],
+                      include_in_schema=False, name="dashboard")
+
+
+def _file_in(root: Path, path: str) -> Path | None:
+    """``root/path`` if it is a regular file inside ``root`` (no escaping with ``..``)."""
+    if not path:
+        return None
+    try:
+        candidate = (root / path).resolve()
+    except (OSError, ValueError):
+        return None
+    if not candidate.is_relative_to(root) or not candidate.is_file():
+        return None
+    return candidate
+
+
+def missing_build_page(dist: Path) -> str:
+    where = html.escape(str(dist))
+    return f"""<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>hddrl: dashboard not built</title>
+<style>
+body {{ font: 15px/1.5 system-ui, sans-serif; max-width: 42rem; margin: 4rem auto;
+        padding: 0 1rem; color: #1d232b; }}
+code, pre {{ background: #f1f3f6; border-radius: 4px; padding: .1rem .3rem; }}
+pre {{ padding: .75rem 1rem; }}
+</style></head>
+<body>
+<h1>The dashboard is not built</h1>
+<p>The API is running (<a href="/docs">/docs</a>, <a href="/api/health">/api/health</a>),
+but there is no <code>index.html</code> in <code>{where}</code>.</p>
+<p>Build it once (Node 20.19 or newer), then reload this page:</p>
+<pre>cd frontend &amp;&amp; npm ci &amp;&amp; npm run build</pre>
+</body></html>
+"""

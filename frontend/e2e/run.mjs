@@ -1,0 +1,247 @@
+// End-to-end test in a real browser: Debian's Chromium (playwright-core) against
+// `hddrl up` on a free port with a fresh data directory and one local worker.
+//
+// Launch a tiny run from the form (first with an invalid value: the API's message must
+// appear at the field and nothing typed may be lost), give the token when asked, watch the
+// run finish, see its curves, evaluate it, open Compare and see the table, export CSV and
+// LaTeX. Screenshots and the server log go to test-artifacts/e2e/.
+//
+//   npm run e2e            (needs `npm run build` and /usr/bin/chromium)
+//   HDDRL_BIN=... HDDRL_E2E_KEEP=1 npm run e2e     (other hddrl; keep the data directory)
+import { spawn } from "node:child_process";
+import { existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { createServer } from "node:net";
+import { tmpdir } from "node:os";
+import { dirname, join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { CHROMIUM, launch } from "./browser.mjs";
+
+const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
+const ROOT = resolve(FRONTEND, "..");
+const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e");
+const HDDRL = process.env.HDDRL_BIN ?? join(ROOT, ".venv", "bin", "hddrl");
+const TRAIN_TIMEOUT_MS = Number(process.env.HDDRL_E2E_TRAIN_TIMEOUT_MS ?? 300_000);
+
+const started = Date.now();
+const steps = [];
+function log(msg) {
+  const t = ((Date.now() - started) / 1000).toFixed(1).padStart(6);
+  console.log(`[${t}s] ${msg}`);
+}
+function check(cond, msg) {
+  if (!cond) throw new Error(`check failed: ${msg}`);
+}
+
+function freePort() {
+  return new Promise((res, rej) => {
+    const srv = createServer();
+    srv.once("error", rej);
+    srv.listen(0, "127.0.0.1", () => {
+      const { port } = srv.address();
+      srv.close(() => res(port));
+    });
+  });
+}
+
+async function waitHealthy(base, proc, timeoutMs = 120_000) {
+  const deadline = Date.now() + timeoutMs;
+  while (Date.now() < deadline) {
+    if (proc.exitCode !== null) throw new Error(`hddrl up exited with ${proc.exitCode} (see server.log)`);
+    try {
+      const r = await fetch(`${base}/api/health`);
+      if (r.ok) return;
+    } catch {
+      /* not up yet */
+    }
+    await new Promise((r) => setTimeout(r, 300));
+  }
+  throw new Error("hddrl up did not answer /api/health in time");
+}
+
+async function stopServer(proc) {
+  if (proc.exitCode !== null) return;
+  const exited = new Promise((r) => proc.once("exit", r));
+  try {
+    process.kill(-proc.pid, "SIGTERM"); // the whole group: up and its workers
+  } catch {
+    proc.kill("SIGTERM");
+  }
+  const timer = new Promise((r) => setTimeout(() => r("timeout"), 30_000));
+  if ((await Promise.race([exited, timer])) === "timeout") {
+    log("hddrl up did not stop in 30 s; killing it");
+    try {
+      process.kill(-proc.pid, "SIGKILL");
+    } catch {
+      proc.kill("SIGKILL");
+    }
+    await exited;
+  }
+}
+
+async function main() {
+  check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);
+  check(existsSync(join(FRONTEND, "dist", "index.html")), "frontend/dist is missing: run `npm run build` first");
+  check(existsSync(HDDRL), `${HDDRL} is missing (set up the Python environment first)`);
+  rmSync(ARTIFACTS, { recursive: true, force: true });
+  mkdirSync(ARTIFACTS, { recursive: true });
+
+  const data = mkdtempSync(join(tmpdir(), "hddrl-e2e-"));
+  const port = await freePort();
+  const base = `http://127.0.0.1:${port}`;
+  const logFd = openSync(join(ARTIFACTS, "server.log"), "w");
+  log(`hddrl up on ${base}, data in ${data}`);
+  const proc = spawn(HDDRL, ["up", "--host", "127.0.0.1", "--port", String(port), "--data-dir", data, "--workers", "1"], {
+    cwd: ROOT, detached: true, stdio: ["ignore", logFd, logFd],
+    env: { ...process.env, HDDRL_DASHBOARD_DIR: join(FRONTEND, "dist"), HDDRL_WORK_DIR: join(data, "work") },
+  });
+  let browser;
+  let page;
+  let failed = null;
+  try {
+    await waitHealthy(base, proc);
+    const token = readFileSync(join(data, "token"), "utf8").trim();
+    browser = await launch();
+    page = browser.context.pages()[0] ?? (await browser.context.newPage());
+    const pageErrors = [];
+    page.on("pageerror", (e) => pageErrors.push(String(e)));
+    const shot = async (name) => {
+      await page.screenshot({ path: join(ARTIFACTS, `${name}.png`), fullPage: true });
+      steps.push(name);
+      log(`screenshot ${name}.png`);
+    };
+
+    // 1. Empty runs page.
+    await page.goto(base + "/");
+    await page.getByRole("heading", { name: "No runs yet" }).waitFor();
+    check(page.url().endsWith("/runs"), `/ redirects to /runs (at ${page.url()})`);
+    await shot("01-runs-empty");
+
+    // 2. Launch with an invalid value: the token is asked for, then the API's message shows at the field.
+    await page.getByRole("link", { name: "Launch", exact: true }).first().click();
+    await page.getByTestId("launch-form").waitFor();
+    await page.locator("#f-steps").fill("2000");
+    await page.locator("#f-batch_size").fill("500");
+    await page.locator("#f-minibatch_size").fill("0");
+    await page.locator("#f-epochs").fill("1");
+    await page.locator("#f-n_envs").fill("2");
+    await page.getByTestId("launch-submit").click();
+    await page.getByRole("dialog", { name: "API token" }).waitFor();
+    await shot("02-token-dialog");
+    await page.locator("#token-input").fill(token);
+    await page.getByRole("button", { name: "Save token" }).click();
+    const fieldError = page.locator(".field-invalid:has(#f-minibatch_size) .field-error");
+    await fieldError.waitFor();
+    const message = (await fieldError.textContent()) ?? "";
+    check(/minibatch/i.test(message), `the minibatch field shows the API's message (got "${message}")`);
+    check((await page.locator("#f-steps").inputValue()) === "2000", "typed steps survive the validation error");
+    check((await page.locator("#f-batch_size").inputValue()) === "500", "typed batch size survives");
+    await shot("03-launch-validation-error");
+
+    // 3. Fix it and launch: the run page opens and the run finishes.
+    await page.locator("#f-minibatch_size").fill("100");
+    await page.getByTestId("launch-submit").click();
+    await page.waitForURL(/\/runs\/\d+$/);
+    const runId = Number(page.url().split("/").pop());
+    log(`launched run #${runId}`);
+    await page.locator(".page-head .status").waitFor();
+    await shot("04-run-started");
+    await page.locator(".page-head .status-succeeded").waitFor({ timeout: TRAIN_TIMEOUT_MS }).catch(async (e) => {
+      const status = await page.locator(".page-head .status").textContent().catch(() => "?");
+      throw new Error(`run #${runId} did not succeed in time (status ${status}): ${e.message}`);
+    });
+    log(`run #${runId} succeeded`);
+
+    // 4. Its curves.
+    await page.getByTestId("chart-episode/return").locator("canvas").first().waitFor();
+    const charts = await page.locator("[data-testid=run-charts] .chart").count();
+    check(charts >= 5, `the run page shows its curves (${charts} charts)`);
+    await page.getByRole("radio", { name: "Wall time" }).click();
+    await page.waitForTimeout(500);
+    await page.getByRole("radio", { name: "Steps" }).click();
+    await shot("05-run-curves");
+
+    // 5. Evaluate it from the run page.
+    await page.getByRole("button", { name: "Evaluate…" }).click();
+    await page.locator("#eval-episodes").fill("2");
+    await page.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    await page.getByRole("tab", { name: /Evaluations/ }).waitFor();
+    await page.locator("[data-testid^=evaluation-] .status-succeeded").waitFor({ timeout: TRAIN_TIMEOUT_MS });
+    check(await page.getByText("0.8 uneven").isVisible(), "the evaluation shows per-terrain results");
+    await shot("06-run-evaluation");
+
+    // 6. Compare: the table with our row and the paper's, and the curves.
+    await page.getByRole("link", { name: "Compare", exact: true }).first().click();
+    const table = page.getByTestId("compare-table");
+    await table.waitFor();
+    const cen = table.locator("tr.ours-row[data-arch=cen]");
+    await cen.waitFor();
+    const seeds = (await cen.locator("td").first().textContent())?.trim();
+    check(seeds === "1", `the Cen row counts one seed (got ${seeds})`);
+    const cell = (await cen.locator("td").nth(1).textContent())?.trim() ?? "";
+    check(/^-?\d+\.\d\d \(\d+\.\d\d\)$/.test(cell), `the Cen return cell reads mean (std) (got "${cell}")`);
+    check((await table.locator("tr.paper-row").count()) >= 6, "the paper's rows are beside ours");
+    await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
+    await shot("07-compare");
+
+    const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
+    await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));
+    const csvText = readFileSync(join(ARTIFACTS, "compare-task1.csv"), "utf8");
+    check(csvText.startsWith("architecture,variant,source,seeds"), "the CSV export has its header");
+    check(csvText.includes("Cen,scratch,ours,1,"), "the CSV export has our Cen row");
+    const [tex] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-latex").click()]);
+    await tex.saveAs(join(ARTIFACTS, "compare-task1.tex"));
+    check(readFileSync(join(ARTIFACTS, "compare-task1.tex"), "utf8").includes("\\begin{tabular}"), "the LaTeX export is a tabular");
+
+    // 7. The runs table shows the finished run; a deep link survives a reload.
+    await page.getByRole("link", { name: "Runs", exact: true }).first().click();
+    await page.getByTestId("runs-table").locator(`a[href="/runs/${runId}"]`).waitFor();
+    check(await page.getByTestId("runs-table").locator(".status-succeeded").first().isVisible(), "the runs table shows the run succeeded");
+    await shot("08-runs");
+
+    // 8. Select rows: compare a selection; cancel a long run (launched through the API).
+    const long = await fetch(`${base}/api/runs`, {
+      method: "POST", headers: { Authorization: `Bearer ${token}`, "Content-Type": "application/json" },
+      body: JSON.stringify({ task: 1, arch: "dec", seed: 1, total_steps: 50_000_000, overrides: { batch_size: 500, minibatch_size: 100, epochs: 1, n_envs: 2 } }),
+    }).then((r) => r.json());
+    const runs = page.getByTestId("runs-table");
+    await runs.locator(`a[href="/runs/${long.id}"]`).waitFor();
+    await runs.getByLabel(`Select run ${long.id}`).check();
+    await page.getByRole("button", { name: "Cancel runs…" }).click();
+    await page.getByRole("dialog", { name: "Cancel runs" }).getByRole("button", { name: "Cancel runs" }).click();
+    await page.getByText(/Cancelled 1 run/).waitFor();
+    await runs.locator("tr", { has: page.locator(`a[href="/runs/${long.id}"]`) }).locator(".status-cancelled").waitFor({ timeout: 60_000 });
+    log(`run #${long.id} cancelled from the table`);
+    await runs.getByLabel(`Select run ${long.id}`).uncheck();
+    await runs.getByLabel(`Select run ${runId}`).check();
+    await shot("09-runs-selection");
+    await page.getByRole("button", { name: "Compare", exact: true }).click();
+    await page.waitForURL(new RegExp(`/compare\\?runs=${runId}$`));
+    await page.getByTestId("compare-table").locator("tr.ours-row[data-arch=cen]").waitFor();
+    check((await page.getByTestId("compare-table").locator("tr.ours-row").count()) === 1, "a selection compares only its runs");
+    await shot("10-compare-selection");
+
+    await page.goto(`${base}/runs/${runId}?tab=config`);
+    await page.getByRole("button", { name: "Copy as JSON" }).waitFor();
+    await shot("11-run-config-deep-link");
+
+    check(pageErrors.length === 0, `no uncaught errors in the page: ${pageErrors.join(" | ")}`);
+  } catch (exc) {
+    failed = exc;
+    if (page) await page.screenshot({ path: join(ARTIFACTS, "failure.png"), fullPage: true }).catch(() => undefined);
+  } finally {
+    if (browser) await browser.close();
+    await stopServer(proc);
+    if (process.env.HDDRL_E2E_KEEP) log(`data kept in ${data}`);
+    else rmSync(data, { recursive: true, force: true });
+  }
+  const summary = { e2e: failed ? "failed" : "passed", seconds: Math.round((Date.now() - started) / 1000), screenshots: steps, artifacts: ARTIFACTS };
+  writeFileSync(join(ARTIFACTS, "summary.json"), JSON.stringify(summary, null, 2) + "\n");
+  if (failed) {
+    console.error(`e2e FAILED: ${failed.stack ?? failed}`);
+    console.error(`server log: ${join(ARTIFACTS, "server.log")}`);
+    process.exitCode = 1;
+  }
+  console.log(JSON.stringify(summary));
+}
+
+await main();

@@ -1,0 +1,90 @@
+// Queue evaluations (spec 9: episodes per terrain, stochastic by default) for one or more runs.
+import { useState } from "react";
+import { api, unwrap, type ApiError } from "../api/client";
+import type { RunPublic } from "../api/types";
+import { useAuth } from "../auth";
+import { DEFAULT_EVAL } from "../lib/spec";
+import { TERRAIN_NAME } from "../lib/archs";
+import { Field, Modal } from "./ui";
+
+const TERRAIN_CHOICES = [1.0, 0.8, 0.6];
+
+export function EvaluateDialog({ runs, onClose }: {
+  runs: readonly RunPublic[];
+  onClose: (notice?: { kind: "ok" | "error"; text: string }) => void;
+}) {
+  const { withToken } = useAuth();
+  const [episodes, setEpisodes] = useState(String(DEFAULT_EVAL.episodes));
+  const [terrains, setTerrains] = useState<number[]>([...DEFAULT_EVAL.smoothness]);
+  const [deterministic, setDeterministic] = useState(DEFAULT_EVAL.deterministic);
+  const [busy, setBusy] = useState(false);
+  const [errors, setErrors] = useState<Record<string, string>>({});
+  const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");
+
+  const submit = async () => {
+    setBusy(true);
+    setErrors({});
+    let ok = 0;
+    const failed: string[] = [];
+    for (const run of usable) {
+      try {
+        await withToken(() => unwrap(api.POST("/api/runs/{run_id}/evaluations", {
+          params: { path: { run_id: run.id } },
+          body: { episodes: Number(episodes.trim() || NaN) as number, smoothness: terrains, deterministic },
+        })));
+        ok++;
+      } catch (exc) {
+        const e = exc as ApiError;
+        if (e.status === 422 && ok === 0) {
+          // A value is wrong for every run: show it at the field and keep the dialog open.
+          const byField: Record<string, string> = {};
+          for (const fe of e.errors) byField[fe.field.split(".")[0] ?? "form"] = fe.message;
+          if (!Object.keys(byField).length) byField.form = e.message;
+          setErrors(byField);
+          setBusy(false);
+          return;
+        }
+        failed.push(`#${run.id}: ${e.message}`);
+      }
+    }
+    setBusy(false);
+    onClose(failed.length
+      ? { kind: "error", text: `Queued ${ok} evaluation(s); ${failed.length} failed: ${failed.join("; ")}` }
+      : { kind: "ok", text: `Queued ${ok} evaluation${ok === 1 ? "" : "s"}; they start when their run has finished.` });
+  };
+
+  return (
+    <Modal title={runs.length === 1 ? `Evaluate run #${runs[0]?.id}` : `Evaluate ${runs.length} runs`} onClose={() => onClose()}>
+      <form className="stack" onSubmit={(e) => { e.preventDefault(); void submit(); }}>
+        {usable.length < runs.length && (
+          <p className="muted">{runs.length - usable.length} failed or cancelled run(s) are left out.</p>
+        )}
+        <Field label="Episodes per terrain" htmlFor="eval-episodes" error={errors.episodes} hint="The paper: 100 per seed and terrain">
+          <input id="eval-episodes" inputMode="numeric" value={episodes} onChange={(e) => setEpisodes(e.target.value)} />
+        </Field>
+        <Field label="Terrains" error={errors.smoothness}>
+          <div className="row gap">
+            {TERRAIN_CHOICES.map((s) => (
+              <label key={s} className="check-label">
+                <input type="checkbox" checked={terrains.includes(s)}
+                  onChange={(e) => setTerrains((t) => (e.target.checked ? [...t, s].sort((a, b) => b - a) : t.filter((x) => x !== s)))} />
+                {s.toFixed(1)} {TERRAIN_NAME[s.toFixed(1)]}
+              </label>
+            ))}
+          </div>
+        </Field>
+        <label className="check-label">
+          <input type="checkbox" checked={deterministic} onChange={(e) => setDeterministic(e.target.checked)} />
+          Deterministic actions (the paper sampled them)
+        </label>
+        {errors.form && <div className="banner banner-error">{errors.form}</div>}
+        <div className="row gap">
+          <button type="submit" className="primary" disabled={busy || usable.length === 0}>
+            {busy ? "Queueing…" : `Queue ${usable.length} evaluation${usable.length === 1 ? "" : "s"}`}
+          </button>
+          <button type="button" onClick={() => onClose()}>Cancel</button>
+        </div>
+      </form>
+    </Modal>
+  );
+}

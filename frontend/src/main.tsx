@@ -1,0 +1,12 @@
+import { StrictMode } from "react";
+import { createRoot } from "react-dom/client";
+import { takeTokenFromFragment } from "./api/client";
+import { App } from "./App";
+import "./styles.css";
+
+takeTokenFromFragment();
+createRoot(document.getElementById("root") as HTMLElement).render(
+  <StrictMode>
+    <App />
+  </StrictMode>,
+);

@@ -1,0 +1,264 @@
+// Compare: the paper's table for one task (ours beside the paper's, best highlighted,
+// seeds counted, confidence intervals) and learning curves per architecture as the mean
+// across seeds with a shaded std band. Exports: CSV and LaTeX of the table, PNG of plots.
+import { useEffect, useMemo, useState } from "react";
+import { api, unwrap } from "../api/client";
+import { useApi } from "../api/hooks";
+import type { RunPublic } from "../api/types";
+import { Chart, download, type LineSpec } from "../components/Chart";
+import { EvaluateDialog } from "../components/EvaluateDialog";
+import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
+import { alignSeries, band, smoothAggregate, type GroupedCurve } from "../lib/aggregate";
+import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, terrainLabel } from "../lib/archs";
+import { fixed } from "../lib/format";
+import {
+  METRICS, bestCells, buildTable, cellId, formatCell, formatCi, toCsv, toLatex, type CompareTable,
+} from "../lib/table";
+import { Link, navigate, useLocation, withQuery } from "../router";
+import { fetchSelectionCompare, fetchTaskCompare, type CompareData } from "./compareData";
+
+const CURVE_CHOICES = [
+  { key: "episode/success_ratio", label: "Success ratio" },
+  { key: "episode/return", label: "Return" },
+  { key: "episode/power_success", label: "Power (successful)" },
+  { key: "episode/length", label: "Episode length" },
+];
+const DEFAULT_CURVES = ["episode/success_ratio", "episode/return"];
+const GRID_CHOICES = [100, 250, 500];
+
+function TableView({ table, showPaper, showCi }: { table: CompareTable; showPaper: boolean; showCi: boolean }) {
+  const best = useMemo(() => bestCells(table), [table]);
+  return (
+    <div className="table-wrap">
+      <table className="compare-table" data-testid="compare-table">
+        <thead>
+          <tr>
+            <th rowSpan={2} className="left">Architecture</th>
+            <th rowSpan={2} className="num" title="Evaluated seeds pooled in the row">Seeds</th>
+            {table.terrains.map((t) => <th key={t} colSpan={METRICS.length} className="group">{terrainLabel(t)}</th>)}
+          </tr>
+          <tr>
+            {table.terrains.map((t) => METRICS.map((m) => (
+              <th key={`${t}${m.key}`} className="num" title={m.better === "max" ? "higher is better" : "lower is better"}>
+                {m.key === "psuc" ? <>P<sub>suc</sub></> : m.label}
+              </th>
+            )))}
+          </tr>
+        </thead>
+        <tbody>
+          {table.rows.map((r, i) => {
+            if (r.source === "paper" && !showPaper) return null;
+            const paper = r.source === "paper";
+            return (
+              <tr key={`${r.arch}${r.variant}${r.source}`} className={paper ? "paper-row" : "ours-row"} data-arch={r.arch}>
+                <th className="left">
+                  {paper ? <span className="muted">paper{r.label !== archLabel(r.arch, r.variant) ? ` (${r.label})` : ""}</span> : (
+                    <span className="arch-tag"><i style={{ background: archColor(r.arch) }} />{r.label}</span>
+                  )}
+                </th>
+                <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}` : "no evaluated run"}>
+                  {paper ? <span className="muted">10</span> : r.seeds.length || <span className="muted">0</span>}
+                </td>
+                {table.terrains.map((t) => METRICS.map((m) => {
+                  const c = r.cells[t]?.[m.key] ?? { mean: null, std: null, ci: null };
+                  const isBest = best.has(cellId(i, t, m.key));
+                  const d = table.digits[m.key];
+                  const ci = showCi && !paper ? formatCi(m.key, c, d) : "";
+                  const episodes = r.episodes[t];
+                  return (
+                    <td key={`${t}${m.key}`} className={`num${isBest ? " best" : ""}${c.mean == null ? " missing" : ""}`}
+                      title={!paper && c.mean != null ? `${formatCell(m.key, c, d)}${formatCi(m.key, c, d) ? `, 95% CI ${formatCi(m.key, c, d)}` : ""}; ${episodes ?? 0} episodes` : undefined}>
+                      {formatCell(m.key, c, d)}
+                      {ci && <div className="ci">{ci}</div>}
+                    </td>
+                  );
+                }))}
+              </tr>
+            );
+          })}
+        </tbody>
+      </table>
+    </div>
+  );
+}
+
+function curveLines(curves: GroupedCurve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
+  const smoothed = curves.map((c) => smoothAggregate(c, "ema", smoothing));
+  const series = smoothed.flatMap((c) => {
+    const b = band(c);
+    return [{ x: c.steps, y: c.mean }, { x: c.steps, y: b.lower }, { x: c.steps, y: b.upper }];
+  });
+  const [x, ...ys] = alignSeries(series);
+  const lines: LineSpec[] = smoothed.map((c, i) => {
+    const seeds = Math.max(0, ...c.n);
+    return {
+      label: `${archLabel(c.arch, c.variant)} (${seeds} seed${seeds === 1 ? "" : "s"})`,
+      color: archColor(c.arch),
+      dash: c.variant === "transfer" ? [6, 3] : undefined,
+      values: ys[3 * i] ?? [],
+      band: { lower: ys[3 * i + 1] ?? [], upper: ys[3 * i + 2] ?? [] },
+      width: 2,
+    };
+  });
+  return { x, lines };
+}
+
+function caption(data: CompareData): string {
+  const t = TASK_NAME[data.task as 1 | 2 | 3] ?? "";
+  return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
+    + "mean (std), pooled over every evaluation episode of every seed; best of ours in bold; paper values in grey.";
+}
+
+export function ComparePage() {
+  const { path, query } = useLocation();
+  const runsParam = query.get("runs");
+  const selection = useMemo(() => (runsParam ?? "").split(",").map(Number).filter((n) => Number.isInteger(n) && n > 0), [runsParam]);
+  const taskParam = Number(query.get("task") ?? "");
+  const task = (TASKS as readonly number[]).includes(taskParam) ? taskParam : selection.length ? null : 1;
+  const keys = useMemo(() => {
+    const k = (query.get("curves") ?? "").split(",").filter((x) => CURVE_CHOICES.some((c) => c.key === x));
+    return k.length ? k : DEFAULT_CURVES;
+  }, [query]);
+  const grid = GRID_CHOICES.includes(Number(query.get("grid"))) ? Number(query.get("grid")) : 250;
+  const [smoothing, setSmoothing] = useState(0);
+  const [showPaper, setShowPaper] = useState(true);
+  const [showCi, setShowCi] = useState(false);
+  const [evaluate, setEvaluate] = useState<RunPublic[] | null>(null);
+  const [notice, setNotice] = useState<string | null>(null);
+  const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
+
+  const key = JSON.stringify({ selection, task, keys, grid });
+  const data = useApi(key, () => (selection.length
+    ? fetchSelectionCompare(selection, task, keys, grid)
+    : fetchTaskCompare(task ?? 1, keys, grid)), 15000);
+  const d = data.data;
+  const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
+  const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
+  const anyCurves = d ? Object.values(d.curves).some((l) => l.length > 0) : false;
+  const charts = useMemo(() => (d ? keys.map((k) => ({ key: k, ...curveLines(d.curves[k] ?? [], smoothing) })) : []), [d, keys, smoothing]);
+
+  // Marks the moment the page shows its data (read by the render benchmark).
+  useEffect(() => {
+    if (!d) return;
+    let cancelled = false;
+    requestAnimationFrame(() => setTimeout(() => {
+      if (cancelled) return;
+      performance.mark("compare-ready");
+      document.documentElement.dataset.compareReady = key;
+    }, 0));
+    return () => {
+      cancelled = true;
+    };
+  }, [d, key]);
+
+  const activeTask = d?.task ?? task ?? 1;
+  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}`;
+  const exportCsv = () => table && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true })], { type: "text/csv" }), `${stem}.csv`);
+  const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) })], { type: "text/x-tex" }), `${stem}.tex`);
+
+  const findUnevaluated = async () => {
+    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, status: "succeeded", limit: 500 } } }));
+    const evaluated = new Set(d?.rows.flatMap((r) => r.runs) ?? []);
+    const todo = page.items.filter((r) => !evaluated.has(r.id));
+    if (todo.length) setEvaluate(todo);
+    else if (page.items.length === 0) setNotice(`No run of Task ${activeTask} has finished training yet.`);
+    else setNotice("Every finished run of this task has an evaluation (or one is queued).");
+  };
+
+  return (
+    <section className="stack">
+      <div className="page-head">
+        <h1>Compare</h1>
+        {selection.length ? (
+          <span className="chip">
+            {selection.length} selected run{selection.length === 1 ? "" : "s"}
+            <button type="button" aria-label="Compare the whole task" onClick={() => set({ runs: null })}>×</button>
+          </span>
+        ) : null}
+        <Segmented label="Task" value={activeTask} onChange={(t) => set({ task: String(t) })}
+          options={(d?.source === "selection" ? d.tasks : TASKS).map((t) => ({ value: t, label: `Task ${t} · ${TASK_NAME[t as 1 | 2 | 3]}` }))} />
+        <div className="grow" />
+        {data.loading && d && <span className="muted small">updating…</span>}
+      </div>
+      {data.error && <ErrorBanner error={data.error} at={data.at} onRetry={data.reload} />}
+      {notice && <div className="banner banner-info">{notice} <button type="button" className="link-button" onClick={() => setNotice(null)}>Dismiss</button></div>}
+      {!d && data.loading && <Spinner label="Comparing" />}
+
+      {d && table && (
+        <>
+          {d.source === "task" && ours.length === 0 && (
+            d.runIds.length === 0 && !anyCurves ? (
+              <div className="banner banner-info" data-testid="compare-empty">
+                <strong>No runs of Task {d.task} yet.</strong> The paper's numbers are below; launch a study to put yours beside them.{" "}
+                <Link className="button primary" to={`/launch?task=${d.task}&archs=${ARCHS.join(",")}&seeds=3`}>Launch a study</Link>
+              </div>
+            ) : (
+              <div className="banner banner-info">
+                <strong>No evaluated runs yet.</strong> The table pools evaluation episodes; curves come from training.{" "}
+                <button type="button" className="primary" onClick={() => void findUnevaluated()}>Evaluate finished runs…</button>
+              </div>
+            )
+          )}
+
+          <div className="card">
+            <div className="card-head">
+              <h2>Evaluation <span className="muted small">mean (std) over pooled episodes · {d.source === "task" ? "all runs of the task" : "selected runs"}</span></h2>
+              <div className="grow" />
+              <label className="check-label"><input type="checkbox" checked={showPaper} onChange={(e) => setShowPaper(e.target.checked)} /> Paper values</label>
+              <label className="check-label"><input type="checkbox" checked={showCi} onChange={(e) => setShowCi(e.target.checked)} /> 95% CI</label>
+              <button type="button" onClick={exportCsv} data-testid="export-csv">CSV</button>
+              <button type="button" onClick={exportTex} data-testid="export-latex">LaTeX</button>
+            </div>
+            <TableView table={table} showPaper={showPaper} showCi={showCi} />
+            <p className="footnote muted small">
+              Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>){d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
+              CI: {d.ciMethod}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
+            </p>
+          </div>
+
+          <div className="card">
+            <div className="card-head">
+              <h2>Training curves <span className="muted small">mean ± std across seeds</span></h2>
+              <div className="grow" />
+              <div className="curve-picks" role="group" aria-label="Curves">
+                {CURVE_CHOICES.map((c) => (
+                  <label key={c.key} className="check-label">
+                    <input type="checkbox" checked={keys.includes(c.key)} onChange={(e) => {
+                      const next = e.target.checked ? [...keys, c.key] : keys.filter((k) => k !== c.key);
+                      set({ curves: next.length && next.join(",") !== DEFAULT_CURVES.join(",") ? CURVE_CHOICES.map((x) => x.key).filter((k) => next.includes(k)).join(",") : null });
+                    }} /> {c.label}
+                  </label>
+                ))}
+              </div>
+              <label className="slider-label">
+                Smoothing
+                <input type="range" min={0} max={0.95} step={0.05} value={smoothing} onChange={(e) => setSmoothing(Number(e.target.value))} aria-label="Smoothing" />
+                <output>{fixed(smoothing, 2)}</output>
+              </label>
+              <Segmented label="Resolution" value={grid} onChange={(g) => set({ grid: g === 250 ? null : String(g) })}
+                options={GRID_CHOICES.map((g) => ({ value: g, label: String(g), title: `${g} points per curve` }))} />
+            </div>
+            {!anyCurves ? (
+              <EmptyState title="No training curves yet">Curves appear once runs of this task have reported their first iterations.</EmptyState>
+            ) : (
+              <div className="chart-grid two" data-testid="compare-charts">
+                {charts.map((c) => (
+                  <Chart key={c.key} title={CURVE_CHOICES.find((x) => x.key === c.key)?.label ?? c.key} x={c.x} xKind="steps"
+                    lines={c.lines} syncKey="compare" height={260} exportName={`${stem}-${c.key.replace(/\W+/g, "_")}`}
+                    yRange={c.key === "episode/success_ratio" ? [0, 1] : undefined} testId={`compare-chart-${c.key}`} />
+                ))}
+              </div>
+            )}
+          </div>
+        </>
+      )}
+      {!d && !data.loading && !data.error && <EmptyState title="Nothing to compare" />}
+      {evaluate && (
+        <EvaluateDialog runs={evaluate} onClose={(n) => {
+          setEvaluate(null);
+          if (n) setNotice(n.text);
+        }} />
+      )}
+    </section>
+  );
+}

@@ -1,0 +1,213 @@
+// Run: status, progress and errors; curves; evaluations; checkpoints; config; job attempts.
+import { useState } from "react";
+import { api, unwrap, type ApiError } from "../api/client";
+import { useApi } from "../api/hooks";
+import { fetchLatest, speedOf } from "../api/latest";
+import { TERMINAL, type RunPublic } from "../api/types";
+import { useAuth } from "../auth";
+import { EvaluateDialog } from "../components/EvaluateDialog";
+import { EvaluationList } from "../components/EvaluationList";
+import { RunCurves } from "../components/RunCurves";
+import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
+import { taskName } from "../lib/archs";
+import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
+import { HYPERPARAMS, defaultSteps } from "../lib/spec";
+import { viewerUrl } from "../lib/viewer";
+import { Link, navigate, useLocation, withQuery } from "../router";
+
+type Tab = "curves" | "evaluations" | "checkpoints" | "config" | "jobs";
+
+function Checkpoints({ run }: { run: RunPublic }) {
+  const arts = useApi(`arts:${run.id}`, () => unwrap(api.GET("/api/runs/{run_id}/artifacts", { params: { path: { run_id: run.id } } })),
+    TERMINAL.has(run.status) ? null : 10000);
+  if (arts.loading) return <Spinner label="Loading checkpoints" />;
+  if (arts.error && !arts.data) return <ErrorBanner error={arts.error} onRetry={arts.reload} />;
+  const list = (arts.data ?? []).filter((a) => a.kind !== "replay" || a.evaluation_id == null);
+  if (list.length === 0) return <EmptyState title="No checkpoints yet">The worker uploads a checkpoint as training goes and at the end.</EmptyState>;
+  return (
+    <table className="data-table">
+      <thead><tr><th>File</th><th>Kind</th><th className="num">Step</th><th className="num">Size</th><th>Uploaded</th><th>SHA-256</th><th /></tr></thead>
+      <tbody>
+        {list.map((a) => (
+          <tr key={a.id}>
+            <td><code>{a.name}</code></td>
+            <td>{a.kind}</td>
+            <td className="num">{a.step != null ? compactSteps(a.step) : "–"}</td>
+            <td className="num">{bytes(a.size)}</td>
+            <td><Time iso={a.created_at} /></td>
+            <td><code className="muted small" title={a.sha256}>{a.sha256.slice(0, 12)}…</code></td>
+            <td><a href={`/api/artifacts/${a.id}`} download>Download</a></td>
+          </tr>
+        ))}
+      </tbody>
+    </table>
+  );
+}
+
+function ConfigTable({ run }: { run: RunPublic }) {
+  const cfg = run.config as Record<string, unknown>;
+  const defaults: Record<string, unknown> = { total_steps: defaultSteps(run.arch) };
+  for (const hp of HYPERPARAMS) defaults[hp.key] = hp.defaultFor(run.task);
+  const keys = Object.keys(cfg).sort();
+  return (
+    <div className="stack">
+      <div className="row gap">
+        <Link className="button" to={`/launch?from=${run.id}`}>Launch similar…</Link>
+        <button type="button" onClick={() => void navigator.clipboard?.writeText(JSON.stringify(cfg, null, 2))}>Copy as JSON</button>
+        <span className="muted small">Values that differ from the spec's defaults are marked.</span>
+      </div>
+      <table className="data-table config-table">
+        <tbody>
+          {keys.map((k) => {
+            const v = cfg[k];
+            const changed = k in defaults && v !== defaults[k];
+            return (
+              <tr key={k} className={changed ? "changed" : ""}>
+                <th>{k}</th>
+                <td><code>{typeof v === "string" ? v : JSON.stringify(v)}</code>{changed && <span className="tag">default {String(defaults[k])}</span>}</td>
+              </tr>
+            );
+          })}
+        </tbody>
+      </table>
+    </div>
+  );
+}
+
+function Jobs({ run }: { run: RunPublic }) {
+  const jobs = useApi(`jobs:${run.id}`, () => unwrap(api.GET("/api/runs/{run_id}/jobs", { params: { path: { run_id: run.id } } })), 5000);
+  if (jobs.loading) return <Spinner label="Loading jobs" />;
+  if (jobs.error && !jobs.data) return <ErrorBanner error={jobs.error} onRetry={jobs.reload} />;
+  return (
+    <table className="data-table">
+      <thead><tr><th>Job</th><th>Kind</th><th>State</th><th className="num">Attempts</th><th>Worker</th><th>Heartbeat</th><th>Started</th><th>Finished</th><th>Error</th></tr></thead>
+      <tbody>
+        {(jobs.data ?? []).map((j) => (
+          <tr key={j.id}>
+            <td>#{j.id}</td><td>{j.kind}{j.evaluation_id ? ` (evaluation #${j.evaluation_id})` : ""}</td>
+            <td><StatusBadge status={j.state} />{j.cancel_requested && j.state === "running" ? <span className="tag">cancelling</span> : null}</td>
+            <td className="num">{j.attempts} / {j.max_attempts}</td><td>{j.worker ?? "–"}</td>
+            <td><Time iso={j.heartbeat_at} /></td><td><Time iso={j.started_at} /></td><td><Time iso={j.finished_at} /></td>
+            <td className="error-cell" title={j.error ?? undefined}>{j.error ?? ""}</td>
+          </tr>
+        ))}
+      </tbody>
+    </table>
+  );
+}
+
+export function RunPage({ id }: { id: number }) {
+  const { path, query } = useLocation();
+  const { withToken } = useAuth();
+  const tab = (query.get("tab") as Tab | null) ?? "curves";
+  const [dialog, setDialog] = useState<"cancel" | "evaluate" | null>(null);
+  const [actionError, setActionError] = useState<string | null>(null);
+  const runQ = useApi(`run:${id}`, () => unwrap(api.GET("/api/runs/{run_id}", { params: { path: { run_id: id } } })), 2000);
+  const run = runQ.data;
+  const live = run ? !TERMINAL.has(run.status) : false;
+  const latest = useApi(run && run.status !== "queued" ? `latest:${id}:${run.status}` : null, () => fetchLatest(run as RunPublic), live ? 3000 : null);
+  const evals = useApi(run ? `evals-watch:${id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/evaluations", { params: { path: { run_id: id } } })), 5000);
+
+  if (!Number.isInteger(id) || id < 1) return <EmptyState title="No such run">Run ids are positive whole numbers.</EmptyState>;
+  if (runQ.loading) return <Spinner label={`Loading run #${id}`} />;
+  if (!run) {
+    if (runQ.error?.status === 404) {
+      return <EmptyState title={`Run #${id} does not exist`} action={<Link className="button" to="/runs">All runs</Link>}>It may be in another data directory.</EmptyState>;
+    }
+    return runQ.error ? <ErrorBanner error={runQ.error} onRetry={runQ.reload} /> : null;
+  }
+
+  const speed = speedOf(run, latest.data);
+  const eta = run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null;
+  const elapsed = run.started_at ? ((run.finished_at ? Date.parse(run.finished_at) : Date.now()) - Date.parse(run.started_at)) / 1000 : null;
+  const watchable = (evals.data ?? []).filter((e) => e.status === "succeeded").at(-1);
+
+  const cancel = async () => {
+    setActionError(null);
+    try {
+      await withToken(() => unwrap(api.POST("/api/runs/{run_id}/cancel", { params: { path: { run_id: run.id } } })));
+      runQ.reload();
+    } catch (exc) {
+      setActionError((exc as ApiError).message);
+    }
+    setDialog(null);
+  };
+
+  return (
+    <section className="stack">
+      {runQ.error && <ErrorBanner error={runQ.error} at={runQ.at} onRetry={runQ.reload} />}
+      <div className="page-head">
+        <h1>
+          <Link to="/runs" className="muted">Runs</Link> / #{run.id}
+        </h1>
+        <ArchTag arch={run.arch} variant={run.variant} />
+        <span className="muted">Task {run.task} · {taskName(run.task)} · seed {run.seed}</span>
+        <StatusBadge status={run.status} />
+        <div className="grow" />
+        <a className={`button${watchable ? "" : " disabled"}`} href={watchable ? viewerUrl(run.id, watchable.id) : undefined}
+          target="_blank" rel="noreferrer" aria-disabled={!watchable}
+          title={watchable ? "Open the 3D viewer on an evaluated episode" : "Evaluate the run first: the viewer replays evaluation episodes"}>
+          Watch ▶
+        </a>
+        <button type="button" disabled={run.status === "failed" || run.status === "cancelled"} onClick={() => setDialog("evaluate")}>Evaluate…</button>
+        <Link className="button" to={`/compare?task=${run.task}`}>Compare Task {run.task}</Link>
+        {live && <button type="button" className="danger-ghost" onClick={() => setDialog("cancel")}>Cancel run</button>}
+      </div>
+      {actionError && <div className="banner banner-error" role="alert">{actionError}</div>}
+
+      <div className="summary card">
+        <div className="summary-progress">
+          <ProgressBar done={run.steps_done} total={run.total_steps} status={run.status} />
+        </div>
+        <dl className="facts">
+          <div><dt>Steps/s</dt><dd>{speed ? num(Math.round(speed)) : "–"}</dd></div>
+          <div><dt>{run.status === "running" ? "ETA" : "Duration"}</dt><dd>{run.status === "running" ? duration(eta) : duration(elapsed)}</dd></div>
+          <div><dt>Success ratio</dt><dd>{fixed(latest.data?.successRatio, 3)}</dd></div>
+          <div><dt>Attempts</dt><dd>{run.attempts}</dd></div>
+          <div><dt>Worker</dt><dd>{run.worker ?? "–"}</dd></div>
+          <div><dt>Started</dt><dd><Time iso={run.started_at} /></dd></div>
+          <div><dt>Finished</dt><dd><Time iso={run.finished_at} /></dd></div>
+          {run.llc_from && <div><dt>Low level from</dt><dd><Link to={`/runs/${run.llc_from}`}>#{run.llc_from}</Link></dd></div>}
+          {run.study_id && <div><dt>Study</dt><dd><Link to={`/runs?study=${run.study_id}`}>#{run.study_id}</Link></dd></div>}
+        </dl>
+      </div>
+      {run.error && (
+        <div className={`banner ${run.status === "failed" ? "banner-error" : "banner-warn"}`} role="alert" data-testid="run-error">
+          <strong>{run.status === "failed" ? "The run failed." : run.status === "cancelled" ? "Cancelled." : "Note:"}</strong>
+          <pre>{run.error}</pre>
+        </div>
+      )}
+
+      <Tabs<Tab> value={tab} onChange={(t) => navigate(withQuery(path, query, { tab: t === "curves" ? null : t }), { replace: true })} tabs={[
+        { id: "curves", label: "Curves" },
+        { id: "evaluations", label: `Evaluations${evals.data?.length ? ` (${evals.data.length})` : ""}` },
+        { id: "checkpoints", label: "Checkpoints" },
+        { id: "config", label: "Config" },
+        { id: "jobs", label: "Jobs" },
+      ]} />
+      {tab === "curves" && <RunCurves run={run} />}
+      {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
+      {tab === "checkpoints" && <Checkpoints run={run} />}
+      {tab === "config" && <ConfigTable run={run} />}
+      {tab === "jobs" && <Jobs run={run} />}
+
+      {dialog === "cancel" && (
+        <Modal title={`Cancel run #${run.id}`} onClose={() => setDialog(null)}>
+          <p>{run.status === "queued" ? "The run has not started; it ends at once." : "The worker saves a checkpoint at its next heartbeat and stops."}</p>
+          <div className="row gap">
+            <button type="button" className="danger" onClick={() => void cancel()}>Cancel run</button>
+            <button type="button" onClick={() => setDialog(null)}>Keep it</button>
+          </div>
+        </Modal>
+      )}
+      {dialog === "evaluate" && (
+        <EvaluateDialog runs={[run]} onClose={(notice) => {
+          setDialog(null);
+          if (notice?.kind === "error") setActionError(notice.text);
+          else if (notice) navigate(withQuery(path, query, { tab: "evaluations" }), { replace: true });
+          evals.reload();
+        }} />
+      )}
+    </section>
+  );
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Set up from nothing (virtual environment, the package, the dashboard build) and start the
+# whole platform locally: migrations, API, dashboard, 3D viewer and local workers on an
+# embedded SQLite database. Arguments go to `hddrl up`, e.g.
+#   bash scripts/up.sh --port 8000 --workers 2 --data-dir data
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3.11}
+command -v "$PY" >/dev/null 2>&1 || PY=python3
+if [ ! -x .venv/bin/python ]; then
+  "$PY" -m venv .venv
+fi
+.venv/bin/pip install -q --upgrade pip
+.venv/bin/pip install -q -e .
+(cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build)
+exec .venv/bin/hddrl up "$@"
