@@ -44,9 +44,11 @@ def ours_sps(arch: str, steps: int, batch: int, minibatch: int, epochs: int, n_e
         cfg = TrainConfig(task=1, arch=arch, seed=0, total_steps=steps, batch_size=batch,
                           minibatch_size=minibatch, epochs=epochs, n_envs=n_envs,
                           torch_threads=threads)
-        t0 = time.perf_counter()
         train(cfg, Path(tmp) / "run")
-        return steps / (time.perf_counter() - t0)
+        # Collection + update time of the iterations, as the stock timing covers learn()
+        # only (environment construction excluded on both sides).
+        last = (Path(tmp) / "run" / "metrics.jsonl").read_text().splitlines()[-1]
+        return steps / float(json.loads(last)["wall_time"])
 
 
 def main() -> None:
