@@ -14,13 +14,14 @@ from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
 from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
-from backend.api.routes import compare, evaluations, health, runs, studies, worker
+from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import jobs
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
 from backend.static import mount_dashboard
+from backend.viewer.config import load_viewer_settings
 
 log = logging.getLogger(__name__)
 ROOT = Path(__file__).resolve().parent.parent
@@ -76,8 +77,9 @@ def create_app(settings: Settings) -> FastAPI:
         default_response_class=SafeJSONResponse,
     )
     app.state.services = services
+    app.state.viewer_settings = load_viewer_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, runs, studies, evaluations, compare, worker):
+    for module in (health, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
     app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
                        max_upload=settings.max_artifact_bytes)

@@ -28,6 +28,7 @@ from backend.auth import is_loopback, read_token
 from backend.errors import ServiceError
 from backend.settings import Settings, load_settings
 from backend.static import login_url
+from backend.viewer.server import start_beside_api
 
 log = logging.getLogger("hddrl")
 
@@ -201,6 +202,7 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
     pool = WorkerPool(workers, worker_command(url, settings.token_path.resolve()), env)
     # The fragment never reaches a server; this line is for the person who ran `up`.
     log.info("dashboard: %s", login_url(url, read_token(settings.token_path)))
+    viewer = start_beside_api(host, port, url, settings.token_path.resolve())
     code = 0
     try:
         while not stop.event.is_set():
@@ -211,6 +213,8 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
                 break
             stop.event.wait(1.0)
     finally:
+        if viewer is not None:
+            viewer.stop()
         pool.stop(STOP_WORKERS_S)
         _stop_server(server, thread)
     return code

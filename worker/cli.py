@@ -1,8 +1,9 @@
 """The ``hddrl`` command line.
 
 ``train``, ``evaluate`` and ``inspect`` run the engine locally; ``worker`` runs a job loop
-against a service; ``up`` and ``serve`` start the service (imported lazily, so a
-compute machine needs no web stack). Bad input exits with status 2 and one line.
+against a service, ``ray-workers`` runs N of them on a Ray cluster; ``up`` and ``serve`` start
+the service (imported lazily, so a compute machine needs no web stack nor Ray). Bad input
+exits with status 2 and one line.
 """
 
 from __future__ import annotations
@@ -104,6 +105,14 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--name", default=None)
     w.add_argument("--max-jobs", type=_positive_int, default=None)
 
+    r = sub.add_parser("ray-workers", help="worker loops as actors on a Ray cluster")
+    r.add_argument("--server", required=True)
+    r.add_argument("--token-file", required=True)
+    r.add_argument("--address", required=True,
+                   help="local (start Ray here), auto, ray://HOST:PORT or HOST:PORT")
+    r.add_argument("--num-workers", type=_positive_int, required=True)
+    r.add_argument("--cpus-per-worker", type=_positive_int, default=1)
+
     for name, helptext in (("up", "service, dashboard, viewer and local workers"),
                            ("serve", "the API only")):
         s = sub.add_parser(name, help=helptext)
@@ -182,6 +191,17 @@ def _worker(args: argparse.Namespace) -> int:
     return code
 
 
+def _ray_workers(args: argparse.Namespace) -> int:
+    try:
+        from worker.ray_workers import run_ray_workers
+    except ModuleNotFoundError as exc:
+        if exc.name != "ray":
+            raise
+        raise CliError("ray-workers needs Ray: pip install 'hddrl[ray]'") from None
+    return run_ray_workers(args.server, args.token_file, args.address, args.num_workers,
+                           args.cpus_per_worker)
+
+
 def _up(args: argparse.Namespace) -> int:
     from backend.cli import up
 
@@ -195,7 +215,7 @@ def _serve(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"train": _train, "evaluate": _evaluate, "inspect": _inspect, "worker": _worker,
-            "up": _up, "serve": _serve}
+            "ray-workers": _ray_workers, "up": _up, "serve": _serve}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -38,6 +38,8 @@ from typing import Any, Final
 
 import httpx
 
+from worker.live import LiveRecorder, LiveReplay
+
 log = logging.getLogger("hddrl.worker")
 
 CHECKPOINT: Final = "checkpoints/latest.pt"
@@ -76,6 +78,10 @@ class WorkerOptions:
         timeout_s: HTTP timeout of one request.
         drain_on_stop_s: how long a stopping worker keeps trying to deliver its reports.
         parent_pid: stop when this process is no longer the parent (``hddrl up`` died).
+        live_every: record and upload one episode of the current policy every this many
+            training iterations, for the viewer's live mode (``HDDRL_LIVE_EVERY``; 0: never).
+        cpus: CPUs this worker was given (a Ray actor's); a run's ``torch_threads`` and
+            ``env_workers`` are capped at it. None: no cap.
     """
 
     server: str
@@ -88,6 +94,8 @@ class WorkerOptions:
     timeout_s: float = 30.0
     drain_on_stop_s: float = 8.0
     parent_pid: int | None = None
+    live_every: int = 5
+    cpus: int | None = None
 
     @classmethod
     def from_env(cls, server: str, token_file: str, name: str | None) -> WorkerOptions:
@@ -107,6 +115,7 @@ class WorkerOptions:
             poll_s=_env_float("HDDRL_POLL_S", 2.0),
             retry_max_s=_env_float("HDDRL_RETRY_MAX_S", 10.0),
             parent_pid=int(parent) if parent and parent.isdigit() else None,
+            live_every=int(_env_float("HDDRL_LIVE_EVERY", 5.0)),
         )
 
 
@@ -308,7 +317,8 @@ class ServiceSink:
     hard link freezes it for upload once the metrics up to ``step`` are acknowledged.
     """
 
-    def __init__(self, opts: WorkerOptions, job: Job, out_dir: Path) -> None:
+    def __init__(self, opts: WorkerOptions, job: Job, out_dir: Path,
+                 live: LiveRecorder | None = None) -> None:
         self.opts = opts
         self.job = job
         self.out_dir = out_dir
@@ -327,6 +337,8 @@ class ServiceSink:
         self.api = Api(opts, gone=self._give_up)
         self.deadline: float | None = None
         self.error: BaseException | None = None
+        self.live = live
+        self.live_pending: LiveReplay | None = None
         self.thread = threading.Thread(target=self._send_loop, name=f"sender-{job.id}",
                                        daemon=True)
         self.thread.start()
@@ -347,6 +359,23 @@ class ServiceSink:
                 self._replace_pending(snap)
             self.job.steps = max(self.job.steps, int(step))
             self.lock.notify_all()
+        iteration = int(metrics.get("iteration", 0))
+        if self.live is not None and self.live.due(iteration) and not self.job.should_stop():
+            self._record_live(iteration, int(step))
+
+    def _record_live(self, iteration: int, step: int) -> None:
+        assert self.live is not None
+        try:
+            replay = self.live.record(iteration, step)
+        except Exception as exc:  # a failed rollout must not stop training
+            log.warning("job %d: live rollout at iteration %d failed: %s", self.job.id,
+                        iteration, exc)
+            return
+        with self.lock:
+            old, self.live_pending = self.live_pending, replay
+            self.lock.notify_all()
+        if old is not None:  # never taken by the sender: only the newest matters
+            LiveRecorder.discard(old)
 
     def close(self) -> None:
         """Called by the engine when training ends; delivery goes on until ``drain``."""
@@ -378,12 +407,15 @@ class ServiceSink:
         try:
             while True:
                 with self.lock:
-                    while not self.queue and self.pending is None and not self.closing:
+                    while (not self.queue and self.pending is None and self.live_pending is None
+                           and not self.closing):
                         self.lock.wait(1.0)
-                    if self.closing and not self.queue and self.pending is None:
+                    if (self.closing and not self.queue and self.pending is None
+                            and self.live_pending is None):
                         return
                 self._send_metrics()
                 self._send_checkpoint()
+                self._send_live()
         except BaseException as exc:  # handed to the training thread by drain()
             if isinstance(exc, LeaseLostError):
                 self.job.lost.set()
@@ -428,6 +460,20 @@ class ServiceSink:
                 self.pending = None
             else:
                 snap.path.unlink(missing_ok=True)
+
+    def _send_live(self) -> None:
+        with self.lock:
+            replay, self.live_pending = self.live_pending, None
+        if replay is None:
+            return
+        try:
+            upload(self.api, self.job, replay.path, replay.name, "replay", replay.step)
+        except LeaseLostError:
+            raise
+        except WorkerError as exc:  # a live episode is a preview: losing one is fine
+            log.warning("job %d: live episode not delivered (%s)", self.job.id, exc)
+        finally:
+            LiveRecorder.discard(replay)
 
     def _freeze(self, step: int) -> _Snapshot | None:
         src = self.out_dir / CHECKPOINT
@@ -526,13 +572,17 @@ class Worker:
             source = job.data["run"].get("llc_from")
             if source is not None:
                 config["llc_from"] = str(self._fetch_run(int(source)))
+            if self.opts.cpus is not None:
+                config.update(thread_limits(config, self.opts.cpus))
             cfg = TrainConfig.from_dict(config)
         except (LeaseLostError, StoppedError):
             raise
         except Exception as exc:  # the job cannot start; say why instead of crashing
             self._finish(job, "failed", error=f"could not prepare the run: {exc}")
             return
-        sink = ServiceSink(self.opts, job, out_dir)
+        live = (LiveRecorder(out_dir, self.opts.live_every, cfg.smoothness)
+                if self.opts.live_every > 0 else None)
+        sink = ServiceSink(self.opts, job, out_dir, live)
         outcome, error, steps = "succeeded", None, None
         try:
             result = train(cfg, out_dir, sink=sink, should_stop=job.should_stop)
@@ -649,6 +699,19 @@ class Worker:
             api.request("POST", f"/api/worker/jobs/{job.id}/finish", json=body)
         finally:
             api.close()
+
+
+def thread_limits(config: Mapping[str, Any], cpus: int) -> dict[str, int]:
+    """A run's torch threads and environment processes, bounded by the worker's CPUs.
+
+    Both are resumable settings (``worker.train.RESUMABLE_FIELDS``): results do not depend
+    on them, so a worker may change them.
+    """
+    from worker.train import resolve_env_workers
+
+    env_workers = resolve_env_workers(config.get("env_workers"), int(config["n_envs"]))
+    return {"torch_threads": min(int(config.get("torch_threads", 1)), cpus),
+            "env_workers": min(env_workers, cpus)}
 
 
 def _checkpoint_step(out_dir: Path) -> int | None:

@@ -1,0 +1,59 @@
+"""The viewer's settings, read once from ``HDDRL_VIEWER_*`` variables.
+
+The API reads them too: it links every replay to the viewer (``viewer_url``), so the
+dashboard never has to know the viewer's port.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+from urllib.parse import urlencode
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class ViewerSettings(BaseSettings):
+    """Every field can be set as ``HDDRL_VIEWER_<FIELD>``."""
+
+    model_config = SettingsConfigDict(env_prefix="HDDRL_VIEWER_", frozen=True, extra="ignore")
+
+    enabled: bool = True
+    """``hddrl up`` starts the viewer beside the API."""
+    port: int | None = Field(default=None, ge=1, le=65_535)
+    """The viewer's port; None means the API's port + 1."""
+    url: str = ""
+    """Base URL the API links to (behind a proxy, say); empty means the host the API was
+    reached at, on the viewer's port."""
+    poll_s: float = Field(default=2.0, gt=0, le=3600)
+    """How often live mode asks the API for a newer live episode."""
+    fps: float = Field(default=30.0, gt=0, le=120)
+    """Pose updates per second sent to each browser while it plays."""
+
+    @field_validator("url")
+    @classmethod
+    def _url_is_http(cls, v: str) -> str:
+        if v and not v.startswith(("http://", "https://")):
+            raise ValueError("url must start with http:// or https://")
+        return v.rstrip("/")
+
+    def viewer_port(self, api_port: int) -> int:
+        return self.port if self.port is not None else api_port + 1
+
+    def base_url(self, scheme: str, host: str, api_port: int) -> str:
+        """The viewer's base URL as seen by a client that reached the API at ``host``."""
+        if self.url:
+            return self.url
+        bracketed = f"[{host}]" if ":" in host else host
+        return f"{scheme}://{bracketed}:{self.viewer_port(api_port)}"
+
+
+def viewer_link(base: str, **query: Any) -> str:
+    """``base/?k=v...`` with the None values left out."""
+    given = {k: v for k, v in query.items() if v is not None}
+    return f"{base}/?{urlencode(given)}" if given else f"{base}/"
+
+
+def load_viewer_settings(**overrides: Any) -> ViewerSettings:
+    """From the environment, explicit values (CLI flags) taking precedence."""
+    return ViewerSettings(**{k: v for k, v in overrides.items() if v is not None})

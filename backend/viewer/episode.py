@@ -1,0 +1,249 @@
+"""A replay made ready to draw: body poses per frame, the terrain around the path, overlays.
+
+Poses come from forward kinematics (``mujoco.mj_kinematics``) of the recorded qpos on
+the task's compiled model; the terrain is rebuilt exactly from the episode seed, as
+evaluation drew it (``AntTaskEnv.reset(seed=...)``).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from typing import Any, Final
+
+import mujoco
+import numpy as np
+import numpy.typing as npt
+
+from worker.sim import constants as C
+from worker.sim import terrain as T
+from worker.sim.envs import TASKS, AntTaskEnv
+
+log = logging.getLogger(__name__)
+
+F64 = npt.NDArray[np.float64]
+
+TERRAIN_MARGIN_M: Final = 6.0
+"""Terrain drawn around the path and the target (the field is 800 m x 80 m)."""
+TERRAIN_MAX_SIDE: Final = 200
+"""Most vertices along one side of the drawn terrain; larger crops are decimated."""
+SINKING_MARKERS: Final = C.MAZE_MARKER_BODIES[1:]
+"""Task-3 subgoal markers (firs, second) that the env sinks once their cell is entered."""
+
+
+@dataclass(frozen=True)
+class TerrainPatch:
+    """The height field around the episode, as a triangle mesh in world coordinates."""
+
+    vertices: npt.NDArray[np.float32]
+    faces: npt.NDArray[np.uint32]
+    z_offset: float
+
+
+@dataclass(frozen=True)
+class GeomSpec:
+    """One geom of the compiled model, posed in its body's frame (the world's for walls)."""
+
+    name: str
+    kind: mujoco.mjtGeom
+    size: tuple[float, float, float]
+    rgba: tuple[float, float, float, float]
+    body: str | None
+    """None: attached to the world."""
+    pos: tuple[float, float, float]
+    quat: tuple[float, float, float, float]
+
+
+def geometry(model: mujoco.MjModel) -> tuple[GeomSpec, ...]:
+    """Every geom but the height field (drawn from :class:`TerrainPatch` instead)."""
+    out = []
+    for g in range(model.ngeom):
+        kind = mujoco.mjtGeom(int(model.geom_type[g]))
+        if kind == mujoco.mjtGeom.mjGEOM_HFIELD:
+            continue
+        b = int(model.geom_bodyid[g])
+        out.append(GeomSpec(
+            name=mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"geom_{g}",
+            kind=kind, size=tuple(float(v) for v in model.geom_size[g]),  # type: ignore[arg-type]
+            rgba=tuple(float(v) for v in model.geom_rgba[g]),  # type: ignore[arg-type]
+            body=None if b == 0 else mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b),
+            pos=tuple(float(v) for v in model.geom_pos[g]),  # type: ignore[arg-type]
+            quat=tuple(float(v) for v in model.geom_quat[g]),  # type: ignore[arg-type]
+        ))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Episode:
+    """Everything the scene and the GUI draw of one replay."""
+
+    summary: dict[str, Any]
+    """The API's replay fields without the arrays (id, run_id, source, success, ...)."""
+    task: int
+    dt: float
+    body_names: tuple[str, ...]
+    """Every body but the world, in model order."""
+    geoms: tuple[GeomSpec, ...]
+    xpos: F64
+    """(frames, bodies, 3) world positions."""
+    xquat: F64
+    """(frames, bodies, 4) world orientations (w, x, y, z)."""
+    power: F64
+    latent_t: npt.NDArray[np.int64]
+    latents: F64
+    target: F64
+    """(3,) target on the ground."""
+    terrain: TerrainPatch
+    hidden_from: dict[str, int] = field(default_factory=dict)
+    """Marker body -> first frame at which it has sunk (reached subgoals in Task 3)."""
+
+    @property
+    def frames(self) -> int:
+        return int(self.xpos.shape[0])
+
+    @property
+    def torso(self) -> F64:
+        return self.xpos[:, self.body_names.index(C.TORSO_BODY)]
+
+    @property
+    def replay_id(self) -> int:
+        return int(self.summary["id"])
+
+    @property
+    def key(self) -> tuple[int, str]:
+        return int(self.summary["id"]), str(self.summary.get("sha256", ""))
+
+    def outcome(self) -> str:
+        s = self.summary
+        length = s.get("length")
+        if s.get("success"):
+            return f"success in {length} steps ({(length or 0) * self.dt:.2f} s)"
+        if s.get("fell"):
+            return f"failure: fell at step {length}"
+        if s.get("success") is False:
+            return f"failure: time limit ({length} steps)"
+        return "outcome unknown"
+
+
+def task_env(task: int, smoothness: float, seed: int | None) -> AntTaskEnv:
+    """The task's env with the episode's terrain, start and target in its model."""
+    env = AntTaskEnv(task=task, smoothness=smoothness)
+    env.reset(seed=seed if seed is not None else 0)
+    if seed is None and smoothness != 1.0:
+        # Without the seed the exact terrain is unknown: draw the floor flat, not a wrong one.
+        log.warning("replay has no episode seed; drawing its terrain flat")
+        env.set_terrain(np.zeros(T.NROW * T.NCOL, dtype=np.float32), 0.0)
+    return env
+
+
+def forward_kinematics(model: mujoco.MjModel, qpos: npt.ArrayLike) -> tuple[F64, F64]:
+    """World positions and orientations of bodies 1.. for each row of ``qpos``."""
+    q = np.asarray(qpos, dtype=np.float64)
+    data = mujoco.MjData(model)
+    xpos = np.empty((q.shape[0], model.nbody - 1, 3))
+    xquat = np.empty((q.shape[0], model.nbody - 1, 4))
+    for i, row in enumerate(q):
+        data.qpos[:] = row
+        mujoco.mj_kinematics(model, data)
+        xpos[i] = data.xpos[1:]
+        xquat[i] = data.xquat[1:]
+    return xpos, xquat
+
+
+def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
+    """The height field over the bounding box of ``xy`` (k, 2) plus a margin."""
+    model = env.model
+    hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
+    adr = int(model.hfield_adr[hid])
+    grid = model.hfield_data[adr: adr + T.NROW * T.NCOL].reshape(T.NROW, T.NCOL)
+    lo = xy.min(axis=0) - TERRAIN_MARGIN_M
+    hi = xy.max(axis=0) + TERRAIN_MARGIN_M
+
+    def index(v: float, half: float, n: int) -> int:
+        return int(np.clip(round((v + half) / (2 * half) * (n - 1)), 0, n - 1))
+
+    c0, c1 = index(lo[0], T.SIZE_X, T.NCOL), index(hi[0], T.SIZE_X, T.NCOL)
+    r0, r1 = index(lo[1], T.SIZE_Y, T.NROW), index(hi[1], T.SIZE_Y, T.NROW)
+    stride = max(1, math.ceil(max(c1 - c0, r1 - r0) / (TERRAIN_MAX_SIDE - 1)))
+    cols = np.unique(np.r_[np.arange(c0, c1, stride), c1])
+    rows = np.unique(np.r_[np.arange(r0, r1, stride), r1])
+    x = -T.SIZE_X + 2 * T.SIZE_X * cols / (T.NCOL - 1)
+    y = -T.SIZE_Y + 2 * T.SIZE_Y * rows / (T.NROW - 1)
+    z = grid[np.ix_(rows, cols)] * T.ELEVATION_Z + env.terrain_offset
+    gx, gy = np.meshgrid(x, y)  # (rows, cols), like the grid
+    vertices = np.stack([gx, gy, z], axis=-1).reshape(-1, 3).astype(np.float32)
+    nr, nc = rows.size, cols.size
+    k = (np.arange(nr - 1)[:, None] * nc + np.arange(nc - 1)[None, :]).reshape(-1)
+    # Two counter-clockwise triangles (seen from above) per grid cell.
+    faces = np.concatenate([np.stack([k, k + 1, k + nc + 1], axis=1),
+                            np.stack([k, k + nc + 1, k + nc], axis=1)]).astype(np.uint32)
+    return TerrainPatch(vertices=vertices, faces=faces, z_offset=env.terrain_offset)
+
+
+def _hidden_from(task: int, torso_xy: F64) -> dict[str, int]:
+    """The env sinks marker k+1 once the torso enters subgoal region k (Task 3)."""
+    cfg = TASKS[task]
+    out: dict[str, int] = {}
+    for region, marker in zip(cfg.subgoal_regions, SINKING_MARKERS, strict=False):
+        inside = [i for i, (x, y) in enumerate(torso_xy.tolist()) if i > 0
+                  and region.contains(x, y)]
+        if inside:
+            out[marker] = inside[0]
+    return out
+
+
+def build_episode(replay: dict[str, Any]) -> Episode:
+    """From ``GET /api/replays/{id}`` to drawable arrays (about 0.2 s)."""
+    task = int(replay["task"])
+    terrain = replay["terrain"]
+    env = task_env(task, float(terrain["smoothness"]), terrain.get("seed"))
+    model = env.model
+    target_xy = np.asarray(replay.get("target_xy") or [0.0, 0.0], dtype=np.float64)
+    goal = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.GOAL_BODY)
+    model.body_pos[goal, :2] = target_xy  # the recorded target, whatever reset drew
+    qpos = np.asarray(replay["qpos"], dtype=np.float64).reshape(-1, C.NQ)
+    xpos, xquat = forward_kinematics(model, qpos)
+    names = tuple(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}"
+                  for b in range(1, model.nbody))
+    torso_xy = xpos[:, names.index(C.TORSO_BODY), :2]
+    patch = terrain_patch(env, np.vstack([torso_xy, target_xy[None, :]]))
+    target = np.array([target_xy[0], target_xy[1],
+                       env.ground_height(float(target_xy[0]), float(target_xy[1]))])
+    arrays = ("qpos", "actions", "power", "latent_t", "latents", "meta")
+    return Episode(
+        summary={k: v for k, v in replay.items() if k not in arrays},
+        task=task, dt=float(replay.get("dt", C.DT)), body_names=names, geoms=geometry(model),
+        xpos=xpos, xquat=xquat,
+        power=np.asarray(replay.get("power") or [], dtype=np.float64),
+        latent_t=np.asarray(replay.get("latent_t") or [], dtype=np.int64),
+        latents=np.asarray(replay.get("latents") or [], dtype=np.float64).reshape(
+            -1, C.LATENT_DIM),
+        target=target, terrain=patch,
+        hidden_from=_hidden_from(task, torso_xy) if TASKS[task].maze else {},
+    )
+
+
+class EpisodeCache:
+    """Recently built episodes, shared by every browser (keyed by replay id and content)."""
+
+    def __init__(self, size: int = 8) -> None:
+        self.size = size
+        self.items: OrderedDict[tuple[int, str], Episode] = OrderedDict()
+        self.lock = threading.Lock()
+
+    def get(self, key: tuple[int, str]) -> Episode | None:
+        with self.lock:
+            ep = self.items.get(key)
+            if ep is not None:
+                self.items.move_to_end(key)
+            return ep
+
+    def put(self, episode: Episode) -> None:
+        with self.lock:
+            self.items[episode.key] = episode
+            self.items.move_to_end(episode.key)
+            while len(self.items) > self.size:
+                self.items.popitem(last=False)

@@ -1,0 +1,488 @@
+"""One browser's viewer: its own GUI, episode and playback position.
+
+Every GUI element is created on ``client.gui`` and every scene node on ``client.scene``,
+so two browsers never share a position. Callbacks ignore programmatic changes (their
+event has no client): only a person's input changes the state.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Final, TypeVar
+from urllib.parse import parse_qs
+
+import numpy as np
+import viser
+import viser.uplot
+
+from backend.viewer.client import ViewerError
+from backend.viewer.episode import Episode
+from backend.viewer.scene import EpisodeScene
+
+if TYPE_CHECKING:
+    from backend.viewer.server import Viewer
+
+log = logging.getLogger(__name__)
+
+SPEEDS: Final = {"0.25x": 0.25, "0.5x": 0.5, "1x": 1.0, "2x": 2.0, "4x": 4.0}
+LIVE: Final = "live"
+NONE: Final = "(none)"
+CAMERA_OFFSET: Final = np.array([-2.5, -2.5, 2.0])
+"""Camera position relative to the torso when an episode opens."""
+PLOT_EVERY_S: Final = 0.5
+"""Plots grow while playing; redrawing them at most twice a second keeps traffic low."""
+LATENT_COLORS: Final = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                        "#e377c2", "#7f7f7f")
+
+H = TypeVar("H")
+
+
+@dataclass(frozen=True)
+class Query:
+    """What the viewer URL asks for: ``?replay=`` or ``?run=&evaluation=&terrain=&episode=``,
+    ``live=1`` to follow a training run, ``frame=`` and ``play=0`` to start elsewhere."""
+
+    replay: int | None = None
+    run: int | None = None
+    evaluation: int | None = None
+    terrain: float | None = None
+    episode: int | None = None
+    live: bool = False
+    frame: int = 0
+    play: bool = True
+
+    @classmethod
+    def parse(cls, search: str) -> Query:
+        raw = {k: v[-1] for k, v in parse_qs(search.lstrip("?")).items() if v}
+
+        def num(key: str, kind: type[int] | type[float]) -> Any:
+            try:
+                return kind(raw[key]) if key in raw else None
+            except ValueError:
+                return None
+
+        return cls(replay=num("replay", int), run=num("run", int),
+                   evaluation=num("evaluation", int), terrain=num("terrain", float),
+                   episode=num("episode", int), live=raw.get("live") in ("1", "true"),
+                   frame=max(0, num("frame", int) or 0), play=raw.get("play") not in ("0", "false"))
+
+
+def _assign(handle: viser.GuiInputHandle[Any], value: Any) -> None:
+    """Set a GUI value (viser's setter, which mypy takes for read-only)."""
+    handle.value = value  # type: ignore[misc]
+
+
+def source_key(replay: dict[str, Any]) -> str:
+    if replay["source"] == "evaluation" and replay.get("evaluation_id") is not None:
+        return f"evaluation:{replay['evaluation_id']}"
+    return str(replay["source"])
+
+
+def source_label(key: str) -> str:
+    if key == LIVE:
+        return "Live (while training)"
+    if key.startswith("evaluation:"):
+        return f"Evaluation #{key.split(':', 1)[1]}"
+    return "Other replays"
+
+
+def episode_label(r: dict[str, Any]) -> str:
+    mark = {True: "ok", False: "fail", None: "?"}[r.get("success")]
+    head = f"step {r['step']:,}" if r["source"] == LIVE and r.get("step") is not None \
+        else f"episode {r.get('episode')}"
+    return f"{head} · {mark} · {r.get('length')} steps · #{r['id']}"
+
+
+def terrain_label(s: float | None) -> str:
+    return "unknown" if s is None else f"{s:.1f}" + (" (flat)" if s == 1.0 else "")
+
+
+class Session:
+    """The state and GUI of one connected browser."""
+
+    def __init__(self, viewer: Viewer, client: viser.ClientHandle) -> None:
+        self.viewer = viewer
+        self.client = client
+        self.lock = threading.RLock()
+        self.episode: Episode | None = None
+        self.scene: EpisodeScene | None = None
+        self.frame = 0
+        self.clock = 0.0
+        """Playback position in frames (fractional while playing)."""
+        self.playing = False
+        self.last_tick = time.monotonic()
+        self.last_plot = 0.0
+        self.run_id: int | None = None
+        self.run: dict[str, Any] | None = None
+        self.replays: list[dict[str, Any]] = []
+        self.next_poll = 0.0
+        self.live_next: dict[str, Any] | None = None
+        self.camera_at: np.ndarray | None = None
+        """Where to point the camera once the browser has reported its own."""
+        # Chooser labels -> what they stand for.
+        self._runs: dict[str, dict[str, Any]] = {}
+        self._sources: dict[str, str] = {}
+        self._terrains: dict[str, float | None] = {}
+        self._episodes: dict[str, dict[str, Any]] = {}
+        self._build_gui()
+
+    # ------------------------------------------------------------------ GUI
+    def _user(self, fn: Callable[[], None]) -> Callable[[viser.GuiEvent[Any]], None]:
+        """A callback for a person's input: under the lock, errors shown, not raised."""
+
+        def cb(event: viser.GuiEvent[Any]) -> None:
+            if event.client is None:  # set by the viewer itself
+                return
+            with self.lock:
+                self._guarded(fn)
+
+        return cb
+
+    def _guarded(self, fn: Callable[[], None]) -> None:
+        try:
+            fn()
+        except ViewerError as exc:
+            self.notify("Viewer", str(exc))
+        except Exception as exc:  # one bad replay must not end the session
+            log.exception("viewer action failed")
+            self.notify("Viewer error", f"{type(exc).__name__}: {exc}")
+
+    def notify(self, title: str, body: str) -> None:
+        self.client.add_notification(title, body, auto_close_seconds=8.0, color="red")
+
+    def _build_gui(self) -> None:
+        gui = self.client.gui
+        with gui.add_folder("Episode"):
+            self.run_dd = gui.add_dropdown("Run", options=(NONE,))
+            self.source_dd = gui.add_dropdown("Source", options=(NONE,))
+            self.terrain_dd = gui.add_dropdown("Terrain", options=(NONE,))
+            self.episode_dd = gui.add_dropdown("Episode", options=(NONE,))
+            self.live_cb = gui.add_checkbox("Live", initial_value=False,
+                                            hint="Show the newest live episode of this run "
+                                                 "and switch when the next one arrives")
+            self.refresh_btn = gui.add_button("Refresh lists", icon=viser.Icon.REFRESH)
+        with gui.add_folder("Playback"):
+            self.play_btn = gui.add_button("Play", icon=viser.Icon.PLAYER_PLAY)
+            self.slider = gui.add_slider("Step", min=0, max=1, step=1, initial_value=0)
+            self.speed_dd = gui.add_dropdown("Speed", options=tuple(SPEEDS), initial_value="1x")
+            self.follow_cb = gui.add_checkbox("Follow camera", initial_value=True)
+            self.loop_cb = gui.add_checkbox("Loop", initial_value=False)
+        self.info = gui.add_markdown("Loading ...")
+        self.power_plot = self._plot("Power per step", ({"label": "power", "stroke": "#d62728",
+                                                         "width": 1.5},))
+        self.latent_plot = self._plot("High-level latent", tuple(
+            {"label": f"z{i}", "stroke": c, "width": 1.0} for i, c in enumerate(LATENT_COLORS)))
+        self.run_dd.on_update(self._user(self._on_run))
+        self.source_dd.on_update(self._user(self._on_source))
+        self.terrain_dd.on_update(self._user(self._on_terrain))
+        self.episode_dd.on_update(self._user(self._on_episode))
+        self.live_cb.on_update(self._user(self._on_live))
+        self.refresh_btn.on_click(self._user(self._on_refresh))
+        self.play_btn.on_click(self._user(self._on_play))
+        self.slider.on_update(self._user(self._on_scrub))
+
+    def _plot(self, title: str, series: tuple[dict[str, Any], ...]) -> viser.GuiUplotHandle:
+        empty = np.zeros(1)
+        return self.client.gui.add_uplot(
+            data=(empty, *(empty for _ in series)),
+            series=({"label": "t (s)"}, *series),  # type: ignore[arg-type]
+            title=title, scales={"x": {"time": False}}, aspect=2.0, visible=False)
+
+    # ------------------------------------------------------------------ opening
+    def open(self, query: Query) -> None:
+        """The episode the URL asks for (or the newest run's first)."""
+        with self.lock:
+            self._guarded(lambda: self._open(query))
+
+    def _open(self, query: Query) -> None:
+        runs = self.viewer.api.runs()
+        self.run_dd.options = tuple(self._run_label(r) for r in runs) or (NONE,)
+        self._runs = {self._run_label(r): r for r in runs}
+        run_id = query.run
+        if query.replay is not None and run_id is None:
+            run_id = self.viewer.prepare(query.replay)
+        if run_id is None and runs:
+            run_id = int(runs[0]["id"])
+        if run_id is None:
+            self.info.content = "No runs yet: queue one on the dashboard."
+            return
+        self._select_run(run_id)
+        if query.live:
+            _assign(self.live_cb, True)
+            chosen = next((r for r in self.replays if r["source"] == LIVE), None)
+        elif query.replay is not None:
+            chosen = next((r for r in self.replays if r["id"] == query.replay), None)
+        else:
+            chosen = self._match(query)
+        if chosen is None:
+            self.info.content = f"Run #{run_id} has no replays yet: evaluate it, or watch it " \
+                                "live while it trains."
+            return
+        self._select(chosen)
+        self.load(chosen, start=query.frame, play=query.play)
+
+    def _match(self, query: Query) -> dict[str, Any] | None:
+        def fits(r: dict[str, Any]) -> bool:
+            return ((query.evaluation is None or r.get("evaluation_id") == query.evaluation)
+                    and (query.terrain is None or (r.get("smoothness") is not None
+                         and abs(r["smoothness"] - query.terrain) < 1e-6))
+                    and (query.episode is None or r.get("episode") == query.episode))
+
+        wanted = [r for r in self.replays if fits(r)]
+        # An evaluation episode before a live one, unless only live ones fit.
+        return next((r for r in wanted if r["source"] != LIVE), wanted[0] if wanted else None)
+
+    @staticmethod
+    def _run_label(r: dict[str, Any]) -> str:
+        return (f"#{r['id']} · Task {r['task']} · {r.get('label', r['arch'])} · seed {r['seed']}"
+                f" · {r['status']}")
+
+    # ------------------------------------------------------------------ choosers
+    def _select_run(self, run_id: int) -> None:
+        self.run_id = run_id
+        self.replays = self.viewer.api.replays(run_id)
+        label = next((k for k, r in self._runs.items() if r["id"] == run_id), None)
+        if label is None:  # older than the listed runs
+            run = self.viewer.api.run(run_id)
+            label = self._run_label(run)
+            self._runs[label] = run
+            self.run_dd.options = (*self.run_dd.options, label)
+        self.run = self._runs[label]
+        _assign(self.run_dd, label)
+        keys = list(dict.fromkeys(source_key(r) for r in self.replays))
+        self._sources = {source_label(k): k for k in keys}
+        self.source_dd.options = tuple(self._sources) or (NONE,)
+
+    def _in_source(self, key: str) -> list[dict[str, Any]]:
+        return [r for r in self.replays if source_key(r) == key]
+
+    def _fill_terrains(self, key: str) -> None:
+        values = list(dict.fromkeys(r.get("smoothness") for r in self._in_source(key)))
+        self._terrains = {terrain_label(s): s for s in values}
+        self.terrain_dd.options = tuple(self._terrains) or (NONE,)
+
+    def _fill_episodes(self, key: str, smoothness: float | None) -> None:
+        items = [r for r in self._in_source(key) if r.get("smoothness") == smoothness]
+        self._episodes = {episode_label(r): r for r in items}
+        self.episode_dd.options = tuple(self._episodes) or (NONE,)
+
+    def _select(self, replay: dict[str, Any]) -> None:
+        """Point the choosers at ``replay`` (which is in ``self.replays``)."""
+        key = source_key(replay)
+        _assign(self.source_dd, source_label(key))
+        self._fill_terrains(key)
+        _assign(self.terrain_dd, terrain_label(replay.get("smoothness")))
+        self._fill_episodes(key, replay.get("smoothness"))
+        same = next((r for r in self.replays if r["id"] == replay["id"]), replay)
+        _assign(self.episode_dd, episode_label(same))
+
+    def _first(self, replays: list[dict[str, Any]]) -> None:
+        if replays:
+            self._select(replays[0])
+            self.load(replays[0])
+
+    def _on_run(self) -> None:
+        run = self._runs.get(self.run_dd.value)
+        if run is None:
+            return
+        _assign(self.live_cb, False)
+        self._select_run(int(run["id"]))
+        self._first(self.replays)
+        if not self.replays:
+            self.info.content = f"Run #{run['id']} has no replays yet."
+
+    def _on_source(self) -> None:
+        key = self._sources.get(self.source_dd.value)
+        if key is not None:
+            _assign(self.live_cb, key == LIVE and self.live_cb.value)
+            self._first(self._in_source(key))
+
+    def _on_terrain(self) -> None:
+        key = self._sources.get(self.source_dd.value)
+        if key is not None and self.terrain_dd.value in self._terrains:
+            s = self._terrains[self.terrain_dd.value]
+            self._first([r for r in self._in_source(key) if r.get("smoothness") == s])
+
+    def _on_episode(self) -> None:
+        replay = self._episodes.get(self.episode_dd.value)
+        if replay is not None:
+            self.load(replay)
+
+    def _on_live(self) -> None:
+        if self.live_cb.value and self.run_id is not None:
+            self.next_poll = 0.0
+            self._poll_live(force=True)
+
+    def _on_refresh(self) -> None:
+        current = self.episode.summary if self.episode else None
+        if self.run_id is not None:
+            self._select_run(self.run_id)
+            if current is not None:
+                self._select(current)
+
+    # ------------------------------------------------------------------ playback
+    def load(self, replay: dict[str, Any], start: int = 0, play: bool = True) -> None:
+        episode = self.viewer.episode(replay)
+        if self.scene is not None:
+            self.scene.remove()
+        self.episode = episode
+        self.live_next = None
+        with self.client.atomic():
+            self.scene = EpisodeScene(self.client.scene, episode)
+        self.slider.max = max(1, episode.frames - 1)
+        self.frame = min(start, episode.frames - 1)
+        self.clock = float(self.frame)
+        self._set_playing(play and self.frame < episode.frames - 1)
+        self.camera_at = episode.torso[self.frame].copy()
+        self._show(self.frame, force=True)
+
+    def _set_playing(self, playing: bool) -> None:
+        self.playing = playing
+        self.last_tick = time.monotonic()
+        self.play_btn.label = "Pause" if playing else "Play"
+        self.play_btn.icon = viser.Icon.PLAYER_PAUSE if playing else viser.Icon.PLAYER_PLAY
+
+    def _on_play(self) -> None:
+        ep = self.episode
+        if ep is None:
+            return
+        if not self.playing and self.frame >= ep.frames - 1:
+            self.clock = 0.0  # play again from the start
+        self._set_playing(not self.playing)
+
+    def _on_scrub(self) -> None:
+        if self.episode is not None:
+            self.clock = float(self.slider.value)
+            self._show(int(self.slider.value), force=True)
+
+    def tick(self, now: float) -> None:
+        """Advance playback (called by the viewer's clock thread); never waits for the lock."""
+        if not self.lock.acquire(blocking=False):
+            return
+        try:
+            elapsed, self.last_tick = now - self.last_tick, now
+            ep = self.episode
+            if self.live_cb.value and now >= self.next_poll:
+                self._guarded(self._poll_live)
+            if ep is not None and self.camera_at is not None:
+                self._camera(np.zeros(3))
+            if ep is None or not self.playing:
+                return
+            self.clock += elapsed * SPEEDS.get(self.speed_dd.value, 1.0) / ep.dt
+            if self.clock >= ep.frames - 1:
+                self._at_end(ep)
+            self._show(int(self.clock))
+        finally:
+            self.lock.release()
+
+    def _at_end(self, ep: Episode) -> None:
+        if self.live_cb.value and self.live_next is not None:
+            nxt, self.live_next = self.live_next, None
+            self._select_in_lists(nxt)
+            self.load(nxt)
+        elif self.loop_cb.value and not self.live_cb.value:
+            self.clock = 0.0
+        else:
+            self.clock = float(ep.frames - 1)
+            self._set_playing(False)
+
+    def _poll_live(self, force: bool = False) -> None:
+        """Load the newest live episode, or queue it until the current one has played."""
+        self.next_poll = time.monotonic() + self.viewer.settings.poll_s
+        if self.run_id is None:
+            return
+        newest = self.viewer.api.replays(self.run_id, source=LIVE, limit=1)
+        if not newest:
+            if force:
+                self.info.content = f"Run #{self.run_id} has no live episode yet; waiting."
+            return
+        latest = newest[0]
+        current = self.episode.key if self.episode else None
+        if current == (latest["id"], latest["sha256"]):
+            return
+        showing_live = self.episode is not None and self.episode.summary["source"] == LIVE
+        if force or not showing_live or not self.playing:
+            self._select_in_lists(latest)
+            self.load(latest)
+        else:
+            self.live_next = latest
+
+    def _select_in_lists(self, replay: dict[str, Any]) -> None:
+        if all(r["id"] != replay["id"] or r["sha256"] != replay["sha256"]
+               for r in self.replays):
+            assert self.run_id is not None
+            self._select_run(self.run_id)
+        self._select(replay)
+
+    # ------------------------------------------------------------------ drawing
+    def _show(self, frame: int, force: bool = False) -> None:
+        ep, scene = self.episode, self.scene
+        if ep is None or scene is None:
+            return
+        frame = max(0, min(frame, ep.frames - 1))
+        if frame == scene.shown_frame and not force:
+            return
+        before = ep.torso[scene.shown_frame] if scene.shown_frame >= 0 else ep.torso[frame]
+        with self.client.atomic():
+            scene.show(frame)
+            self._camera(ep.torso[frame] - before)
+        self.frame = frame
+        _assign(self.slider, frame)
+        now = time.monotonic()
+        if force or frame == ep.frames - 1 or now - self.last_plot >= PLOT_EVERY_S:
+            self.last_plot = now
+            self._update_plots(frame)
+            self.info.content = self._info(frame)
+
+    def _camera(self, delta: np.ndarray) -> None:
+        """Aim at a new episode's robot; then follow the torso, keeping the person's angle."""
+        cam = self.client.camera
+        if cam.update_timestamp == 0.0:  # the browser has not reported its camera yet
+            return
+        if self.camera_at is not None:
+            # viser moves look_at along with position: position first, then look_at.
+            cam.position = self.camera_at + CAMERA_OFFSET
+            cam.look_at = self.camera_at
+            self.camera_at = None
+        elif self.follow_cb.value and np.any(delta):
+            cam.position = np.asarray(cam.position) + delta
+
+    def _update_plots(self, frame: int) -> None:
+        ep = self.episode
+        assert ep is not None
+        n = max(1, min(frame, ep.power.size))
+        t = (np.arange(1, n + 1) * ep.dt).astype(np.float64)
+        x_range = {"x": {"time": False, "auto": False, "range": (0.0, max(1, ep.frames - 1)
+                                                                  * ep.dt)}}
+        if ep.power.size:
+            self.power_plot.data = (t, ep.power[:n])
+            self.power_plot.scales = x_range  # type: ignore[assignment]
+        self.power_plot.visible = bool(ep.power.size)
+        if ep.latents.shape[0]:
+            # Each decision holds until the next one: one value per environment step.
+            which = np.clip(np.searchsorted(ep.latent_t, np.arange(n), side="right") - 1, 0,
+                            ep.latents.shape[0] - 1)
+            held = ep.latents[which]
+            self.latent_plot.data = (t, *(held[:, i] for i in range(held.shape[1])))
+            self.latent_plot.scales = x_range  # type: ignore[assignment]
+        self.latent_plot.visible = bool(ep.latents.shape[0])
+
+    def _info(self, frame: int) -> str:
+        ep = self.episode
+        assert ep is not None
+        s = ep.summary
+        where = (f"live, policy at step {s['step']:,}" if s["source"] == LIVE
+                 and s.get("step") is not None else
+                 f"evaluation #{s.get('evaluation_id')}, episode {s.get('episode')}")
+        power = f"{ep.power[frame - 1]:.2f}" if 0 < frame <= ep.power.size else "-"
+        latent = "" if ep.latents.shape[0] else "\n\nFlat architecture: no high-level latent."
+        ret = s.get("return")
+        return (f"**Run #{s['run_id']}** · Task {ep.task} · {s.get('arch') or '?'} · {where} · "
+                f"terrain {terrain_label(s.get('smoothness'))}\n\n"
+                f"**{ep.outcome()}**" + (f" · return {ret:.2f}" if ret is not None else "") +
+                f"\n\nt = {frame * ep.dt:.2f} s · step {frame} / {ep.frames - 1} · "
+                f"power {power}{latent}")

@@ -1,0 +1,133 @@
+"""Replays against a real server: record in the real env, store through the worker
+protocol, load through the API, replay through the viewer's forward kinematics; and live
+episodes recorded by a real worker while it trains."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+import pytest
+
+from backend.viewer.episode import build_episode
+from tests.backend.replay_fixtures import Recorded, claim_own, live_run, record_episode
+from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
+from worker.evaluate import episode_seed
+from worker.jobs import Worker, WorkerOptions
+
+
+@pytest.fixture(scope="module")
+def svc(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
+    """A server of its own: the live test's worker takes the oldest queued job."""
+    with running_server(tmp_path_factory.mktemp("replays") / "data") as s:
+        yield s
+
+
+@pytest.fixture
+def c(svc: ServerProcess) -> Iterator[httpx.Client]:
+    with svc.client() as client:
+        yield client
+
+
+def evaluated(c: httpx.Client, rec: Recorded) -> tuple[dict[str, Any], int]:
+    """A run evaluated by a (protocol) worker that uploaded ``rec`` as its one episode."""
+    task, s = rec.meta["task"], rec.meta["smoothness"]
+    run = create_run(c, task=task, seed=100 + task)
+    w = ProtocolWorker(c)
+    w.complete_training(claim_own(c, run))
+    ev = c.post(f"/api/runs/{run['id']}/evaluations",
+                json={"episodes": 1, "smoothness": [s]}).json()
+    job = claim_own(c, run, kind="evaluate")
+    name = f"evaluations/{ev['id']}/s{s:.2f}_ep0000.npz"
+    assert w.upload(job, name, rec.path.read_bytes(), kind="replay").status_code == 201
+    episode = {k: rec.meta[k] for k in ("smoothness", "index", "return", "success", "length")}
+    r = w.finish(job, "succeeded", result={"terrains": {str(s): {"episodes": 1}},
+                                           "episodes": [{**episode, "power": 1.0}]})
+    assert r.status_code == 200, r.text
+    return run, ev["id"]
+
+
+@pytest.mark.parametrize(("task", "smoothness"), [(1, 0.8), (3, 0.6)])
+def test_round_trip_reproduces_the_recorded_body_positions(
+        c: httpx.Client, svc: ServerProcess, tmp_path: Path, task: int, smoothness: float) -> None:
+    rec = record_episode(tmp_path, task, smoothness, seed=31 + task, steps=60)
+    run, ev_id = evaluated(c, rec)
+    (item,) = c.get(f"/api/runs/{run['id']}/replays").json()
+    assert item["source"] == "evaluation" and item["evaluation_id"] == ev_id
+    assert item["smoothness"] == smoothness and item["episode"] == 0 and item["task"] == task
+    assert item["viewer_url"] == (f"http://127.0.0.1:{svc.port + 1}/?replay={item['id']}"
+                                  f"&run={run['id']}")
+
+    replay = c.get(f"/api/replays/{item['id']}").json()
+    frames = len(rec.xpos)
+    assert np.asarray(replay["qpos"]).shape == (frames, 15)
+    assert len(replay["power"]) == len(replay["actions"]) == frames - 1
+    assert replay["target_xy"] == pytest.approx(rec.meta["target_xy"])
+    assert replay["terrain"] == {"task": task, "smoothness": smoothness, "seed": 31 + task,
+                                 "nrow": 400, "ncol": 4000, "size_x": 400.0, "size_y": 40.0,
+                                 "elevation_z": 2.4}
+
+    episode = build_episode(replay)  # a fresh model, the qpos as float32 through JSON
+    np.testing.assert_allclose(episode.xpos, rec.xpos, atol=2e-4)
+    sign = np.sign(np.sum(episode.xquat * rec.xquat, axis=-1, keepdims=True))
+    np.testing.assert_allclose(episode.xquat * sign, rec.xquat, atol=2e-4)
+    # The drawn terrain is the episode's exact height field, rebuilt from its seed.
+    v = episode.terrain.vertices[:: max(1, len(episode.terrain.vertices) // 300)]
+    ground = [rec.env.ground_height(float(x), float(y)) for x, y, _ in v]
+    np.testing.assert_allclose(v[:, 2], ground, atol=1e-4)
+    assert np.ptp(v[:, 2]) > 0.01  # not flat
+
+
+def test_lists_put_live_first_and_survive_unreadable_files(c: httpx.Client,
+                                                           tmp_path: Path) -> None:
+    recs = [record_episode(tmp_path, 1, 1.0, seed=s, steps=10) for s in (1, 2)]
+    run, _ = live_run(c, 1, recs)
+    job = claim_own(c, create_run(c, seed=77))  # a second run, to check the filter
+    w = ProtocolWorker(c)
+    assert w.upload(job, "live/00.npz", b"not a zip", kind="replay").status_code == 201
+
+    items = c.get(f"/api/runs/{run['id']}/replays").json()
+    assert [i["name"] for i in items] == ["live/01.npz", "live/00.npz"]  # newest first
+    assert [i["step"] for i in items] == [800, 400] and items[0]["seed"] == 2
+    assert c.get(f"/api/runs/{run['id']}/replays",
+                 params={"source": "evaluation"}).json() == []
+    assert len(c.get(f"/api/runs/{run['id']}/replays", params={"limit": 1}).json()) == 1
+
+    (bad,) = c.get(f"/api/runs/{job['run']['id']}/replays").json()
+    assert bad["source"] == "live" and bad["success"] is None and bad["task"] is None
+    r = c.get(f"/api/replays/{bad['id']}")
+    assert r.status_code == 409 and "not a readable replay" in r.json()["detail"]
+    assert c.get("/api/replays/999999").status_code == 404
+    assert c.get(f"/api/runs/{run['id'] + 1000}/replays").status_code == 404
+
+
+def test_watch_redirects_to_the_viewer(svc: ServerProcess) -> None:
+    with svc.client(auth=False) as anon:
+        r = anon.get("/api/viewer", params={"run": 3, "evaluation": 5, "terrain": 0.8,
+                                            "episode": 2})
+        assert r.status_code == 307
+        assert r.headers["location"] == (f"http://127.0.0.1:{svc.port + 1}/?run=3"
+                                         "&evaluation=5&terrain=0.8&episode=2")
+        assert anon.get("/api/viewer", params={"terrain": 2}).status_code == 422
+
+
+def test_a_training_worker_uploads_live_episodes(c: httpx.Client, svc: ServerProcess,
+                                                 tmp_path: Path) -> None:
+    run = create_run(c, seed=5, total_steps=400)  # two iterations of the tiny config
+    opts = WorkerOptions(server=svc.url, token=svc.token, name="live", work_dir=tmp_path,
+                         checkpoint_interval_s=0.0, poll_s=0.2, live_every=1)
+    assert Worker(opts).run(max_jobs=1) == 0  # the real job loop, in this process
+    assert c.get(f"/api/runs/{run['id']}").json()["status"] == "succeeded"
+
+    live = c.get(f"/api/runs/{run['id']}/replays", params={"source": "live"}).json()
+    assert [i["name"] for i in live] == ["live/02.npz", "live/01.npz"]
+    assert live[0]["step"] > live[1]["step"] > 0
+    newest = c.get(f"/api/replays/{live[0]['id']}").json()
+    assert newest["task"] == 1 and newest["arch"] == "cen"
+    assert np.asarray(newest["qpos"]).shape == (newest["length"] + 1, 15)
+    # Seeded by the iteration: a new terrain, start and target each time.
+    assert newest["seed"] == episode_seed(2, 1.0, 0) != live[1]["seed"]
+    assert not list((tmp_path / f"run-{run['id']}").glob(".live/*/*.npz"))  # cleaned up

@@ -1,0 +1,189 @@
+"""The viewer: scenes built from each task's compiled model, and two headless-Chromium
+browsers on one real viser server fed by a real API server, each with its own episode and
+playback position, one of them following a run's live episodes.
+
+The browser test is skipped, with the reason, without Node, frontend/node_modules or
+/usr/bin/chromium. Screenshots go to test-artifacts/viewer/.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from backend.viewer.client import ApiClient
+from backend.viewer.config import ViewerSettings
+from backend.viewer.scene import PATH_CHUNK, EpisodeScene
+from backend.viewer.server import Viewer
+from backend.viewer.session import Session
+from tests.backend.replay_fixtures import Recorded, live_run, record_episode, upload_live
+from tests.backend.server import ServerProcess, wait_for
+from worker.sim import constants as C
+from worker.sim.model import ROBOT_GEOMS
+
+ROOT = Path(__file__).resolve().parents[2]
+SCRIPT = Path(__file__).with_name("viewer_browser.mjs")
+CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
+SHOTS = ROOT / "test-artifacts" / "viewer"
+ROBOT_BODIES = (C.TORSO_BODY, *C.LEG_ROOT_BODIES.values(), *C.LEG_AUX_BODIES.values(),
+                *C.LEG_LOWER_BODIES.values())
+
+Uploaded = dict[int, tuple[dict[str, Any], dict[str, Any], list[Recorded]]]
+
+
+@pytest.fixture(scope="module")
+def uploaded(server: ServerProcess, tmp_path_factory: pytest.TempPathFactory) -> Uploaded:
+    """Per task, a run whose worker uploaded two short live episodes."""
+    out = tmp_path_factory.mktemp("viewer-replays")
+    made: Uploaded = {}
+    with server.client() as c:
+        for task in (1, 2, 3):
+            recs = [record_episode(out, task, 0.8, seed=task * 10 + k, steps=60)
+                    for k in range(2)]
+            run, job = live_run(c, task, recs)
+            made[task] = (run, job, recs)
+    return made
+
+
+@pytest.fixture(scope="module")
+def viewer(server: ServerProcess) -> Iterator[Viewer]:
+    v = Viewer(ApiClient(server.url, server.token), ViewerSettings(poll_s=0.3), "127.0.0.1", 0)
+    try:
+        yield v
+    finally:
+        v.stop()
+
+
+@pytest.mark.parametrize("task", [1, 2, 3])
+def test_scene_has_the_models_nodes(viewer: Viewer, uploaded: Uploaded, task: int) -> None:
+    run, _, _ = uploaded[task]
+    episode = viewer.episode(viewer.api.replays(run["id"])[0])
+    scene = EpisodeScene(viewer.server.scene, episode)  # the class a browser's scene uses
+    try:
+        names = set(scene.nodes)
+        bodies = {n.split("/")[3] for n in names if n.startswith("/episode/bodies/")}
+        markers = {C.GOAL_BODY, *(C.MAZE_MARKER_BODIES if task == 3 else ())}
+        assert bodies == set(ROBOT_BODIES) | markers
+        robot_geoms = {n.split("/")[4] for n in names if n.count("/") == 4
+                       and n.split("/")[3] in ROBOT_BODIES}
+        assert robot_geoms == set(ROBOT_GEOMS)
+        walls = {n.split("/")[3] for n in names if n.startswith("/episode/walls/")}
+        assert walls == ({f"{C.WALL_GEOM_PREFIX}{k}" for k in range(17)} if task == 3 else set())
+        assert {"/episode/floor", "/episode/target", "/episode/outcome"} <= names
+        assert len(episode.terrain.faces) > 1000
+
+        scene.show(episode.frames - 1)
+        assert scene.nodes["/episode/outcome"].visible
+        drawn = [h for h in scene.path if h is not None and h.visible]
+        assert len(drawn) == -(-(episode.frames - 1) // PATH_CHUNK)
+        torso = episode.body_names.index(C.TORSO_BODY)
+        assert tuple(scene.bodies[C.TORSO_BODY].position) == pytest.approx(
+            episode.xpos[-1, torso], abs=1e-6)
+    finally:
+        scene.remove()
+
+
+class Browser:
+    """The Node driver (tests/backend/viewer_browser.mjs) and its line protocol."""
+
+    def __init__(self, urls: list[str]) -> None:
+        self.proc = subprocess.Popen(["node", str(SCRIPT), *urls], cwd=ROOT, text=True,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+        self.ready = self.read()
+
+    def read(self) -> dict[str, Any]:
+        assert self.proc.stdout is not None
+        line = self.proc.stdout.readline()
+        assert line, f"the browser driver exited with {self.proc.wait(10)}"
+        reply: dict[str, Any] = json.loads(line)
+        assert "error" not in reply, reply
+        return reply
+
+    def send(self, **cmd: Any) -> dict[str, Any]:
+        assert self.proc.stdin is not None
+        self.proc.stdin.write(json.dumps(cmd) + "\n")
+        self.proc.stdin.flush()
+        return self.read()
+
+    def close(self) -> None:
+        if self.proc.poll() is None:
+            try:
+                self.send(quit=True)
+            except (AssertionError, BrokenPipeError):
+                pass
+            try:
+                self.proc.wait(20)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+def _need_browser() -> None:
+    if shutil.which("node") is None:
+        pytest.skip("node is not installed")
+    if not (ROOT / "frontend" / "node_modules" / "playwright-core").is_dir():
+        pytest.skip("frontend/node_modules is missing: run 'npm ci' in frontend/")
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
+
+
+def _session_on(viewer: Viewer, replay_id: int) -> Session | None:
+    for s in list(viewer.sessions.values()):
+        if s.episode is not None and s.episode.replay_id == replay_id:
+            return s
+    return None
+
+
+@pytest.mark.timeout(240)
+def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Uploaded,
+                                                   server: ServerProcess,
+                                                   tmp_path: Path) -> None:
+    _need_browser()
+    T0 = __import__('time').monotonic()
+    run, job, recs = uploaded[1]
+    newest, older = viewer.api.replays(run["id"])  # live, newest first
+    query = older["viewer_url"].split("?", 1)[1]
+    base = f"http://127.0.0.1:{viewer.port}/"
+    browser = Browser([f"{base}?{query}&frame=5&play=0",
+                       f"{base}?run={run['id']}&live=1&play=0"])
+    try:
+        assert all(b["width"] > 100 and b["height"] > 100 for b in browser.ready["canvases"])
+        print('T', round(__import__('time').monotonic() - T0, 2), 'a = wait_for(lambda: _session_on(viewer,', file=__import__('sys').stderr)
+        a = wait_for(lambda: _session_on(viewer, older["id"]), 60, "page A's episode")
+        print('T', round(__import__('time').monotonic() - T0, 2), 'b = wait_for(lambda: _session_on(viewer,', file=__import__('sys').stderr)
+        b = wait_for(lambda: _session_on(viewer, newest["id"]), 60, "page B's live episode")
+        assert a is not b and (a.frame, a.playing) == (5, False) and b.frame == 0
+        assert b.scene is not None and "/episode/bodies/torso" in b.scene.nodes
+
+        print('T', round(__import__('time').monotonic() - T0, 2), 'browser.send(click=[0, "Play"])  # a per', file=__import__('sys').stderr)
+        browser.send(click=[0, "Play"])  # a person presses Play on page A only
+        print('T', round(__import__('time').monotonic() - T0, 2), 'wait_for(lambda: a.frame > 10, 60, "page', file=__import__('sys').stderr)
+        wait_for(lambda: a.frame > 10, 60, "page A to play")
+        assert b.frame == 0 and not b.playing
+
+        # A new live episode arrives: page B (live) switches to it, page A stays.
+        with httpx.Client(base_url=server.url, headers=server.auth) as c:
+            upload_live(c, job, 2, record_episode(tmp_path, 1, 0.8, seed=99, steps=30))
+        print('T', round(__import__('time').monotonic() - T0, 2), 'fresh = viewer.api.replays(run["id"], so', file=__import__('sys').stderr)
+        fresh = viewer.api.replays(run["id"], source="live", limit=1)[0]
+        print('T', round(__import__('time').monotonic() - T0, 2), 'wait_for(lambda: b.episode is not None a', file=__import__('sys').stderr)
+        wait_for(lambda: b.episode is not None and b.episode.replay_id == fresh["id"], 30,
+                 "page B to switch to the new live episode")
+        assert a.episode is not None and a.episode.replay_id == older["id"]
+
+        print('T', round(__import__('time').monotonic() - T0, 2), 'SHOTS.mkdir(parents=True, exist_ok=True)', file=__import__('sys').stderr)
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        print('T', round(__import__('time').monotonic() - T0, 2), 'for i, name in enumerate(("replay", "liv', file=__import__('sys').stderr)
+        for i, name in enumerate(("replay", "live")):
+            reply = browser.send(shot=[i, str(SHOTS / f"{name}.png")])
+        assert not reply["errors"], reply["errors"]
+    finally:
+        browser.close()
