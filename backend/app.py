@@ -21,7 +21,7 @@ from backend.services import jobs
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
 from backend.static import mount_dashboard
-from backend.viewer.config import load_viewer_settings
+from backend.viewer.config import link_settings
 
 log = logging.getLogger(__name__)
 ROOT = Path(__file__).resolve().parent.parent
@@ -77,7 +77,7 @@ def create_app(settings: Settings) -> FastAPI:
         default_response_class=SafeJSONResponse,
     )
     app.state.services = services
-    app.state.viewer_settings = load_viewer_settings()  # the replays' viewer links
+    app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
     for module in (health, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)

@@ -6,11 +6,14 @@ dashboard never has to know the viewer's port.
 
 from __future__ import annotations
 
-from typing import Any
+import logging
+from typing import Any, Literal
 from urllib.parse import urlencode
 
-from pydantic import Field, field_validator
+from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
+
+log = logging.getLogger(__name__)
 
 
 class ViewerSettings(BaseSettings):
@@ -29,6 +32,9 @@ class ViewerSettings(BaseSettings):
     """How often live mode asks the API for a newer live episode."""
     fps: float = Field(default=30.0, gt=0, le=120)
     """Pose updates per second sent to each browser while it plays."""
+    rendering: Literal["full", "light"] = "full"
+    """``light``: no environment map and no shadows, for browsers without a GPU (software
+    WebGL renders the full scene slowly)."""
 
     @field_validator("url")
     @classmethod
@@ -57,3 +63,13 @@ def viewer_link(base: str, **query: Any) -> str:
 def load_viewer_settings(**overrides: Any) -> ViewerSettings:
     """From the environment, explicit values (CLI flags) taking precedence."""
     return ViewerSettings(**{k: v for k, v in overrides.items() if v is not None})
+
+
+def link_settings() -> ViewerSettings:
+    """What the API links with: bad ``HDDRL_VIEWER_*`` values are logged (the viewer itself
+    refuses to start on them) and the defaults used, so the API still starts."""
+    try:
+        return load_viewer_settings()
+    except ValidationError as exc:
+        log.error("viewer settings: %s; linking to the default viewer port", exc)
+        return ViewerSettings.model_construct()

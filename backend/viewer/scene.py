@@ -54,6 +54,11 @@ def _rgb(rgba: tuple[float, float, float, float]) -> tuple[int, int, int]:
     return (round(rgba[0] * 255), round(rgba[1] * 255), round(rgba[2] * 255))
 
 
+def _set_visible(handle: viser.SceneNodeHandle, visible: bool) -> None:
+    if handle.visible != visible:  # each assignment is a message to the browser
+        handle.visible = visible
+
+
 class EpisodeScene:
     """The nodes of one episode in one scene; :meth:`show` poses them at a frame."""
 
@@ -64,6 +69,10 @@ class EpisodeScene:
         self.bodies: dict[str, viser.FrameHandle] = {}
         self.path: list[viser.LineSegmentsHandle | None] = []
         self.shown_frame = -1
+        # Only bodies that move get a pose per frame (markers stand still).
+        self.moving = [i for i in range(len(episode.body_names))
+                       if np.ptp(episode.xpos[:, i], axis=0).max() > 0
+                       or np.ptp(episode.xquat[:, i], axis=0).max() > 0]
         self._build()
 
     # ------------------------------------------------------------------ building
@@ -130,18 +139,17 @@ class EpisodeScene:
         """Pose bodies, draw the path up to ``frame``, sink reached markers, label the end."""
         ep = self.episode
         frame = int(np.clip(frame, 0, ep.frames - 1))
-        for i, name in enumerate(ep.body_names):
-            body = self.bodies[name]
+        for i in self.moving:
+            body = self.bodies[ep.body_names[i]]
             body.position = ep.xpos[frame, i]
             body.wxyz = ep.xquat[frame, i]
-            start = ep.hidden_from.get(name)
-            if start is not None:
-                body.visible = frame < start
+        for name, start in ep.hidden_from.items():
+            _set_visible(self.bodies[name], frame < start)
         self._show_path(frame)
         label = self.nodes[f"{ROOT}/outcome"]
-        label.visible = frame == ep.frames - 1
-        if label.visible:
+        if frame == ep.frames - 1:
             label.position = ep.torso[frame] + (0.0, 0.0, LABEL_LIFT_M)
+        _set_visible(label, frame == ep.frames - 1)
         self.shown_frame = frame
 
     def _show_path(self, frame: int) -> None:
@@ -152,11 +160,11 @@ class EpisodeScene:
                 if handle is None or handle.points.shape[0] != PATH_CHUNK:
                     self._chunk(k, torso[k * PATH_CHUNK: (k + 1) * PATH_CHUNK + 1])
                 else:
-                    handle.visible = True
+                    _set_visible(handle, True)
             elif k == current:
                 self._chunk(k, torso[k * PATH_CHUNK: frame + 1])
             elif handle is not None:
-                handle.visible = False
+                _set_visible(handle, False)
 
     def _chunk(self, k: int, points: npt.NDArray[np.float64]) -> None:
         name = f"{ROOT}/path/{k}"

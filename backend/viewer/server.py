@@ -9,6 +9,8 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Final
 
@@ -38,6 +40,7 @@ class Viewer:
         self._lock = threading.Lock()
         self._build_lock = threading.Lock()
         self._stopped = threading.Event()
+        self._background = ThreadPoolExecutor(max_workers=2, thread_name_prefix="viewer")
         self.server = viser.ViserServer(host=host, port=port, label="hddrl viewer",
                                         verbose=False)
         if port and self.server.get_port() != port:
@@ -45,6 +48,9 @@ class Viewer:
             self.server.stop()
             raise ViewerError(f"port {port} is in use")
         self.server.scene.set_up_direction("+z")
+        if settings.rendering == "light":
+            self.server.scene.configure_environment_map(hdri=None)
+            self.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
         self.server.gui.configure_theme(control_width="large", show_logo=False,
                                         show_share_button=False)
         self.server.on_client_connect(self._connect)
@@ -60,8 +66,18 @@ class Viewer:
     def stop(self) -> None:
         self._stopped.set()
         self._clock.join(5.0)
+        self._background.shutdown(wait=True, cancel_futures=True)
         self.server.stop()
         self.api.close()
+
+    def submit(self, fn: Callable[[], None]) -> None:
+        """Run ``fn`` on a background thread (requests the clock thread must not wait for)."""
+        if self._stopped.is_set():
+            return
+        try:
+            self._background.submit(fn)
+        except RuntimeError:  # stopped in between
+            log.debug("viewer stopped; background task dropped")
 
     # ------------------------------------------------------------------ episodes
     def episode(self, summary: dict[str, Any]) -> Episode:

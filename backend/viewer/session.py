@@ -31,8 +31,10 @@ log = logging.getLogger(__name__)
 SPEEDS: Final = {"0.25x": 0.25, "0.5x": 0.5, "1x": 1.0, "2x": 2.0, "4x": 4.0}
 LIVE: Final = "live"
 NONE: Final = "(none)"
-CAMERA_OFFSET: Final = np.array([-2.5, -2.5, 2.0])
+CAMERA_OFFSET: Final = np.array([-2.5, -2.5, 1.8])
 """Camera position relative to the torso when an episode opens."""
+MAZE_CAMERA_OFFSET: Final = np.array([-2.0, -5.0, 8.0])
+"""High enough to see over the 2 m walls of Task 3."""
 PLOT_EVERY_S: Final = 0.5
 """Plots grow while playing; redrawing them at most twice a second keeps traffic low."""
 LATENT_COLORS: Final = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
@@ -117,9 +119,9 @@ class Session:
         self.last_tick = time.monotonic()
         self.last_plot = 0.0
         self.run_id: int | None = None
-        self.run: dict[str, Any] | None = None
         self.replays: list[dict[str, Any]] = []
         self.next_poll = 0.0
+        self.polling = False
         self.live_next: dict[str, Any] | None = None
         self.camera_at: np.ndarray | None = None
         """Where to point the camera once the browser has reported its own."""
@@ -251,7 +253,6 @@ class Session:
             label = self._run_label(run)
             self._runs[label] = run
             self.run_dd.options = (*self.run_dd.options, label)
-        self.run = self._runs[label]
         _assign(self.run_dd, label)
         keys = list(dict.fromkeys(source_key(r) for r in self.replays))
         self._sources = {source_label(k): k for k in keys}
@@ -291,9 +292,11 @@ class Session:
             return
         _assign(self.live_cb, False)
         self._select_run(int(run["id"]))
-        self._first(self.replays)
-        if not self.replays:
+        chosen = self._match(Query())  # its evaluations before its live episodes
+        if chosen is None:
             self.info.content = f"Run #{run['id']} has no replays yet."
+            return
+        self._first([chosen])
 
     def _on_source(self) -> None:
         key = self._sources.get(self.source_dd.value)
@@ -366,8 +369,10 @@ class Session:
         try:
             elapsed, self.last_tick = now - self.last_tick, now
             ep = self.episode
-            if self.live_cb.value and now >= self.next_poll:
-                self._guarded(self._poll_live)
+            if self.live_cb.value and now >= self.next_poll and not self.polling:
+                # HTTP off the clock thread: a slow API must not stall every browser.
+                self.polling = True
+                self.viewer.submit(self._poll_in_background)
             if ep is not None and self.camera_at is not None:
                 self._camera(np.zeros(3))
             if ep is None or not self.playing:
@@ -382,13 +387,28 @@ class Session:
     def _at_end(self, ep: Episode) -> None:
         if self.live_cb.value and self.live_next is not None:
             nxt, self.live_next = self.live_next, None
-            self._select_in_lists(nxt)
-            self.load(nxt)
+            self.clock = float(ep.frames - 1)
+            self._set_playing(False)
+            self.viewer.submit(lambda: self._locked(lambda: self._switch(nxt)))
         elif self.loop_cb.value and not self.live_cb.value:
             self.clock = 0.0
         else:
             self.clock = float(ep.frames - 1)
             self._set_playing(False)
+
+    def _poll_in_background(self) -> None:
+        try:
+            self._locked(self._poll_live)
+        finally:
+            self.polling = False
+
+    def _locked(self, fn: Callable[[], None]) -> None:
+        with self.lock:
+            self._guarded(fn)
+
+    def _switch(self, replay: dict[str, Any]) -> None:
+        self._select_in_lists(replay)
+        self.load(replay)
 
     def _poll_live(self, force: bool = False) -> None:
         """Load the newest live episode, or queue it until the current one has played."""
@@ -406,8 +426,7 @@ class Session:
             return
         showing_live = self.episode is not None and self.episode.summary["source"] == LIVE
         if force or not showing_live or not self.playing:
-            self._select_in_lists(latest)
-            self.load(latest)
+            self._switch(latest)
         else:
             self.live_next = latest
 
@@ -445,7 +464,8 @@ class Session:
             return
         if self.camera_at is not None:
             # viser moves look_at along with position: position first, then look_at.
-            cam.position = self.camera_at + CAMERA_OFFSET
+            maze = self.episode is not None and self.episode.task == 3
+            cam.position = self.camera_at + (MAZE_CAMERA_OFFSET if maze else CAMERA_OFFSET)
             cam.look_at = self.camera_at
             self.camera_at = None
         elif self.follow_cb.value and np.any(delta):

@@ -8,6 +8,7 @@ The browser test is skipped, with the reason, without Node, frontend/node_module
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -55,7 +56,9 @@ def uploaded(server: ServerProcess, tmp_path_factory: pytest.TempPathFactory) ->
 
 @pytest.fixture(scope="module")
 def viewer(server: ServerProcess) -> Iterator[Viewer]:
-    v = Viewer(ApiClient(server.url, server.token), ViewerSettings(poll_s=0.3), "127.0.0.1", 0)
+    # Light rendering: Chromium renders WebGL in software here.
+    settings = ViewerSettings(poll_s=0.3, rendering="light")
+    v = Viewer(ApiClient(server.url, server.token), settings, "127.0.0.1", 0)
     try:
         yield v
     finally:
@@ -115,10 +118,10 @@ class Browser:
 
     def close(self) -> None:
         if self.proc.poll() is None:
-            try:
-                self.send(quit=True)
-            except (AssertionError, BrokenPipeError):
-                pass
+            assert self.proc.stdin is not None
+            with contextlib.suppress(BrokenPipeError):  # the driver may have died already
+                self.proc.stdin.write(json.dumps({"quit": True}) + "\n")
+                self.proc.stdin.flush()
             try:
                 self.proc.wait(20)
             except subprocess.TimeoutExpired:
@@ -137,8 +140,9 @@ def _need_browser() -> None:
 
 def _session_on(viewer: Viewer, replay_id: int) -> Session | None:
     for s in list(viewer.sessions.values()):
-        if s.episode is not None and s.episode.replay_id == replay_id:
-            return s
+        with s.lock:  # a session loads under its lock: see it before or after, not during
+            if s.episode is not None and s.episode.replay_id == replay_id:
+                return s
     return None
 
 
@@ -147,7 +151,6 @@ def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Upl
                                                    server: ServerProcess,
                                                    tmp_path: Path) -> None:
     _need_browser()
-    T0 = __import__('time').monotonic()
     run, job, recs = uploaded[1]
     newest, older = viewer.api.replays(run["id"])  # live, newest first
     query = older["viewer_url"].split("?", 1)[1]
@@ -156,32 +159,24 @@ def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Upl
                        f"{base}?run={run['id']}&live=1&play=0"])
     try:
         assert all(b["width"] > 100 and b["height"] > 100 for b in browser.ready["canvases"])
-        print('T', round(__import__('time').monotonic() - T0, 2), 'a = wait_for(lambda: _session_on(viewer,', file=__import__('sys').stderr)
         a = wait_for(lambda: _session_on(viewer, older["id"]), 60, "page A's episode")
-        print('T', round(__import__('time').monotonic() - T0, 2), 'b = wait_for(lambda: _session_on(viewer,', file=__import__('sys').stderr)
         b = wait_for(lambda: _session_on(viewer, newest["id"]), 60, "page B's live episode")
         assert a is not b and (a.frame, a.playing) == (5, False) and b.frame == 0
         assert b.scene is not None and "/episode/bodies/torso" in b.scene.nodes
 
-        print('T', round(__import__('time').monotonic() - T0, 2), 'browser.send(click=[0, "Play"])  # a per', file=__import__('sys').stderr)
         browser.send(click=[0, "Play"])  # a person presses Play on page A only
-        print('T', round(__import__('time').monotonic() - T0, 2), 'wait_for(lambda: a.frame > 10, 60, "page', file=__import__('sys').stderr)
         wait_for(lambda: a.frame > 10, 60, "page A to play")
         assert b.frame == 0 and not b.playing
 
         # A new live episode arrives: page B (live) switches to it, page A stays.
         with httpx.Client(base_url=server.url, headers=server.auth) as c:
             upload_live(c, job, 2, record_episode(tmp_path, 1, 0.8, seed=99, steps=30))
-        print('T', round(__import__('time').monotonic() - T0, 2), 'fresh = viewer.api.replays(run["id"], so', file=__import__('sys').stderr)
         fresh = viewer.api.replays(run["id"], source="live", limit=1)[0]
-        print('T', round(__import__('time').monotonic() - T0, 2), 'wait_for(lambda: b.episode is not None a', file=__import__('sys').stderr)
         wait_for(lambda: b.episode is not None and b.episode.replay_id == fresh["id"], 30,
                  "page B to switch to the new live episode")
         assert a.episode is not None and a.episode.replay_id == older["id"]
 
-        print('T', round(__import__('time').monotonic() - T0, 2), 'SHOTS.mkdir(parents=True, exist_ok=True)', file=__import__('sys').stderr)
         SHOTS.mkdir(parents=True, exist_ok=True)
-        print('T', round(__import__('time').monotonic() - T0, 2), 'for i, name in enumerate(("replay", "liv', file=__import__('sys').stderr)
         for i, name in enumerate(("replay", "live")):
             reply = browser.send(shot=[i, str(SHOTS / f"{name}.png")])
         assert not reply["errors"], reply["errors"]

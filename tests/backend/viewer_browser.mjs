@@ -11,7 +11,6 @@ const require = createRequire(new URL("../../frontend/package.json", import.meta
 const { chromium } = require("playwright-core");
 
 const say = (obj) => process.stdout.write(JSON.stringify(obj) + "\n");
-const tl = Date.now();
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
   headless: true,
@@ -19,7 +18,6 @@ const browser = await chromium.launch({
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--disable-dev-shm-usage"],
 });
-process.stderr.write(`launch ${Date.now() - tl} ms\n`);
 const errors = [];
 try {
   const pages = [];
@@ -27,18 +25,14 @@ try {
     const context = await browser.newContext({ viewport: { width: 640, height: 400 } });
     const page = await context.newPage();
     page.on("pageerror", (e) => errors.push(String(e)));
-    const t0 = Date.now();
     await page.goto(url);
-    process.stderr.write(`goto ${Date.now() - t0} ms\n`);
     pages.push(page);
   }
   const canvases = [];
   for (const page of pages) {
     const canvas = page.locator("canvas").first();
     await canvas.waitFor({ state: "visible", timeout: 60_000 });
-    const t0 = Date.now();
     canvases.push(await canvas.boundingBox({ timeout: 60_000 }));
-    process.stderr.write(`canvas ${Date.now() - t0} ms\n`);
   }
   say({ ready: true, version: browser.version(), canvases, errors });
   for await (const line of createInterface({ input: process.stdin })) {

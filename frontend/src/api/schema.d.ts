@@ -112,6 +112,23 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/replays/{replay_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Read Replay */
+        get: operations["read_replay_api_replays__replay_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/runs": {
         parameters: {
             query?: never;
@@ -253,6 +270,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/runs/{run_id}/replays": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Replays
+         * @description Live rollouts first (newest first), then evaluation episodes; each links the viewer.
+         */
+        get: operations["list_replays_api_runs__run_id__replays_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/studies": {
         parameters: {
             query?: never;
@@ -280,6 +317,28 @@ export interface paths {
         };
         /** Read Study */
         get: operations["read_study_api_studies__study_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/viewer": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Open Viewer
+         * @description Redirect to the viewer on these episodes (the dashboard's "Watch").
+         *
+         *     Open to everyone: it reads nothing, and a browser navigating here sends no token.
+         */
+        get: operations["open_viewer_api_viewer_get"];
         put?: never;
         post?: never;
         delete?: never;
@@ -761,6 +820,125 @@ export interface components {
             /** Total */
             total: number;
         };
+        /**
+         * ReplayPublic
+         * @description A whole replay. Frame 0 is the initial state, frame k the state after environment
+         *     step k (5 MuJoCo steps of 0.01 s: ``dt`` seconds).
+         */
+        ReplayPublic: {
+            /** Actions */
+            actions: number[][];
+            /** Arch */
+            arch: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Deterministic */
+            deterministic: boolean | null;
+            /** Dt */
+            dt: number;
+            /** Episode */
+            episode: number | null;
+            /** Evaluation Id */
+            evaluation_id: number | null;
+            /** Fell */
+            fell: boolean | null;
+            /** Hl Period */
+            hl_period: number | null;
+            /** Id */
+            id: number;
+            /** Latent T */
+            latent_t: number[];
+            /** Latents */
+            latents: number[][];
+            /** Length */
+            length: number | null;
+            /** Meta */
+            meta: {
+                [key: string]: unknown;
+            };
+            /** Name */
+            name: string;
+            /** Power */
+            power: number[];
+            /** Qpos */
+            qpos: number[][];
+            /** Return */
+            return: number | null;
+            /** Run Id */
+            run_id: number;
+            /** Seed */
+            seed: number | null;
+            /** Sha256 */
+            sha256: string;
+            /** Size */
+            size: number;
+            /** Smoothness */
+            smoothness: number | null;
+            source: components["schemas"]["ReplaySource"];
+            /** Step */
+            step: number | null;
+            /** Success */
+            success: boolean | null;
+            /** Target Xy */
+            target_xy: number[];
+            /** Task */
+            task: number | null;
+            terrain: components["schemas"]["TerrainPublic"];
+            /** Viewer Url */
+            viewer_url: string;
+        };
+        /**
+         * ReplaySource
+         * @enum {string}
+         */
+        ReplaySource: "evaluation" | "live" | "other";
+        /**
+         * ReplaySummary
+         * @description One replay in a run's list: what it is, how it ended, where to watch it.
+         */
+        ReplaySummary: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Episode */
+            episode: number | null;
+            /** Evaluation Id */
+            evaluation_id: number | null;
+            /** Fell */
+            fell: boolean | null;
+            /** Id */
+            id: number;
+            /** Length */
+            length: number | null;
+            /** Name */
+            name: string;
+            /** Return */
+            return: number | null;
+            /** Run Id */
+            run_id: number;
+            /** Seed */
+            seed: number | null;
+            /** Sha256 */
+            sha256: string;
+            /** Size */
+            size: number;
+            /** Smoothness */
+            smoothness: number | null;
+            source: components["schemas"]["ReplaySource"];
+            /** Step */
+            step: number | null;
+            /** Success */
+            success: boolean | null;
+            /** Task */
+            task: number | null;
+            /** Viewer Url */
+            viewer_url: string;
+        };
         /** RunCreate */
         RunCreate: {
             /**
@@ -894,6 +1072,45 @@ export interface components {
             };
         };
         /**
+         * TerrainPublic
+         * @description What rebuilds the exact height field: ``AntTaskEnv(task, smoothness).reset(seed=seed)``
+         *     (``worker.sim``); 1.0 is flat. The surface is ``data * elevation_z`` plus the floor's
+         *     offset, on an ``nrow`` x ``ncol`` grid spanning ``2 size_x`` x ``2 size_y`` metres.
+         */
+        TerrainPublic: {
+            /**
+             * Elevation Z
+             * @default 2.4
+             */
+            elevation_z?: number;
+            /**
+             * Ncol
+             * @default 4000
+             */
+            ncol?: number;
+            /**
+             * Nrow
+             * @default 400
+             */
+            nrow?: number;
+            /** Seed */
+            seed: number | null;
+            /**
+             * Size X
+             * @default 400
+             */
+            size_x?: number;
+            /**
+             * Size Y
+             * @default 40
+             */
+            size_y?: number;
+            /** Smoothness */
+            smoothness: number;
+            /** Task */
+            task: number;
+        };
+        /**
          * TerrainStats
          * @description One cell of the paper's table, pooled over all episodes of all seeds (spec section 9).
          */
@@ -974,12 +1191,16 @@ export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
 export type SchemaPageRunPublic = components['schemas']['Page_RunPublic_'];
 export type SchemaPageStudyPublic = components['schemas']['Page_StudyPublic_'];
+export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
+export type SchemaReplaySource = components['schemas']['ReplaySource'];
+export type SchemaReplaySummary = components['schemas']['ReplaySummary'];
 export type SchemaRunCreate = components['schemas']['RunCreate'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaSeedSpread = components['schemas']['SeedSpread'];
 export type SchemaSeries = components['schemas']['Series'];
 export type SchemaStudyCreate = components['schemas']['StudyCreate'];
 export type SchemaStudyPublic = components['schemas']['StudyPublic'];
+export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
 export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
@@ -1152,6 +1373,37 @@ export interface operations {
                     "application/json": {
                         [key: string]: unknown;
                     };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_replay_api_replays__replay_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                replay_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReplayPublic"];
                 };
             };
             /** @description Validation Error */
@@ -1495,6 +1747,41 @@ export interface operations {
             };
         };
     };
+    list_replays_api_runs__run_id__replays_get: {
+        parameters: {
+            query?: {
+                evaluation?: number | null;
+                limit?: number;
+                source?: components["schemas"]["ReplaySource"] | null;
+            };
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReplaySummary"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     list_studies_api_studies_get: {
         parameters: {
             query?: {
@@ -1579,6 +1866,40 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    open_viewer_api_viewer_get: {
+        parameters: {
+            query?: {
+                episode?: number | null;
+                evaluation?: number | null;
+                live?: boolean | null;
+                replay?: number | null;
+                run?: number | null;
+                terrain?: number | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            307: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {

@@ -1,10 +1,12 @@
-// Where "Watch" goes: the 3D episode viewer (issue 6). One place to change when it lands.
+// Where "Watch" goes: the API redirects /api/viewer to the 3D viewer (its own port, which only
+// the API knows), keeping these parameters. Without an evaluation it follows the run live.
 export function viewerUrl(runId: number, evaluationId?: number, episode?: { terrain: string; index: number }): string {
   const q = new URLSearchParams({ run: String(runId) });
   if (evaluationId != null) q.set("evaluation", String(evaluationId));
+  else q.set("live", "1");
   if (episode) {
     q.set("terrain", episode.terrain);
     q.set("episode", String(episode.index));
   }
-  return `/viewer?${q.toString()}`;
+  return `/api/viewer?${q.toString()}`;
 }
