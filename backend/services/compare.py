@@ -9,6 +9,7 @@ and 95% percentile bootstrap intervals of the pooled values, resampling whole se
 
 from __future__ import annotations
 
+import logging
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -33,6 +34,8 @@ from backend.schemas import (
 from backend.services import reference
 from backend.services.metrics import KeyCache
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
+
+log = logging.getLogger(__name__)
 
 BOOTSTRAP_SAMPLES: Final = 2000
 CI_METHOD: Final = (
@@ -137,6 +140,11 @@ class CompareCache:
         self._buckets: OrderedDict[tuple[int, int, int, int], tuple[int, FArray]] = OrderedDict()
         self._max_buckets = 100_000
         self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        """Number of cached comparison tables."""
+        with self._lock:
+            return len(self._data)
 
     def get(self, key: tuple[Any, ...]) -> dict[tuple[str, str], dict[str, TerrainStats]] | None:
         with self._lock:
@@ -324,3 +332,49 @@ def _curves(
 
 def _opt(v: float) -> float | None:
     return float(v) if np.isfinite(v) else None
+
+
+class CompareWarmer:
+    """Recomputes a task's comparison in the background after its evaluations change, so
+    the first Compare view after new results finds the cache warm (tables ~1 s and curve
+    buckets ~0.7 s for 150 runs when cold). Requests for a task coalesce: however many
+    arrive while one computation runs, one more follows it."""
+
+    def __init__(self, db: Database, keys: KeyCache, cache: CompareCache) -> None:
+        self._db, self._keys, self._cache = db, keys, cache
+        self._pending: set[int] = set()
+        self._lock = threading.Lock()
+        self._thread: threading.Thread | None = None
+
+    def request(self, task: int) -> None:
+        with self._lock:
+            self._pending.add(task)
+            if self._thread is None or not self._thread.is_alive():
+                self._thread = threading.Thread(target=self._run, name="compare-warmer",
+                                                daemon=True)
+                self._thread.start()
+
+    def _run(self) -> None:
+        while True:
+            with self._lock:
+                if not self._pending:
+                    self._thread = None
+                    return
+                task = self._pending.pop()
+            try:
+                compare(self._db, self._keys, self._cache, task)
+            except Exception:  # a warm-up must never take the service down
+                log.exception("warming the task-%d comparison failed", task)
+
+    def request_for_run(self, run_id: int) -> None:
+        """Warm the comparison of ``run_id``'s task (after one of its evaluations landed)."""
+        with self._db.read() as s:
+            task = s.execute(sa.select(Run.task).where(Run.id == run_id)).scalar_one_or_none()
+        if task is not None:
+            self.request(int(task))
+
+    def join(self, timeout: float | None = None) -> None:
+        """Wait for the pending warm-ups (tests, shutdown)."""
+        thread = self._thread
+        if thread is not None:
+            thread.join(timeout)

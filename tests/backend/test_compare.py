@@ -111,3 +111,29 @@ def test_curves_average_seeds_on_a_common_grid(study: tuple[ServerProcess, Any])
     assert bad.status_code == 422
     assert all(r["terrains"] == {} for r in empty["rows"]) and empty["curves"][
         "episode/return"] == []
+
+
+def test_warmer_fills_the_cache_in_the_background(study: tuple[ServerProcess, dict[int, Any]]
+                                                  ) -> None:
+    """The warm-up the service runs after each evaluation, on the study's real database."""
+    from backend.db import Database
+    from backend.services.compare import CompareCache, CompareWarmer, compare
+    from backend.services.metrics import KeyCache
+    from backend.settings import load_settings
+
+    server, runs = study
+    db = Database(load_settings(data_dir=server.data_dir))
+    try:
+        keys, cache = KeyCache(), CompareCache()
+        warmer = CompareWarmer(db, keys, cache)
+        warmer.request_for_run(next(iter(runs)))
+        warmer.request(1)  # coalesces with the one queued or running
+        warmer.join(timeout=60)
+        assert len(cache) == 1
+        warm = compare(db, keys, cache, 1)
+        assert len(cache) == 1  # served from the cache, nothing recomputed
+        with server.client() as c:
+            api = c.get("/api/compare", params={"task": 1}).json()
+        assert [r["label"] for r in api["rows"]] == [r.label for r in warm.rows]
+    finally:
+        db.dispose()
