@@ -186,7 +186,7 @@ def compare(
             sa.select(Evaluation.run_id, sa.func.max(Evaluation.id))
             .join(Run, Run.id == Evaluation.run_id)
             .where(Run.task == task, Evaluation.status == JobState.SUCCEEDED)
-            .group_by(Evaluation.run_id)).tuples().all())
+            .group_by(Evaluation.run_id)).all())
         cache_key = (task, tuple(sorted(latest.items())))
         tables = cache.get(cache_key)
         if tables is None:
