@@ -136,8 +136,4 @@ def assemble(spec: LevelSpec, actions: F64, out: F64) -> None:
         out[:, ctrl.out] = actions[:, g, :]
 
 
-def action_width(spec: LevelSpec) -> int:
-    return max(int(c.out.stop) for c in spec.controllers)
-
-
 LATENT_WIDTH = C.LATENT_DIM
