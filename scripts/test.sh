@@ -3,13 +3,7 @@
 # viewer) and the dashboard's unit and browser tests (Debian's chromium, never a download).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-PY=${PYTHON:-python3.11}
-command -v "$PY" >/dev/null 2>&1 || PY=python3
-if [ ! -x .venv/bin/python ]; then
-  "$PY" -m venv .venv
-fi
-.venv/bin/pip install -q --upgrade pip
-.venv/bin/pip install -q -e '.[dev,ray]'
+source scripts/_venv.sh "dev,ray"
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null

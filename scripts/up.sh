@@ -5,12 +5,6 @@
 #   bash scripts/up.sh --port 8000 --workers 2 --data-dir data
 set -euo pipefail
 cd "$(dirname "$0")/.."
-PY=${PYTHON:-python3.11}
-command -v "$PY" >/dev/null 2>&1 || PY=python3
-if [ ! -x .venv/bin/python ]; then
-  "$PY" -m venv .venv
-fi
-.venv/bin/pip install -q --upgrade pip
-.venv/bin/pip install -q -e .
+source scripts/_venv.sh ""
 (cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build)
 exec .venv/bin/hddrl up "$@"
