@@ -9,6 +9,10 @@ from typing import Any, ClassVar
 import sqlalchemy as sa
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
+from worker.protocol import TERMINAL_STATES, ArtifactKind, JobKind, JobState
+
+__all__ = ["TERMINAL_STATES", "ArtifactKind", "JobKind", "JobState"]
+
 
 def utcnow() -> datetime:
     return datetime.now(UTC)
@@ -29,38 +33,6 @@ class UTCDateTime(sa.TypeDecorator[datetime]):
 
     def process_result_value(self, value: datetime | None, dialect: sa.Dialect) -> datetime | None:
         return None if value is None else value.replace(tzinfo=UTC)
-
-
-class JobState(enum.StrEnum):
-    """A job's lifecycle: queued -> running -> succeeded | failed | cancelled.
-
-    A running job whose worker is lost goes back to queued (or to failed after the
-    maximum number of attempts).
-    """
-
-    QUEUED = "queued"
-    RUNNING = "running"
-    SUCCEEDED = "succeeded"
-    FAILED = "failed"
-    CANCELLED = "cancelled"
-
-    @property
-    def terminal(self) -> bool:
-        return self in TERMINAL_STATES
-
-
-TERMINAL_STATES = frozenset({JobState.SUCCEEDED, JobState.FAILED, JobState.CANCELLED})
-
-
-class JobKind(enum.StrEnum):
-    TRAIN = "train"
-    EVALUATE = "evaluate"
-
-
-class ArtifactKind(enum.StrEnum):
-    CHECKPOINT = "checkpoint"
-    REPLAY = "replay"
-    FILE = "file"
 
 
 class Variant(enum.StrEnum):

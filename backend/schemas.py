@@ -5,47 +5,56 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Generic, Literal, TypeVar
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
+from pydantic import BaseModel, Field
 
-from backend.models import ArtifactKind, JobKind, JobState, Variant
+from backend.models import Variant
+from worker.protocol import (
+    MAX_EPISODES,
+    MAX_ID,
+    MAX_METRIC_RECORDS,
+    MAX_METRIC_VALUES,
+    MAX_STEPS,
+    ArtifactKind,
+    ArtifactPublic,
+    ClaimedJob,
+    ClaimedRun,
+    ClaimRequest,
+    EpisodeRecord,
+    EvaluationResult,
+    Finish,
+    Finite,
+    Heartbeat,
+    HeartbeatReply,
+    Input,
+    JobKind,
+    JobPublic,
+    JobState,
+    Lease,
+    LongText,
+    MetricAppendResult,
+    MetricBatch,
+    MetricName,
+    MetricRecord,
+    Outcome,
+    Smoothness,
+    Text,
+    WorkerName,
+)
 
-MAX_ID = 2**62
-MAX_STEPS = 10_000_000_000
+__all__ = [
+    "MAX_EPISODES", "MAX_ID", "MAX_METRIC_RECORDS", "MAX_METRIC_VALUES", "MAX_STEPS",
+    "ArtifactKind", "ArtifactPublic", "ClaimRequest", "ClaimedJob", "ClaimedRun",
+    "EpisodeRecord", "EvaluationResult", "Finish", "Finite", "Heartbeat", "HeartbeatReply",
+    "Input", "JobKind", "JobPublic", "JobState", "Lease", "LongText", "MetricAppendResult",
+    "MetricBatch", "MetricName", "MetricRecord", "Outcome", "Smoothness", "Text", "WorkerName",
+]
+
 MAX_SEED = 2**31 - 1
 MAX_STUDY_RUNS = 500
-MAX_METRIC_RECORDS = 10_000
-MAX_METRIC_VALUES = 200_000
-MAX_EPISODES = 100_000
+Id = Annotated[int, Field(ge=1, le=MAX_ID)]
 
 ArchCode = Literal["cen", "dec", "cc", "cd", "dd", "dc"]
 TaskId = Literal[1, 2, 3]
-
-
-def _utf8(value: str) -> str:
-    # Lone surrogates parse from JSON escapes but cannot be stored.
-    try:
-        value.encode("utf-8")
-    except UnicodeEncodeError:
-        raise ValueError("text must be valid UTF-8") from None
-    return value
-
-
-Text = Annotated[str, StringConstraints(max_length=200), AfterValidator(_utf8)]
-LongText = Annotated[str, StringConstraints(max_length=20_000), AfterValidator(_utf8)]
-Id = Annotated[int, Field(ge=1, le=MAX_ID)]
-Lease = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")]
-WorkerName = Annotated[
-    str, StringConstraints(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_.:@-]+$")
-]
-MetricName = Annotated[
-    str, StringConstraints(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_./:<>\[\]-]+$")
-]
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Smoothness = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
-
-
-class Input(BaseModel):
-    model_config = ConfigDict(extra="forbid")
 
 
 # ---------------------------------------------------------------------------- runs
@@ -118,25 +127,6 @@ class StudyPublic(BaseModel):
 # ---------------------------------------------------------------------------- metrics
 
 
-class MetricRecord(Input):
-    """The metrics of one training iteration, as the engine hands them to its sink."""
-
-    step: int = Field(ge=0, le=MAX_STEPS * 10)
-    wall_time: Finite = 0.0
-    values: dict[MetricName, Finite] = Field(max_length=2_000)
-
-
-class MetricBatch(Input):
-    lease: Lease
-    records: list[MetricRecord] = Field(max_length=MAX_METRIC_RECORDS)
-
-
-class MetricAppendResult(BaseModel):
-    received: int
-    inserted: int
-    """Points that were new; the others were already stored (a retried batch)."""
-
-
 class Series(BaseModel):
     steps: list[int]
     values: list[float]
@@ -163,17 +153,6 @@ class EvaluationPublic(BaseModel):
     finished_at: datetime | None
 
 
-class EpisodeRecord(BaseModel):
-    model_config = ConfigDict(extra="allow", populate_by_name=True)
-
-    smoothness: Smoothness
-    index: int = Field(ge=0, le=10 * MAX_EPISODES)
-    return_: Finite = Field(alias="return")
-    success: bool
-    power: Finite | None = None
-    length: int = Field(ge=0, le=10**9)
-
-
 class EpisodePublic(BaseModel):
     smoothness: str
     index: int
@@ -182,100 +161,6 @@ class EpisodePublic(BaseModel):
     power: float | None
     length: int
     extra: dict[str, Any]
-
-
-class EvaluationResult(BaseModel):
-    """What ``worker.evaluate.evaluate`` returns, non-finite numbers as null."""
-
-    model_config = ConfigDict(extra="allow")
-
-    terrains: dict[Annotated[str, StringConstraints(max_length=16)], dict[Text, Any]] = Field(
-        max_length=10
-    )
-    episodes: list[EpisodeRecord] = Field(max_length=MAX_EPISODES)
-
-
-# ---------------------------------------------------------------------------- artifacts
-
-
-class ArtifactPublic(BaseModel):
-    id: int
-    run_id: int
-    evaluation_id: int | None
-    kind: ArtifactKind
-    name: str
-    size: int
-    sha256: str
-    step: int | None
-    created_at: datetime
-
-
-# ---------------------------------------------------------------------------- worker protocol
-
-
-class ClaimRequest(Input):
-    worker: WorkerName
-
-
-class ClaimedRun(BaseModel):
-    id: int
-    task: int
-    arch: str
-    seed: int
-    total_steps: int
-    config: dict[str, Any]
-    llc_from: int | None
-
-
-class ClaimedJob(BaseModel):
-    job_id: int
-    kind: JobKind
-    lease: str
-    attempt: int
-    max_attempts: int
-    heartbeat_interval_s: float
-    run: ClaimedRun
-    evaluation_id: int | None
-    evaluation_config: dict[str, Any] | None
-    checkpoint: ArtifactPublic | None
-    """The run's latest checkpoint on the server: where a requeued job resumes."""
-
-
-class Heartbeat(Input):
-    lease: Lease
-    steps: int | None = Field(default=None, ge=0, le=MAX_STEPS * 10)
-
-
-class HeartbeatReply(BaseModel):
-    cancel: bool
-    """True once the job was cancelled: checkpoint, then finish with outcome 'cancelled'."""
-
-
-class Finish(Input):
-    lease: Lease
-    outcome: Literal["succeeded", "failed", "cancelled", "released", "retry"]
-    """'released' hands the job back (the worker shuts down; the attempt is not counted);
-    'retry' requeues it after a fault of the worker (counted; failed after the maximum)."""
-    error: LongText | None = None
-    steps: int | None = Field(default=None, ge=0, le=MAX_STEPS * 10)
-    result: EvaluationResult | None = None
-
-
-class JobPublic(BaseModel):
-    id: int
-    kind: JobKind
-    run_id: int
-    evaluation_id: int | None
-    state: JobState
-    attempts: int
-    max_attempts: int
-    worker: str | None
-    heartbeat_at: datetime | None
-    cancel_requested: bool
-    error: str | None
-    created_at: datetime
-    started_at: datetime | None
-    finished_at: datetime | None
 
 
 # ---------------------------------------------------------------------------- comparison

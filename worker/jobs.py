@@ -18,6 +18,9 @@ What makes it lose nothing:
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
+import fcntl
 import hashlib
 import json
 import logging
@@ -27,6 +30,7 @@ import re
 import shutil
 import signal
 import socket
+import tempfile
 import threading
 import time
 from collections import deque
@@ -37,8 +41,22 @@ from types import FrameType
 from typing import Any, Final
 
 import httpx
+from pydantic import ValidationError
 
 from worker.live import LiveRecorder, LiveReplay
+from worker.protocol import (
+    LEASE_LOST,
+    ArtifactPublic,
+    ClaimedJob,
+    ClaimRequest,
+    ErrorBody,
+    EvaluationResult,
+    Finish,
+    HeartbeatReply,
+    JobKind,
+    Outcome,
+)
+from worker.protocol import Heartbeat as HeartbeatBody
 
 log = logging.getLogger("hddrl.worker")
 
@@ -47,7 +65,10 @@ RUN_FILES: Final = ("config.json", "run.json", CHECKPOINT)
 """What another machine needs of a run directory to resume, transfer or evaluate it."""
 MAX_POINTS_PER_BATCH: Final = 20_000
 MAX_RECORDS_PER_BATCH: Final = 5_000
-RETRY_STATUS: Final = frozenset({429, 500, 502, 503, 504})
+RETRY_STATUS: Final = frozenset({429, 500, 502, 503, 504, 507})
+"""Answers that mean "not now": the service is busy, restarting, or out of disk."""
+DOWNLOAD_TRIES: Final = 5
+"""Downloads whose checksum does not match (replaced meanwhile) before the job is retried."""
 
 
 class WorkerError(Exception):
@@ -56,6 +77,14 @@ class WorkerError(Exception):
 
 class LeaseLostError(WorkerError):
     """The service gave this job to another attempt (or ended it)."""
+
+
+class RefusedError(WorkerError):
+    """The service refused a request (4xx): sending it again would not help."""
+
+
+class TransientError(WorkerError):
+    """Something that may work on another attempt (e.g. an artifact replaced mid-download)."""
 
 
 class StoppedError(WorkerError):
@@ -169,44 +198,76 @@ class Api:
                     raise
                 resp = None
             if resp is not None and resp.status_code not in RETRY_STATUS:
-                if resp.status_code == 409:
-                    raise LeaseLostError(_detail(resp))
                 if resp.status_code >= 400:
-                    raise WorkerError(f"{method} {path}: {resp.status_code} {_detail(resp)}")
+                    body = _error_body(resp)
+                    if resp.status_code == 409 and body.error == LEASE_LOST:
+                        raise LeaseLostError(body.detail)
+                    raise RefusedError(f"{method} {path}: {resp.status_code} {body.detail}")
                 return resp
             if resp is not None and not retry:
                 raise httpx.TransportError(f"{method} {path}: {resp.status_code}")
             if self.gone() or (deadline is not None and time.monotonic() > deadline):
                 raise StoppedError(f"gave up on {method} {path}: service unreachable")
+            wait = _retry_after(resp, delay, self.opts.retry_max_s)
+            if deadline is not None:
+                wait = max(0.0, min(wait, deadline - time.monotonic()))
+            time.sleep(wait)
+            delay = min(delay * 2, self.opts.retry_max_s)
+
+    def download(self, artifact: ArtifactPublic, dest: Path) -> None:
+        """Fetch an artifact to ``dest`` atomically, checking its sha256 before and after
+        the rename (another process may write the same path)."""
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        delay = 0.5
+        mismatches = 0
+        while True:
+            fd, tmp_name = tempfile.mkstemp(dir=dest.parent, prefix=f".{dest.name}.",
+                                            suffix=".download")
+            tmp = Path(tmp_name)
+            try:
+                h = hashlib.sha256()
+                with os.fdopen(fd, "wb") as fh, self.client.stream(
+                        "GET", f"/api/artifacts/{artifact.id}") as resp:
+                    if resp.status_code >= 400 and resp.status_code not in RETRY_STATUS:
+                        raise RefusedError(f"artifact {artifact.id}: {resp.status_code}")
+                    if resp.status_code < 400:
+                        for chunk in resp.iter_bytes():
+                            h.update(chunk)
+                            fh.write(chunk)
+                if resp.status_code < 400:
+                    if h.hexdigest() == artifact.sha256:
+                        os.replace(tmp, dest)
+                        if sha256_file(dest) == artifact.sha256:
+                            return
+                    mismatches += 1
+                    if mismatches >= DOWNLOAD_TRIES:
+                        raise TransientError(f"artifact {artifact.id}: checksum mismatch "
+                                             f"{mismatches} times")
+                    log.info("artifact %d: checksum mismatch; fetching it again", artifact.id)
+            except httpx.TransportError:
+                pass
+            finally:
+                tmp.unlink(missing_ok=True)
+            if self.gone():
+                raise StoppedError(f"gave up downloading artifact {artifact.id}")
             time.sleep(delay)
             delay = min(delay * 2, self.opts.retry_max_s)
 
-    def download(self, artifact: Mapping[str, Any], dest: Path) -> None:
-        """Fetch an artifact to ``dest`` atomically, checking its sha256."""
-        dest.parent.mkdir(parents=True, exist_ok=True)
-        tmp = dest.with_name(dest.name + ".download")
-        delay = 0.5
-        while True:
-            try:
-                h = hashlib.sha256()
-                with self.client.stream("GET", f"/api/artifacts/{artifact['id']}") as resp:
-                    if resp.status_code >= 400 and resp.status_code not in RETRY_STATUS:
-                        raise WorkerError(f"artifact {artifact['id']}: {resp.status_code}")
-                    if resp.status_code < 400:
-                        with tmp.open("wb") as fh:
-                            for chunk in resp.iter_bytes():
-                                h.update(chunk)
-                                fh.write(chunk)
-                        if h.hexdigest() != artifact["sha256"]:
-                            raise WorkerError(f"artifact {artifact['id']}: checksum mismatch")
-                        os.replace(tmp, dest)
-                        return
-            except httpx.TransportError:
-                pass
-            if self.gone():
-                raise StoppedError(f"gave up downloading artifact {artifact['id']}")
-            time.sleep(delay)
-            delay = min(delay * 2, self.opts.retry_max_s)
+
+def _error_body(resp: httpx.Response) -> ErrorBody:
+    try:
+        return ErrorBody.model_validate(resp.json())
+    except (ValueError, ValidationError):
+        return ErrorBody(detail=resp.text[:500])
+
+
+def _retry_after(resp: httpx.Response | None, default: float, cap: float) -> float:
+    """The service's Retry-After (seconds), bounded; else the backoff delay."""
+    raw = resp.headers.get("retry-after") if resp is not None else None
+    try:
+        return min(max(float(raw), 0.05), cap) if raw else default
+    except ValueError:
+        return default
 
 
 def _detail(resp: httpx.Response) -> str:
@@ -249,7 +310,7 @@ def finite(value: Any) -> Any:
 class Job:
     """A claimed job and the flags that end it."""
 
-    data: dict[str, Any]
+    claim: ClaimedJob
     stopping: Callable[[], bool]
     """True once the worker shuts down."""
     cancelled: threading.Event = field(default_factory=threading.Event)
@@ -258,27 +319,32 @@ class Job:
 
     @property
     def id(self) -> int:
-        return int(self.data["job_id"])
+        return self.claim.job_id
 
     @property
     def lease(self) -> str:
-        return str(self.data["lease"])
+        return self.claim.lease
 
     @property
     def run_id(self) -> int:
-        return int(self.data["run"]["id"])
+        return self.claim.run.id
 
     def should_stop(self) -> bool:
         return self.stopping() or self.cancelled.is_set() or self.lost.is_set()
 
 
 class Heartbeat(threading.Thread):
+    """Keeps the lease. A beat that fails is sent again until its interval is over, so a
+    busy service (503) or a lost reply costs no beat; the timeout allows several."""
+
     def __init__(self, opts: WorkerOptions, job: Job) -> None:
         super().__init__(name=f"heartbeat-{job.id}", daemon=True)
         self.job = job
-        self.api = Api(opts, gone=lambda: True)
-        self.interval = float(job.data.get("heartbeat_interval_s", 5.0))
         self.done = threading.Event()
+        self.interval = job.claim.heartbeat_interval_s
+        self.api = Api(dataclasses.replace(opts, timeout_s=max(0.5, self.interval),
+                                           retry_max_s=max(0.1, self.interval / 4)),
+                       gone=lambda: self.done.is_set() or self.job.lost.is_set())
 
     def run(self) -> None:
         try:
@@ -288,18 +354,19 @@ class Heartbeat(threading.Thread):
             self.api.close()
 
     def beat(self) -> None:
+        body = HeartbeatBody(lease=self.job.lease, steps=self.job.steps)
         try:
             resp = self.api.request(
-                "POST", f"/api/worker/jobs/{self.job.id}/heartbeat", retry=False,
-                json={"lease": self.job.lease, "steps": self.job.steps},
+                "POST", f"/api/worker/jobs/{self.job.id}/heartbeat",
+                deadline=time.monotonic() + self.interval, json=body.model_dump(mode="json"),
             )
         except LeaseLostError as exc:
             log.warning("job %d: %s", self.job.id, exc)
             self.job.lost.set()
-        except (httpx.TransportError, WorkerError) as exc:
+        except (StoppedError, WorkerError) as exc:
             log.info("job %d: heartbeat not delivered (%s); training goes on", self.job.id, exc)
         else:
-            if resp.json().get("cancel"):
+            if HeartbeatReply.model_validate(resp.json()).cancel:
                 self.job.cancelled.set()
 
 
@@ -508,11 +575,48 @@ def upload(api: Api, job: Job, path: Path, name: str, kind: str, step: int | Non
 # ---------------------------------------------------------------------------- the loop
 
 
+class WorkDir:
+    """This worker's own directory under ``work_dir``: ``worker-<k>``, the first one no
+    other live worker holds (an exclusive lock on its ``.lock`` for the worker's life).
+
+    Local workers of one ``hddrl up`` share ``HDDRL_WORK_DIR``; without this, two of them
+    fetching the same source run, or a requeued job and its old attempt, would write the
+    same files. A restarted worker takes a free slot again and finds its caches there.
+    """
+
+    def __init__(self, root: Path) -> None:
+        root.mkdir(parents=True, exist_ok=True)
+        for k in range(10_000):
+            path = root / f"worker-{k}"
+            path.mkdir(exist_ok=True)
+            fh = (path / ".lock").open("a")
+            try:
+                fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                fh.close()
+                continue
+            self.path, self._lock = path, fh
+            return
+        raise WorkerError(f"no free worker directory under {root}")
+
+    def close(self) -> None:
+        with contextlib.suppress(OSError):
+            fcntl.flock(self._lock, fcntl.LOCK_UN)
+        self._lock.close()
+
+
 class Worker:
     def __init__(self, opts: WorkerOptions) -> None:
         self.opts = opts
         self.shutdown = threading.Event()
         self.api = Api(opts, gone=self.stopping)
+        self._dir: WorkDir | None = None
+
+    @property
+    def work_dir(self) -> Path:
+        if self._dir is None:
+            self._dir = WorkDir(self.opts.work_dir)
+        return self._dir.path
 
     def stopping(self) -> bool:
         if self.opts.parent_pid is not None and os.getppid() != self.opts.parent_pid:
@@ -522,28 +626,32 @@ class Worker:
     def run(self, max_jobs: int | None) -> int:
         done = 0
         try:
+            log.info("worker %s: working in %s", self.opts.name, self.work_dir)
             while not self.stopping() and (max_jobs is None or done < max_jobs):
                 try:
-                    resp = self.api.request("POST", "/api/worker/claim",
-                                            json={"worker": self.opts.name})
+                    resp = self.api.request("POST", "/api/worker/claim", json=ClaimRequest(
+                        worker=self.opts.name).model_dump(mode="json"))
                 except StoppedError:
                     break
                 if resp.status_code == 204:
                     self.shutdown.wait(self.opts.poll_s)
                     continue
-                self.run_job(Job(resp.json(), self.stopping))
+                self.run_job(Job(ClaimedJob.model_validate(resp.json()), self.stopping))
                 done += 1
         finally:
             self.api.close()
+            if self._dir is not None:
+                self._dir.close()
+                self._dir = None
         return 0
 
     def run_job(self, job: Job) -> None:
-        log.info("job %d: %s of run %d (attempt %d)", job.id, job.data["kind"], job.run_id,
-                 job.data["attempt"])
+        log.info("job %d: %s of run %d (attempt %d)", job.id, job.claim.kind.value, job.run_id,
+                 job.claim.attempt)
         beat = Heartbeat(self.opts, job)
         beat.start()
         try:
-            if job.data["kind"] == "train":
+            if job.claim.kind == JobKind.TRAIN:
                 self._train(job)
             else:
                 self._evaluate(job)
@@ -551,11 +659,15 @@ class Worker:
             log.warning("job %d: lease lost (%s); dropping it", job.id, exc)
         except StoppedError as exc:
             log.warning("job %d: %s; handing it back", job.id, exc)
-            self._finish_quietly(job, "released", None)
+            self._finish_quietly(job, Outcome.RELEASED, None)
+        except RefusedError as exc:
+            # The service will not take what this job produces: trying again cannot help.
+            log.error("job %d: %s", job.id, exc)
+            self._finish_quietly(job, Outcome.FAILED, f"the service refused a report: {exc}")
         except Exception as exc:  # a fault of this worker, not of the job: let it retry
             log.exception("job %d: worker error", job.id)
-            self._finish_quietly(job, "retry", f"worker {self.opts.name}: "
-                                               f"{type(exc).__name__}: {exc}")
+            self._finish_quietly(job, Outcome.RETRY, f"worker {self.opts.name}: "
+                                                     f"{type(exc).__name__}: {exc}")
         finally:
             beat.done.set()
             beat.join(5)
@@ -565,37 +677,37 @@ class Worker:
         from worker.config import TrainConfig
         from worker.train import TrainingDiverged, train
 
-        out_dir = self.opts.work_dir / f"run-{job.run_id}"
-        config = dict(job.data["run"]["config"])
+        out_dir = self.work_dir / f"run-{job.run_id}"
+        config = dict(job.claim.run.config)
         try:
             self._sync_run_dir(job, out_dir)
-            source = job.data["run"].get("llc_from")
+            source = job.claim.run.llc_from
             if source is not None:
                 config["llc_from"] = str(self._fetch_run(int(source)))
             if self.opts.cpus is not None:
                 config.update(thread_limits(config, self.opts.cpus))
             cfg = TrainConfig.from_dict(config)
-        except (LeaseLostError, StoppedError):
+        except (LeaseLostError, StoppedError, TransientError):
             raise
         except Exception as exc:  # the job cannot start; say why instead of crashing
-            self._finish(job, "failed", error=f"could not prepare the run: {exc}")
+            self._finish(job, Outcome.FAILED, error=f"could not prepare the run: {exc}")
             return
         live = (LiveRecorder(out_dir, self.opts.live_every, cfg.smoothness)
                 if self.opts.live_every > 0 else None)
         sink = ServiceSink(self.opts, job, out_dir, live)
-        outcome, error, steps = "succeeded", None, None
+        outcome, error, steps = Outcome.SUCCEEDED, None, None
         try:
             result = train(cfg, out_dir, sink=sink, should_stop=job.should_stop)
             steps = result.steps
             if result.status != "finished":
-                outcome = "cancelled" if job.cancelled.is_set() else "released"
+                outcome = Outcome.CANCELLED if job.cancelled.is_set() else Outcome.RELEASED
         except TrainingDiverged as exc:
-            outcome, error = "failed", f"training diverged: {exc}"
+            outcome, error = Outcome.FAILED, f"training diverged: {exc}"
         except Exception as exc:
-            outcome, error = "failed", f"{type(exc).__name__}: {exc}"
+            outcome, error = Outcome.FAILED, f"{type(exc).__name__}: {exc}"
         if job.lost.is_set():
             raise LeaseLostError("lease lost while training")
-        stopping = outcome == "released"
+        stopping = outcome == Outcome.RELEASED
         final = _checkpoint_step(out_dir) if (out_dir / CHECKPOINT).exists() else None
         # Metrics first, then the checkpoint they lead up to (the last good one on failure).
         sink.drain(final, timeout=self.opts.drain_on_stop_s if stopping else None)
@@ -605,33 +717,33 @@ class Worker:
             if path.exists():
                 self._upload(job, path, name, "file", None, deadline)
         self._finish(job, outcome, error=error, steps=steps, deadline=deadline)
-        log.info("job %d: %s%s", job.id, outcome, f" ({error})" if error else "")
+        log.info("job %d: %s%s", job.id, outcome.value, f" ({error})" if error else "")
 
     def _sync_run_dir(self, job: Job, out_dir: Path) -> None:
         """Make the local run directory start where the service's checkpoint is."""
-        ckpt = job.data.get("checkpoint")
+        ckpt = job.claim.checkpoint
         local = out_dir / CHECKPOINT
         if ckpt is None:
             # No checkpoint on the server: start from scratch, whatever is here.
             for name in (CHECKPOINT, "run.json", "metrics.jsonl"):
                 (out_dir / name).unlink(missing_ok=True)
             return
-        if local.exists() and sha256_file(local) == ckpt["sha256"]:
+        if local.exists() and sha256_file(local) == ckpt.sha256:
             return
         # The engine drops local metric lines past the checkpoint it resumes from.
         self.api.download(ckpt, local)
 
     def _fetch_run(self, run_id: int) -> Path:
         """A finished run's files (a transfer source or the run to evaluate), cached."""
-        dest = self.opts.work_dir / "sources" / f"run-{run_id}"
+        dest = self.work_dir / "sources" / f"run-{run_id}"
         resp = self.api.request("GET", f"/api/runs/{run_id}/artifacts")
-        by_name = {a["name"]: a for a in resp.json()}
+        by_name = {a.name: a for a in map(ArtifactPublic.model_validate, resp.json())}
         for name in RUN_FILES:
             art = by_name.get(name)
             if art is None:
                 raise WorkerError(f"run {run_id} has no {name} on the service")
             path = dest / name
-            if not path.exists() or sha256_file(path) != art["sha256"]:
+            if not path.exists() or sha256_file(path) != art.sha256:
                 self.api.download(art, path)
         return dest
 
@@ -640,29 +752,30 @@ class Worker:
         from worker.config import EvalConfig
         from worker.evaluate import evaluate
 
-        ev_id = int(job.data["evaluation_id"])
+        ev_id = int(job.claim.evaluation_id or 0)
         try:
             run_dir = self._fetch_run(job.run_id)
-            raw = dict(job.data["evaluation_config"])
+            raw = dict(job.claim.evaluation_config or {})
             cfg = EvalConfig(episodes=int(raw["episodes"]),
                              smoothness=tuple(float(s) for s in raw["smoothness"]),
                              deterministic=bool(raw.get("deterministic", False)),
                              seed=int(raw.get("seed", 12345)))
-            replay_dir = self.opts.work_dir / "evaluations" / f"evaluation-{ev_id}"
+            replay_dir = self.work_dir / "evaluations" / f"evaluation-{ev_id}"
             shutil.rmtree(replay_dir, ignore_errors=True)
             result = evaluate(run_dir, cfg, replay_dir=replay_dir)
-        except (LeaseLostError, StoppedError):
+            # Local paths mean nothing to the service; replays are artifacts of the run.
+            payload = EvaluationResult.model_validate(finite(
+                {k: v for k, v in result.items() if k not in {"run_dir", "replay_dir"}}))
+        except (LeaseLostError, StoppedError, TransientError):
             raise
         except Exception as exc:
-            self._finish(job, "failed", error=f"{type(exc).__name__}: {exc}")
+            self._finish(job, Outcome.FAILED, error=f"{type(exc).__name__}: {exc}")
             return
         if replay_dir.is_dir():
             for path in sorted(replay_dir.rglob("*.npz")):
                 rel = path.relative_to(replay_dir).as_posix()
                 self._upload(job, path, f"evaluations/{ev_id}/{rel}", "replay", None, None)
-        # Local paths mean nothing to the service; replays are artifacts of the run.
-        payload = finite({k: v for k, v in result.items() if k not in {"run_dir", "replay_dir"}})
-        self._finish(job, "succeeded", result=payload)
+        self._finish(job, Outcome.SUCCEEDED, result=payload)
         shutil.rmtree(replay_dir, ignore_errors=True)
         log.info("job %d: evaluation %d stored", job.id, ev_id)
 
@@ -676,27 +789,24 @@ class Worker:
         finally:
             api.close()
 
-    def _finish_quietly(self, job: Job, outcome: str, error: str | None) -> None:
+    def _finish_quietly(self, job: Job, outcome: Outcome, error: str | None) -> None:
         """A last report that may fail (the service is gone): it will requeue the job."""
         try:
             self._finish(job, outcome, error=error, deadline=time.monotonic() + 5)
         except WorkerError as exc:
-            log.warning("job %d: could not report %s (%s)", job.id, outcome, exc)
+            log.warning("job %d: could not report %s (%s)", job.id, outcome.value, exc)
 
-    def _finish(self, job: Job, outcome: str, *, error: str | None = None,
-                steps: int | None = None, result: dict[str, Any] | None = None,
+    def _finish(self, job: Job, outcome: Outcome, *, error: str | None = None,
+                steps: int | None = None, result: EvaluationResult | None = None,
                 deadline: float | None = None) -> None:
-        body: dict[str, Any] = {"lease": job.lease, "outcome": outcome}
-        if error is not None:
-            body["error"] = error[:20_000]
-        if steps is not None:
-            body["steps"] = steps
-        if result is not None:
-            body["result"] = result
+        body = Finish(lease=job.lease, outcome=outcome,
+                      error=error[:20_000] if error is not None else None, steps=steps,
+                      result=result)
         api = Api(self.opts, gone=lambda: job.lost.is_set() or (
             deadline is not None and time.monotonic() > deadline))
         try:
-            api.request("POST", f"/api/worker/jobs/{job.id}/finish", json=body)
+            api.request("POST", f"/api/worker/jobs/{job.id}/finish",
+                        json=body.model_dump(mode="json", by_alias=True))
         finally:
             api.close()
 

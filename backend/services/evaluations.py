@@ -17,7 +17,6 @@ from backend.models import (
     Job,
     JobKind,
     JobState,
-    utcnow,
 )
 from backend.schemas import (
     MAX_EPISODES,
@@ -171,8 +170,3 @@ def _finite(value: Any) -> Any:
     if isinstance(value, list | tuple):
         return [_finite(v) for v in value]
     return value
-
-
-def mark_ended(ev: Evaluation, state: JobState, error: str | None) -> None:
-    ev.status, ev.finished_at = state, utcnow()
-    ev.error = None if state == JobState.SUCCEEDED else error

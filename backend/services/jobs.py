@@ -1,19 +1,27 @@
 """The job queue: atomic claims, leases, heartbeats, recovery of lost jobs, finishing.
 
-A claim is one ``UPDATE ... WHERE id = (SELECT ... LIMIT 1) RETURNING`` statement (with
-``FOR UPDATE SKIP LOCKED`` on Postgres), so two workers can never get the same job.
+Every change of a job's state goes through :func:`transition`, the only writer of
+``jobs.state`` and of the run or evaluation status it mirrors. It works on a job row that
+this transaction holds (``SELECT ... FOR UPDATE`` on Postgres; on SQLite every write
+transaction holds the database's write lock from its first statement) and checks the
+state it expects, so of two racing transitions of one job (recovery and a new claim,
+cancel and a claim, two finishes) only the first applies and the second sees the new
+state. Locks are always taken in one order: the job's row, then its run, then evaluations.
+
 Each claim hands out a fresh lease; every later request of the worker names it, and a
-worker whose job was requeued meanwhile is told so (409) instead of writing over the
-new attempt.
+worker whose job was requeued meanwhile is told so (409, ``LeaseLostError``) instead of
+writing over the new attempt.
 """
 
 from __future__ import annotations
 
 import secrets
-from datetime import timedelta
+from collections.abc import Collection
+from datetime import datetime, timedelta
+from typing import Any
 
 import sqlalchemy as sa
-from sqlalchemy.orm import Session, aliased
+from sqlalchemy.orm import Session
 
 from backend.db import Database
 from backend.errors import ConflictError, InvalidInputError, LeaseLostError, NotFoundError
@@ -27,9 +35,9 @@ from backend.models import (
     Run,
     utcnow,
 )
-from backend.schemas import ClaimedJob, ClaimedRun, Finish, JobPublic
-from backend.services import artifacts, evaluations
-from backend.services.runs import get_run, mark_run_ended
+from backend.schemas import ClaimedJob, ClaimedRun, Finish, JobPublic, Outcome, RunPublic
+from backend.services import artifacts, evaluations, runs
+from backend.services.runs import get_run
 from backend.settings import Settings
 
 CHECKPOINT_NAME = "checkpoints/latest.pt"
@@ -45,68 +53,143 @@ def public(job: Job) -> JobPublic:
     )
 
 
-def _claimable() -> sa.ScalarSelect[int]:
-    # An alias, so that the subquery does not correlate with the UPDATE's own table.
-    q = aliased(Job, name="candidate")
+def _candidates(max_jobs: int) -> sa.Select[Any]:
     # Evaluations wait in the queue until their run has succeeded.
-    run_done = sa.exists().where(Run.id == q.run_id, Run.status == JobState.SUCCEEDED)
+    run_done = sa.exists().where(Run.id == Job.run_id, Run.status == JobState.SUCCEEDED)
     return (
-        sa.select(q.id)
-        .where(q.state == JobState.QUEUED, sa.or_(q.kind == JobKind.TRAIN, run_done))
-        .order_by(q.id)
-        .limit(1)
-        .with_for_update(skip_locked=True)
-        .scalar_subquery()
+        sa.select(Job.id)
+        .where(Job.state == JobState.QUEUED, sa.or_(Job.kind == JobKind.TRAIN, run_done))
+        .order_by(Job.id)
+        .limit(max_jobs)
+        .with_for_update(skip_locked=True, of=Job)
     )
 
 
-def claim(db: Database, settings: Settings, worker: str) -> ClaimedJob | None:
-    """Give the oldest claimable job to ``worker``, or None when there is none."""
+def claim(db: Database, settings: Settings, worker: str,
+          max_jobs: int = 1) -> list[ClaimedJob]:
+    """Give the oldest claimable job(s) to ``worker``; empty when there is none."""
     recover_stale(db, settings)
     with db.read() as s:
         # Idle workers poll often; without queued work there is no need to take the write lock.
         if s.scalar(sa.select(Job.id).where(Job.state == JobState.QUEUED).limit(1)) is None:
-            return None
-    now = utcnow()
-    lease = secrets.token_urlsafe(24)
-    stmt = (
-        sa.update(Job)
-        .where(Job.id == _claimable(), Job.state == JobState.QUEUED)
-        .values(state=JobState.RUNNING, worker=worker, lease=lease, heartbeat_at=now,
-                attempts=Job.attempts + 1, cancel_requested=False,
-                started_at=sa.func.coalesce(Job.started_at, now))
-        .returning(Job.id)
-    )
+            return []
     with db.write() as s:
-        job_id = s.execute(stmt).scalar_one_or_none()
-        if job_id is None:
-            return None
-        job = s.get_one(Job, job_id)
-        s.refresh(job)
-        run = get_run(s, job.run_id)
-        ev = s.get(Evaluation, job.evaluation_id) if job.evaluation_id is not None else None
-        if job.kind == JobKind.TRAIN:
-            run.status, run.worker, run.attempts, run.error = (
-                JobState.RUNNING, worker, job.attempts, None)
-            run.started_at = run.started_at or now
-        elif ev is not None:
-            ev.status = JobState.RUNNING
-        ckpt = s.scalars(sa.select(Artifact).where(
-            Artifact.run_id == run.id, Artifact.name == CHECKPOINT_NAME)).one_or_none()
-        return ClaimedJob(
-            job_id=job.id, kind=job.kind, lease=lease, attempt=job.attempts,
-            max_attempts=job.max_attempts, heartbeat_interval_s=settings.heartbeat_interval_s,
-            run=ClaimedRun(id=run.id, task=run.task, arch=run.arch, seed=run.seed,
-                           total_steps=run.total_steps, config=run.config,
-                           llc_from=run.llc_from_run_id),
-            evaluation_id=ev.id if ev else None, evaluation_config=ev.config if ev else None,
-            checkpoint=artifacts.public(ckpt) if ckpt else None,
-        )
+        ids = s.scalars(_candidates(max_jobs)).all()
+        claimed = []
+        for job_id in ids:
+            job = s.get_one(Job, job_id)
+            lease = secrets.token_urlsafe(24)
+            transition(s, job, JobState.RUNNING, expect={JobState.QUEUED}, worker=worker,
+                       lease=lease)
+            claimed.append(_claimed(s, settings, job, lease))
+        return claimed
 
 
-def held_job(session: Session, job_id: int, lease: str) -> Job:
-    """The job, if this lease still holds it."""
-    job = session.get(Job, job_id)
+def _claimed(s: Session, settings: Settings, job: Job, lease: str) -> ClaimedJob:
+    run = get_run(s, job.run_id)
+    ev = s.get(Evaluation, job.evaluation_id) if job.evaluation_id is not None else None
+    ckpt = s.scalars(sa.select(Artifact).where(
+        Artifact.run_id == run.id, Artifact.name == CHECKPOINT_NAME)).one_or_none()
+    return ClaimedJob(
+        job_id=job.id, kind=job.kind, lease=lease, attempt=job.attempts,
+        max_attempts=job.max_attempts, heartbeat_interval_s=settings.heartbeat_interval_s,
+        run=ClaimedRun(id=run.id, task=run.task, arch=run.arch, seed=run.seed,
+                       total_steps=run.total_steps, config=run.config,
+                       llc_from=run.llc_from_run_id),
+        evaluation_id=ev.id if ev else None, evaluation_config=ev.config if ev else None,
+        checkpoint=artifacts.public(ckpt) if ckpt else None,
+    )
+
+
+# ---------------------------------------------------------------------------- transitions
+
+
+def lock_job(session: Session, job_id: int) -> Job:
+    """The job's row, held by this transaction until it ends."""
+    job = session.scalars(sa.select(Job).where(Job.id == job_id)
+                          .with_for_update().execution_options(populate_existing=True)
+                          ).one_or_none()
+    if job is None:
+        raise NotFoundError(f"job {job_id} does not exist", field="job_id")
+    return job
+
+
+def transition(
+    session: Session, job: Job, to: JobState, *, expect: Collection[JobState],
+    error: str | None = None, worker: str | None = None, lease: str | None = None,
+    uncounted: bool = False,
+) -> None:
+    """Move a held job (see :func:`lock_job`) from one of ``expect`` to ``to``, and its run
+    (training) or evaluation to match. The only place that writes either state.
+
+    ``error`` is the reason shown on the job and its run (kept when None on a requeue);
+    ``worker`` and ``lease`` are the new attempt's when ``to`` is running; ``uncounted``
+    gives a requeued job its attempt back (the worker shut down; not the job's fault).
+    """
+    if job.state not in expect:
+        raise ConflictError(f"job {job.id} is {job.state.value}, not "
+                            f"{' or '.join(sorted(s.value for s in expect))}", field="job_id")
+    now = utcnow()
+    job.state = to
+    if to == JobState.RUNNING:
+        job.worker, job.lease, job.heartbeat_at = worker, lease, now
+        job.attempts += 1
+        job.cancel_requested = False
+        job.started_at = job.started_at or now
+    elif to == JobState.QUEUED:
+        job.lease, job.worker = None, None
+        if uncounted:
+            job.attempts = max(0, job.attempts - 1)
+        if error is not None:
+            job.error = error
+    else:
+        job.lease, job.finished_at, job.error = None, now, error
+    if job.kind == JobKind.TRAIN:
+        _mirror_run(session, job, to, error, now)
+    else:
+        _mirror_evaluation(session, job, to, error, now)
+    session.flush()
+
+
+def _mirror_run(session: Session, job: Job, to: JobState, error: str | None,
+                now: datetime) -> None:
+    run = get_run(session, job.run_id)
+    run.status, run.attempts = to, job.attempts
+    if to == JobState.RUNNING:
+        run.worker, run.error = job.worker, None
+        run.started_at = run.started_at or now
+        return
+    if to == JobState.QUEUED:
+        run.worker = None
+        if error is not None:
+            run.error = error
+        return
+    run.finished_at = now
+    run.error = error if to != JobState.SUCCEEDED else None
+    if to == JobState.SUCCEEDED:
+        return
+    # Evaluations still waiting for the run can never run: they end too (their jobs
+    # after the run's, the lock order of every transition).
+    reason = f"run {run.id} {to.value}"
+    waiting = session.scalars(sa.select(Job).where(
+        Job.run_id == run.id, Job.kind == JobKind.EVALUATE, Job.state == JobState.QUEUED,
+    ).order_by(Job.id).with_for_update()).all()
+    for ev_job in waiting:
+        transition(session, ev_job, JobState.CANCELLED, expect={JobState.QUEUED}, error=reason)
+
+
+def _mirror_evaluation(session: Session, job: Job, to: JobState, error: str | None,
+                       now: datetime) -> None:
+    ev = _evaluation(session, job)
+    ev.status = to
+    if to.terminal:
+        ev.finished_at = now
+        ev.error = None if to == JobState.SUCCEEDED else error
+
+
+def held_job(session: Session, job_id: int, lease: str, *, lock: bool = False) -> Job:
+    """The job, if this lease still holds it (held by the transaction when ``lock``)."""
+    job = lock_job(session, job_id) if lock else session.get(Job, job_id)
     if job is None:
         raise NotFoundError(f"job {job_id} does not exist", field="job_id")
     if job.state != JobState.RUNNING or job.lease != lease:
@@ -138,65 +221,63 @@ def heartbeat(db: Database, job_id: int, lease: str, steps: int | None) -> bool:
 
 def finish(db: Database, job_id: int, body: Finish) -> JobPublic:
     with db.write() as s:
-        job = held_job(s, job_id, body.lease)
+        job = held_job(s, job_id, body.lease, lock=True)
         run = get_run(s, job.run_id)
-        now = utcnow()
+        running = {JobState.RUNNING}
         if body.steps is not None and job.kind == JobKind.TRAIN:
             run.steps_done = max(run.steps_done, body.steps)
-        if body.outcome == "released":
+        if body.outcome == Outcome.RELEASED:
             # A shutdown is not the job's fault: the attempt is not counted.
-            job.state, job.lease, job.worker = JobState.QUEUED, None, None
-            job.attempts = max(0, job.attempts - 1)
-            if job.kind == JobKind.TRAIN:
-                run.status, run.worker, run.attempts = JobState.QUEUED, None, job.attempts
-            else:
-                _evaluation(s, job).status = JobState.QUEUED
-            s.flush()
+            transition(s, job, JobState.QUEUED, expect=running, uncounted=True)
             return public(job)
-        if body.outcome == "retry":
-            return _retry(s, job, run, body.error or "the worker gave up on the job")
-        state = {"succeeded": JobState.SUCCEEDED, "failed": JobState.FAILED,
-                 "cancelled": JobState.CANCELLED}[body.outcome]
+        if body.outcome == Outcome.RETRY:
+            reason = (f"{body.error or 'the worker gave up on the job'} "
+                      f"(attempt {job.attempts} of {job.max_attempts})")
+            to = JobState.QUEUED if job.attempts < job.max_attempts else JobState.FAILED
+            transition(s, job, to, expect=running, error=reason)
+            return public(job)
+        state = {Outcome.SUCCEEDED: JobState.SUCCEEDED, Outcome.FAILED: JobState.FAILED,
+                 Outcome.CANCELLED: JobState.CANCELLED}[body.outcome]
         error = body.error if state == JobState.FAILED else None
         if state == JobState.FAILED and not error:
             raise InvalidInputError("error: a failed job must say why", field="error")
         if state == JobState.CANCELLED:
             error = "cancelled"
-        if job.kind == JobKind.TRAIN:
-            if state == JobState.SUCCEEDED and not _has_checkpoint(s, run.id):
+        if state == JobState.SUCCEEDED:
+            if job.kind == JobKind.TRAIN and not _has_checkpoint(s, run.id):
                 raise ConflictError(f"run {run.id} has no uploaded checkpoint; upload "
-                               f"{CHECKPOINT_NAME} before finishing", field="outcome")
-            mark_run_ended(s, run, state, error)
-        else:
-            ev = _evaluation(s, job)
-            if state == JobState.SUCCEEDED:
+                                    f"{CHECKPOINT_NAME} before finishing", field="outcome")
+            if job.kind == JobKind.EVALUATE:
                 if body.result is None:
                     raise InvalidInputError("result: an evaluation must send its result",
-                                       field="result")
-                evaluations.store_result(s, ev, body.result)
-            evaluations.mark_ended(ev, state, error)
-        job.state, job.finished_at, job.error, job.lease = state, now, error, None
-        s.flush()
+                                            field="result")
+                evaluations.store_result(s, _evaluation(s, job), body.result)
+        transition(s, job, state, expect=running, error=error)
         return public(job)
 
 
-def _retry(session: Session, job: Job, run: Run, error: str) -> JobPublic:
-    reason = f"{error} (attempt {job.attempts} of {job.max_attempts})"
-    if job.attempts < job.max_attempts:
-        job.state, job.lease, job.worker, job.error = JobState.QUEUED, None, None, reason
-        if job.kind == JobKind.TRAIN:
-            run.status, run.worker, run.error = JobState.QUEUED, None, reason
+def cancel_run(db: Database, run_id: int) -> RunPublic:
+    """Queued: cancelled at once. Running: the worker is told on its next heartbeat."""
+    with db.write() as s:
+        job_id = s.scalar(sa.select(Job.id).where(Job.run_id == run_id,
+                                                  Job.kind == JobKind.TRAIN))
+        if job_id is None:
+            get_run(s, run_id)  # raises 404
+            raise NotFoundError(f"run {run_id} has no training job", field="run_id")
+        job = lock_job(s, job_id)
+        run = get_run(s, run_id)
+        if run.status == JobState.CANCELLED:
+            return runs.public(run)
+        if run.status.terminal:
+            raise ConflictError(f"run {run_id} already {run.status.value}; nothing to cancel",
+                                field="run_id")
+        if job.state == JobState.QUEUED:
+            transition(s, job, JobState.CANCELLED, expect={JobState.QUEUED},
+                       error="cancelled before it started")
         else:
-            _evaluation(session, job).status = JobState.QUEUED
-    else:
-        job.state, job.lease, job.error, job.finished_at = (
-            JobState.FAILED, None, reason, utcnow())
-        if job.kind == JobKind.TRAIN:
-            mark_run_ended(session, run, JobState.FAILED, reason)
-        else:
-            evaluations.mark_ended(_evaluation(session, job), JobState.FAILED, reason)
-    session.flush()
-    return public(job)
+            job.cancel_requested = True
+        s.flush()
+        return runs.public(run)
 
 
 def _evaluation(session: Session, job: Job) -> Evaluation:
@@ -214,50 +295,36 @@ def _has_checkpoint(session: Session, run_id: int) -> bool:
 def recover_stale(db: Database, settings: Settings) -> int:
     """Requeue running jobs whose heartbeat is older than the timeout; fail those out of tries.
 
-    A job whose cancel was requested ends cancelled instead. One statement decides all.
+    A job whose cancel was requested ends cancelled instead. Each job is re-checked under
+    its lock: one that was claimed anew, finished or sent a heartbeat meanwhile is left alone.
     """
     cutoff = utcnow() - timedelta(seconds=settings.heartbeat_timeout_s)
     timeout = f"{settings.heartbeat_timeout_s:g}"
-    lost = sa.case(
-        (Job.cancel_requested, JobState.CANCELLED.value),
-        (Job.attempts >= Job.max_attempts, JobState.FAILED.value),
-        else_=JobState.QUEUED.value,
-    )
     stale = sa.and_(Job.state == JobState.RUNNING, Job.heartbeat_at < cutoff)
     with db.read() as s:
-        if s.scalar(sa.select(Job.id).where(stale).limit(1)) is None:
-            return 0
-    stmt = (
-        sa.update(Job)
-        .where(stale)
-        .values(state=lost, lease=None)
-        .returning(Job.id, Job.kind, Job.run_id, Job.evaluation_id, Job.state, Job.attempts,
-                   Job.worker)
-    )
+        seen = s.execute(sa.select(Job.id, Job.lease).where(stale).order_by(Job.id)
+                         .limit(1000)).all()
+    if not seen:
+        return 0
+    n = 0
     with db.write() as s:
-        rows = s.execute(stmt).all()
-        for row in rows:
-            state = JobState(row.state)
-            job = s.get_one(Job, row.id)
-            reason = (f"lost its worker {row.worker} (no heartbeat for {timeout} s) on "
-                      f"attempt {row.attempts} of {job.max_attempts}")
-            job.worker = None if state == JobState.QUEUED else job.worker
-            if state != JobState.QUEUED:
-                job.finished_at = utcnow()
-                job.error = reason if state == JobState.FAILED else "cancelled"
-            if row.kind == JobKind.TRAIN:
-                run = get_run(s, row.run_id)
-                if state == JobState.QUEUED:
-                    run.status, run.worker, run.error = JobState.QUEUED, None, reason
-                else:
-                    mark_run_ended(s, run, state, job.error)
-            elif row.evaluation_id is not None:
-                ev = s.get_one(Evaluation, row.evaluation_id)
-                if state == JobState.QUEUED:
-                    ev.status = JobState.QUEUED
-                else:
-                    evaluations.mark_ended(ev, state, job.error)
-        return len(rows)
+        for job_id, lease in seen:
+            job = s.scalars(sa.select(Job).where(Job.id == job_id, Job.lease == lease, stale)
+                            .with_for_update(skip_locked=True)
+                            .execution_options(populate_existing=True)).one_or_none()
+            if job is None:
+                continue
+            reason = (f"lost its worker {job.worker} (no heartbeat for {timeout} s) on "
+                      f"attempt {job.attempts} of {job.max_attempts}")
+            if job.cancel_requested:
+                transition(s, job, JobState.CANCELLED, expect={JobState.RUNNING},
+                           error="cancelled")
+            elif job.attempts >= job.max_attempts:
+                transition(s, job, JobState.FAILED, expect={JobState.RUNNING}, error=reason)
+            else:
+                transition(s, job, JobState.QUEUED, expect={JobState.RUNNING}, error=reason)
+            n += 1
+    return n
 
 
 def refresh_leases(db: Database) -> int:

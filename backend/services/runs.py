@@ -11,9 +11,8 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from backend.db import Database
-from backend.errors import ConflictError, InvalidInputError, NotFoundError
+from backend.errors import InvalidInputError, NotFoundError
 from backend.models import (
-    Evaluation,
     Job,
     JobKind,
     JobState,
@@ -272,44 +271,3 @@ def list_runs(
                          .offset(offset).limit(limit)).all()
         return Page[RunPublic](items=[public(r) for r in rows], total=total,
                                offset=offset, limit=limit)
-
-
-# ---------------------------------------------------------------------------- cancel
-
-
-def cancel_run(db: Database, run_id: int) -> RunPublic:
-    """Queued: cancelled at once. Running: the worker is told on its next heartbeat."""
-    with db.write() as s:
-        run = get_run(s, run_id)
-        if run.status == JobState.CANCELLED:
-            return public(run)
-        if run.status.terminal:
-            raise ConflictError(f"run {run_id} already {run.status.value}; nothing to cancel",
-                           field="run_id")
-        job = s.scalars(sa.select(Job).where(Job.run_id == run_id,
-                                             Job.kind == JobKind.TRAIN)).one()
-        now = utcnow()
-        if job.state == JobState.QUEUED:
-            job.state, job.finished_at, job.error = JobState.CANCELLED, now, "cancelled"
-            mark_run_ended(s, run, JobState.CANCELLED, "cancelled before it started")
-        else:
-            job.cancel_requested = True
-        s.flush()
-        return public(run)
-
-
-def mark_run_ended(session: Session, run: Run, state: JobState, error: str | None) -> None:
-    """End a run; evaluations still waiting for it can never run, so they end too."""
-    run.status, run.finished_at = state, utcnow()
-    run.error = error if state != JobState.SUCCEEDED else None
-    if state == JobState.SUCCEEDED:
-        return
-    pending = session.scalars(sa.select(Evaluation).where(
-        Evaluation.run_id == run.id, Evaluation.status == JobState.QUEUED)).all()
-    reason = f"run {run.id} {state.value}"
-    for ev in pending:
-        ev.status, ev.error, ev.finished_at = JobState.CANCELLED, reason, utcnow()
-    if pending:
-        session.execute(sa.update(Job).where(
-            Job.evaluation_id.in_([e.id for e in pending]), Job.state == JobState.QUEUED,
-        ).values(state=JobState.CANCELLED, error=reason, finished_at=utcnow()))

@@ -56,7 +56,7 @@ def read_run(run_id: RunId, services: ServicesDep) -> RunPublic:
 
 @router.post("/{run_id}/cancel", dependencies=[Authorized])
 def cancel_run(run_id: RunId, services: ServicesDep) -> RunPublic:
-    return runs.cancel_run(services.db, run_id)
+    return jobs.cancel_run(services.db, run_id)
 
 
 @router.get("/{run_id}/jobs", dependencies=[CanRead])

@@ -37,8 +37,8 @@ JobId = Annotated[int, PathParam(ge=1, le=MAX_ID)]
 @router.post("/claim", response_model=None,
              responses={200: {"model": ClaimedJob}, 204: {"description": "no job"}})
 def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
-    job = jobs.claim(services.db, services.settings, body.worker)
-    return job if job is not None else Response(status_code=204)
+    got = jobs.claim(services.db, services.settings, body.worker)
+    return got[0] if got else Response(status_code=204)
 
 
 @router.post("/jobs/{job_id}/heartbeat")
