@@ -8,12 +8,16 @@ from collections.abc import Iterator
 
 import pytest
 
+from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
 
-@pytest.fixture(scope="module")
-def service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
-    with running_server(tmp_path_factory.mktemp("queue") / "data") as s:
+@pytest.fixture(scope="module", params=DATABASES)
+def service(request: pytest.FixtureRequest,
+            tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
+    """A service on SQLite, then one on PostgreSQL: every test here runs on both."""
+    with running_server(tmp_path_factory.mktemp("queue") / "data",
+                        **database_env(request)) as s:
         yield s
 
 

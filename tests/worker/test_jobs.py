@@ -19,6 +19,7 @@ from typing import Any
 import httpx
 import pytest
 
+from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import (
     TINY,
     ServerProcess,
@@ -143,8 +144,17 @@ def test_queue_train_transfer_evaluate_compare(service: ServerProcess, workers: 
         assert any(a["name"] == "checkpoints/latest.pt" for a in t2_cfg)
 
 
-def test_killed_worker_run_resumes_and_keeps_every_point(service: ServerProcess,
+@pytest.fixture(params=DATABASES)
+def each_database(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[ServerProcess]:
+    """A service on SQLite, then one on PostgreSQL."""
+    with running_server(tmp_path / "svc" / "data", HDDRL_HEARTBEAT_TIMEOUT_S=3,
+                        HDDRL_RECOVERY_INTERVAL_S=0.3, **database_env(request)) as server:
+        yield server
+
+
+def test_killed_worker_run_resumes_and_keeps_every_point(each_database: ServerProcess,
                                                          workers: Any) -> None:
+    service = each_database
     with service.client() as c:
         pool = workers(service)
         a = pool.start("a")
