@@ -139,7 +139,7 @@ def test_cancel_racing_claims_cancels_every_run_once(steady: ServerProcess) -> N
     assert codes == [200] * len(run_ids)
     with racing.client() as c:
         jobs = {j["run_id"]: j for j in _consistent(c, run_ids)}
-        for run_id, job in jobs.items():
+        for job in jobs.values():
             assert job["state"] == "cancelled" or (job["state"] == "running"
                                                    and job["cancel_requested"]), job
         w = ProtocolWorker(c)
