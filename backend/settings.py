@@ -43,6 +43,10 @@ class Settings(BaseSettings):
     dashboard_dir: Path | None = None
     """Built dashboard served at /; None means ``frontend/dist`` of the checkout, if built."""
     sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
+    max_metric_keys_per_run: int = Field(default=2_000, ge=1, le=1_000_000)
+    """Distinct metric names one run may report (the engine logs a few dozen per level)."""
+    max_replay_bytes: int = Field(default=64 * 2**20, ge=1024, le=2**34)
+    """Largest decompressed replay the API reads (a small file can inflate to gigabytes)."""
 
     @field_validator("database_url")
     @classmethod

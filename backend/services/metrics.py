@@ -10,12 +10,14 @@ from __future__ import annotations
 import itertools
 import operator
 import threading
-from collections.abc import Sequence
+from collections import OrderedDict
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 import sqlalchemy as sa
+from sqlalchemy import event
 from sqlalchemy.orm import Session
 
 from backend.db import Database
@@ -34,23 +36,65 @@ def _placeholder(session: Session) -> str:
 
 
 class KeyCache:
-    """name -> id of metric keys; ids never change once assigned."""
+    """name -> id of metric keys, and the names each run has used.
+
+    Only what a transaction committed is cached: a key inserted by a batch that then
+    rolled back (disk full, I/O error, lock timeout) does not exist, and on SQLite its id
+    may go to another name next, so remembering it would file points under the wrong
+    metric.
+    """
+
+    MAX_RUNS = 4096
+    """Runs whose key names are remembered (least recently used are dropped)."""
 
     def __init__(self) -> None:
         self._ids: dict[str, int] = {}
+        self._runs: OrderedDict[int, frozenset[str]] = OrderedDict()
         self._lock = threading.Lock()
 
     def ids(self, session: Session, names: set[str]) -> dict[str, int]:
+        """Ids of ``names``, creating missing keys in the session's transaction."""
         with self._lock:
-            missing = [n for n in names if n not in self._ids]
+            known = {n: self._ids[n] for n in names if n in self._ids}
+        missing = [n for n in names if n not in known]
         if missing:
             session.execute(_INSERT_KEY, [{"n": n} for n in missing])
-            found = session.execute(sa.select(MetricKey.name, MetricKey.id)
-                                    .where(MetricKey.name.in_(missing))).all()
-            with self._lock:
-                self._ids.update({name: int(i) for name, i in found})
+            found = {name: int(i) for name, i in session.execute(
+                sa.select(MetricKey.name, MetricKey.id).where(MetricKey.name.in_(missing)))}
+            known.update(found)
+            self._after_commit(session, lambda: self._ids.update(found))
+        return known
+
+    def run_names(self, session: Session, run_id: int) -> frozenset[str]:
+        """The metric names the run has points of (committed ones)."""
         with self._lock:
-            return {n: self._ids[n] for n in names}
+            cached = self._runs.get(run_id)
+            if cached is not None:
+                self._runs.move_to_end(run_id)
+                return cached
+        rows = session.execute(sa.text(
+            "SELECT k.name FROM metric_keys k WHERE k.id IN "
+            "(SELECT DISTINCT key_id FROM metric_points WHERE run_id = :r)"), {"r": run_id})
+        names = frozenset(str(n) for n in rows.scalars())
+        with self._lock:
+            self._runs[run_id] = names
+            while len(self._runs) > self.MAX_RUNS:
+                self._runs.popitem(last=False)
+        return names
+
+    def add_run_names(self, session: Session, run_id: int, names: frozenset[str]) -> None:
+        def remember() -> None:
+            if run_id in self._runs:
+                self._runs[run_id] = self._runs[run_id] | names
+
+        self._after_commit(session, remember)
+
+    def _after_commit(self, session: Session, update: Callable[[], None]) -> None:
+        def on_commit(_session: Session) -> None:
+            with self._lock:
+                update()
+
+        event.listen(session, "after_commit", on_commit, once=True)
 
     def lookup(self, session: Session, names: Sequence[str]) -> dict[str, int]:
         """Ids of existing keys only (reads never create keys)."""
@@ -66,6 +110,7 @@ class KeyCache:
 
 def append(
     db: Database, keys: KeyCache, job_id: int, lease: str, records: Sequence[MetricRecord],
+    max_keys_per_run: int,
 ) -> tuple[int, int]:
     """Store a batch for the job's run; returns (points received, points new)."""
     n = sum(len(r.values) for r in records)
@@ -81,8 +126,15 @@ def append(
         if job.kind != JobKind.TRAIN:
             raise InvalidInputError("records: only training jobs report metrics",
                                     field="records")
-        ids = keys.ids(s, {k for r in records for k in r.values})
         run_id = job.run_id
+        names = {k for r in records for k in r.values}
+        had = keys.run_names(s, run_id)
+        new = frozenset(names - had)
+        if new and len(had) + len(new) > max_keys_per_run:
+            raise InvalidInputError(
+                f"records: run {run_id} would have {len(had) + len(new)} metric keys; at most "
+                f"{max_keys_per_run} (HDDRL_MAX_METRIC_KEYS_PER_RUN)", field="records")
+        ids = keys.ids(s, names)
         rows = [(run_id, ids[k], r.step, v, r.wall_time)
                 for r in records for k, v in r.values.items()]
         rows.sort(key=lambda row: (row[1], row[2]))  # primary-key order: fewer page splits
@@ -97,6 +149,8 @@ def append(
                 steps_done=sa.case((Run.steps_done < top, top), else_=Run.steps_done),
                 metrics_version=Run.metrics_version + 1,
             ))
+        if new:
+            keys.add_run_names(s, run_id, new)
         return n, inserted
 
 

@@ -49,7 +49,8 @@ def heartbeat(job_id: JobId, body: Heartbeat, services: ServicesDep) -> Heartbea
 @router.post("/jobs/{job_id}/metrics")
 def append_metrics(job_id: JobId, body: MetricBatch, services: ServicesDep) -> MetricAppendResult:
     received, inserted = metrics.append(services.db, services.keys, job_id, body.lease,
-                                        body.records)
+                                        body.records,
+                                        services.settings.max_metric_keys_per_run)
     return MetricAppendResult(received=received, inserted=inserted)
 
 
