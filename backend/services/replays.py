@@ -118,8 +118,29 @@ class ReplayPublic(ReplaySummary):
 # ---------------------------------------------------------------------------- files
 
 
-def _load(path: Path, *, meta_only: bool) -> dict[str, Any]:
+class ReplayTooLargeError(ReplayUnreadableError):
+    """The replay is larger, unpacked, than the service reads."""
+
+
+MAX_META_BYTES: Final = 1 << 20
+
+
+def _check_size(path: Path, keys: list[str] | None, max_bytes: int) -> None:
+    """Refuse before inflating: a few kilobytes of zeros can unpack to gigabytes."""
+    with zipfile.ZipFile(path) as zf:
+        infos = [i for i in zf.infolist()
+                 if keys is None or i.filename.removesuffix(".npy") in keys]
+        total = sum(i.file_size for i in infos)
+    if total > max_bytes:
+        raise ReplayTooLargeError(
+            f"{path.name} unpacks to {total} bytes; the service reads at most {max_bytes} "
+            "(HDDRL_MAX_REPLAY_BYTES)")
+
+
+def _load(path: Path, *, meta_only: bool, max_bytes: int = MAX_META_BYTES) -> dict[str, Any]:
     try:
+        _check_size(path, ["meta"] if meta_only else None,
+                    MAX_META_BYTES if meta_only else max_bytes)
         with np.load(path, allow_pickle=False) as z:
             keys = ["meta"] if meta_only else list(z.files)
             out: dict[str, Any] = {k: z[k] for k in keys}
@@ -245,7 +266,8 @@ def list_for_run(db: Database, store: ArtifactStore, run_id: int, viewer_base: s
     return items[:limit]
 
 
-def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str) -> bytes:
+def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
+         max_bytes: int) -> bytes:
     """The replay as JSON (``ReplayPublic``), serialized here: its arrays are large."""
     with db.read() as s:
         art = s.get(Artifact, replay_id)
@@ -255,7 +277,7 @@ def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str) -
     path = store.path(art.run_id, art.name)
     if not path.is_file():
         raise NotFoundError(f"replay {replay_id} has no file", field="replay_id")
-    raw = _load(path, meta_only=False)
+    raw = _load(path, meta_only=False, max_bytes=max_bytes)
     meta: dict[str, Any] = raw["meta"]
     arrays = _arrays(raw, art.name)
     summary = _summary(art, meta, viewer_base)

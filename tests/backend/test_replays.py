@@ -104,6 +104,25 @@ def test_lists_put_live_first_and_survive_unreadable_files(c: httpx.Client,
     assert c.get(f"/api/runs/{run['id'] + 1000}/replays").status_code == 404
 
 
+def test_a_replay_that_unpacks_to_too_much_is_refused_unread(c: httpx.Client,
+                                                               tmp_path: Path) -> None:
+    rec = record_episode(tmp_path, 1, 1.0, seed=5, steps=10)
+    with np.load(rec.path, allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["qpos"] = np.zeros((2_000_000, arrays["qpos"].shape[1]), np.float32)  # 120 MB
+    bomb = tmp_path / "bomb.npz"
+    np.savez_compressed(bomb, **arrays)
+    assert bomb.stat().st_size < 1_000_000
+    job = claim_own(c, create_run(c, seed=78))
+    w = ProtocolWorker(c)
+    assert w.upload(job, "live/00.npz", bomb.read_bytes(), kind="replay").status_code == 201
+    (item,) = c.get(f"/api/runs/{job['run']['id']}/replays").json()
+    assert item["task"] == 1  # the small meta is still read for the list
+    r = c.get(f"/api/replays/{item['id']}")
+    assert r.status_code == 409 and "HDDRL_MAX_REPLAY_BYTES" in r.json()["detail"]
+    assert len(r.content) < 1000
+
+
 def test_watch_redirects_to_the_viewer(svc: ServerProcess) -> None:
     with svc.client(auth=False) as anon:
         r = anon.get("/api/viewer", params={"run": 3, "evaluation": 5, "terrain": 0.8,

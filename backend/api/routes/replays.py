@@ -49,7 +49,8 @@ def list_replays(
 @router.get("/api/replays/{replay_id}", dependencies=[CanRead], response_model=None,
             responses={200: {"model": ReplayPublic}})
 def read_replay(replay_id: ObjId, services: ServicesDep, viewer: ViewerBase) -> Response:
-    return Response(replays.read(services.db, services.store, replay_id, viewer),
+    return Response(replays.read(services.db, services.store, replay_id, viewer,
+                                 services.settings.max_replay_bytes),
                     media_type="application/json")
 
 
