@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import time
 from collections.abc import AsyncIterator
 from pathlib import Path
 
@@ -17,7 +18,7 @@ from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handle
 from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
 from backend.auth import ensure_token
 from backend.db import Database
-from backend.services import jobs
+from backend.services import artifacts, jobs
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
 from backend.static import mount_dashboard
@@ -36,10 +37,28 @@ def build_services(settings: Settings) -> Services:
                     store=ArtifactStore(settings.artifact_dir), schema_revision=revision)
 
 
+ORPHAN_SWEEP_S = 3600.0
+
+
+async def _collect_orphans(services: Services) -> None:
+    try:
+        n = await run_in_threadpool(artifacts.collect_orphans, services.db, services.store)
+    except Exception:  # the next sweep retries
+        log.exception("collecting orphaned artifact files failed")
+        return
+    if n:
+        log.info("removed %d artifact file(s) no record points at", n)
+
+
 async def _recover_forever(services: Services) -> None:
-    """Requeue jobs of lost workers even when no worker asks for work."""
+    """Requeue jobs of lost workers even when no worker asks for work; now and then,
+    remove artifact files that interrupted uploads left behind."""
+    swept = time.monotonic()
     while True:
         await asyncio.sleep(services.settings.recovery_every_s)
+        if time.monotonic() - swept > ORPHAN_SWEEP_S:
+            swept = time.monotonic()
+            await _collect_orphans(services)
         try:
             n = await run_in_threadpool(jobs.recover_stale, services.db, services.settings)
         except Exception:  # a failed sweep must not end the loop; the next one retries
@@ -58,6 +77,7 @@ def create_app(settings: Settings) -> FastAPI:
         refreshed = await run_in_threadpool(jobs.refresh_leases, services.db)
         if refreshed:
             log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
+        await _collect_orphans(services)
         for t in (1, 2, 3):  # the first Compare view should not pay for a cold cache
             services.warmer.request(t)
         task = asyncio.create_task(_recover_forever(services))

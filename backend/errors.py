@@ -52,3 +52,15 @@ class PayloadTooLargeError(ServiceError):
     """The request body is too large."""
 
     status_code = 413
+
+
+class InsufficientStorageError(ServiceError):
+    """The service is out of disk space."""
+
+    status_code = 507
+
+
+class UnavailableError(ServiceError):
+    """The service is busy; retry shortly."""
+
+    status_code = 503

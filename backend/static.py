@@ -76,7 +76,8 @@ def _file_in(root: Path, path: str) -> Path | None:
 
 
 def missing_build_page(dist: Path) -> str:
-    where = html.escape(str(dist))
+    # Not the absolute path: error pages tell no one how the server's disk is laid out.
+    where = html.escape(f"{dist.parent.name}/{dist.name}")
     return f"""<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>hddrl: dashboard not built</title>
 <style>

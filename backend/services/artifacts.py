@@ -1,16 +1,22 @@
-"""The artifact store: files under ``DATA_DIR/artifacts/run-<id>/``, one row each.
+"""The artifact store: content-addressed files under ``DATA_DIR/artifacts/blobs/``, one
+row per (run, name) pointing at its content by sha256.
 
-Uploads stream to a temporary file beside the target and are renamed into place only
-when complete, so a reader never sees half a checkpoint and an interrupted upload
-leaves the previous version intact.
+An upload streams to a temporary file, is renamed to ``blobs/<sha[:2]>/<sha>`` (a name
+no other content can have), and only then does the row switch to it, in the request's
+transaction. Whatever step a crash or a failed commit interrupts, the row still points
+at a complete file with its checksum: at worst a blob no row names is left, and
+:func:`collect_orphans` removes those (and stale temporary files) later. Files of older
+data directories at ``run-<id>/<name>`` are still served for rows without a blob.
 """
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
 import re
 import tempfile
+import time
 from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Final
@@ -19,7 +25,13 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from backend.db import Database
-from backend.errors import InvalidInputError, NotFoundError, PayloadTooLargeError
+from backend.errors import (
+    ConflictError,
+    InsufficientStorageError,
+    InvalidInputError,
+    NotFoundError,
+    PayloadTooLargeError,
+)
 from backend.models import Artifact, ArtifactKind, utcnow
 from backend.schemas import ArtifactPublic
 from backend.services.runs import get_run
@@ -47,20 +59,46 @@ def check_name(name: str) -> str:
     return name
 
 
+FULL_DISK: Final = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG})
+
+
+def disk_full(exc: OSError) -> InsufficientStorageError | None:
+    """The 507 that an out-of-space error becomes (None for other OS errors)."""
+    if exc.errno in FULL_DISK:
+        return InsufficientStorageError(
+            "the service's disk is full (or a size limit was reached); free space and retry")
+    return None
+
+
 class ArtifactStore:
     def __init__(self, root: Path) -> None:
         self.root = root
 
-    def path(self, run_id: int, name: str) -> Path:
+    def blob(self, sha256: str) -> Path:
+        return self.root / "blobs" / sha256[:2] / sha256
+
+    def legacy(self, run_id: int, name: str) -> Path:
+        """Where stores before content addressing kept a run's file."""
         return self.root / f"run-{run_id}" / check_name(name)
 
+    def file_of(self, art: Artifact) -> Path | None:
+        """The file holding ``art``'s content, if there is one."""
+        blob = self.blob(art.sha256)
+        if blob.is_file():
+            return blob
+        old = self.legacy(art.run_id, art.name)
+        return old if old.is_file() else None
+
     async def receive(
-        self, run_id: int, name: str, chunks: AsyncIterator[bytes], max_bytes: int,
+        self, chunks: AsyncIterator[bytes], max_bytes: int,
     ) -> tuple[Path, int, str]:
         """Write the upload to a temporary file; returns (temp path, size, sha256)."""
-        target = self.path(run_id, name)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp_name = tempfile.mkstemp(dir=target.parent, prefix=".upload-")
+        tmp_dir = self.root / "tmp"
+        try:
+            tmp_dir.mkdir(parents=True, exist_ok=True)
+            fd, tmp_name = tempfile.mkstemp(dir=tmp_dir, prefix="upload-")
+        except OSError as exc:
+            raise disk_full(exc) or exc from None
         tmp = Path(tmp_name)
         h = hashlib.sha256()
         size = 0
@@ -74,6 +112,9 @@ class ArtifactStore:
                     fh.write(chunk)
                 fh.flush()
                 os.fsync(fh.fileno())
+        except OSError as exc:
+            tmp.unlink(missing_ok=True)
+            raise disk_full(exc) or exc from None
         except BaseException:
             tmp.unlink(missing_ok=True)
             raise
@@ -83,8 +124,18 @@ class ArtifactStore:
         self, session: Session, tmp: Path, run_id: int, name: str, kind: ArtifactKind,
         size: int, sha256: str, step: int | None, evaluation_id: int | None,
     ) -> Artifact:
-        """Move the file into place and record it (replacing an earlier version)."""
-        os.replace(tmp, self.path(run_id, name))
+        """Store the content under its hash and point the run's ``name`` at it (replacing an
+        earlier version); the caller's transaction makes the switch."""
+        check_tree(session, run_id, name)
+        blob = self.blob(sha256)
+        try:
+            blob.parent.mkdir(parents=True, exist_ok=True)
+            if blob.is_file():
+                os.utime(blob)  # fresh again: orphan collection leaves it alone
+            else:
+                os.replace(tmp, blob)
+        except OSError as exc:
+            raise disk_full(exc) or exc from None
         art = session.scalars(sa.select(Artifact).where(
             Artifact.run_id == run_id, Artifact.name == name)).one_or_none()
         if art is None:
@@ -94,6 +145,49 @@ class ArtifactStore:
         art.evaluation_id, art.created_at = evaluation_id, utcnow()
         session.flush()
         return art
+
+
+def check_tree(session: Session, run_id: int, name: str) -> None:
+    """A run's artifacts form a directory tree: ``a`` and ``a/b`` cannot both exist."""
+    parts = name.split("/")
+    parents = ["/".join(parts[:k]) for k in range(1, len(parts))]
+    clash = session.scalar(sa.select(Artifact.name).where(
+        Artifact.run_id == run_id,
+        sa.or_(Artifact.name.in_(parents), Artifact.name.startswith(name + "/", autoescape=True)),
+    ).limit(1))
+    if clash is not None:
+        raise ConflictError(
+            f"name: {name!r} clashes with the run's artifact {clash!r} (a file cannot also be "
+            "a folder)", field="name")
+
+
+def collect_orphans(db: Database, store: ArtifactStore, grace_s: float = 3600.0) -> int:
+    """Remove blobs no artifact names and stale upload files, both older than ``grace_s``
+    (younger ones may belong to an upload whose transaction is still open)."""
+    cutoff = time.time() - grace_s
+    removed = 0
+    tmp_dir = store.root / "tmp"
+    for path in tmp_dir.glob("upload-*") if tmp_dir.is_dir() else ():
+        if _older(path, cutoff):
+            path.unlink(missing_ok=True)
+            removed += 1
+    blobs = store.root / "blobs"
+    if not blobs.is_dir():
+        return removed
+    with db.read() as s:
+        used = set(s.scalars(sa.select(Artifact.sha256).distinct()).all())
+    for path in blobs.glob("*/*"):
+        if path.name not in used and _older(path, cutoff):
+            path.unlink(missing_ok=True)
+            removed += 1
+    return removed
+
+
+def _older(path: Path, cutoff: float) -> bool:
+    try:
+        return path.stat().st_mtime < cutoff
+    except FileNotFoundError:
+        return False
 
 
 def list_for_run(db: Database, run_id: int, kind: ArtifactKind | None,
@@ -114,8 +208,8 @@ def locate(db: Database, store: ArtifactStore, artifact_id: int) -> tuple[Artifa
         art = s.get(Artifact, artifact_id)
         if art is None:
             raise NotFoundError(f"artifact {artifact_id} does not exist", field="artifact_id")
-        path = store.path(art.run_id, art.name)
-        if not path.is_file():
-            raise NotFoundError(f"artifact {artifact_id} has no file at {path}",
+        path = store.file_of(art)
+        if path is None:
+            raise NotFoundError(f"artifact {artifact_id} has no file on the service",
                                 field="artifact_id")
         return public(art), path

@@ -164,6 +164,10 @@ def _cached_meta(path: str, sha256: str) -> Mapping[str, Any] | None:
     return meta
 
 
+def _meta_of(path: Path | None, sha256: str) -> Mapping[str, Any] | None:
+    return None if path is None else _cached_meta(str(path), sha256)
+
+
 def _arrays(raw: Mapping[str, Any], name: str) -> dict[str, np.ndarray]:
     """The arrays of a replay, checked against each other."""
 
@@ -260,8 +264,7 @@ def list_for_run(db: Database, store: ArtifactStore, run_id: int, viewer_base: s
         rows = [a for a in s.scalars(sa.select(Artifact).where(*conds)).all()
                 if source is None or source_of(a.name) == source]
         s.expunge_all()
-    items = [_summary(a, _cached_meta(str(store.path(a.run_id, a.name)), a.sha256),
-                      viewer_base) for a in rows]
+    items = [_summary(a, _meta_of(store.file_of(a), a.sha256), viewer_base) for a in rows]
     items.sort(key=_order)
     return items[:limit]
 
@@ -274,8 +277,8 @@ def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
         if art is None or art.kind != ArtifactKind.REPLAY:
             raise NotFoundError(f"replay {replay_id} does not exist", field="replay_id")
         s.expunge(art)
-    path = store.path(art.run_id, art.name)
-    if not path.is_file():
+    path = store.file_of(art)
+    if path is None:
         raise NotFoundError(f"replay {replay_id} has no file", field="replay_id")
     raw = _load(path, meta_only=False, max_bytes=max_bytes)
     meta: dict[str, Any] = raw["meta"]

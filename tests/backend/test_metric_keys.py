@@ -20,7 +20,7 @@ from backend.settings import Settings
 from tests.backend.server import TINY
 
 
-class DiskFull(Exception):
+class DiskFullError(Exception):
     """What the injected failure raises."""
 
 
@@ -57,9 +57,9 @@ def test_a_rolled_back_append_does_not_poison_the_key_cache(
     @sa.event.listens_for(db.engine, "before_cursor_execute")
     def _fail(_conn: Any, _cur: Any, statement: str, *_args: Any) -> None:
         if failing["on"] and statement.startswith("INSERT INTO metric_points"):
-            raise DiskFull("database or disk is full")
+            raise DiskFullError("database or disk is full")
 
-    with pytest.raises(DiskFull):
+    with pytest.raises(DiskFullError):
         metrics.append(db, keys, job.job_id, job.lease, [_rec(10, a=1.0)], 100)
     failing["on"] = False
     # On SQLite the rolled-back id of "a" goes to the next new name.

@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import json
+import stat
 import threading
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
 from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
+from worker.jobs import Api, RefusedError, WorkerOptions
 
 
 @pytest.fixture(scope="module", params=DATABASES)
@@ -196,3 +199,39 @@ def test_a_worker_fault_is_retried_until_the_maximum(fresh: ServerProcess) -> No
             assert f"attempt {attempt} of 3" in state["error"]
             assert state["status"] == ("queued" if attempt < 3 else "failed")
         assert w.claim() is None
+
+
+def test_artifact_names_form_a_tree_and_errors_name_no_server_path(
+        fresh: ServerProcess, tmp_path: Path) -> None:
+    with fresh.client() as c:
+        health = c.get("/api/health").json()
+        assert health["database"] in ("sqlite", "postgresql")
+        if health["database"] == "sqlite":
+            assert stat.S_IMODE((fresh.data_dir / "hddrl.db").stat().st_mode) == 0o600
+        run = create_run(c)
+        w = ProtocolWorker(c)
+        job = w.claim()
+        assert job is not None
+        assert w.upload(job, "out/a", b"file", kind="file").status_code == 201
+        for name in ("out/a/b", "out"):
+            r = w.upload(job, name, b"x", kind="file")
+            assert r.status_code == 409 and r.json()["error"] == "ConflictError", r.text
+            assert "clashes" in r.json()["detail"]
+        # A worker gives up on such an answer at once, and does not take it for a lost lease.
+        opts = WorkerOptions(server=fresh.url, token=fresh.token, name="w",
+                             work_dir=tmp_path, retry_max_s=0.1)
+        api = Api(opts, gone=lambda: False)
+        try:
+            with pytest.raises(RefusedError, match="409"):
+                api.request("PUT", f"/api/worker/jobs/{job['job_id']}/artifacts/out/a/b",
+                            content=b"x", headers={"X-Lease": job["lease"]})
+        finally:
+            api.close()
+        (art,) = [a for a in c.get(f"/api/runs/{run['id']}/artifacts").json()
+                  if a["name"] == "out/a"]
+        for blob in (fresh.data_dir / "artifacts").rglob(art["sha256"]):
+            blob.unlink()
+        r = c.get(f"/api/artifacts/{art['id']}")
+        assert r.status_code == 404 and str(fresh.data_dir.parent) not in r.text
+        assert "/" not in r.json()["detail"].replace("out/a", "")
+        w.complete_training(job)

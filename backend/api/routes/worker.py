@@ -69,9 +69,9 @@ async def upload_artifact(
 ) -> ArtifactPublic:
     """Stream a file of the job's run (its path in the run directory is ``name``)."""
     artifacts.check_name(name)
-    job = await run_in_threadpool(_held, services, job_id, x_lease)
-    tmp, size, sha = await services.store.receive(
-        job.run_id, name, request.stream(), services.settings.max_artifact_bytes)
+    await run_in_threadpool(_held, services, job_id, x_lease, name)
+    tmp, size, sha = await services.store.receive(request.stream(),
+                                                  services.settings.max_artifact_bytes)
     try:
         return await run_in_threadpool(_commit, services, job_id, x_lease, tmp, name, kind,
                                        size, sha, step)
@@ -79,9 +79,11 @@ async def upload_artifact(
         tmp.unlink(missing_ok=True)
 
 
-def _held(services: ServicesDep, job_id: int, lease: str) -> JobPublic:
+def _held(services: ServicesDep, job_id: int, lease: str, name: str) -> JobPublic:
     with services.db.read() as s:
-        return jobs.public(jobs.held_job(s, job_id, lease))
+        job = jobs.held_job(s, job_id, lease)
+        artifacts.check_tree(s, job.run_id, name)  # before a large body is read, not after
+        return jobs.public(job)
 
 
 def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str,
