@@ -26,7 +26,7 @@ RUN if [ -n "$TORCH_INDEX_URL" ]; then \
         pip install "torch==2.13.0" --index-url "$TORCH_INDEX_URL"; \
     fi \
     && mkdir -p worker backend && touch worker/__init__.py backend/__init__.py \
-    && pip install -e ".[ray]" "psycopg[binary]>=3.2,<4" \
+    && pip install -e ".[ray,postgres]" \
     && rm -rf worker backend
 COPY alembic.ini ./
 COPY migrations/ migrations/

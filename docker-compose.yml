@@ -46,6 +46,8 @@ services:
       HDDRL_TOKEN_FILE: /secrets/token
       HDDRL_DATABASE_URL: postgresql+psycopg://hddrl:${POSTGRES_PASSWORD}@postgres:5432/hddrl
       HDDRL_HEARTBEAT_TIMEOUT_S: ${HDDRL_HEARTBEAT_TIMEOUT_S:-60}
+      # Host names the API answers to: "api" for the workers, plus the published names.
+      HDDRL_ALLOWED_HOSTS: api,${HDDRL_ALLOWED_HOSTS:-localhost}
     volumes:
       - data:/data        # artifacts (checkpoints, replays); the database is in Postgres
       - token:/secrets    # the API token, written on first start, read by the workers

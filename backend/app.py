@@ -14,7 +14,7 @@ from fastapi import FastAPI
 from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
-from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
+from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
 from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
 from backend.auth import ensure_token
 from backend.db import Database
@@ -59,6 +59,8 @@ async def _recover_forever(services: Services) -> None:
         if time.monotonic() - swept > ORPHAN_SWEEP_S:
             swept = time.monotonic()
             await _collect_orphans(services)
+        if services.trouble.recent(services.settings.heartbeat_timeout_s):
+            continue  # workers could not report: their silence is not theirs to pay for
         try:
             n = await run_in_threadpool(jobs.recover_stale, services.db, services.settings)
         except Exception:  # a failed sweep must not end the loop; the next one retries
@@ -103,8 +105,10 @@ def create_app(settings: Settings) -> FastAPI:
     install_error_handlers(app)
     for module in (health, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
-    app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
-                       max_upload=settings.max_artifact_bytes)
+    app.state.trouble = services.trouble
+    app.add_middleware(Gate, token=services.token, hosts=settings.host_names,
+                       max_json=settings.max_body_bytes, max_upload=settings.max_artifact_bytes,
+                       max_form=settings.max_form_bytes)
     # Last: the dashboard's catch-all route must not shadow an API route.
     mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist")
     return app

@@ -64,11 +64,15 @@ def _start_server(settings: Settings, host: str, port: int) -> tuple[uvicorn.Ser
                                                                       threading.Thread]:
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     migrate.upgrade(settings.db_url)
+    settings = settings.with_host(host)
     app = create_app(settings)
     log.info("API token in %s (send it as 'Authorization: Bearer <token>')",
              settings.token_path.resolve())
     if not is_loopback(host):
         log.warning("listening on %s: reads from other hosts need the token too", host)
+    if host in ("", "0.0.0.0", "::") and not settings.host_names:
+        log.warning("listening on all interfaces: set HDDRL_ALLOWED_HOSTS to the names "
+                    "clients use to reach this machine (others get 400)")
     config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on",
                             timeout_graceful_shutdown=3)
     server = uvicorn.Server(config)

@@ -92,6 +92,9 @@ class RunPublic(BaseModel):
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
+    stalled: str | None = None
+    """Set while the run is running but its worker cannot report (or has not for a while):
+    why, e.g. the service's disk is full."""
 
 
 T = TypeVar("T")

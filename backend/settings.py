@@ -36,8 +36,14 @@ class Settings(BaseSettings):
     """Bearer token file; None means ``DATA_DIR/token`` (created on first start)."""
     open_local_reads: bool = True
     """GET requests from a loopback address need no token."""
+    allowed_hosts: str = ""
+    """Comma-separated host names the API answers to (the ``Host`` header) besides
+    localhost, 127.0.0.1 and [::1]; ``hddrl up --host NAME`` adds NAME. ``*``: any (only
+    behind a proxy that checks the name itself)."""
     max_body_bytes: int = Field(default=16 * 2**20, ge=1024, le=2**31)
-    """Largest JSON request body."""
+    """Largest JSON request body of the worker protocol (metric batches, results)."""
+    max_form_bytes: int = Field(default=256 * 2**10, ge=1024, le=2**31)
+    """Largest request body of every other route (launching runs, studies, evaluations)."""
     max_artifact_bytes: int = Field(default=4 * 2**30, ge=1024, le=2**40)
     """Largest artifact upload (checkpoints, replays)."""
     dashboard_dir: Path | None = None
@@ -68,6 +74,16 @@ class Settings(BaseSettings):
         if self.database_url:
             return self.database_url
         return f"sqlite:///{(self.data_dir / 'hddrl.db').resolve()}"
+
+    @property
+    def host_names(self) -> frozenset[str]:
+        return frozenset(h.strip() for h in self.allowed_hosts.split(",") if h.strip())
+
+    def with_host(self, host: str) -> Settings:
+        """These settings, also answering to the address the server listens on."""
+        if host in ("", "0.0.0.0", "::") or host in self.host_names:
+            return self
+        return self.model_copy(update={"allowed_hosts": ",".join((*self.host_names, host))})
 
     @property
     def artifact_dir(self) -> Path:

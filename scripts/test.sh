@@ -3,12 +3,21 @@
 # viewer) and the dashboard's unit and browser tests (Debian's chromium, never a download).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/_venv.sh "dev,ray"
+source scripts/_venv.sh "dev,ray,postgres"
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
   else
     echo "chromium is missing: sudo apt-get install chromium (needed by the browser tests)" >&2
+  fi
+fi
+# PostgreSQL: the queue and recovery tests run against a real server too (they start
+# their own with initdb in a temporary directory; HDDRL_TEST_POSTGRES=skip skips them).
+if ! ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 && ! command -v initdb >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq postgresql >/dev/null
+  else
+    echo "postgresql is missing: sudo apt-get install postgresql (needed by the queue tests)" >&2
   fi
 fi
 (cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build)

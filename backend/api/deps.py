@@ -8,6 +8,7 @@ from typing import Annotated
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
+from backend.api.errors import Trouble
 from backend.auth import is_loopback, token_matches
 from backend.db import Database
 from backend.errors import UnauthorizedError
@@ -28,6 +29,8 @@ class Services:
     keys: KeyCache = field(default_factory=KeyCache)
     compare_cache: CompareCache = field(default_factory=CompareCache)
     schema_revision: str | None = None
+    trouble: Trouble = field(default_factory=Trouble)
+    """When the service last could not write, and why (see ``Trouble``)."""
     warmer: CompareWarmer = field(init=False)
 
     def __post_init__(self) -> None:

@@ -16,7 +16,7 @@ writing over the new attempt.
 from __future__ import annotations
 
 import secrets
-from collections.abc import Collection
+from collections.abc import Collection, Sequence
 from datetime import datetime, timedelta
 from typing import Any
 
@@ -66,9 +66,13 @@ def _candidates(max_jobs: int) -> sa.Select[Any]:
 
 
 def claim(db: Database, settings: Settings, worker: str,
-          max_jobs: int = 1) -> list[ClaimedJob]:
-    """Give the oldest claimable job(s) to ``worker``; empty when there is none."""
-    recover_stale(db, settings)
+          max_jobs: int = 1, *, recover: bool = True) -> list[ClaimedJob]:
+    """Give the oldest claimable job(s) to ``worker``; empty when there is none.
+
+    ``recover``: requeue lost jobs first (not while the service itself could not write).
+    """
+    if recover:
+        recover_stale(db, settings)
     with db.read() as s:
         # Idle workers poll often; without queued work there is no need to take the write lock.
         if s.scalar(sa.select(Job.id).where(Job.state == JobState.QUEUED).limit(1)) is None:
@@ -325,6 +329,27 @@ def recover_stale(db: Database, settings: Settings) -> int:
                 transition(s, job, JobState.QUEUED, expect={JobState.RUNNING}, error=reason)
             n += 1
     return n
+
+
+def stalled(db: Database, settings: Settings, items: Sequence[RunPublic],
+            trouble: str | None) -> None:
+    """Say on each running run whose worker cannot report (or has not for a while) why."""
+    running = [r for r in items if r.status == JobState.RUNNING]
+    if not running:
+        return
+    with db.read() as s:
+        beats = dict(s.execute(sa.select(Job.run_id, Job.heartbeat_at).where(
+            Job.run_id.in_([r.id for r in running]), Job.kind == JobKind.TRAIN,
+            Job.state == JobState.RUNNING)).tuples().all())
+    now = utcnow()
+    late = 2 * settings.heartbeat_interval_s
+    for run in running:
+        beat = beats.get(run.id)
+        silent = (now - beat).total_seconds() if beat is not None else 0.0
+        if trouble is not None:
+            run.stalled = f"the service cannot store its worker's reports: {trouble}"
+        elif silent > late:
+            run.stalled = f"no report from its worker {run.worker} for {silent:.0f} s"
 
 
 def refresh_leases(db: Database) -> int:

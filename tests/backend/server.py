@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import resource
 import signal
 import socket
 import subprocess
@@ -32,6 +33,8 @@ class ServerProcess:
     env: dict[str, str] = field(default_factory=dict)
     port: int = field(default_factory=free_port)
     proc: subprocess.Popen[bytes] | None = None
+    max_file_bytes: int | None = None
+    """A file size limit (RLIMIT_FSIZE) for the server: a disk that is full past it."""
 
     @property
     def url(self) -> str:
@@ -55,7 +58,8 @@ class ServerProcess:
         self.data_dir.parent.mkdir(parents=True, exist_ok=True)
         log = (self.data_dir.parent / f"{self.data_dir.name}-server.log").open("ab")
         self.proc = subprocess.Popen([sys.executable, "-c", code], stdout=log, stderr=log,
-                                     env={**os.environ, **self.env})
+                                     env={**os.environ, **self.env},
+                                     preexec_fn=self._limits if self.max_file_bytes else None)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
@@ -67,6 +71,12 @@ class ServerProcess:
                 pass
             time.sleep(0.1)
         raise RuntimeError("server did not start")
+
+    def _limits(self) -> None:
+        assert self.max_file_bytes is not None
+        # Writes past the limit fail with EFBIG, as on a full disk, instead of a signal.
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (self.max_file_bytes, self.max_file_bytes))
 
     def stop(self, sig: int = signal.SIGTERM, timeout: float = 20.0) -> int:
         assert self.proc is not None

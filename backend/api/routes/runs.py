@@ -45,13 +45,21 @@ def list_runs(
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
 ) -> Page[RunPublic]:
-    return runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
+    page = runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
                           offset=offset, limit=limit)
+    jobs.stalled(services.db, services.settings, page.items, _trouble(services))
+    return page
+
+
+def _trouble(services: ServicesDep) -> str | None:
+    return services.trouble.recent(services.settings.heartbeat_timeout_s)
 
 
 @router.get("/{run_id}", dependencies=[CanRead])
 def read_run(run_id: RunId, services: ServicesDep) -> RunPublic:
-    return runs.read_run(services.db, run_id)
+    run = runs.read_run(services.db, run_id)
+    jobs.stalled(services.db, services.settings, [run], _trouble(services))
+    return run
 
 
 @router.post("/{run_id}/cancel", dependencies=[Authorized])

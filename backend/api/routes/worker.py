@@ -37,7 +37,8 @@ JobId = Annotated[int, PathParam(ge=1, le=MAX_ID)]
 @router.post("/claim", response_model=None,
              responses={200: {"model": ClaimedJob}, 204: {"description": "no job"}})
 def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
-    got = jobs.claim(services.db, services.settings, body.worker)
+    trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
+    got = jobs.claim(services.db, services.settings, body.worker, recover=trouble is None)
     return got[0] if got else Response(status_code=204)
 
 
