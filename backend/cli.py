@@ -186,6 +186,22 @@ class WorkerPool:
                 p.wait()
 
 
+def _show_dashboard(url: str, token_path: Path) -> None:
+    """The sign-in link goes to the terminal of the person who ran ``up``, never to the
+    logs (files, journald, CI output): those name only the token file."""
+    log.info("dashboard: %s (sign in with the token in %s)", url, token_path.resolve())
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            is_tty = stream.isatty()
+        except (AttributeError, ValueError):
+            is_tty = False
+        if is_tty:
+            # The fragment never reaches a server.
+            stream.write(f"\n  Dashboard: {login_url(url, read_token(token_path))}\n\n")
+            stream.flush()
+            return
+
+
 def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
     """Migrations, the API (and the dashboard, when built) and ``workers`` local workers."""
     _configure_logging()
@@ -204,8 +220,7 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
            "HDDRL_WORK_DIR": os.environ.get("HDDRL_WORK_DIR",
                                             str((settings.data_dir / "work").resolve()))}
     pool = WorkerPool(workers, worker_command(url, settings.token_path.resolve()), env)
-    # The fragment never reaches a server; this line is for the person who ran `up`.
-    log.info("dashboard: %s", login_url(url, read_token(settings.token_path)))
+    _show_dashboard(url, settings.token_path)
     viewer = start_beside_api(host, port, url, settings.token_path.resolve())
     code = 0
     try:
