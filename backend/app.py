@@ -34,6 +34,7 @@ def build_services(settings: Settings) -> Services:
     with db.read() as s:
         revision = s.execute(sa.text("SELECT version_num FROM alembic_version")).scalar()
     return Services(settings=settings, db=db, token=ensure_token(settings.token_path),
+                    read_token=ensure_token(settings.read_token_path),
                     store=ArtifactStore(settings.artifact_dir), schema_revision=revision)
 
 

@@ -221,7 +221,9 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
                                             str((settings.data_dir / "work").resolve()))}
     pool = WorkerPool(workers, worker_command(url, settings.token_path.resolve()), env)
     _show_dashboard(url, settings.token_path)
-    viewer = start_beside_api(host, port, url, settings.token_path.resolve())
+    # The viewer reads with the read-only token; browsers show it the full one.
+    viewer = start_beside_api(host, port, url, settings.read_token_path.resolve(),
+                              settings.with_host(host).host_names)
     code = 0
     try:
         while not stop.event.is_set():

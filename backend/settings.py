@@ -94,6 +94,11 @@ class Settings(BaseSettings):
         return self.token_file if self.token_file is not None else self.data_dir / "token"
 
     @property
+    def read_token_path(self) -> Path:
+        """A second token that allows reads only (the viewer's): beside the token."""
+        return self.token_path.with_name(self.token_path.name + ".read")
+
+    @property
     def recovery_every_s(self) -> float:
         if self.recovery_interval_s is not None:
             return self.recovery_interval_s

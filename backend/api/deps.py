@@ -25,7 +25,10 @@ class Services:
     settings: Settings
     db: Database
     token: str
+    """Allows everything."""
     store: ArtifactStore
+    read_token: str = ""
+    """Allows reads only: what the viewer reads the API with."""
     keys: KeyCache = field(default_factory=KeyCache)
     compare_cache: CompareCache = field(default_factory=CompareCache)
     schema_revision: str | None = None
@@ -54,11 +57,22 @@ def require_token(request: Request, services: ServicesDep, _creds: Credentials) 
 
 
 def read_access(request: Request, services: ServicesDep, _creds: Credentials) -> None:
-    """Reads are open to loopback clients (unless disabled); others need the token."""
+    """Reads are open to loopback clients (unless disabled); others need a token."""
     client = request.client.host if request.client else None
     if services.settings.open_local_reads and is_loopback(client):
         return
-    require_token(request, services, _creds)
+    if token_scope(request, services) is None:
+        raise UnauthorizedError()
+
+
+def token_scope(request: Request, services: Services) -> str | None:
+    """"full" or "read" for a valid bearer token, else None."""
+    header = request.headers.get("authorization")
+    if token_matches(header, services.token):
+        return "full"
+    if services.read_token and token_matches(header, services.read_token):
+        return "read"
+    return None
 
 
 Authorized = Depends(require_token)

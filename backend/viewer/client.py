@@ -46,6 +46,20 @@ class ApiClient:
             raise ViewerError(f"GET {path}: {resp.status_code} {detail}")
         return resp.json()
 
+    def token_valid(self, token: str) -> bool:
+        """Whether the service accepts ``token`` (the API's ``/api/auth``)."""
+        if not token or len(token) > 512:
+            return False
+        try:
+            resp = self.http.get("/api/auth", headers={"Authorization": f"Bearer {token}"})
+        except httpx.HTTPError as exc:
+            raise ViewerError(f"the service is unreachable ({exc})") from None
+        if resp.status_code == 401:
+            return False
+        if resp.status_code >= 400:
+            raise ViewerError(f"GET /api/auth: {resp.status_code}")
+        return True
+
     def runs(self, limit: int = 200) -> list[dict[str, Any]]:
         """Newest first."""
         page: dict[str, Any] = self._get("/api/runs", limit=limit)

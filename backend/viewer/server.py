@@ -2,10 +2,18 @@
 
 Browsers open ``http://HOST:PORT/?replay=ID`` (the API's ``viewer_url``) or
 ``?run=&evaluation=&terrain=&episode=`` (the dashboard's "Watch", via ``/api/viewer``).
+
+Who sees what: a websocket whose ``Origin`` or ``Host`` is not the viewer's own (a page of
+another site, DNS rebinding) is closed at once; a browser sees no run until it presents a
+token the API accepts (the dashboard hands it over in the address fragment,
+``#token=...``, which no server ever receives; or it is pasted into the viewer). The
+viewer itself reads the API with the read-only token.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 import threading
 import time
@@ -13,6 +21,7 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Final
+from urllib.parse import urlsplit
 
 import viser
 from pydantic import ValidationError
@@ -27,14 +36,42 @@ log = logging.getLogger(__name__)
 
 QUERY_TIMEOUT_S: Final = 10.0
 STORAGE_PREFIX: Final = "hddrl-query-"
+TOKEN_KEY: Final = "hddrl.viewer-token"
+"""Where the page keeps a handed-over token (its own origin's local storage)."""
+TOKEN_TTL_S: Final = 300.0
+LOOPBACK_NAMES: Final = frozenset({"localhost", "127.0.0.1", "::1"})
+POLICY_VIOLATION: Final = 1008
+# Runs in the page: take a handed-over token out of the address bar (and keep it for
+# reloads), then put the query string and the token where the server can read them.
+_QUERY_JS: Final = """try {{
+  var m = /(?:^#|&)token=([^&]+)/.exec(window.location.hash);
+  if (m) {{
+    localStorage.setItem({token_key}, decodeURIComponent(m[1]));
+    history.replaceState(null, '', window.location.pathname + window.location.search);
+  }}
+  localStorage.setItem({key}, JSON.stringify({{search: window.location.search,
+    token: localStorage.getItem({token_key}) || ''}}));
+}} catch (e) {{}}"""
+
+
+def _host_name(value: str) -> str:
+    value = value.strip().lower()
+    if value.startswith("["):
+        return value[1:value.find("]")] if "]" in value else value
+    return value.rsplit(":", 1)[0] if value.count(":") == 1 else value
 
 
 class Viewer:
     """Serves the viewer until :meth:`stop`."""
 
-    def __init__(self, api: ApiClient, settings: ViewerSettings, host: str, port: int) -> None:
+    def __init__(self, api: ApiClient, settings: ViewerSettings, host: str, port: int,
+                 hosts: frozenset[str] = frozenset()) -> None:
         self.api = api
         self.settings = settings
+        self.hosts = frozenset(_host_name(h) for h in hosts) | LOOPBACK_NAMES | (
+            {_host_name(host)} if host not in ("", "0.0.0.0", "::") else set())
+        """Names the viewer answers to: the API's allowed hosts."""
+        self._tokens: dict[str, float] = {}
         self.cache = EpisodeCache()
         self.sessions: dict[int, Session] = {}
         self._lock = threading.Lock()
@@ -53,6 +90,9 @@ class Viewer:
             self.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
         self.server.gui.configure_theme(control_width="large", show_logo=False,
                                         show_share_button=False)
+        # viser has no public hook on the websocket handshake; its connection callbacks
+        # run before anything is sent, which is early enough to refuse a foreign page.
+        self.server._websock_server.on_client_connect(self._check_origin)
         self.server.on_client_connect(self._connect)
         self.server.on_client_disconnect(self._disconnect)
         self._clock = threading.Thread(target=self._run_clock, name="viewer-clock",
@@ -101,34 +141,88 @@ class Viewer:
             self.cache.put(episode)
         return int(episode.summary["run_id"])
 
+    # ------------------------------------------------------------------ who may look
+    def origin_allowed(self, origin: str | None, host: str | None) -> bool:
+        """A browser page of the viewer itself (or a client that is no browser page)."""
+        if host is not None and _host_name(host) not in self.hosts:
+            return False
+        if origin is None:  # not a browser: no other site's page can be behind it
+            return True
+        if self.settings.url:
+            want = urlsplit(self.settings.url)
+            return origin.rstrip("/") == f"{want.scheme}://{want.netloc}"
+        try:
+            parts = urlsplit(origin)
+            port = parts.port
+        except ValueError:
+            return False
+        return (parts.scheme in ("http", "https") and parts.hostname in self.hosts
+                and port == self.port)
+
+    async def _check_origin(self, conn: Any) -> None:
+        ws = self.server._websock_server._live_connections.get(conn.client_id)
+        if ws is None or ws.request is None:
+            return
+        headers = ws.request.headers
+        if not self.origin_allowed(headers.get("Origin"), headers.get("Host")):
+            log.warning("viewer: refused a websocket from origin %r (host %r)",
+                        headers.get("Origin"), headers.get("Host"))
+            await ws.close(POLICY_VIOLATION, "origin not allowed")
+
+    def authorized(self, token: str) -> bool:
+        """Whether the API accepts ``token`` (remembered for a few minutes)."""
+        key = hashlib.sha256(token.encode()).hexdigest()
+        now = time.monotonic()
+        with self._lock:
+            if self._tokens.get(key, 0.0) > now:
+                return True
+        if not self.api.token_valid(token):
+            return False
+        with self._lock:
+            self._tokens[key] = now + TOKEN_TTL_S
+        return True
+
     # ------------------------------------------------------------------ browsers
     def _connect(self, client: viser.ClientHandle) -> None:
         session = Session(self, client)
         with self._lock:
             self.sessions[client.client_id] = session
-        session.open(self._query(client))
+        query, token = self._query(client)
+        try:
+            ok = bool(token) and self.authorized(token)
+        except ViewerError as exc:
+            log.warning("viewer client %d: cannot check its token (%s)", client.client_id, exc)
+            ok = False
+        if ok:
+            session.open(query)
+        else:
+            session.require_token(query)
 
     def _disconnect(self, client: viser.ClientHandle) -> None:
         with self._lock:
             self.sessions.pop(client.client_id, None)
 
-    def _query(self, client: viser.ClientHandle) -> Query:
-        """The page's query string: viser's websocket URL drops it, so the page is asked
-        to put it where the server can read it (its localStorage, under a key of its own).
+    def _query(self, client: viser.ClientHandle) -> tuple[Query, str]:
+        """The page's query string and token: viser's websocket URL drops both, so the
+        page is asked to put them where the server can read them (its localStorage,
+        under a key of its own).
         """
         key = f"{STORAGE_PREFIX}{client.client_id}"
         # viser has no public call for running page code; its plotting support uses this
         # message the same way.
         client._websock_connection.queue_message(_messages.RunJavascriptMessage(
-            source=f"try {{ localStorage.setItem('viser-user:{key}', window.location.search)"
-                   f" }} catch (e) {{}}"))
+            source=_QUERY_JS.format(key=json.dumps(f"viser-user:{key}"),
+                                    token_key=json.dumps(TOKEN_KEY))))
         try:
-            search = client.local_storage.get_item(key, timeout=QUERY_TIMEOUT_S) or ""
+            raw = client.local_storage.get_item(key, timeout=QUERY_TIMEOUT_S) or "{}"
             client.local_storage.remove_item(key)
-        except (RuntimeError, TimeoutError) as exc:
+            data = json.loads(raw)
+        except (RuntimeError, TimeoutError, ValueError) as exc:
             log.info("viewer client %d: no query string (%s)", client.client_id, exc)
-            search = ""
-        return Query.parse(search)
+            data = {}
+        if not isinstance(data, dict):
+            data = {}
+        return Query.parse(str(data.get("search", ""))), str(data.get("token", ""))
 
     def _run_clock(self) -> None:
         period = 1.0 / self.settings.fps
@@ -144,12 +238,13 @@ class Viewer:
 
 
 def start_viewer(api_url: str, token_file: Path | None, host: str, port: int,
-                 settings: ViewerSettings) -> Viewer:
-    return Viewer(ApiClient.from_token_file(api_url, token_file), settings, host, port)
+                 settings: ViewerSettings, hosts: frozenset[str] = frozenset()) -> Viewer:
+    return Viewer(ApiClient.from_token_file(api_url, token_file), settings, host, port, hosts)
 
 
 def start_beside_api(host: str, api_port: int, api_url: str,
-                     token_file: Path | None) -> Viewer | None:
+                     token_file: Path | None, hosts: frozenset[str] = frozenset()
+                     ) -> Viewer | None:
     """The viewer that ``hddrl up`` runs beside the API; None (after saying why) if it is
     disabled or cannot start: the API and the workers go on without it."""
     try:
@@ -161,7 +256,7 @@ def start_beside_api(host: str, api_port: int, api_url: str,
         return None
     port = settings.viewer_port(api_port)
     try:
-        viewer = start_viewer(api_url, token_file, host, port, settings)
+        viewer = start_viewer(api_url, token_file, host, port, settings, hosts)
     except (ViewerError, OSError) as exc:
         log.error("cannot start the viewer on port %d: %s", port, exc)
         return None

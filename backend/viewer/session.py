@@ -130,6 +130,8 @@ class Session:
         self._sources: dict[str, str] = {}
         self._terrains: dict[str, float | None] = {}
         self._episodes: dict[str, dict[str, Any]] = {}
+        self.unlocked = False
+        """True once the browser presented a token the API accepts: before, it sees nothing."""
         self._build_gui()
 
     # ------------------------------------------------------------------ GUI
@@ -137,7 +139,7 @@ class Session:
         """A callback for a person's input: under the lock, errors shown, not raised."""
 
         def cb(event: viser.GuiEvent[Any]) -> None:
-            if event.client is None:  # set by the viewer itself
+            if event.client is None or not self.unlocked:  # the viewer's own, or locked
                 return
             with self.lock:
                 self._guarded(fn)
@@ -195,9 +197,37 @@ class Session:
             title=title, scales={"x": {"time": False}}, aspect=2.0, visible=False)
 
     # ------------------------------------------------------------------ opening
+    def require_token(self, query: Query) -> None:
+        """Show nothing of any run until a valid token is given; then open ``query``."""
+        self.info.content = (
+            "**This viewer needs the API token.** Open it from the dashboard's *Watch* "
+            "(which hands the token over), or paste the token (`DATA_DIR/token`) below.")
+        gui = self.client.gui
+        token_in = gui.add_text("API token", initial_value="")
+        unlock = gui.add_button("Unlock", icon=viser.Icon.LOCK_OPEN)
+
+        def try_unlock(event: viser.GuiEvent[Any]) -> None:
+            if event.client is None:
+                return
+            with self.lock:
+                try:
+                    ok = self.viewer.authorized(token_in.value.strip())
+                except ViewerError as exc:
+                    self.notify("Viewer", str(exc))
+                    return
+                if not ok:
+                    self.notify("Viewer", "the service does not accept this token")
+                    return
+            token_in.remove()
+            unlock.remove()
+            self.open(query)
+
+        unlock.on_click(try_unlock)
+
     def open(self, query: Query) -> None:
         """The episode the URL asks for (or the newest run's first)."""
         with self.lock:
+            self.unlocked = True
             self._guarded(lambda: self._open(query))
 
     def _open(self, query: Query) -> None:

@@ -183,3 +183,13 @@ def test_reference_values_are_served(anon: httpx.Client) -> None:
     t1 = {r["arch"]: r for r in full["tasks"]["1"]}
     assert t1["dd"]["terrains"]["0.6"]["power_success_mean"] == 580.76
     assert t1["dc"]["in_paper"] is False
+
+
+def test_tokens_say_what_they_allow(server: ServerProcess, anon: httpx.Client) -> None:
+    read = {"Authorization": f"Bearer {(server.data_dir / 'token.read').read_text().strip()}"}
+    assert anon.get("/api/auth").status_code == 401  # never open, not even locally
+    assert anon.get("/api/auth", headers=server.auth).json() == {"scope": "full"}
+    assert anon.get("/api/auth", headers=read).json() == {"scope": "read"}
+    body = {"task": 1, "arch": "cen", "total_steps": 400}
+    assert anon.post("/api/runs", json=body, headers=read).status_code == 401
+    assert anon.post("/api/worker/claim", json={"worker": "w"}, headers=read).status_code == 401

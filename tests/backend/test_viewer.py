@@ -58,7 +58,9 @@ def uploaded(server: ServerProcess, tmp_path_factory: pytest.TempPathFactory) ->
 def viewer(server: ServerProcess) -> Iterator[Viewer]:
     # Light rendering: Chromium renders WebGL in software here.
     settings = ViewerSettings(poll_s=0.3, rendering="light")
-    v = Viewer(ApiClient(server.url, server.token), settings, "127.0.0.1", 0)
+    # The read-only token, as `hddrl up` gives it to the viewer.
+    read_token = (server.data_dir / "token.read").read_text().strip()
+    v = Viewer(ApiClient(server.url, read_token), settings, "127.0.0.1", 0)
     try:
         yield v
     finally:
@@ -155,14 +157,23 @@ def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Upl
     newest, older = viewer.api.replays(run["id"])  # live, newest first
     query = older["viewer_url"].split("?", 1)[1]
     base = f"http://127.0.0.1:{viewer.port}/"
-    browser = Browser([f"{base}?{query}&frame=5&play=0",
-                       f"{base}?run={run['id']}&live=1&play=0"])
+    hand_over = f"#token={server.token}"  # what the dashboard's Watch link carries
+    browser = Browser([f"{base}?{query}&frame=5&play=0{hand_over}",
+                       f"{base}?run={run['id']}&live=1&play=0{hand_over}",
+                       f"{base}?{query}&play=0#token=not-the-token",
+                       f"{base}?{query}&play=0"])
     try:
         assert all(b["width"] > 100 and b["height"] > 100 for b in browser.ready["canvases"])
         a = wait_for(lambda: _session_on(viewer, older["id"]), 60, "page A's episode")
         b = wait_for(lambda: _session_on(viewer, newest["id"]), 60, "page B's live episode")
         assert a is not b and (a.frame, a.playing) == (5, False) and b.frame == 0
         assert b.scene is not None and "/episode/bodies/torso" in b.scene.nodes
+        # Pages with a wrong token or none see no run at all.
+        locked = wait_for(lambda: (ls := [s for s in list(viewer.sessions.values())
+                                          if not s.unlocked]) and len(ls) == 2 and ls, 60,
+                          "the two pages without a valid token")
+        for s in locked:
+            assert s.episode is None and s.scene is None and s.run_dd.options == ("(none)",)
 
         browser.send(click=[0, "Play"])  # a person presses Play on page A only
         wait_for(lambda: a.frame > 10, 60, "page A to play")
@@ -171,6 +182,7 @@ def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Upl
         # A new live episode arrives: page B (live) switches to it, page A stays.
         with httpx.Client(base_url=server.url, headers=server.auth) as c:
             upload_live(c, job, 2, record_episode(tmp_path, 1, 0.8, seed=99, steps=30))
+        assert all(s.episode is None for s in locked)
         fresh = viewer.api.replays(run["id"], source="live", limit=1)[0]
         wait_for(lambda: b.episode is not None and b.episode.replay_id == fresh["id"], 30,
                  "page B to switch to the new live episode")
@@ -182,3 +194,29 @@ def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Upl
         assert not reply["errors"], reply["errors"]
     finally:
         browser.close()
+
+
+def test_websockets_from_other_origins_are_closed(viewer: Viewer) -> None:
+    import viser
+    from websockets.exceptions import ConnectionClosed
+    from websockets.sync.client import connect
+
+    url = f"ws://127.0.0.1:{viewer.port}"
+    protocol = [f"viser-v{viser.__version__}"]
+    with connect(url, origin="http://attacker.example", subprotocols=protocol,
+                 open_timeout=10) as ws:
+        with pytest.raises(ConnectionClosed) as closed:
+            for _ in range(1000):
+                ws.recv(timeout=10)
+        assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
+    with connect(url, origin=f"http://localhost:{viewer.port}", subprotocols=protocol,
+                 open_timeout=10) as ws:
+        assert ws.recv(timeout=10)  # the viewer's own page is served
+    assert viewer.origin_allowed(f"http://[::1]:{viewer.port}", f"[::1]:{viewer.port}")
+    assert not viewer.origin_allowed(f"http://127.0.0.1:{viewer.port}", "attacker.example")
+    assert not viewer.origin_allowed(f"http://127.0.0.1:{viewer.port + 1}", None)
+
+
+def test_the_viewer_checks_tokens_with_the_api(viewer: Viewer, server: ServerProcess) -> None:
+    assert viewer.authorized(server.token)
+    assert not viewer.authorized("not-the-token") and not viewer.authorized("")

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from typing import Literal
 
-from backend.api.deps import ServicesDep
+from fastapi import APIRouter, Request
+from pydantic import BaseModel
+
+from backend.api.deps import Credentials, ServicesDep, token_scope
+from backend.errors import UnauthorizedError
 from backend.models import JobState
 from backend.schemas import Health
 from backend.services import jobs
@@ -20,3 +24,18 @@ def health(services: ServicesDep) -> Health:
         schema_revision=services.schema_revision,
         queued_jobs=counts.get(JobState.QUEUED, 0), running_jobs=counts.get(JobState.RUNNING, 0),
     )
+
+
+class TokenCheck(BaseModel):
+    scope: Literal["full", "read"]
+    """full: the token allows everything; read: reads only (the viewer's token)."""
+
+
+@router.get("/api/auth")
+def check_token(request: Request, services: ServicesDep, _creds: Credentials) -> TokenCheck:
+    """Whether the bearer token is valid, and for what. Never open without one (not even
+    locally): the viewer asks here before it shows a browser anything."""
+    scope = token_scope(request, services)
+    if scope is None:
+        raise UnauthorizedError()
+    return TokenCheck(scope=scope)  # type: ignore[arg-type]

@@ -1,5 +1,9 @@
+import { getToken } from "../api/client";
+
 // Where "Watch" goes: the API redirects /api/viewer to the 3D viewer (its own port, which only
 // the API knows), keeping these parameters. Without an evaluation it follows the run live.
+// The token rides in the fragment: no server sees it, the redirect keeps it, and the viewer
+// shows nothing to a browser without it.
 export function viewerUrl(runId: number, evaluationId?: number, episode?: { terrain: string; index: number }): string {
   const q = new URLSearchParams({ run: String(runId) });
   if (evaluationId != null) q.set("evaluation", String(evaluationId));
@@ -8,5 +12,6 @@ export function viewerUrl(runId: number, evaluationId?: number, episode?: { terr
     q.set("terrain", episode.terrain);
     q.set("episode", String(episode.index));
   }
-  return `/api/viewer?${q.toString()}`;
+  const token = getToken();
+  return `/api/viewer?${q.toString()}${token ? `#token=${encodeURIComponent(token)}` : ""}`;
 }
