@@ -41,10 +41,14 @@ TOKEN_KEY: Final = "hddrl.viewer-token"
 TOKEN_TTL_S: Final = 300.0
 LOOPBACK_NAMES: Final = frozenset({"localhost", "127.0.0.1", "::1"})
 POLICY_VIOLATION: Final = 1008
-# Runs in the page: take a handed-over token out of the address bar (and keep it for
-# reloads), then put the query string and the token where the server can read them.
+# Runs in the page: take a handed-over token (keeping it for reloads), then put the query
+# string and the token where the server can read them. viser's page rewrites its address
+# (dropping the fragment) before this runs; the navigation entry still has it.
 _QUERY_JS: Final = """try {{
-  var m = /(?:^#|&)token=([^&]+)/.exec(window.location.hash);
+  var hash = window.location.hash;
+  var nav = performance.getEntriesByType('navigation')[0];
+  if (!hash && nav && nav.name.indexOf('#') >= 0) hash = nav.name.slice(nav.name.indexOf('#'));
+  var m = /(?:^#|&)token=([^&]+)/.exec(hash);
   if (m) {{
     localStorage.setItem({token_key}, decodeURIComponent(m[1]));
     history.replaceState(null, '', window.location.pathname + window.location.search);
