@@ -6,11 +6,13 @@ and transfer sources travel over HTTP.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import signal
 import stat
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -22,6 +24,7 @@ import pytest
 from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import (
     TINY,
+    ProtocolWorker,
     ServerProcess,
     children,
     create_run,
@@ -31,6 +34,8 @@ from tests.backend.server import (
     running_server,
     wait_for,
 )
+from worker.jobs import Api, WorkDir, WorkerOptions
+from worker.protocol import ArtifactPublic
 
 FAST_WORKER = {"HDDRL_CHECKPOINT_INTERVAL_S": "0", "HDDRL_POLL_S": "0.3",
                "HDDRL_RETRY_MAX_S": "0.5"}
@@ -284,3 +289,48 @@ def test_service_restart_mid_run_loses_no_point(service: ServerProcess, workers:
         assert done["attempts"] == 1  # never requeued: the lease survived the outage
         assert steps_of(c, run["id"]) == list(range(200, 4200, 200))
         assert len(steps_of(c, run["id"], "steps_per_second")) == 20
+
+
+def test_local_workers_never_share_files(service: ServerProcess, tmp_path: Path) -> None:
+    # Each worker of one work directory takes a directory of its own, held while it lives.
+    first, second = WorkDir(tmp_path / "work"), WorkDir(tmp_path / "work")
+    assert first.path != second.path and first.path.parent == second.path.parent
+    first.close()
+    third = WorkDir(tmp_path / "work")
+    assert third.path == first.path  # a restarted worker finds its caches again
+    second.close()
+    third.close()
+    # Downloads of one artifact to one path at once (parallel evaluations of one run, a
+    # shared transfer source) each end with the complete, checked file.
+    data = os.urandom(3 * 2**20)
+    with service.client() as c:
+        run = create_run(c, seed=4711)
+        w = ProtocolWorker(c, "files")
+        while (job := w.claim()) is not None and job["run"]["id"] != run["id"]:
+            w.finish(job, "released")
+        assert job is not None
+        assert w.upload(job, "checkpoints/latest.pt", data, step=1).status_code == 201
+        (art,) = c.get(f"/api/runs/{run['id']}/artifacts").json()
+        assert w.finish(job, "failed", error="only its checkpoint is needed").status_code == 200
+    opts = WorkerOptions(server=service.url, token=service.token, name="dl", work_dir=tmp_path)
+    dest = tmp_path / "shared" / "latest.pt"
+    errors: list[BaseException] = []
+
+    def fetch() -> None:
+        api = Api(opts, gone=lambda: False)
+        try:
+            for _ in range(4):
+                api.download(ArtifactPublic.model_validate(art), dest)
+        except BaseException as exc:
+            errors.append(exc)
+        finally:
+            api.close()
+
+    threads = [threading.Thread(target=fetch) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(120)
+    assert not errors, errors
+    assert hashlib.sha256(dest.read_bytes()).hexdigest() == art["sha256"]
+    assert [p.name for p in dest.parent.iterdir()] == ["latest.pt"]  # no temporary files left

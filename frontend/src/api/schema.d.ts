@@ -21,6 +21,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/auth": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Check Token
+         * @description Whether the bearer token is valid, and for what. Never open without one (not even
+         *     locally): the viewer asks here before it shows a browser anything.
+         */
+        get: operations["check_token_api_auth_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/compare": {
         parameters: {
             query?: never;
@@ -672,11 +693,7 @@ export interface components {
             error?: string | null;
             /** Lease */
             lease: string;
-            /**
-             * Outcome
-             * @enum {string}
-             */
-            outcome: "succeeded" | "failed" | "cancelled" | "released" | "retry";
+            outcome: components["schemas"]["Outcome"];
             result?: components["schemas"]["EvaluationResult"] | null;
             /** Steps */
             steps?: number | null;
@@ -798,6 +815,12 @@ export interface components {
              */
             wall_time?: number;
         };
+        /**
+         * Outcome
+         * @description How a worker ends its attempt at a job.
+         * @enum {string}
+         */
+        Outcome: "succeeded" | "failed" | "cancelled" | "released" | "retry";
         /** Page[RunPublic] */
         Page_RunPublic_: {
             /** Items */
@@ -994,6 +1017,8 @@ export interface components {
             progress: number;
             /** Seed */
             seed: number;
+            /** Stalled */
+            stalled?: string | null;
             /** Started At */
             started_at: string | null;
             status: components["schemas"]["JobState"];
@@ -1138,6 +1163,14 @@ export interface components {
             /** Success Ratio */
             success_ratio: number | null;
         };
+        /** TokenCheck */
+        TokenCheck: {
+            /**
+             * Scope
+             * @enum {string}
+             */
+            scope: "full" | "read";
+        };
         /** ValidationError */
         ValidationError: {
             /** Context */
@@ -1189,6 +1222,7 @@ export type SchemaJobState = components['schemas']['JobState'];
 export type SchemaMetricAppendResult = components['schemas']['MetricAppendResult'];
 export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
+export type SchemaOutcome = components['schemas']['Outcome'];
 export type SchemaPageRunPublic = components['schemas']['Page_RunPublic_'];
 export type SchemaPageStudyPublic = components['schemas']['Page_StudyPublic_'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
@@ -1202,6 +1236,7 @@ export type SchemaStudyCreate = components['schemas']['StudyCreate'];
 export type SchemaStudyPublic = components['schemas']['StudyPublic'];
 export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
 export type SchemaTerrainStats = components['schemas']['TerrainStats'];
+export type SchemaTokenCheck = components['schemas']['TokenCheck'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
 export type $defs = Record<string, never>;
@@ -1233,6 +1268,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    check_token_api_auth_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TokenCheck"];
                 };
             };
         };
