@@ -97,6 +97,36 @@ def _validate_smoothness(value: object) -> float:
         raise ValueError(f"smoothness: {exc}") from None
 
 
+def sample_target(rng: np.random.Generator, cfg: TaskConfig, start: np.ndarray) -> np.ndarray:
+    """The episode's target: the maze goal, or uniform in the square [-max, max]^2 until
+    its distance to ``start`` lies in ``cfg.target_range``."""
+    if cfg.maze:
+        return np.array(MAZE_GOAL_XY, dtype=np.float64)
+    lo, hi = cfg.target_range
+    while True:
+        t = rng.uniform(-hi, hi, size=2)
+        d = math.hypot(t[0] - start[0], t[1] - start[1])
+        if lo <= d <= hi:
+            return t
+
+
+def initial_state(
+    rng: np.random.Generator, cfg: TaskConfig, qpos0: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(qpos, qvel, target) of a new episode, drawn from ``rng`` in the env's order.
+
+    Shared by :class:`AntTaskEnv` and the batched backends so that one seed gives the same
+    episode everywhere.
+    """
+    qpos = qpos0.copy()
+    qpos[0], qpos[1] = cfg.start_xy
+    qpos += rng.uniform(-C.RESET_NOISE, C.RESET_NOISE, size=C.NQ)
+    yaw = rng.uniform(-math.pi, math.pi)
+    qpos[3:7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+    qvel = C.RESET_NOISE * rng.standard_normal(C.NV)
+    return qpos, qvel, sample_target(rng, cfg, qpos[:2])
+
+
 class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
     """The heavy Ant on a height field, walking to a target (Tasks 1, 2) or through a maze (3).
 
@@ -133,8 +163,9 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         self.resample_terrain = bool(resample_terrain)
         self.bootstrap_timeouts = bool(bootstrap_timeouts)
         self.hl_period = hl_period
-        mcfg = model_config or M.ModelConfig()
-        self.model = M.build_model(replace(mcfg, maze=self.cfg.maze))
+        self.model_config = replace(model_config or M.ModelConfig(), maze=self.cfg.maze)
+        """The robot model's configuration (what batched backends rebuild it from)."""
+        self.model = M.build_model(self.model_config)
         self.data = mujoco.MjData(self.model)
         self._sampler = terrain.TerrainSampler()
 
@@ -196,17 +227,6 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         return float(z) * terrain.ELEVATION_Z + self.terrain_offset
 
     # ---------------------------------------------------------------- episodes
-    def _sample_target(self, start: np.ndarray) -> np.ndarray:
-        if self.cfg.maze:
-            return np.array(MAZE_GOAL_XY, dtype=np.float64)
-        lo, hi = self.cfg.target_range
-        rng = self.np_random
-        while True:
-            t = rng.uniform(-hi, hi, size=2)
-            d = math.hypot(t[0] - start[0], t[1] - start[1])
-            if lo <= d <= hi:
-                return t
-
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
@@ -215,16 +235,11 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
             self.resample_terrain or seed is not None or not self._terrain_drawn
         ):
             self.draw_terrain()
-        m, d, rng = self.model, self.data, self.np_random
+        m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
-        qpos = m.qpos0.copy()
-        qpos[0], qpos[1] = self.cfg.start_xy
-        qpos += rng.uniform(-C.RESET_NOISE, C.RESET_NOISE, size=C.NQ)
-        yaw = rng.uniform(-math.pi, math.pi)
-        qpos[3:7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        qpos, qvel, self.target_xy = initial_state(self.np_random, self.cfg, m.qpos0)
         d.qpos[:] = qpos
-        d.qvel[:] = C.RESET_NOISE * rng.standard_normal(C.NV)
-        self.target_xy = self._sample_target(qpos[:2])
+        d.qvel[:] = qvel
         self._target = self.target_xy.tolist()
         m.body_pos[self._ids_goal, :2] = self.target_xy
         if self.cfg.maze:

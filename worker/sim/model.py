@@ -191,7 +191,13 @@ def _apply_legacy_masses(model: mujoco.MjModel) -> None:
 def build_model(config: ModelConfig | None = None) -> mujoco.MjModel:
     """Compile the model and apply the run-time changes of spec 1.3."""
     config = config or ModelConfig()
-    model = build_spec(config).compile()
+    return compile_model(build_spec(config), config)
+
+
+def compile_model(spec: mujoco.MjSpec, config: ModelConfig) -> mujoco.MjModel:
+    """Compile ``spec`` (from :func:`build_spec`, possibly extended, e.g. with more height
+    fields) and apply the run-time changes of spec 1.3."""
+    model = spec.compile()
     # The floor's z offset changes with every terrain (heights are stored in [0, 1] plus an
     # offset), so its pose must not be folded into the world frame at compile time.
     floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, C.FLOOR_GEOM)

@@ -1,0 +1,184 @@
+#define WP_NO_BFLOAT16
+
+#define WP_TILE_BLOCK_DIM 1
+#define WP_NO_CRT
+#include "builtin.h"
+#include "deterministic.h"
+
+#define builtin_tid1d() wp::linear_tid<wp_linear_tid>(task_index, dim)
+#define builtin_tid2d(x, y) wp::tid(x, y, task_index, dim)
+#define builtin_tid3d(x, y, z) wp::tid(x, y, z, task_index, dim)
+#define builtin_tid4d(x, y, z, w) wp::tid(x, y, z, w, task_index, dim)
+
+#define builtin_block_dim() wp::block_dim()
+
+
+// avoid namespacing of float type for casting to float type, this is to avoid wp::float(x), which is not valid in C++
+#define float(x) cast_float(x)
+#define adj_float(x, adj_x, adj_ret) adj_cast_float(x, adj_x, adj_ret)
+
+#define int(x) cast_int(x)
+#define adj_int(x, adj_x, adj_ret) adj_cast_int(x, adj_x, adj_ret)
+
+struct wp_args__update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343 {
+    wp::array_t<wp::int32> nefc_in;
+    wp::array_t<wp::float32> efc_J_in;
+    wp::array_t<wp::float32> efc_force_in;
+    wp::int32 njmax_in;
+    wp::array_t<wp::int32> state_changed_count_in;
+    wp::array_t<bool> ctx_done_in;
+    wp::array_t<wp::float32> qfrc_constraint_out;
+};
+
+
+template <bool wp_linear_contiguous>
+static void _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_kernel_forward(
+    wp::launch_bounds_t<2> dim,
+    size_t task_index,
+    wp_args__update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343 *_wp_args)
+{
+    static constexpr bool wp_linear_tid = wp_linear_contiguous;
+
+    //---------
+    // argument vars
+    wp::array_t<wp::int32> var_nefc_in = _wp_args->nefc_in;
+    wp::array_t<wp::float32> var_efc_J_in = _wp_args->efc_J_in;
+    wp::array_t<wp::float32> var_efc_force_in = _wp_args->efc_force_in;
+    wp::int32 var_njmax_in = _wp_args->njmax_in;
+    wp::array_t<wp::int32> var_state_changed_count_in = _wp_args->state_changed_count_in;
+    wp::array_t<bool> var_ctx_done_in = _wp_args->ctx_done_in;
+    wp::array_t<wp::float32> var_qfrc_constraint_out = _wp_args->qfrc_constraint_out;
+    //---------
+    // primal vars
+    wp::int32 var_0;
+    wp::int32 var_1;
+    bool* var_2;
+    const wp::int32 var_3 = 1;
+    bool var_4;
+    const wp::int32 var_5 = 1;
+    bool var_6;
+    const bool var_7 = true;
+    wp::int32* var_8;
+    const wp::int32 var_9 = 0;
+    bool var_10;
+    const wp::int32 var_11 = 1;
+    wp::int32 var_12;
+    const wp::float32 var_13 = 0.0;
+    wp::float32 var_14;
+    wp::int32* var_15;
+    wp::int32 var_16;
+    const wp::int32 var_17 = 1;
+    wp::int32 var_18;
+    wp::range_t var_19;
+    wp::int32 var_20;
+    wp::float32* var_21;
+    wp::float32 var_22;
+    const wp::int32 var_23 = 3;
+    wp::float32 var_24;
+    wp::float32* var_25;
+    wp::float32 var_26;
+    const wp::int32 var_27 = 2;
+    wp::float32 var_28;
+    wp::float32 var_29;
+    wp::float32 var_30;
+    //---------
+    // forward
+    // def kernel(                                                                            <L 2112>
+    // worldid, dofid = wp.tid()                                                              <L 2124>
+    builtin_tid2d(var_0, var_1);
+    // if ctx_done_in[worldid]:                                                               <L 2126>
+    var_2 = wp::address(var_ctx_done_in, var_0);
+    var_4 = wp::load(var_2, var_ctx_done_in, var_3);
+    if (var_4) {
+        // return                                                                             <L 2127>
+        return;
+    }
+    var_6 = wp::load(var_2, var_ctx_done_in, var_5);
+    // if wp.static(STABLE_FAST):                                                             <L 2130>
+    // if state_changed_count_in[worldid] == 0:                                               <L 2131>
+    var_8 = wp::address(var_state_changed_count_in, var_0);
+    var_12 = wp::load(var_8, var_state_changed_count_in, var_11);
+    var_10 = (var_12 == var_9);
+    if (var_10) {
+        // return                                                                             <L 2132>
+        return;
+    }
+    // sum_qfrc = float(0.0)                                                                  <L 2134>
+    var_14 = wp::float(var_13);
+    // for efcid in range(min(njmax_in, nefc_in[worldid])):                                   <L 2135>
+    var_15 = wp::address(var_nefc_in, var_0);
+    var_18 = wp::load(var_15, var_nefc_in, var_17);
+    var_16 = wp::min(var_njmax_in, var_18);
+    var_19 = wp::range(var_16);
+    start_for_2:;
+        if (iter_cmp(var_19) == 0) goto end_for_2;
+        var_20 = wp::iter_next(var_19);
+        // efc_J = efc_J_in[worldid, efcid, dofid]                                            <L 2136>
+        var_21 = wp::address(var_efc_J_in, var_0, var_20, var_1);
+        var_24 = wp::load(var_21, var_efc_J_in, var_23);
+        var_22 = wp::copy(var_24);
+        // force = efc_force_in[worldid, efcid]                                               <L 2137>
+        var_25 = wp::address(var_efc_force_in, var_0, var_20);
+        var_28 = wp::load(var_25, var_efc_force_in, var_27);
+        var_26 = wp::copy(var_28);
+        // sum_qfrc += efc_J * force                                                          <L 2138>
+        var_29 = wp::mul(var_22, var_26);
+        var_30 = wp::add(var_14, var_29);
+        wp::assign(var_14, var_30);
+        goto start_for_2;
+    end_for_2:;
+    // qfrc_constraint_out[worldid, dofid] = sum_qfrc                                         <L 2140>
+    wp::array_store(var_qfrc_constraint_out, var_0, var_1, var_14);
+}
+
+
+
+template <bool wp_linear_contiguous>
+static WP_FORCEINLINE void _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_forward_tasks(
+    wp::launch_bounds_t<2> *dim,
+    wp_args__update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343 *_wp_args)
+{
+    // Private launch state cannot alias stores through kernel array arguments.
+    const auto bounds = *dim;
+    auto args = *_wp_args;
+    if constexpr (wp_linear_contiguous)
+    {
+        // A signed counter keeps array addresses affine after wp.tid() casts to int.
+        for (int task_index = 0; task_index < (int)bounds.size; ++task_index)
+        {
+            _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_kernel_forward<wp_linear_contiguous>(bounds, (size_t)task_index, &args);
+        }
+    }
+    else
+    {
+        for (size_t task_index = 0; task_index < bounds.size; ++task_index)
+        {
+            _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_kernel_forward<wp_linear_contiguous>(bounds, task_index, &args);
+        }
+    }
+}
+
+static WP_FORCEINLINE void _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_forward_dispatch(
+    wp::launch_bounds_t<2> *dim,
+    wp_args__update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343 *_wp_args)
+{
+    wp::tile_shared_storage_t tile_mem;
+#if defined(WP_ENABLE_TILES_IN_STACK_MEMORY)
+    wp::shared_tile_storage = &tile_mem;
+#endif
+
+    _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_forward_tasks<false>(dim, _wp_args);
+}
+
+extern "C" {
+
+// Python CPU entry points
+WP_API void _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_forward(
+    wp::launch_bounds_t<2> *dim,
+    wp_args__update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343 *_wp_args)
+{
+    _update_constraint_init_qfrc_constraint_dense__locals__kernel_935a1343_cpu_forward_dispatch(dim, _wp_args);
+}
+
+} // extern C
+
