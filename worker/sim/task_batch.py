@@ -113,7 +113,7 @@ class TaskState:
         hit = inside & self.armed[ids]
         self.armed[ids] &= ~hit
         reward: F64 = hit.sum(axis=1).astype(np.float64)
-        entered: Bools = hit.any(axis=1)
+        entered: Bools = np.any(hit, axis=1)
         return reward, entered, hit[:, 2].copy()
 
     def advance(self, ids: Ints, a: F64, qpos: F64, qvel: F64) -> Outcome:
