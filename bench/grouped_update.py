@@ -23,11 +23,12 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv
 
-from worker.agents.grouped import GroupedPPO, PPOSettings
+from worker.agents.grouped import GroupedPPO
 from worker.agents.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )
+from worker.config import PPOSettings
 
 N_ENVS = 8
 STEPS_PER_ENV = 2000  # 16,000 transitions

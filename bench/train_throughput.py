@@ -41,9 +41,10 @@ def stock_sps(steps: int, batch: int, minibatch: int, epochs: int, n_envs: int,
 def ours_sps(arch: str, steps: int, batch: int, minibatch: int, epochs: int, n_envs: int,
              threads: int) -> float:
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = TrainConfig(task=1, arch=arch, seed=0, total_steps=steps, batch_size=batch,
-                          minibatch_size=minibatch, epochs=epochs, n_envs=n_envs,
-                          torch_threads=threads)
+        cfg = TrainConfig.from_dict({
+            "task": 1, "arch": arch, "seed": 0, "total_steps": steps, "batch_size": batch,
+            "minibatch_size": minibatch, "epochs": epochs, "n_envs": n_envs,
+            "torch_threads": threads})
         train(cfg, Path(tmp) / "run")
         # Collection + update time of the iterations, as the stock timing covers learn()
         # only (environment construction excluded on both sides).

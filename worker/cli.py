@@ -136,11 +136,11 @@ def _train(args: argparse.Namespace) -> int:
     }
     if args.bootstrap_timeouts:
         overrides["bootstrap_timeouts"] = True
-    cfg = TrainConfig(
-        task=args.task, arch=args.arch, seed=args.seed, total_steps=args.steps,
-        llc_from=str(args.llc_from) if args.llc_from else None,
-        init_from=str(args.init_from) if args.init_from else None, **overrides,
-    ).resolve()
+    cfg = TrainConfig.from_dict({
+        "task": args.task, "arch": args.arch, "seed": args.seed, "total_steps": args.steps,
+        "llc_from": str(args.llc_from) if args.llc_from else None,
+        "init_from": str(args.init_from) if args.init_from else None, **overrides,
+    }).resolve()
     result = train(cfg, args.out, progress=not args.no_progress)
     sys.stdout.write(json.dumps({"status": result.status, "steps": result.steps,
                                  "out": str(result.out_dir)}) + "\n")
@@ -219,7 +219,7 @@ COMMANDS = {"train": _train, "evaluate": _evaluate, "inspect": _inspect, "worker
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from worker.train import TrainingError
+    from worker.errors import TrainingError
 
     try:
         args = build_parser().parse_args(argv)

@@ -2,14 +2,22 @@
 
 ``TrainConfig.resolve()`` fills task-dependent defaults (learning rate, step budget) and
 checks every field, raising :class:`ConfigError` with a message that names the field.
-The resolved config is what a run directory stores (``config.json``).
+The resolved config is what a run directory stores (``config.json``, nested form: the PPO
+hyperparameters under ``ppo``); ``TrainConfig.from_dict`` also reads the flat form of older
+run directories and of the service's API (``lr``, ``epochs``, ``gamma``, ... at the top).
+Every field carries an attribute docstring; :func:`field_docs` reads them.
 """
 
 from __future__ import annotations
 
+import ast
 import dataclasses
+import inspect
+import json
 import math
+import textwrap
 from dataclasses import dataclass, field, fields
+from functools import cache
 from typing import Any, Final
 
 from worker.agents.architectures import HIERARCHICAL, validate_arch, validate_task
@@ -21,6 +29,8 @@ HIERARCHICAL_FRACTION: Final = 5 / 6
 MAX_STEPS: Final = 10_000_000_000
 MAX_BATCH: Final = 10_000_000
 MAX_ENVS: Final = 256
+DEFAULT_LR: Final = 3e-4
+"""Task 1's learning rate; what a learner uses when its settings leave ``lr`` unset."""
 
 
 class ConfigError(ValueError):
@@ -34,87 +44,153 @@ def default_steps(arch: str) -> int:
 
 def default_lr(task: int) -> float:
     """3e-4 in Task 1, 3e-5 in Tasks 2 and 3 (spec 8.1)."""
-    return 3e-4 if task == 1 else 3e-5
+    return DEFAULT_LR if task == 1 else 3e-5
+
+
+@dataclass(frozen=True)
+class PPOSettings:
+    """PPO hyperparameters of one level; defaults reproduce RLlib 1.x PPO (spec 8.1, 13.5)."""
+
+    lr: float | None = None
+    """Adam learning rate (constant); None: the task's (3e-4 in Task 1, 3e-5 in Tasks 2, 3)."""
+    n_epochs: int = 10
+    """SGD passes over the train batch per iteration (RLlib ``num_sgd_iter``; flat key
+    ``epochs``)."""
+    minibatch_size: int = 128
+    """Transitions per minibatch, per controller (RLlib ``sgd_minibatch_size``); recurrent:
+    time steps."""
+    gamma: float = 0.99
+    """Discount per decision of this level (a high level discounts per window)."""
+    gae_lambda: float = 0.95
+    """GAE lambda, per decision of this level."""
+    clip_range: float = 0.2
+    """PPO ratio clip (RLlib ``clip_param``)."""
+    vf_coef: float = 0.5
+    """Value loss weight (RLlib ``vf_loss_coeff``); the value loss has no 1/2 factor."""
+    ent_coef: float = 0.0
+    """Entropy bonus weight (RLlib ``entropy_coeff``; 0 as in the reference)."""
+    max_grad_norm: float = 0.5
+    """Per-controller global gradient norm clip (RLlib ``grad_clip``)."""
+    kl_coeff: float = 0.2
+    """Initial coefficient of the KL(old || new) penalty added to the loss."""
+    kl_target: float = 0.01
+    """KL target of the adaptive coefficient."""
+    adaptive_kl: bool = True
+    """After each iteration: coeff x1.5 if KL > 2 target, x0.5 if KL < target / 2."""
+    vf_clip: float | None = 10.0
+    """Absolute clip of the value change around the old value; the loss is
+    max(unclipped, clipped) squared error. None: unclipped squared error."""
+    normalize_advantage: bool = True
+    """Standardise advantages per controller over the whole train batch."""
+    state_dependent_std: bool = True
+    """Actor head outputs 2 * act_dim (mean, log-std); False: a free log-std per controller."""
+    glorot_init: bool = True
+    """Hidden xavier_uniform gain 1, both heads gain 0.1 (RLlib's 0.01-scaled
+    VarianceScaling), zero biases. False: SB3 orthogonal init (sqrt 2, 0.01, 1)."""
+    adam_eps: float = 1e-8
+    """Adam epsilon (TF1 default)."""
+    hidden: tuple[int, ...] = (64, 64)
+    """Hidden layer widths of actor and critic (tanh)."""
+    recurrent: bool = False
+    """Dense-Dense-LSTM-head actor and a separate critic of the same layout (spec 8.2). Chosen
+    per level by the engine (Task 3's high and flat levels); a TrainConfig leaves it false."""
+    lstm_size: int = 64
+    """LSTM cell size of the recurrent variant."""
+    seq_len: int = 20
+    """Truncated BPTT sequence length of the recurrent variant (RLlib ``max_seq_len``)."""
+
+    def validate(self) -> None:
+        """Check every field; errors name the field by its flat key (``lr``, ``epochs``, ...)."""
+        if self.lr is not None:
+            _float(self, "lr", 0.0, 1.0, open_low=True)
+        _int(self, "n_epochs", 1, 1000, name="epochs")
+        _int(self, "minibatch_size", 1, MAX_BATCH)
+        _float(self, "gamma", 0.0, 1.0)
+        _float(self, "gae_lambda", 0.0, 1.0)
+        _float(self, "clip_range", 0.0, 10.0, open_low=True)
+        _float(self, "vf_coef", 0.0, 1e6)
+        _float(self, "ent_coef", 0.0, 1e6)
+        _float(self, "max_grad_norm", 0.0, 1e9, open_low=True)
+        _float(self, "kl_coeff", 0.0, 1e6)
+        _float(self, "kl_target", 0.0, 1e6, open_low=True)
+        _float(self, "adam_eps", 0.0, 1.0, open_low=True)
+        if self.vf_clip is not None:
+            _float(self, "vf_clip", 0.0, 1e9, open_low=True)
+        _bools(self, ("adaptive_kl", "normalize_advantage", "state_dependent_std",
+                      "glorot_init", "recurrent"))
+        if not isinstance(self.hidden, tuple) or not self.hidden or not all(
+            isinstance(h, int) and not isinstance(h, bool) and 1 <= h <= 4096
+            for h in self.hidden
+        ):
+            raise ConfigError(f"hidden must list 1 to n layer widths in [1, 4096], got "
+                              f"{self.hidden!r}")
+        _int(self, "lstm_size", 1, 4096)
+        _int(self, "seq_len", 1, 100_000)
+
+
+PPO_FIELDS: Final = tuple(f.name for f in fields(PPOSettings))
+PPO_ALIASES: Final = {"epochs": "n_epochs"}
+"""Flat keys whose PPOSettings field has another name."""
+FLAT_PPO_KEYS: Final = frozenset(
+    {*PPO_FIELDS, *PPO_ALIASES} - {"recurrent"}
+)
+"""PPO keys accepted at the top level of a config mapping (the flat form)."""
 
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """One training run.
-
-    Attributes:
-        task: 1 navigate (dense), 2 seek (sparse), 3 maze.
-        arch: cen, dec, cc, cd, dd or dc.
-        seed: seeds environments, network initialisation and minibatch order.
-        total_steps: physics-step budget (environment steps, recommendation 6); None
-            resolves to 40M (flat) or 40M x 5/6 (hierarchical), see ``steps_rule``.
-        batch_size: physics steps collected per iteration (all environments together).
-        minibatch_size: SGD minibatch size, per controller.
-        epochs: SGD passes over each batch.
-        n_envs: parallel environments.
-        lr: Adam learning rate; None resolves to 3e-4 (Task 1) or 3e-5 (Tasks 2, 3).
-        llc_from: Task-1 run directory whose low level is loaded and frozen (Tasks 2, 3,
-            hierarchical architectures).
-        init_from: Task-1 run directory of the same flat architecture whose networks
-            initialise a flat Task-3 run ("TL", recommendation 12).
-        gamma, gae_lambda: discount and GAE parameter, per decision of each level.
-        clip_range: PPO ratio clip.
-        vf_coef: value-loss weight.
-        ent_coef: entropy bonus weight (0: RLlib default of the reference).
-        max_grad_norm: global gradient-norm clip per controller.
-        kl_coeff, kl_target, adaptive_kl: RLlib's adaptive KL penalty.
-        vf_clip: absolute value clip (max form); None disables.
-        normalize_advantage: standardise advantages per controller over the batch.
-        state_dependent_std: log-std as a second head output (RLlib) vs a free parameter.
-        glorot_init: RLlib's scaled Glorot initialisation vs SB3's orthogonal.
-        hl_period: high-level period tau, in physics steps.
-        bootstrap_timeouts: bootstrap values at the time limit (the reference did not).
-        smoothness: training terrain (the reference trained on flat ground only).
-        freeze_llc_normalizer: keep a transferred low level's normaliser fixed (rec. 10).
-        legacy_capsule_mass, stale_invweight: model fidelity switches (spec 1.3).
-        torch_threads: intra-op threads for PyTorch.
-        env_workers: processes that step the environments (1: in this process); None
-            picks one per core (at most n_envs / 2). Results do not depend on it. Default 1:
-            on a 2-core machine the learner and the workers compete and it did not pay.
-        steps_rule: how total_steps was chosen (recorded in the run).
-    """
+    """One training run. ``resolve()`` validates it and fills the task-dependent defaults."""
 
     task: int = 1
+    """1 navigate (dense), 2 seek (sparse), 3 maze."""
     arch: str = "cen"
+    """cen, dec, cc, cd, dd or dc."""
     seed: int = 0
+    """Seeds environments, network initialisation, action noise and minibatch order."""
     total_steps: int | None = None
+    """Physics-step budget (environment steps, recommendation 6); None resolves to 40M
+    (flat) or 40M x 5/6 (hierarchical), see ``steps_rule``."""
     batch_size: int = 16_000
-    minibatch_size: int = 128
-    epochs: int = 10
+    """Physics steps collected per iteration (all environments together)."""
     n_envs: int = 8
-    lr: float | None = None
+    """Parallel environments."""
+    ppo: PPOSettings = field(default_factory=PPOSettings)
+    """PPO hyperparameters of every level (``recurrent`` is chosen per level)."""
     llc_from: str | None = None
+    """Task-1 run directory whose low level is loaded and frozen (Tasks 2, 3, hierarchical
+    architectures)."""
     init_from: str | None = None
-    gamma: float = 0.99
-    gae_lambda: float = 0.95
-    clip_range: float = 0.2
-    vf_coef: float = 0.5
-    ent_coef: float = 0.0
-    max_grad_norm: float = 0.5
-    kl_coeff: float = 0.2
-    kl_target: float = 0.01
-    adaptive_kl: bool = True
-    vf_clip: float | None = 10.0
-    normalize_advantage: bool = True
-    state_dependent_std: bool = True
-    glorot_init: bool = True
+    """Task-1 run directory of the same flat architecture whose networks initialise a flat
+    Task-3 run ("TL", recommendation 12)."""
     hl_period: int = 5
+    """High-level period tau, in physics steps."""
     bootstrap_timeouts: bool = False
+    """Bootstrap values at the time limit (the reference did not)."""
     smoothness: float = 1.0
+    """Training terrain (the reference trained on flat ground only)."""
     freeze_llc_normalizer: bool = True
+    """Keep a transferred low level's normaliser fixed (recommendation 10)."""
     legacy_capsule_mass: bool = True
+    """Model fidelity switch (spec 1.3): the reference's capsule masses."""
     stale_invweight: bool = True
+    """Model fidelity switch (spec 1.3): the reference's stale inverse weights."""
     torch_threads: int = 1
+    """Intra-op threads for PyTorch."""
     env_workers: int | None = 1
-    steps_rule: str = field(default="")
+    """Processes that step the environments (1: in this process); None picks one per core
+    (at most n_envs / 2). Results do not depend on it. Default 1: on a 2-core machine the
+    learner and the workers compete and it did not pay."""
+    steps_rule: str = ""
+    """How total_steps was chosen (recorded in the run)."""
 
     @property
     def hierarchical(self) -> bool:
         return self.arch in HIERARCHICAL
+
+    @property
+    def lr(self) -> float:
+        """The resolved learning rate."""
+        return default_lr(self.task) if self.ppo.lr is None else self.ppo.lr
 
     def resolve(self) -> TrainConfig:
         """Validate every field and fill task-dependent defaults."""
@@ -124,6 +200,8 @@ class TrainConfig:
         except ValueError as exc:
             raise ConfigError(str(exc)) from None
         _int(self, "seed", 0, 2**31 - 1)
+        if not isinstance(self.ppo, PPOSettings):
+            raise ConfigError(f"ppo must be a mapping of PPO settings, got {self.ppo!r}")
         steps_rule = self.steps_rule
         total = self.total_steps
         if total is None:
@@ -134,14 +212,17 @@ class TrainConfig:
             )
         elif not steps_rule:
             steps_rule = "given"
+        ppo = self.ppo
+        ppo.validate()
+        if ppo.recurrent:
+            raise ConfigError("recurrent is chosen per level by the task; leave it false")
+        if ppo.lr is None:
+            ppo = dataclasses.replace(ppo, lr=default_lr(task))
         cfg = dataclasses.replace(
-            self, task=task, arch=arch, total_steps=total, steps_rule=steps_rule,
-            lr=default_lr(task) if self.lr is None else self.lr,
+            self, task=task, arch=arch, total_steps=total, steps_rule=steps_rule, ppo=ppo,
         )
         _int(cfg, "total_steps", 1, MAX_STEPS)
         _int(cfg, "batch_size", 1, MAX_BATCH)
-        _int(cfg, "minibatch_size", 1, MAX_BATCH)
-        _int(cfg, "epochs", 1, 1000)
         _int(cfg, "n_envs", 1, MAX_ENVS)
         _int(cfg, "hl_period", 1, 1000)
         _int(cfg, "torch_threads", 1, 256)
@@ -151,23 +232,15 @@ class TrainConfig:
             raise ConfigError(
                 f"batch_size ({cfg.batch_size}) must be at least n_envs ({cfg.n_envs})"
             )
-        _float(cfg, "lr", 0.0, 1.0, open_low=True)
-        _float(cfg, "gamma", 0.0, 1.0)
-        _float(cfg, "gae_lambda", 0.0, 1.0)
-        _float(cfg, "clip_range", 0.0, 10.0, open_low=True)
-        _float(cfg, "vf_coef", 0.0, 1e6)
-        _float(cfg, "ent_coef", 0.0, 1e6)
-        _float(cfg, "max_grad_norm", 0.0, 1e9, open_low=True)
-        _float(cfg, "kl_coeff", 0.0, 1e6)
-        _float(cfg, "kl_target", 0.0, 1e6, open_low=True)
         _float(cfg, "smoothness", 0.0, 1.0)
-        if cfg.vf_clip is not None:
-            _float(cfg, "vf_clip", 0.0, 1e9, open_low=True)
-        for name in ("adaptive_kl", "normalize_advantage", "state_dependent_std", "glorot_init",
-                     "bootstrap_timeouts", "freeze_llc_normalizer", "legacy_capsule_mass",
-                     "stale_invweight"):
-            if not isinstance(getattr(cfg, name), bool):
-                raise ConfigError(f"{name} must be true or false, got {getattr(cfg, name)!r}")
+        _bools(cfg, ("bootstrap_timeouts", "freeze_llc_normalizer", "legacy_capsule_mass",
+                     "stale_invweight"))
+        for name in ("llc_from", "init_from"):
+            v = getattr(cfg, name)
+            if v is not None and not isinstance(v, str):
+                raise ConfigError(f"{name} must be a path, got {v!r}")
+        if not isinstance(cfg.steps_rule, str):
+            raise ConfigError(f"steps_rule must be a string, got {cfg.steps_rule!r}")
         if cfg.llc_from is not None and not cfg.hierarchical:
             raise ConfigError(
                 f"llc_from: {cfg.arch} is a flat architecture and has no low level to load; "
@@ -180,22 +253,99 @@ class TrainConfig:
         return cfg
 
     def to_dict(self) -> dict[str, Any]:
-        return dataclasses.asdict(self)
+        """The nested form (PPO settings under ``ppo``), JSON-ready."""
+        data = dataclasses.asdict(self)
+        data["ppo"]["hidden"] = list(self.ppo.hidden)
+        return data
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> TrainConfig:
-        """Build from a mapping, refusing unknown keys (with the known ones listed)."""
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
+        """Build from the nested or the flat form, refusing unknown keys (known ones listed).
+
+        Flat PPO keys (``lr``, ``epochs``, ``minibatch_size``, ``gamma``, ...) are what older
+        run directories and the service's API hold; they load to the same config.
+        """
+        if not isinstance(data, dict):
+            raise ConfigError(f"a config must be a mapping, got {type(data).__name__}")
+        unknown = sorted(set(data) - CONFIG_KEYS)
         if unknown:
             raise ConfigError(
-                f"unknown config field(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}"
+                f"unknown config field(s) {', '.join(unknown)}; known: "
+                f"{', '.join(sorted(CONFIG_KEYS))}"
             )
-        return cls(**data)
+        top = {k: v for k, v in data.items() if k in _TOP_FIELDS and k != "ppo"}
+        nested = data.get("ppo", {})
+        if not isinstance(nested, dict):
+            raise ConfigError(f"ppo must be a mapping of PPO settings, got {nested!r}")
+        bad = sorted(set(nested) - set(PPO_FIELDS))
+        if bad:
+            raise ConfigError(
+                f"unknown ppo field(s) {', '.join(bad)}; known: {', '.join(PPO_FIELDS)}"
+            )
+        ppo = dict(nested)
+        for key in sorted(set(data) & FLAT_PPO_KEYS):
+            name = PPO_ALIASES.get(key, key)
+            if name in ppo:
+                raise ConfigError(f"{key} is given twice (flat and under ppo)")
+            ppo[name] = data[key]
+        if isinstance(ppo.get("hidden"), list):
+            ppo["hidden"] = tuple(ppo["hidden"])
+        return cls(**top, ppo=PPOSettings(**ppo))
 
 
-def _int(cfg: object, name: str, lo: int, hi: int) -> None:
-    v = getattr(cfg, name)
+_TOP_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
+CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
+"""Every key :meth:`TrainConfig.from_dict` accepts at the top level (nested and flat forms)."""
+RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers"})
+"""Fields that change how fast a run goes, never what it computes."""
+
+
+def flat_items(cfg: TrainConfig) -> dict[str, Any]:
+    """Every field, PPO ones as ``ppo.<name>``: the unit of comparison between configs."""
+    out = {f.name: getattr(cfg, f.name) for f in fields(cfg) if f.name != "ppo"}
+    out.update({f"ppo.{f.name}": getattr(cfg.ppo, f.name) for f in fields(cfg.ppo)})
+    return out
+
+
+def config_diff(stored: TrainConfig, given: TrainConfig,
+                ignore: frozenset[str] = frozenset()) -> list[str]:
+    """``name (stored X, given Y)`` for each field that differs, except those in ``ignore``."""
+    a, b = flat_items(stored), flat_items(given)
+    return [f"{k} (stored {a[k]!r}, given {b[k]!r})" for k in a
+            if k not in ignore and a[k] != b[k]]
+
+
+def pack_key(cfg: TrainConfig) -> str:
+    """Canonical string of the resolved config without the seed (and the runtime knobs).
+
+    Runs with equal keys may train together in one pack: same task, architecture, budget and
+    hyperparameters; only the seed differs. ``torch_threads`` and ``env_workers`` are left
+    out because they never change a run's results.
+    """
+    data = cfg.resolve().to_dict()
+    for name in ("seed", *RUNTIME_FIELDS):
+        data.pop(name)
+    return json.dumps(data, sort_keys=True, separators=(",", ":"))
+
+
+@cache
+def field_docs(cls: type) -> dict[str, str]:
+    """The attribute docstring of each field of a dataclass, whitespace-normalised."""
+    tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
+    body = tree.body[0]
+    assert isinstance(body, ast.ClassDef)
+    docs: dict[str, str] = {}
+    for node, nxt in zip(body.body, body.body[1:], strict=False):
+        if (isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name)
+                and isinstance(nxt, ast.Expr) and isinstance(nxt.value, ast.Constant)
+                and isinstance(nxt.value.value, str)):
+            docs[node.target.id] = " ".join(nxt.value.value.split())
+    return docs
+
+
+def _int(cfg: object, attr: str, lo: int, hi: int, name: str | None = None) -> None:
+    v = getattr(cfg, attr)
+    name = name or attr
     if isinstance(v, bool) or not isinstance(v, int):
         raise ConfigError(f"{name} must be an integer, got {v!r}")
     if not lo <= v <= hi:
@@ -211,25 +361,28 @@ def _float(cfg: object, name: str, lo: float, hi: float, open_low: bool = False)
         raise ConfigError(f"{name} must be in {bound}, got {v}")
 
 
+def _bools(cfg: object, names: tuple[str, ...]) -> None:
+    for name in names:
+        if not isinstance(getattr(cfg, name), bool):
+            raise ConfigError(f"{name} must be true or false, got {getattr(cfg, name)!r}")
+
+
 @dataclass(frozen=True)
 class EvalConfig:
-    """One evaluation of a finished (or checkpointed) run (spec section 9).
-
-    Attributes:
-        episodes: episodes per smoothness value (the reference: 100 per seed).
-        smoothness: terrains to evaluate; a fresh random terrain before every episode.
-        deterministic: mean actions instead of the reference's stochastic sampling.
-        seed: seeds terrains, start poses, targets and action noise.
-        n_envs: episodes run side by side (batched policy calls).
-        record: keep per-step trajectories (qpos, actions, power, latents) for replays.
-    """
+    """One evaluation of a finished (or checkpointed) run (spec section 9)."""
 
     episodes: int = 100
+    """Episodes per smoothness value (the reference: 100 per seed)."""
     smoothness: tuple[float, ...] = (1.0, 0.8, 0.6)
+    """Terrains to evaluate; a fresh random terrain before every episode."""
     deterministic: bool = False
+    """Mean actions instead of the reference's stochastic sampling."""
     seed: int = 12345
+    """Seeds terrains, start poses, targets and action noise."""
     n_envs: int = 10
+    """Episodes run side by side (batched policy calls)."""
     record: bool = True
+    """Keep per-step trajectories (qpos, actions, power, latents) for replays."""
 
     def resolve(self) -> EvalConfig:
         _int(self, "episodes", 1, 100_000)

@@ -22,18 +22,12 @@ import torch as th
 from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble, build_levels
 from worker.agents.architectures import architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig
+from worker.errors import TrainingError
+from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import obs_dim
-from worker.train import (
-    RUN_FILE,
-    TrainingError,
-    load_checkpoint,
-    load_run_config,
-    make_env,
-    make_learners,
-    read_json,
-)
+from worker.train import make_env, make_learners, restore_learners
 
 REPLAY_VERSION: Final = 1
 
@@ -80,8 +74,8 @@ class Policy:
         self.steps = int(ckpt["physics_steps"])
         self.arch = architecture(self.cfg.arch, self.cfg.task)
         learners = make_learners(self.cfg, self.arch, n_envs, 1)
-        for name, learner in learners.items():
-            learner.load_state_dict(ckpt["levels"][name])
+        restore_learners(learners, ckpt, run_dir)
+        for learner in learners.values():
             learner.obs_rms.frozen = True
         probe = make_env(self.cfg)
         self.obs_dim = obs_dim(probe)

@@ -6,14 +6,8 @@ from pathlib import Path
 from typing import Any
 
 from worker.agents.architectures import architecture
-from worker.train import (
-    RUN_FILE,
-    load_checkpoint,
-    load_run_config,
-    make_learners,
-    params_sha256,
-    read_json,
-)
+from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
+from worker.train import make_learners, params_sha256, restore_learners
 
 
 def describe(run_dir: Path) -> dict[str, Any]:
@@ -23,10 +17,10 @@ def describe(run_dir: Path) -> dict[str, Any]:
     run = read_json(run_dir / RUN_FILE)
     arch = architecture(cfg.arch, cfg.task)
     learners = make_learners(cfg, arch, 1, 1)
+    restore_learners(learners, ckpt, run_dir)
     controllers = []
     for spec in arch.levels:
         learner = learners[spec.level]
-        learner.load_state_dict(ckpt["levels"][spec.level])
         for g, ctrl in enumerate(spec.controllers):
             controllers.append({
                 "name": ctrl.name,

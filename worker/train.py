@@ -1,8 +1,8 @@
 """The training engine: one grouped SB3 PPO learner per level, a multi-level rollout
 collector, atomic checkpoints, resume, transfer and metrics through a sink.
 
-A run directory holds ``config.json`` (the resolved config), ``run.json`` (task, arch,
-steps, finished), ``checkpoints/latest.pt`` and ``metrics.jsonl``.
+The run directory's layout (``config.json``, ``run.json``, ``checkpoints/latest.pt``,
+``metrics.jsonl``) and its file I/O live in :mod:`worker.rundir`.
 """
 
 from __future__ import annotations
@@ -25,30 +25,38 @@ import torch as th
 
 from worker.agents.agent import LATENT_WIDTH, assemble, build_levels
 from worker.agents.architectures import Architecture, architecture
-from worker.agents.grouped import GroupedPPO, PPOSettings
+from worker.agents.grouped import GroupedPPO
 from worker.agents.recurrent import GroupedLSTMStates
-from worker.config import ConfigError, TrainConfig
+from worker.config import ConfigError, PPOSettings, TrainConfig, config_diff
+from worker.errors import CheckpointError, TrainingDiverged, TrainingError
+from worker.rundir import (
+    CHECKPOINT,
+    CONFIG_FILE,
+    METRICS_FILE,
+    RUN_FILE,
+    load_checkpoint,
+    load_run_config,
+    read_json,
+    save_checkpoint,
+    truncate_metrics,
+    write_config,
+    write_run,
+)
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.model import ModelConfig
 from worker.sim.vector import make_vector_env
 
-CHECKPOINT: Final = Path("checkpoints") / "latest.pt"
-CONFIG_FILE: Final = "config.json"
-RUN_FILE: Final = "run.json"
-METRICS_FILE: Final = "metrics.jsonl"
-CHECKPOINT_VERSION: Final = 1
+__all__ = [
+    "CHECKPOINT", "CONFIG_FILE", "METRICS_FILE", "RUN_FILE", "CheckpointError", "FanoutSink",
+    "JsonlSink", "MetricsSink", "TrainResult", "Trainer", "TrainingDiverged", "TrainingError",
+    "load_checkpoint", "load_run_config", "make_env", "make_learners", "read_json",
+    "restore_learners", "train",
+]
+
 RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", "torch_threads",
                                      "env_workers"})
 """Config fields that may change when a run is resumed in the same directory."""
-
-
-class TrainingError(RuntimeError):
-    """Training could not run; the message says why."""
-
-
-class TrainingDiverged(TrainingError):  # noqa: N818  (public name of the contract)
-    """A loss or a parameter became NaN or infinite; the last good checkpoint is kept."""
 
 
 class MetricsSink(Protocol):
@@ -103,14 +111,8 @@ class TrainResult:
 
 def level_settings(cfg: TrainConfig, level: str) -> PPOSettings:
     """PPO settings of one level; Task 3 high and flat levels are recurrent (spec 8.2)."""
-    return PPOSettings(
-        lr=float(cfg.lr or 0.0), n_epochs=cfg.epochs, minibatch_size=cfg.minibatch_size,
-        gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
-        vf_coef=cfg.vf_coef, ent_coef=cfg.ent_coef, max_grad_norm=cfg.max_grad_norm,
-        kl_coeff=cfg.kl_coeff, kl_target=cfg.kl_target, adaptive_kl=cfg.adaptive_kl,
-        vf_clip=cfg.vf_clip, normalize_advantage=cfg.normalize_advantage,
-        state_dependent_std=cfg.state_dependent_std, glorot_init=cfg.glorot_init,
-        recurrent=cfg.task == 3 and level in (R.FLAT, R.HIGH),
+    return dataclasses.replace(
+        cfg.ppo, lr=cfg.lr, recurrent=cfg.task == 3 and level in (R.FLAT, R.HIGH)
     )
 
 
@@ -152,6 +154,20 @@ def make_learners(cfg: TrainConfig, arch: Architecture, n_envs: int,
     return learners
 
 
+def restore_learners(learners: Mapping[str, GroupedPPO], ckpt: Mapping[str, Any],
+                     source: Path) -> None:
+    """Load each level's learner state from a checkpoint; a misfit is a CheckpointError."""
+    try:
+        for name, learner in learners.items():
+            state = ckpt["levels"][name]
+            learner.load_state_dict(state)
+            learner.obs_rms.frozen = bool(state.get("frozen_rms", False))
+    except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as exc:
+        raise CheckpointError(
+            f"checkpoint of {source} does not fit its config: {_one_line(exc)}"
+        ) from None
+
+
 def params_sha256(learner: GroupedPPO, group: int) -> str:
     """Hash of one controller's parameters and normaliser (identifies frozen weights)."""
     h = hashlib.sha256()
@@ -161,45 +177,6 @@ def params_sha256(learner: GroupedPPO, group: int) -> str:
     h.update(np.ascontiguousarray(learner.obs_rms.mean[group]).tobytes())
     h.update(np.ascontiguousarray(learner.obs_rms.var[group]).tobytes())
     return h.hexdigest()
-
-
-def read_json(path: Path) -> dict[str, Any]:
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise TrainingError(f"{path} does not exist") from None
-    except (OSError, json.JSONDecodeError) as exc:
-        raise TrainingError(f"{path} is unreadable: {exc}") from None
-    if not isinstance(data, dict):
-        raise TrainingError(f"{path} does not hold a JSON object")
-    return data
-
-
-def write_json_atomic(path: Path, data: Mapping[str, Any]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True), encoding="utf-8")
-    os.replace(tmp, path)
-
-
-def load_run_config(run_dir: Path) -> TrainConfig:
-    """The resolved config stored in a run directory."""
-    if not run_dir.is_dir():
-        raise TrainingError(f"run directory {run_dir} does not exist")
-    try:
-        return TrainConfig.from_dict(read_json(run_dir / CONFIG_FILE)).resolve()
-    except ConfigError as exc:
-        raise TrainingError(f"{run_dir / CONFIG_FILE}: {exc}") from None
-
-
-def load_checkpoint(run_dir: Path) -> dict[str, Any]:
-    path = run_dir / CHECKPOINT
-    if not path.exists():
-        raise TrainingError(f"{run_dir} has no checkpoint ({CHECKPOINT})")
-    try:
-        ckpt: dict[str, Any] = th.load(path, map_location="cpu", weights_only=False)
-    except Exception as exc:  # a corrupt file must not become a traceback
-        raise TrainingError(f"checkpoint {path} is unreadable: {exc}") from None
-    return ckpt
 
 
 def check_transfer_source(src: Path, cfg: TrainConfig, what: str = "llc_from") -> TrainConfig:
@@ -330,10 +307,15 @@ class Trainer:
     def _load_low_level(self, src: Path) -> None:
         check_transfer_source(src, self.cfg)
         ckpt = load_checkpoint(src)
-        state = ckpt["levels"][R.LOW]
         low = self.learners[R.LOW]
-        low.policy.load_state_dict(state["policy"])
-        low.obs_rms.load_state_dict(state["obs_rms"])
+        try:
+            state = ckpt["levels"][R.LOW]
+            low.policy.load_state_dict(state["policy"])
+            low.obs_rms.load_state_dict(state["obs_rms"])
+        except (KeyError, TypeError, ValueError, RuntimeError) as exc:
+            raise CheckpointError(
+                f"llc_from: checkpoint of {src} has no usable low level: {_one_line(exc)}"
+            ) from None
         low.trainable[:] = False
         low.obs_rms.frozen = self.cfg.freeze_llc_normalizer
         self.llc_source = {
@@ -352,6 +334,14 @@ class Trainer:
         """
         check_transfer_source(src, self.cfg, what="init_from")
         ckpt = load_checkpoint(src)
+        try:
+            self._copy_flat(ckpt, src)
+        except (KeyError, TypeError, ValueError, RuntimeError, IndexError) as exc:
+            raise CheckpointError(
+                f"init_from: checkpoint of {src} has no usable flat level: {_one_line(exc)}"
+            ) from None
+
+    def _copy_flat(self, ckpt: dict[str, Any], src: Path) -> None:
         state = ckpt["levels"][R.FLAT]
         src_spec = architecture(self.cfg.arch, 1).level(R.FLAT)
         dst_spec = self.arch.level(R.FLAT)
@@ -373,9 +363,10 @@ class Trainer:
                     value.copy_(src_v)
         learner.policy.load_state_dict(own)
         rms = state["obs_rms"]
+        mean, var = np.asarray(rms["mean"]), np.asarray(rms["var"])
         for g, c in enumerate(cols):
-            learner.obs_rms.mean[g, c] = rms["mean"][g]
-            learner.obs_rms.var[g, c] = rms["var"][g]
+            learner.obs_rms.mean[g, c] = mean[g]
+            learner.obs_rms.var[g, c] = var[g]
         learner.obs_rms.count = float(rms["count"])
         self.llc_source = {"run_dir": str(src.resolve()), "steps": int(ckpt["physics_steps"]),
                            "kind": "init_from"}
@@ -546,7 +537,6 @@ class Trainer:
     # -- checkpoints ---------------------------------------------------------------------
     def checkpoint_state(self) -> dict[str, Any]:
         return {
-            "version": CHECKPOINT_VERSION,
             "task": self.cfg.task,
             "arch": self.cfg.arch,
             "iteration": self.iteration,
@@ -562,26 +552,20 @@ class Trainer:
         }
 
     def save(self) -> None:
-        path = self.out_dir / CHECKPOINT
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        th.save(self.checkpoint_state(), tmp)
-        with tmp.open("rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        save_checkpoint(self.out_dir, self.checkpoint_state())
 
     def restore(self, ckpt: dict[str, Any]) -> None:
-        if ckpt.get("version") != CHECKPOINT_VERSION:
-            raise TrainingError(f"checkpoint version {ckpt.get('version')} is not supported")
-        for name, lv in self.levels.items():
-            state = ckpt["levels"][name]
-            lv.learner.load_state_dict(state)
-            lv.learner.obs_rms.frozen = bool(state.get("frozen_rms", False))
-        self.iteration = int(ckpt["iteration"])
-        self.physics_steps = int(ckpt["physics_steps"])
-        self.wall_time = float(ckpt["wall_time"])
-        self.llc_source = ckpt.get("llc_source")
-        th.set_rng_state(ckpt["torch_rng"])
+        restore_learners({n: lv.learner for n, lv in self.levels.items()}, ckpt, self.out_dir)
+        try:
+            self.iteration = int(ckpt["iteration"])
+            self.physics_steps = int(ckpt["physics_steps"])
+            self.wall_time = float(ckpt["wall_time"])
+            self.llc_source = ckpt.get("llc_source")
+            th.set_rng_state(ckpt["torch_rng"])
+        except (KeyError, TypeError, ValueError, RuntimeError) as exc:
+            raise CheckpointError(
+                f"checkpoint of {self.out_dir} is incomplete: {_one_line(exc)}"
+            ) from None
         # Episodes in flight at the checkpoint are not resumed: fresh, seeded episodes.
         self._reset_envs(seed_base=self.cfg.seed * 100_003 + 7 * self.iteration + 1)
 
@@ -592,36 +576,19 @@ class Trainer:
 def _prepare_dir(cfg: TrainConfig, out_dir: Path) -> bool:
     """Create or validate the run directory; True if a checkpoint exists to resume."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    cfg_path = out_dir / CONFIG_FILE
-    if cfg_path.exists():
-        stored = TrainConfig.from_dict(read_json(cfg_path)).resolve()
-        diff = [
-            f"{f.name} (stored {getattr(stored, f.name)!r}, given {getattr(cfg, f.name)!r})"
-            for f in dataclasses.fields(TrainConfig)
-            if f.name not in RESUMABLE_FIELDS and getattr(stored, f.name) != getattr(cfg, f.name)
-        ]
+    if (out_dir / CONFIG_FILE).exists():
+        diff = config_diff(load_run_config(out_dir), cfg, ignore=RESUMABLE_FIELDS)
         if diff:
             raise TrainingError(
                 f"{out_dir} holds a different run: {'; '.join(diff)}; use another --out"
             )
-    write_json_atomic(cfg_path, cfg.to_dict())
+    write_config(out_dir, cfg)
     return (out_dir / CHECKPOINT).exists()
 
 
-def _truncate_metrics(path: Path, max_step: int) -> None:
-    """Drop metric lines past the checkpoint (written after it by a run that died)."""
-    if not path.exists():
-        return
-    keep = []
-    for line in path.read_text(encoding="utf-8").splitlines():
-        try:
-            if json.loads(line)["step"] <= max_step:
-                keep.append(line)
-        except (json.JSONDecodeError, KeyError, TypeError):
-            continue  # a torn last line
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("".join(f"{x}\n" for x in keep), encoding="utf-8")
-    os.replace(tmp, path)
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return (text.splitlines()[0][:200] if text else type(exc).__name__)
 
 
 def train(
@@ -642,7 +609,7 @@ def train(
     try:
         if resume:
             trainer.restore(load_checkpoint(out_dir))
-            _truncate_metrics(out_dir / METRICS_FILE, trainer.physics_steps)
+            truncate_metrics(out_dir, trainer.physics_steps)
     except BaseException:
         trainer.close()
         raise
@@ -697,7 +664,7 @@ def _iteration(trainer: Trainer) -> dict[str, float]:
 
 
 def _write_run(trainer: Trainer, finished: bool) -> None:
-    write_json_atomic(trainer.out_dir / RUN_FILE, {
+    write_run(trainer.out_dir, {
         "task": trainer.cfg.task,
         "arch": trainer.cfg.arch,
         "steps": trainer.physics_steps,

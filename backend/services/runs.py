@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Mapping
-from dataclasses import fields
 from typing import Any, Final, TypeVar
 
 import sqlalchemy as sa
@@ -32,13 +31,14 @@ from backend.schemas import (
 )
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
-from worker.config import ConfigError, TrainConfig
+from worker.config import CONFIG_KEYS, ConfigError, TrainConfig
 
 IDENTITY_FIELDS: Final = frozenset(
     {"task", "arch", "seed", "total_steps", "llc_from", "init_from", "steps_rule"}
 )
 """Config fields the request sets at the top level (or the service derives), not overrides."""
-CONFIG_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
+CONFIG_FIELDS: Final = CONFIG_KEYS
+"""Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
 _T = TypeVar("_T")
 LLC_PREFIX: Final = "run:"
 """Stored configs name a transfer source as ``run:<id>``; each worker maps it to a directory."""

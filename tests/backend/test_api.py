@@ -21,7 +21,7 @@ def test_health_and_openapi(anon: httpx.Client) -> None:
 def test_create_read_and_list_runs(client: httpx.Client) -> None:
     run = create_run(client, arch="dec", seed=3)
     assert run["status"] == "queued" and run["attempts"] == 0 and run["worker"] is None
-    assert run["config"]["batch_size"] == 200 and run["config"]["lr"] == 3e-4  # resolved
+    assert run["config"]["batch_size"] == 200 and run["config"]["ppo"]["lr"] == 3e-4  # resolved
     assert run["label"] == "Dec" and run["variant"] == "scratch" and run["progress"] == 0.0
     got = client.get(f"/api/runs/{run['id']}").json()
     assert got["id"] == run["id"] and got["seed"] == 3
@@ -140,7 +140,7 @@ def test_transfer_sources_are_checked(client: httpx.Client) -> None:
     assert r.status_code == 201, r.text
     t2 = r.json()
     assert t2["variant"] == "transfer" and t2["llc_from"] == src["id"]
-    assert t2["config"]["llc_from"] == f"run:{src['id']}" and t2["config"]["lr"] == 3e-5
+    assert t2["config"]["llc_from"] == f"run:{src['id']}" and t2["config"]["ppo"]["lr"] == 3e-5
     r = post(llc_from=other["id"])
     assert r.status_code == 422 and "dd run; a cd run needs a cd source" in r.json()["detail"]
     r = post(llc_from=flat["id"])

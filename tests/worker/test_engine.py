@@ -25,7 +25,8 @@ TINY = {"batch_size": 120, "minibatch_size": 32, "epochs": 1, "n_envs": 2}
 
 
 def _cfg(task: int, arch: str, steps: int = 240, **kw: object) -> TrainConfig:
-    return TrainConfig(task=task, arch=arch, seed=1, total_steps=steps, **{**TINY, **kw})
+    return TrainConfig.from_dict(
+        {"task": task, "arch": arch, "seed": 1, "total_steps": steps, **TINY, **kw})
 
 
 @pytest.fixture(scope="module")
@@ -56,7 +57,7 @@ def test_task1_trains_and_logs(task1_runs: dict[str, Path], arch: str) -> None:
     run = json.loads((out / "run.json").read_text())
     assert run["finished"] and run["steps"] == 240
     cfg = json.loads((out / "config.json").read_text())
-    assert cfg["lr"] == 3e-4 and cfg["task"] == 1
+    assert cfg["ppo"]["lr"] == 3e-4 and cfg["task"] == 1
 
 
 @pytest.mark.parametrize("task", [2, 3])

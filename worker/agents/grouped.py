@@ -25,7 +25,7 @@ import itertools
 import math
 from abc import abstractmethod
 from collections.abc import Generator, Iterator
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
@@ -40,6 +40,8 @@ from stable_baselines3.common.type_aliases import Schedule
 from stable_baselines3.common.utils import FloatSchedule
 from stable_baselines3.common.vec_env import VecNormalize
 from torch import nn
+
+from worker.config import DEFAULT_LR, PPOSettings
 
 FloatArray = npt.NDArray[np.floating[Any]]
 BoolArray = npt.NDArray[np.bool_]
@@ -62,56 +64,6 @@ STAT_NAMES: tuple[str, ...] = (
     "grad_norm",
 )
 """Per-minibatch statistics accumulated in :meth:`GroupedPPO.train` (in this order)."""
-
-
-@dataclass(frozen=True)
-class PPOSettings:
-    """PPO hyperparameters of one level; defaults reproduce RLlib 1.x PPO (spec 8.1, 13.5)."""
-
-    lr: float = 3e-4
-    """Adam learning rate (constant); spec: 3e-4 in Task 1, 3e-5 in Tasks 2 and 3."""
-    n_epochs: int = 10
-    """SGD passes over the train batch per iteration (RLlib ``num_sgd_iter``)."""
-    minibatch_size: int = 128
-    """Transitions per minibatch (RLlib ``sgd_minibatch_size``); recurrent: time steps."""
-    gamma: float = 0.99
-    """Discount per decision of this level (a high level discounts per window)."""
-    gae_lambda: float = 0.95
-    """GAE lambda."""
-    clip_range: float = 0.2
-    """PPO ratio clip (RLlib ``clip_param``)."""
-    vf_coef: float = 0.5
-    """Value loss weight (RLlib ``vf_loss_coeff``); the value loss has no 1/2 factor."""
-    ent_coef: float = 0.0
-    """Entropy bonus weight (RLlib ``entropy_coeff``)."""
-    max_grad_norm: float = 0.5
-    """Per-group global gradient norm clip (RLlib ``grad_clip``)."""
-    kl_coeff: float = 0.2
-    """Initial coefficient of the KL(old || new) penalty added to the loss."""
-    kl_target: float = 0.01
-    """KL target of the adaptive coefficient."""
-    adaptive_kl: bool = True
-    """After each iteration: coeff x1.5 if KL > 2 target, x0.5 if KL < target / 2."""
-    vf_clip: float | None = 10.0
-    """Absolute clip of the value change around the old value; the loss is
-    max(unclipped, clipped) squared error. None: unclipped squared error."""
-    normalize_advantage: bool = True
-    """Standardise advantages per group over the whole train batch."""
-    state_dependent_std: bool = True
-    """Actor head outputs 2 * act_dim (mean, log-std); False: a free log-std per group."""
-    glorot_init: bool = True
-    """Hidden xavier_uniform gain 1, both heads gain 0.1 (RLlib's 0.01-scaled
-    VarianceScaling), zero biases. False: SB3 orthogonal init (sqrt 2, 0.01, 1)."""
-    adam_eps: float = 1e-8
-    """Adam epsilon (TF1 default)."""
-    hidden: tuple[int, ...] = (64, 64)
-    """Hidden layer widths of actor and critic (tanh)."""
-    recurrent: bool = False
-    """Dense-Dense-LSTM-head actor and a separate critic of the same layout (spec 8.2)."""
-    lstm_size: int = 64
-    """LSTM cell size of the recurrent variant."""
-    seq_len: int = 20
-    """Truncated BPTT sequence length of the recurrent variant (RLlib ``max_seq_len``)."""
 
 
 # --------------------------------------------------------------------------- normaliser
@@ -835,7 +787,7 @@ class GroupedPPO(PPO):
         super().__init__(
             policy_class,  # type: ignore[arg-type]
             None,  # type: ignore[arg-type]  # no env: spaces are set below
-            learning_rate=settings.lr,
+            learning_rate=DEFAULT_LR if settings.lr is None else settings.lr,
             n_steps=capacity_per_env,
             batch_size=settings.minibatch_size,
             n_epochs=settings.n_epochs,

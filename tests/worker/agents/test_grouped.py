@@ -14,7 +14,6 @@ from worker.agents.grouped import (
     GroupedPPO,
     GroupedRolloutBuffer,
     GroupedRunningMeanStd,
-    PPOSettings,
     adapt_kl_coeff,
     clipped_value_error,
     gaussian_entropy,
@@ -29,6 +28,7 @@ from worker.agents.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )
+from worker.config import PPOSettings
 
 OBS, ACT = 5, 2
 SMALL = PPOSettings(lr=1e-2, n_epochs=3, minibatch_size=16, hidden=(16, 16))

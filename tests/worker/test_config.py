@@ -1,0 +1,89 @@
+"""TrainConfig / PPOSettings / EvalConfig: nested and flat forms, field docs, pack keys."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+
+from worker.config import (
+    CONFIG_KEYS,
+    ConfigError,
+    EvalConfig,
+    PPOSettings,
+    TrainConfig,
+    field_docs,
+    pack_key,
+)
+
+# A config.json as runs stored it before the PPO settings were nested.
+OLD_FLAT = {
+    "task": 2, "arch": "cd", "seed": 3, "total_steps": 1000, "batch_size": 200,
+    "minibatch_size": 64, "epochs": 3, "n_envs": 2, "lr": 1e-4, "llc_from": None,
+    "init_from": None, "gamma": 0.98, "gae_lambda": 0.9, "clip_range": 0.3, "vf_coef": 0.4,
+    "ent_coef": 0.01, "max_grad_norm": 0.7, "kl_coeff": 0.3, "kl_target": 0.02,
+    "adaptive_kl": False, "vf_clip": None, "normalize_advantage": False,
+    "state_dependent_std": False, "glorot_init": False, "hl_period": 4,
+    "bootstrap_timeouts": True, "smoothness": 0.9, "freeze_llc_normalizer": False,
+    "legacy_capsule_mass": False, "stale_invweight": False, "torch_threads": 1,
+    "env_workers": 1, "steps_rule": "given",
+}
+
+
+def test_old_flat_config_loads_to_the_same_config() -> None:
+    cfg = TrainConfig.from_dict(OLD_FLAT).resolve()
+    ppo = cfg.ppo
+    assert (ppo.lr, ppo.n_epochs, ppo.minibatch_size, ppo.gamma, ppo.gae_lambda) == (
+        1e-4, 3, 64, 0.98, 0.9)
+    assert (ppo.clip_range, ppo.vf_coef, ppo.ent_coef, ppo.max_grad_norm) == (0.3, 0.4, 0.01, 0.7)
+    assert (ppo.kl_coeff, ppo.kl_target, ppo.adaptive_kl, ppo.vf_clip) == (0.3, 0.02, False, None)
+    assert not (ppo.normalize_advantage or ppo.state_dependent_std or ppo.glorot_init)
+    assert (cfg.task, cfg.arch, cfg.seed, cfg.hl_period, cfg.smoothness) == (2, "cd", 3, 4, 0.9)
+    nested = cfg.to_dict()
+    assert "lr" not in nested and nested["ppo"]["lr"] == 1e-4 and nested["ppo"]["n_epochs"] == 3
+    again = TrainConfig.from_dict(json.loads(json.dumps(nested))).resolve()
+    assert again == cfg
+
+
+def test_defaults_have_one_source() -> None:
+    cfg = TrainConfig(task=1).resolve()
+    assert dataclasses.replace(cfg.ppo, lr=None) == PPOSettings()
+    assert cfg.lr == 3e-4 and TrainConfig(task=3).resolve().ppo.lr == 3e-5
+    assert TrainConfig.from_dict({"task": 1}).resolve() == cfg
+
+
+@pytest.mark.parametrize(("data", "match"), [
+    ({"lr": 1e-3, "ppo": {"lr": 1e-3}}, "lr is given twice"),
+    ({"nope": 1}, "unknown config field.*nope.*known:.*epochs"),
+    ({"ppo": {"nope": 1}}, "unknown ppo field.*nope"),
+    ({"ppo": 3}, "ppo must be a mapping"),
+    ({"epochs": 0}, "epochs must be in"),
+    ({"lr": "fast"}, "lr must be a finite number"),
+    ({"ppo": {"recurrent": True}}, "recurrent is chosen per level"),
+    ({"ppo": {"hidden": []}}, "hidden must list"),
+])
+def test_bad_configs_name_the_field(data: dict[str, object], match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        TrainConfig.from_dict(data).resolve()
+
+
+def test_every_field_is_documented() -> None:
+    for cls in (TrainConfig, PPOSettings, EvalConfig):
+        docs = field_docs(cls)
+        missing = [f.name for f in dataclasses.fields(cls) if not docs.get(f.name)]
+        assert not missing, f"{cls.__name__}: {missing}"
+    assert "epochs" in CONFIG_KEYS and "lr" in CONFIG_KEYS and "ppo" in CONFIG_KEYS
+
+
+def test_pack_key_ignores_seed_and_runtime_knobs_only() -> None:
+    base = TrainConfig.from_dict({"task": 1, "arch": "dec", "total_steps": 1000})
+    same = [dataclasses.replace(base, seed=7), dataclasses.replace(base, torch_threads=2),
+            dataclasses.replace(base, env_workers=None), TrainConfig.from_dict(
+                {"task": 1, "arch": "dec", "total_steps": 1000, "lr": 3e-4})]
+    assert all(pack_key(c) == pack_key(base) for c in same)
+    other = [dataclasses.replace(base, arch="cen"), dataclasses.replace(base, total_steps=2000),
+             TrainConfig.from_dict({"task": 1, "arch": "dec", "total_steps": 1000, "lr": 1e-3}),
+             dataclasses.replace(base, n_envs=4)]
+    assert len({pack_key(c) for c in other} | {pack_key(base)}) == len(other) + 1
+    assert "seed" not in json.loads(pack_key(base))
