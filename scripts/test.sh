@@ -3,7 +3,7 @@
 # viewer) and the dashboard's unit and browser tests (Debian's chromium, never a download).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/_venv.sh "dev,ray"
+source scripts/_venv.sh "dev,ray,warp"
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
