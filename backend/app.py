@@ -58,8 +58,6 @@ def create_app(settings: Settings) -> FastAPI:
         refreshed = await run_in_threadpool(jobs.refresh_leases, services.db)
         if refreshed:
             log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
-        for t in (1, 2, 3):  # the first Compare view should not pay for a cold cache
-            services.warmer.request(t)
         task = asyncio.create_task(_recover_forever(services))
         try:
             yield

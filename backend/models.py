@@ -202,6 +202,48 @@ class EvaluationEpisode(Base):
     extra: Mapped[dict[str, Any]]
 
 
+class EvaluationSummary(Base):
+    """Sufficient statistics of one evaluation's episodes on one terrain, stored with them.
+
+    The comparison pools seeds from these (exact pooled means, population stds and the
+    seed bootstrap) instead of reading every episode again.
+    """
+
+    __tablename__ = "evaluation_summaries"
+
+    evaluation_id: Mapped[int] = mapped_column(sa.ForeignKey("evaluations.id"), primary_key=True)
+    smoothness: Mapped[str] = mapped_column(sa.String(16), primary_key=True)
+    episodes: Mapped[int]
+    successes: Mapped[int]
+    return_sum: Mapped[float] = mapped_column(sa.Float)
+    return_m2: Mapped[float] = mapped_column(sa.Float)
+    """Sum of squared deviations from this cell's mean return."""
+    power_n: Mapped[int]
+    """Successful episodes with a known power."""
+    power_sum: Mapped[float] = mapped_column(sa.Float)
+    power_m2: Mapped[float] = mapped_column(sa.Float)
+    length_sum: Mapped[float] = mapped_column(sa.Float)
+
+
+class CurveRollup(Base):
+    """Per-bin sums and counts of one run's curve, kept up to date with each metric batch.
+
+    ``bins`` equal bins over (0, span] (span = 1000 x 2^k >= the run's last step), closed
+    on the right: the comparison's grids are unions of whole bins, so its bucket means
+    come from these without reading the points.
+    """
+
+    __tablename__ = "curve_rollups"
+
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), primary_key=True)
+    key_id: Mapped[int] = mapped_column(sa.ForeignKey("metric_keys.id"), primary_key=True)
+    span: Mapped[int] = mapped_column(sa.BigInteger)
+    sums: Mapped[bytes] = mapped_column(sa.LargeBinary)
+    """float64 little-endian, one per bin."""
+    counts: Mapped[bytes] = mapped_column(sa.LargeBinary)
+    """uint32 little-endian, one per bin."""
+
+
 class Artifact(Base):
     """A file of a run under ``DATA_DIR/artifacts``; ``name`` is its path in the run directory."""
 

@@ -83,6 +83,8 @@ class RunPublic(BaseModel):
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
+    latest: dict[str, float] = Field(default_factory=dict)
+    """The last value of each metric the runs table shows (``LATEST_KEYS``), if logged."""
 
 
 T = TypeVar("T")
@@ -140,6 +142,8 @@ class MetricAppendResult(BaseModel):
 class Series(BaseModel):
     steps: list[int]
     values: list[float]
+    wall_times: list[float]
+    """Seconds of training (collection and updates) when each point was logged."""
 
 
 # ---------------------------------------------------------------------------- evaluations
@@ -333,6 +337,12 @@ class Curve(BaseModel):
 
 class CompareResponse(BaseModel):
     task: int
+    source: Literal["task", "selection"]
+    """All runs of the task, or the selected runs of it."""
+    tasks: list[int]
+    """Tasks of the selected runs (the task alone for a whole task)."""
+    run_ids: list[int]
+    """The runs compared (evaluated or not)."""
     rows: list[CompareRow]
     curves: dict[str, list[Curve]]
     ci_method: str

@@ -12,7 +12,7 @@ from backend.auth import is_loopback, token_matches
 from backend.db import Database
 from backend.errors import UnauthorizedError
 from backend.services.artifacts import ArtifactStore
-from backend.services.compare import CompareCache, CompareWarmer
+from backend.services.compare import CompareCache
 from backend.services.metrics import KeyCache
 from backend.settings import Settings
 
@@ -28,10 +28,6 @@ class Services:
     keys: KeyCache = field(default_factory=KeyCache)
     compare_cache: CompareCache = field(default_factory=CompareCache)
     schema_revision: str | None = None
-    warmer: CompareWarmer = field(init=False)
-
-    def __post_init__(self) -> None:
-        self.warmer = CompareWarmer(self.db, self.keys, self.compare_cache)
 
 
 def _services(request: Request) -> Services:

@@ -1,18 +1,21 @@
-"""The comparison of architectures in one task: the paper's table layout and seed-averaged curves.
+"""The comparison of architectures, for a task or a selection of runs: the paper's table
+layout and seed-averaged curves. Every statistic the dashboard shows is computed here.
 
 Table cells pool every episode of every seed's latest evaluation, as the paper did (spec
 section 9: mean and population std over pooled episodes, power over successful episodes
 only). Beside them: each seed's own value summarised across seeds (mean, sample std),
 and 95% percentile bootstrap intervals of the pooled values, resampling whole seeds
 (a seed is the unit that varies most in RL), or episodes when there is a single seed.
+
+Both come from aggregates stored with the data (``backend.services.aggregates``): per
+evaluation and terrain, counts, sums and squared deviations; per run and curve, bin sums.
 """
 
 from __future__ import annotations
 
-import logging
 import threading
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from typing import Any, Final
 
@@ -22,7 +25,8 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from backend.db import Database
-from backend.models import Evaluation, JobState, Run, Variant
+from backend.errors import InvalidInputError, NotFoundError
+from backend.models import Evaluation, EvaluationSummary, JobState, Run, Variant
 from backend.schemas import (
     CompareResponse,
     CompareRow,
@@ -32,81 +36,142 @@ from backend.schemas import (
     TerrainStats,
 )
 from backend.services import reference
+from backend.services.aggregates import (
+    GRID_POINTS,
+    ROLLUP_KEYS,
+    computed_rollups,
+    nice_span,
+    stored_rollups,
+)
 from backend.services.metrics import KeyCache
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
-
-log = logging.getLogger(__name__)
 
 BOOTSTRAP_SAMPLES: Final = 2000
 CI_METHOD: Final = (
     "95% percentile bootstrap of the pooled value, 2000 resamples of whole seeds "
-    "(of episodes when a row has one seed), fixed RNG seed"
+    "(of episodes when a row has one seed), fixed RNG seed per cell"
 )
 DEFAULT_CURVE_KEYS: Final = ("episode/return", "episode/success_ratio")
+CACHE_BYTES: Final = 64 * 2**20
 FArray = npt.NDArray[np.float64]
+
+__all__ = ["GRID_POINTS", "ROLLUP_KEYS", "CompareCache", "compare", "nice_span"]
 
 
 @dataclass(frozen=True)
 class SeedCell:
-    """One seed's episodes on one terrain."""
+    """One seed's evaluation on one terrain, as its stored summary."""
 
-    ret: FArray
-    success: npt.NDArray[np.bool_]
-    power: FArray
-    """NaN where unknown."""
-    length: FArray
-
-
-def _mean(a: FArray) -> float | None:
-    return float(a.mean()) if a.size else None
-
-
-def _std(a: FArray, ddof: int = 0) -> float | None:
-    return float(a.std(ddof=ddof)) if a.size > ddof else None
+    evaluation_id: int
+    episodes: int
+    successes: int
+    return_sum: float
+    return_m2: float
+    power_n: int
+    power_sum: float
+    power_m2: float
+    length_sum: float
 
 
-def pooled_cell(seeds: Sequence[SeedCell], rng: np.random.Generator) -> TerrainStats:
-    ret = np.concatenate([c.ret for c in seeds])
-    succ = np.concatenate([c.success for c in seeds])
-    power = np.concatenate([c.power for c in seeds])
-    length = np.concatenate([c.length for c in seeds])
-    p_ok = power[succ & np.isfinite(power)]
-    per_seed: dict[str, list[float]] = {"return_mean": [], "success_ratio": [],
-                                        "power_success_mean": [], "length_mean": []}
-    for c in seeds:
-        per_seed["return_mean"].append(float(c.ret.mean()))
-        per_seed["success_ratio"].append(float(c.success.mean()))
-        per_seed["length_mean"].append(float(c.length.mean()))
-        ok = c.power[c.success & np.isfinite(c.power)]
-        if ok.size:
-            per_seed["power_success_mean"].append(float(ok.mean()))
-    spread = {k: SeedSpread(mean=_mean(np.asarray(v)), std=_std(np.asarray(v), ddof=1), n=len(v))
-              for k, v in per_seed.items()}
+class CompareCache:
+    """Derived data, least recently used first out, within a budget of bytes.
+
+    Keys name everything the value depends on (the latest evaluation of each run; a run's
+    ``metrics_version``), so an entry is never stale, only evicted.
+    """
+
+    def __init__(self, max_bytes: int = CACHE_BYTES) -> None:
+        self._data: OrderedDict[Hashable, tuple[Any, int]] = OrderedDict()
+        self._max = max_bytes
+        self._bytes = 0
+        self._lock = threading.Lock()
+
+    @property
+    def nbytes(self) -> int:
+        with self._lock:
+            return self._bytes
+
+    def get(self, key: Hashable) -> Any | None:
+        with self._lock:
+            hit = self._data.get(key)
+            if hit is None:
+                return None
+            self._data.move_to_end(key)
+            return hit[0]
+
+    def put(self, key: Hashable, value: Any, nbytes: int) -> None:
+        if nbytes > self._max:
+            return
+        with self._lock:
+            old = self._data.pop(key, None)
+            if old is not None:
+                self._bytes -= old[1]
+            self._data[key] = (value, nbytes)
+            self._bytes += nbytes
+            while self._bytes > self._max:
+                _, (_, n) = self._data.popitem(last=False)
+                self._bytes -= n
+
+
+def _spread(values: list[float]) -> SeedSpread:
+    a = np.asarray(values, dtype=np.float64)
+    return SeedSpread(mean=float(a.mean()) if a.size else None,
+                      std=float(a.std(ddof=1)) if a.size > 1 else None, n=int(a.size))
+
+
+def _pool(n: FArray, sums: FArray, m2: FArray) -> tuple[float | None, float | None]:
+    """Mean and population std of the union of parts given as (count, sum, M2)."""
+    total = n.sum()
+    if total <= 0:
+        return None, None
+    mean = sums.sum() / total
+    use = n > 0
+    dev = m2[use].sum() + (n[use] * (sums[use] / n[use] - mean) ** 2).sum()
+    return float(mean), float(np.sqrt(max(dev, 0.0) / total))
+
+
+def pooled_cell(seeds: Sequence[SeedCell], rng: np.random.Generator,
+                episodes: FArray | None = None) -> TerrainStats:
+    """One table cell; ``episodes`` (return, success, power rows) when there is one seed."""
+    n = np.array([c.episodes for c in seeds], dtype=np.float64)
+    ret_mean, ret_std = _pool(n, np.array([c.return_sum for c in seeds]),
+                              np.array([c.return_m2 for c in seeds]))
+    n_pow = np.array([c.power_n for c in seeds], dtype=np.float64)
+    pow_mean, pow_std = _pool(n_pow, np.array([c.power_sum for c in seeds]),
+                              np.array([c.power_m2 for c in seeds]))
+    total = int(n.sum())
+    spread = {
+        "return_mean": _spread([c.return_sum / c.episodes for c in seeds]),
+        "success_ratio": _spread([c.successes / c.episodes for c in seeds]),
+        "power_success_mean": _spread([c.power_sum / c.power_n for c in seeds if c.power_n]),
+        "length_mean": _spread([c.length_sum / c.episodes for c in seeds]),
+    }
+    if len(seeds) > 1 or episodes is None:
+        units = (n, np.array([c.return_sum for c in seeds]),
+                 np.array([c.successes for c in seeds], dtype=np.float64),
+                 np.array([c.power_sum for c in seeds]), n_pow)
+    else:  # one seed: the episodes are the units
+        ret, succ, power = episodes
+        mask = (succ > 0) & np.isfinite(power)
+        units = (np.ones(ret.size), ret, succ, np.where(mask, power, 0.0),
+                 mask.astype(np.float64))
     return TerrainStats(
-        episodes=int(ret.size), return_mean=_mean(ret), return_std=_std(ret),
-        success_ratio=_mean(succ.astype(np.float64)), power_success_mean=_mean(p_ok),
-        power_success_std=_std(p_ok), length_mean=_mean(length), per_seed=spread,
-        ci95=bootstrap(seeds, rng),
+        episodes=total, return_mean=ret_mean, return_std=ret_std,
+        success_ratio=sum(c.successes for c in seeds) / total if total else None,
+        power_success_mean=pow_mean, power_success_std=pow_std,
+        length_mean=sum(c.length_sum for c in seeds) / total if total else None,
+        per_seed=spread, ci95=bootstrap(*units, rng=rng),
     )
 
 
-def bootstrap(seeds: Sequence[SeedCell], rng: np.random.Generator) -> dict[str, Interval]:
-    """Intervals of pooled return mean, success ratio and power over successes."""
-    if len(seeds) > 1:
-        ok = [c.power[c.success & np.isfinite(c.power)] for c in seeds]
-        n = np.array([c.ret.size for c in seeds], dtype=np.float64)
-        s_ret = np.array([c.ret.sum() for c in seeds])
-        s_succ = np.array([c.success.sum() for c in seeds], dtype=np.float64)
-        s_pow = np.array([o.sum() for o in ok])
-        n_pow = np.array([o.size for o in ok], dtype=np.float64)
-    else:  # one seed: the episodes are the units
-        c = seeds[0]
-        mask = c.success & np.isfinite(c.power)
-        n = np.ones(c.ret.size)
-        s_ret, s_succ = c.ret, c.success.astype(np.float64)
-        s_pow, n_pow = np.where(mask, c.power, 0.0), mask.astype(np.float64)
+def bootstrap(n: FArray, s_ret: FArray, s_succ: FArray, s_pow: FArray, n_pow: FArray,
+              rng: np.random.Generator) -> dict[str, Interval]:
+    """Intervals of pooled return mean, success ratio and power over successes.
+
+    Each unit (a seed, or an episode) gives its count and sums; the pooled statistics are
+    ratios of sums, so a resample is a weight vector.
+    """
     k = n.size
-    # Pooled statistics are ratios of per-unit sums, so a resample is a weight vector.
     w = rng.multinomial(k, np.full(k, 1.0 / k), size=BOOTSTRAP_SAMPLES).astype(np.float64)
     with np.errstate(invalid="ignore", divide="ignore"):
         samples = {
@@ -125,84 +190,52 @@ def bootstrap(seeds: Sequence[SeedCell], rng: np.random.Generator) -> dict[str, 
     return out
 
 
-class CompareCache:
-    """Derived data, keyed so that it can never be stale.
-
-    Table cells per (task, latest evaluation of each run): evaluations change rarely.
-    Curve buckets per (run, metric, span, grid) and the run's ``metrics_version``: while
-    runs train, only the ones that received points are read again.
-    """
-
-    def __init__(self, size: int = 32) -> None:
-        self._data: OrderedDict[tuple[Any, ...], dict[tuple[str, str], dict[str, TerrainStats]]]
-        self._data = OrderedDict()
-        self._size = size
-        self._buckets: OrderedDict[tuple[int, int, int, int], tuple[int, FArray]] = OrderedDict()
-        self._max_buckets = 100_000
-        self._lock = threading.Lock()
-
-    def __len__(self) -> int:
-        """Number of cached comparison tables."""
-        with self._lock:
-            return len(self._data)
-
-    def get(self, key: tuple[Any, ...]) -> dict[tuple[str, str], dict[str, TerrainStats]] | None:
-        with self._lock:
-            hit = self._data.get(key)
-            if hit is not None:
-                self._data.move_to_end(key)
-            return hit
-
-    def put(self, key: tuple[Any, ...],
-            value: dict[tuple[str, str], dict[str, TerrainStats]]) -> None:
-        with self._lock:
-            self._data[key] = value
-            while len(self._data) > self._size:
-                self._data.popitem(last=False)
-
-    def buckets(self, key: tuple[int, int, int, int], version: int) -> FArray | None:
-        """A run's bucket means for (run, metric, span, grid), if its metrics are unchanged."""
-        with self._lock:
-            hit = self._buckets.get(key)
-        return hit[1] if hit is not None and hit[0] == version else None
-
-    def put_buckets(self, key: tuple[int, int, int, int], version: int, value: FArray) -> None:
-        with self._lock:
-            self._buckets[key] = (version, value)
-            while len(self._buckets) > self._max_buckets:
-                self._buckets.popitem(last=False)
-
-
 def compare(
-    db: Database, keys: KeyCache, cache: CompareCache, task: int,
+    db: Database, keys: KeyCache, cache: CompareCache, task: int | None = None,
     curve_keys: Sequence[str] = DEFAULT_CURVE_KEYS, grid_points: int = 100,
+    run_ids: Sequence[int] | None = None,
 ) -> CompareResponse:
-    ref_rows = reference.for_task(task)
+    """All runs of ``task``, or the runs ``run_ids`` of one task (``task`` if the selection
+    has runs of it, else its lowest task)."""
+    if grid_points not in GRID_POINTS:
+        raise InvalidInputError(
+            f"grid_points: one of {', '.join(map(str, GRID_POINTS))}; got {grid_points}",
+            field="grid_points")
+    cols = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
+            Run.metrics_version)
     with db.read() as s:
-        runs = s.execute(sa.select(Run.id, Run.arch, Run.variant, Run.seed, Run.steps_done,
-                                   Run.metrics_version)
-                         .where(Run.task == task).order_by(Run.id)).all()
-        latest = dict(s.execute(
-            sa.select(Evaluation.run_id, sa.func.max(Evaluation.id))
-            .join(Run, Run.id == Evaluation.run_id)
-            .where(Run.task == task, Evaluation.status == JobState.SUCCEEDED)
-            .group_by(Evaluation.run_id)).all())
-        cache_key = (task, tuple(sorted(latest.items())))
-        tables = cache.get(cache_key)
+        if run_ids is None:
+            if task is None:
+                raise InvalidInputError("task: give a task or runs", field="task")
+            reference.for_task(task)  # validates the task
+            runs = list(s.execute(sa.select(*cols).where(Run.task == task)
+                                  .order_by(Run.id)).all())
+            tasks = [task]
+        else:
+            chosen = list(s.execute(sa.select(*cols).where(Run.id.in_(list(run_ids)))
+                                    .order_by(Run.id)).all())
+            missing = sorted(set(run_ids) - {r.id for r in chosen})
+            if missing:
+                raise NotFoundError(
+                    f"runs: no run {', '.join(f'#{i}' for i in missing[:10])}", field="runs")
+            tasks = sorted({int(r.task) for r in chosen})
+            task = task if task in tasks else tasks[0]
+            runs = [r for r in chosen if r.task == task]
+        latest = _latest(s, task, [r.id for r in runs] if run_ids is not None else None)
+        table_key = ("table", tuple(sorted(latest.items())))
+        tables = cache.get(table_key)
         if tables is None:
             tables = _tables(s, runs, latest)
-            cache.put(cache_key, tables)
+            cache.put(table_key, tables, 4096 * (1 + sum(len(t) for t in tables.values())))
         curves = {k: _curves(s, keys, cache, runs, k, grid_points) for k in curve_keys}
     groups: dict[tuple[str, str], list[Any]] = {}
     for r in runs:
         groups.setdefault((r.arch, r.variant.value), []).append(r)
-    for ref in ref_rows:
-        groups.setdefault((ref["arch"], ref["variant"]), [])
-    order = {a: i for i, a in enumerate(ARCH_CODES)}
+    if run_ids is None:  # the whole task: also the rows the paper reports and we lack
+        for ref in reference.for_task(task):
+            groups.setdefault((ref["arch"], ref["variant"]), [])
     rows = []
-    for (arch, variant), members in sorted(
-        groups.items(), key=lambda g: (g[0][1] != Variant.SCRATCH.value, order.get(g[0][0], 99))
-    ):
+    for (arch, variant), members in sorted(groups.items(), key=lambda g: _row_order(*g[0])):
         evaluated = [r for r in members if r.id in latest]
         paper = reference.row(task, arch, variant)
         rows.append(CompareRow(
@@ -212,13 +245,37 @@ def compare(
             paper=paper["terrains"] if paper else None,
             paper_label=paper["label"] if paper else None,
         ))
-    return CompareResponse(task=task, rows=rows, curves=curves, ci_method=CI_METHOD,
-                           reference_source=str(reference.reference()["source"]))
+    return CompareResponse(
+        task=task, source="task" if run_ids is None else "selection", tasks=tasks,
+        run_ids=[r.id for r in runs], rows=rows, curves=curves, ci_method=CI_METHOD,
+        reference_source=str(reference.reference()["source"]))
+
+
+_ARCH_ORDER: Final = {a: i for i, a in enumerate(ARCH_CODES)}
+
+
+def _row_order(arch: str, variant: str) -> tuple[bool, int]:
+    """Scratch rows first, then transfer; within each, the architectures' fixed order."""
+    return variant != Variant.SCRATCH.value, _ARCH_ORDER.get(arch, 99)
 
 
 def _label(arch: str, variant: str) -> str:
     base = ARCH_LABELS.get(arch, arch)
     return f"{base}_TL" if variant == Variant.TRANSFER.value else base
+
+
+def _latest(s: Session, task: int, run_ids: list[int] | None) -> dict[int, int]:
+    """run id -> its latest succeeded evaluation."""
+    q = (sa.select(Evaluation.run_id, sa.func.max(Evaluation.id))
+         .where(Evaluation.status == JobState.SUCCEEDED).group_by(Evaluation.run_id))
+    if run_ids is None:
+        return {int(r): int(e) for r, e in s.execute(
+            q.join(Run, Run.id == Evaluation.run_id).where(Run.task == task)).all()}
+    out: dict[int, int] = {}
+    for i in range(0, len(run_ids), 500):
+        out.update({int(r): int(e) for r, e in s.execute(
+            q.where(Evaluation.run_id.in_(run_ids[i:i + 500]))).all()})
+    return out
 
 
 def _tables(
@@ -228,50 +285,35 @@ def _tables(
         return {}
     run_of_eval = {ev: run_id for run_id, ev in latest.items()}
     meta = {r.id: r for r in runs}
-    ids = ", ".join(str(int(e)) for e in run_of_eval)
-    # The DB-API cursor and column arrays: tens of thousands of episodes per task.
-    cursor = s.connection().connection.cursor()
-    try:
-        cursor.execute(
-            'SELECT evaluation_id, smoothness, "return", success, power, length '
-            f"FROM evaluation_episodes WHERE evaluation_id IN ({ids})")
-        rows = cursor.fetchall()
-    finally:
-        cursor.close()
-    if not rows:
-        return {}
-    ev_col, smooth_col, ret, succ, power, length = zip(*rows, strict=True)
-    run_ids = np.array([run_of_eval[e] for e in ev_col])
-    smooth = np.array(smooth_col)
-    ret_a = np.array(ret, dtype=np.float64)
-    succ_a = np.array(succ, dtype=bool)
-    power_a = np.array(power, dtype=np.float64)  # None (unknown) becomes NaN
-    length_a = np.array(length, dtype=np.float64)
-    # Sort once by (run, terrain); each run's episodes on a terrain are then one slice.
-    keys, smooth_code = np.unique(smooth, return_inverse=True)
-    order = np.lexsort((smooth_code, run_ids))
-    run_s, code_s = run_ids[order], smooth_code[order]
-    cuts = np.flatnonzero((np.diff(run_s) != 0) | (np.diff(code_s) != 0)) + 1
-    starts, ends = np.r_[0, cuts], np.r_[cuts, run_s.size]
-    cells: dict[tuple[str, str], dict[str, list[SeedCell]]] = {}
-    for a, b in zip(starts.tolist(), ends.tolist(), strict=True):
-        run = meta[int(run_s[a])]
-        idx = order[a:b]
-        cells.setdefault((run.arch, run.variant.value), {}).setdefault(
-            str(keys[code_s[a]]), []).append(
-            SeedCell(ret_a[idx], succ_a[idx], power_a[idx], length_a[idx]))
-    rng = np.random.default_rng(0)
-    return {group: {k: pooled_cell(terrains[k], rng)
-                    for k in sorted(terrains, key=float, reverse=True)}
-            for group, terrains in cells.items()}
+    rows: list[EvaluationSummary] = []
+    evals = sorted(run_of_eval)
+    for i in range(0, len(evals), 500):
+        rows += s.execute(sa.select(EvaluationSummary)
+                          .where(EvaluationSummary.evaluation_id.in_(evals[i:i + 500]))).scalars()
+    cells: dict[tuple[str, str], dict[str, list[tuple[int, SeedCell]]]] = {}
+    for r in rows:
+        run = meta[run_of_eval[r.evaluation_id]]
+        cells.setdefault((run.arch, run.variant.value), {}).setdefault(r.smoothness, []).append(
+            (run.id, SeedCell(r.evaluation_id, r.episodes, r.successes, r.return_sum,
+                              r.return_m2, r.power_n, r.power_sum, r.power_m2, r.length_sum)))
+    out: dict[tuple[str, str], dict[str, TerrainStats]] = {}
+    for group, terrains in cells.items():
+        out[group] = {}
+        for k in sorted(terrains, key=float, reverse=True):
+            seeds = [c for _, c in sorted(terrains[k], key=lambda x: x[0])]
+            eps = _episodes(s, seeds[0].evaluation_id, k) if len(seeds) == 1 else None
+            # One generator per cell: a cell's interval does not move when another changes.
+            out[group][k] = pooled_cell(seeds, np.random.default_rng(0), eps)
+    return out
 
 
-def nice_span(max_step: int) -> int:
-    """The grid's extent: 1000 x 2^k >= the furthest step, so it moves rarely as runs train."""
-    span = 1000
-    while span < max_step:
-        span *= 2
-    return span
+def _episodes(s: Session, evaluation_id: int, smoothness: str) -> FArray:
+    rows = s.execute(sa.text(
+        'SELECT "return", success, power FROM evaluation_episodes '
+        "WHERE evaluation_id = :e AND smoothness = :s ORDER BY \"index\""),
+        {"e": evaluation_id, "s": smoothness}).all()
+    return np.array([(r[0], float(bool(r[1])), np.nan if r[2] is None else r[2]) for r in rows],
+                    dtype=np.float64).reshape(-1, 3).T
 
 
 def _curves(
@@ -282,37 +324,31 @@ def _curves(
     top = max((r.steps_done for r in runs), default=0)
     if key_id is None or top <= 0:
         return []
-    span = nice_span(top)
-    per_run: dict[int, FArray] = {}
+    rollups = stored_rollups(s, key_id, [r.id for r in runs]) if name in ROLLUP_KEYS else {}
+    span = max([nice_span(top), *(r.span for r in rollups.values())])
+    # Other curves (and runs stored before rollups existed): bin sums from the points.
     stale = []
     for r in runs:
-        hit = cache.buckets((r.id, key_id, span, g), r.metrics_version)
+        if r.id in rollups:
+            continue
+        hit = cache.get(("bins", r.id, key_id, span, r.metrics_version))
         if hit is None:
-            stale.append(r)
+            stale.append(r.id)
         else:
-            per_run[r.id] = hit
-    for chunk in range(0, len(stale), 500):
-        part = stale[chunk:chunk + 500]
-        fresh = {r.id: np.full(g, np.nan) for r in part}
-        ids = ", ".join(str(int(r.id)) for r in part)
-        rows = s.execute(sa.text(
-            # Buckets are closed on the right and labelled by their right edge.
-            "SELECT run_id, CASE WHEN step >= :span THEN :g - 1 ELSE (step * :g - 1) / :span END "
-            "AS b, AVG(value) FROM metric_points "
-            f"WHERE key_id = :k AND run_id IN ({ids}) GROUP BY run_id, b"
-        ), {"g": g, "span": span, "k": key_id}).all()
-        for run_id, b, value in rows:
-            fresh[run_id][int(b)] = value
-        for r in part:
-            cache.put_buckets((r.id, key_id, span, g), r.metrics_version, fresh[r.id])
-        per_run.update(fresh)
+            rollups[r.id] = hit
+    if stale:
+        version = {r.id: r.metrics_version for r in runs}
+        for run_id, rollup in computed_rollups(s, key_id, stale, span).items():
+            rollups[run_id] = rollup
+            cache.put(("bins", run_id, key_id, span, version[run_id]), rollup, rollup.nbytes)
+    per_run = {r.id: rollups[r.id].means(span, g) for r in runs}
     per_group: dict[tuple[str, str], list[int]] = {}
     for r in runs:
         if np.isfinite(per_run[r.id]).any():
             per_group.setdefault((r.arch, r.variant.value), []).append(r.id)
     steps = [round((b + 1) * span / g) for b in range(g)]
     out = []
-    for (arch, variant), ids_ in sorted(per_group.items()):
+    for (arch, variant), ids_ in sorted(per_group.items(), key=lambda x: _row_order(*x[0])):
         m = np.vstack([per_run[i] for i in ids_])
         n = np.isfinite(m).sum(axis=0)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -332,49 +368,3 @@ def _curves(
 
 def _opt(v: float) -> float | None:
     return float(v) if np.isfinite(v) else None
-
-
-class CompareWarmer:
-    """Recomputes a task's comparison in the background after its evaluations change, so
-    the first Compare view after new results finds the cache warm (tables ~1 s and curve
-    buckets ~0.7 s for 150 runs when cold). Requests for a task coalesce: however many
-    arrive while one computation runs, one more follows it."""
-
-    def __init__(self, db: Database, keys: KeyCache, cache: CompareCache) -> None:
-        self._db, self._keys, self._cache = db, keys, cache
-        self._pending: set[int] = set()
-        self._lock = threading.Lock()
-        self._thread: threading.Thread | None = None
-
-    def request(self, task: int) -> None:
-        with self._lock:
-            self._pending.add(task)
-            if self._thread is None or not self._thread.is_alive():
-                self._thread = threading.Thread(target=self._run, name="compare-warmer",
-                                                daemon=True)
-                self._thread.start()
-
-    def _run(self) -> None:
-        while True:
-            with self._lock:
-                if not self._pending:
-                    self._thread = None
-                    return
-                task = self._pending.pop()
-            try:
-                compare(self._db, self._keys, self._cache, task)
-            except Exception:  # a warm-up must never take the service down
-                log.exception("warming the task-%d comparison failed", task)
-
-    def request_for_run(self, run_id: int) -> None:
-        """Warm the comparison of ``run_id``'s task (after one of its evaluations landed)."""
-        with self._db.read() as s:
-            task = s.execute(sa.select(Run.task).where(Run.id == run_id)).scalar_one_or_none()
-        if task is not None:
-            self.request(int(task))
-
-    def join(self, timeout: float | None = None) -> None:
-        """Wait for the pending warm-ups (tests, shutdown)."""
-        thread = self._thread
-        if thread is not None:
-            thread.join(timeout)

@@ -26,6 +26,7 @@ from backend.schemas import (
     EvaluationPublic,
     EvaluationResult,
 )
+from backend.services import aggregates
 from backend.services.runs import get_run
 from backend.settings import Settings
 from worker.config import ConfigError, EvalConfig
@@ -146,6 +147,7 @@ def store_result(session: Session, ev: Evaluation, result: EvaluationResult) -> 
                      "length": ep.length, "extra": _finite(ep.model_extra or {})})
     if rows:
         session.execute(sa.insert(EvaluationEpisode), rows)
+    aggregates.store_summaries(session, ev.id, rows)
     extra = {k: v for k, v in (result.model_extra or {}).items()}
     ev.result = _finite(extra)
 

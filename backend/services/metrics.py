@@ -22,6 +22,7 @@ from backend.db import Database
 from backend.errors import InvalidInputError
 from backend.models import JobKind, MetricKey, Run
 from backend.schemas import MAX_METRIC_VALUES, MetricRecord
+from backend.services import aggregates
 from backend.services import jobs as jobs_service
 from backend.services.runs import get_run
 
@@ -91,6 +92,7 @@ def append(
             "INSERT INTO metric_points (run_id, key_id, step, value, wall_time) "
             f"VALUES ({p}, {p}, {p}, {p}, {p}) ON CONFLICT DO NOTHING", rows)
         inserted = max(0, int(result.rowcount))
+        aggregates.roll_up(s, run_id, ids, rows, all_new=inserted == len(rows))
         top = max(r.step for r in records)
         if inserted:
             s.execute(sa.update(Run).where(Run.id == run_id).values(
@@ -113,8 +115,9 @@ def list_keys(db: Database, run_id: int) -> list[str]:
 def curves(
     db: Database, keys: KeyCache, run_id: int, names: Sequence[str], max_points: int | None,
 ) -> dict[str, dict[str, list[Any]]]:
-    """Per key, ``{"steps": [...], "values": [...]}`` in step order (downsampled if asked)."""
-    out: dict[str, dict[str, list[Any]]] = {n: {"steps": [], "values": []} for n in names}
+    """Per key, ``{"steps", "values", "wall_times"}`` in step order (downsampled if asked)."""
+    out: dict[str, dict[str, list[Any]]] = {
+        n: {"steps": [], "values": [], "wall_times": []} for n in names}
     with db.read() as s:
         get_run(s, run_id)
         ids = keys.lookup(s, names)
@@ -126,21 +129,20 @@ def curves(
         cursor = s.connection().connection.cursor()
         try:
             cursor.execute(
-                f"SELECT key_id, step, value FROM metric_points WHERE run_id = {p} AND key_id "
-                f"IN ({', '.join([p] * len(by_id))}) ORDER BY key_id, step", (run_id, *by_id))
+                f"SELECT key_id, step, value, wall_time FROM metric_points WHERE run_id = {p} "
+                f"AND key_id IN ({', '.join([p] * len(by_id))}) ORDER BY key_id, step",
+                (run_id, *by_id))
             rows = cursor.fetchall()
         finally:
             cursor.close()
     for key_id, group in itertools.groupby(rows, key=operator.itemgetter(0)):
         pts = list(group)
-        steps = [r[1] for r in pts]
-        values = [r[2] for r in pts]
-        if max_points is not None and len(steps) > max_points:
-            idx = lttb(np.asarray(steps, dtype=np.float64), np.asarray(values, dtype=np.float64),
-                       max_points)
-            steps = [steps[i] for i in idx]
-            values = [values[i] for i in idx]
-        out[by_id[key_id]] = {"steps": steps, "values": values}
+        if max_points is not None and len(pts) > max_points:
+            idx = lttb(np.asarray([r[1] for r in pts], dtype=np.float64),
+                       np.asarray([r[2] for r in pts], dtype=np.float64), max_points)
+            pts = [pts[i] for i in idx]
+        out[by_id[key_id]] = {"steps": [r[1] for r in pts], "values": [r[2] for r in pts],
+                              "wall_times": [r[3] for r in pts]}
     return out
 
 

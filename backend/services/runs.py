@@ -30,6 +30,7 @@ from backend.schemas import (
     StudyCreate,
     StudyPublic,
 )
+from backend.services import aggregates
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
 from worker.config import ConfigError, TrainConfig
@@ -44,7 +45,7 @@ LLC_PREFIX: Final = "run:"
 """Stored configs name a transfer source as ``run:<id>``; each worker maps it to a directory."""
 
 
-def public(run: Run) -> RunPublic:
+def public(run: Run, latest: dict[str, float] | None = None) -> RunPublic:
     return RunPublic(
         id=run.id, study_id=run.study_id, task=run.task, arch=run.arch,
         label=ARCH_LABELS.get(run.arch, run.arch), seed=run.seed, total_steps=run.total_steps,
@@ -52,7 +53,7 @@ def public(run: Run) -> RunPublic:
         status=run.status, attempts=run.attempts, worker=run.worker, steps_done=run.steps_done,
         progress=min(1.0, run.steps_done / run.total_steps) if run.total_steps else 0.0,
         error=run.error, created_at=run.created_at, started_at=run.started_at,
-        finished_at=run.finished_at,
+        finished_at=run.finished_at, latest=latest or {},
     )
 
 
@@ -250,7 +251,8 @@ def list_studies(db: Database, offset: int, limit: int) -> Page[StudyPublic]:
 
 def read_run(db: Database, run_id: int) -> RunPublic:
     with db.read() as s:
-        return public(get_run(s, run_id))
+        run = get_run(s, run_id)
+        return public(run, aggregates.latest_values(s, [run.id]).get(run.id))
 
 
 def list_runs(
@@ -270,7 +272,8 @@ def list_runs(
         total = s.scalar(sa.select(sa.func.count()).select_from(Run).where(*conds)) or 0
         rows = s.scalars(sa.select(Run).where(*conds).order_by(Run.id.desc())
                          .offset(offset).limit(limit)).all()
-        return Page[RunPublic](items=[public(r) for r in rows], total=total,
+        latest = aggregates.latest_values(s, [r.id for r in rows])
+        return Page[RunPublic](items=[public(r, latest.get(r.id)) for r in rows], total=total,
                                offset=offset, limit=limit)
 
 

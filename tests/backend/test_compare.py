@@ -4,10 +4,12 @@ intervals, the paper's numbers alongside, and curves averaged across seeds."""
 from __future__ import annotations
 
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+import sqlalchemy as sa
 
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
@@ -40,9 +42,12 @@ def study(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[ServerProc
                     rid = job["run"]["id"]
                     # Curves: seed 1 is offset by +2 from seed 0.
                     off = 2.0 * runs[rid]["seed"]
-                    recs = [{"step": s, "values": {"episode/return": s / 100 + off}}
+                    recs = [{"step": s, "values": {"episode/return": s / 100 + off,
+                                                   "other/return": s / 100 + off}}
                             for s in range(100, 1100, 100)]
-                    assert w.metrics(job, recs).status_code == 200
+                    # Half, then all of it again (a retried, overlapping batch).
+                    assert w.metrics(job, recs[:5]).status_code == 200
+                    assert w.metrics(job, recs).json()["inserted"] == 10
                     w.complete_training(job)
                     ev = c.post(f"/api/runs/{rid}/evaluations",
                                 json={"episodes": 40, "smoothness": [1.0, 0.6]}).json()
@@ -113,27 +118,144 @@ def test_curves_average_seeds_on_a_common_grid(study: tuple[ServerProcess, Any])
         "episode/return"] == []
 
 
-def test_warmer_fills_the_cache_in_the_background(study: tuple[ServerProcess, dict[int, Any]]
-                                                  ) -> None:
-    """The warm-up the service runs after each evaluation, on the study's real database."""
+def test_a_selection_is_compared_by_the_service(study: tuple[ServerProcess, Any]) -> None:
+    server, runs = study
+    cd0 = next(r for r in runs.values() if r["arch"] == "cd" and r["seed"] == 0)
+    cen = next(r for r in runs.values() if r["arch"] == "cen")
+    with server.client(auth=False) as c:
+        res = c.get("/api/compare", params={"runs": f"{cd0['id']},{cen['id']}",
+                                            "curve_keys": "episode/return",
+                                            "grid_points": 10}).json()
+        other_task = c.get("/api/compare", params={"runs": str(cen["id"]), "task": 3}).json()
+        unknown = c.get("/api/compare", params={"runs": f"{cen['id']},999999"})
+        bad = c.get("/api/compare", params={"runs": "1,x"})
+        neither = c.get("/api/compare")
+    assert res["source"] == "selection" and res["tasks"] == [1]
+    assert sorted(res["run_ids"]) == sorted([cd0["id"], cen["id"]])
+    # Only the selected runs' rows (no paper-only rows), the paper's values beside them.
+    assert [(r["arch"], r["seeds"]) for r in res["rows"]] == [("cen", [0]), ("cd", [0])]
+    cell = res["rows"][1]["terrains"]["0.6"]
+    eps = [e for e in cd0["episodes"] if e["smoothness"] == 0.6]
+    assert cell["episodes"] == 40
+    assert cell["return_mean"] == pytest.approx(np.mean([e["return"] for e in eps]))
+    assert cell["ci95"]["return_mean"]["low"] < cell["return_mean"]  # one seed: episodes
+    assert res["rows"][1]["paper"] is not None
+    curve = {x["arch"]: x for x in res["curves"]["episode/return"]}["cd"]
+    assert curve["runs"] == [cd0["id"]] and curve["n"] == [1] * 10
+    assert curve["mean"] == pytest.approx([s / 100 for s in range(100, 1100, 100)])
+    assert other_task["task"] == 1  # the selection has no Task-3 run
+    assert unknown.status_code == 404 and unknown.json()["field"] == "runs"
+    assert "999999" in unknown.json()["detail"]
+    assert bad.status_code == 422 and bad.json()["field"] == "runs"
+    assert neither.status_code == 422 and neither.json()["field"] == "task"
+
+
+def test_grid_points_are_a_few_values(study: tuple[ServerProcess, Any]) -> None:
+    server, _ = study
+    with server.client(auth=False) as c:
+        for g in (11, 1000, 2):
+            r = c.get("/api/compare", params={"task": 1, "grid_points": g})
+            assert r.status_code == 422 and r.json()["field"] == "grid_points", r.text
+        ok = c.get("/api/compare", params={"task": 1, "grid_points": 500,
+                                           "curve_keys": "episode/return"}).json()
+    assert len(ok["curves"]["episode/return"][0]["steps"]) <= 500
+
+
+def test_aggregates_are_stored_and_agree_with_the_raw_data(
+        study: tuple[ServerProcess, dict[int, Any]]) -> None:
+    """Summaries written with each evaluation, rollups with each metric batch (a retried
+    batch counted once), and the curves from rollups equal to the curves from points."""
     from backend.db import Database
-    from backend.services.compare import CompareCache, CompareWarmer, compare
+    from backend.services.compare import CompareCache, compare
     from backend.services.metrics import KeyCache
     from backend.settings import load_settings
 
     server, runs = study
     db = Database(load_settings(data_dir=server.data_dir))
     try:
-        keys, cache = KeyCache(), CompareCache()
-        warmer = CompareWarmer(db, keys, cache)
-        warmer.request_for_run(next(iter(runs)))
-        warmer.request(1)  # coalesces with the one queued or running
-        warmer.join(timeout=60)
-        assert len(cache) == 1
-        warm = compare(db, keys, cache, 1)
-        assert len(cache) == 1  # served from the cache, nothing recomputed
-        with server.client() as c:
-            api = c.get("/api/compare", params={"task": 1}).json()
-        assert [r["label"] for r in api["rows"]] == [r.label for r in warm.rows]
+        with db.read() as s:
+            n_summaries = s.execute(sa.text("SELECT COUNT(*) FROM evaluation_summaries")).scalar()
+            rollups = s.execute(sa.text(
+                "SELECT r.run_id, k.name FROM curve_rollups r JOIN metric_keys k "
+                "ON k.id = r.key_id")).all()
+        assert n_summaries == 3 * 2
+        assert sorted(rollups) == sorted((rid, "episode/return") for rid in runs)
+        res = compare(db, KeyCache(), CompareCache(), 1, ["episode/return", "other/return"], 10)
+        rolled, from_points = res.curves["episode/return"], res.curves["other/return"]
+        assert [c.model_dump() for c in rolled] == [c.model_dump() for c in from_points]
+        assert {c.arch: c.n for c in rolled}["cd"] == [2] * 10  # overlapping batch: once
     finally:
         db.dispose()
+
+
+def test_rollups_rebin_exactly() -> None:
+    """A rollup widened as a run trains equals one binned at the final span; any offered
+    grid gives the plain bucket means of the points."""
+    from backend.services.aggregates import BINS, GRID_POINTS, Rollup, nice_span
+
+    rng = np.random.default_rng(1)
+    steps = np.sort(rng.choice(np.arange(0, 300_000), size=3000, replace=False))
+    values = rng.normal(size=steps.size)
+    grown = Rollup.of(steps[:100], values[:100])
+    for lo in range(100, steps.size, 700):
+        grown.add(steps[lo:lo + 700], values[lo:lo + 700])
+    span = nice_span(int(steps.max()))
+    direct = Rollup.of(steps, values, span=span)
+    assert grown.span == direct.span == span
+    np.testing.assert_allclose(grown.sums, direct.sums)
+    np.testing.assert_array_equal(grown.counts, direct.counts)
+    for g in GRID_POINTS:
+        assert BINS % g == 0
+        for task_span in (span, 4 * span):
+            b = np.where(steps >= task_span, g - 1, np.maximum(steps * g - 1, 0) // task_span)
+            want = [values[b == i].mean() if (b == i).any() else np.nan for i in range(g)]
+            np.testing.assert_allclose(grown.means(task_span, g), want, equal_nan=True)
+
+
+def test_the_cache_is_bounded_by_bytes() -> None:
+    from backend.services.compare import CompareCache
+
+    cache = CompareCache(max_bytes=10_000)
+    for i in range(10):
+        cache.put(i, np.zeros(250), 2_000)
+    assert cache.nbytes <= 10_000
+    assert cache.get(0) is None and cache.get(9) is not None
+    cache.put("huge", b"", 20_000)  # larger than the budget: not kept
+    assert cache.get("huge") is None
+
+
+def test_the_migration_summarizes_stored_evaluations(tmp_path: Path) -> None:
+    """A database from before the summaries gets them from its episodes on upgrade."""
+    from alembic import command
+
+    from backend import migrate
+    from backend.services.aggregates import summarize
+
+    url = f"sqlite:///{tmp_path / 'old.db'}"
+    cfg = migrate.alembic_config(url)
+    command.upgrade(cfg, "0001")
+    eps = [{"smoothness": s, "index": i, "ret": float(RNG.normal(50, 9)),
+            "success": bool(i % 3), "power": None if i % 5 == 0 else float(RNG.uniform(9, 99)),
+            "length": int(i)} for s in ("1.0", "0.6") for i in range(30)]
+    engine = sa.create_engine(url)
+    with engine.begin() as conn:
+        conn.execute(sa.text(
+            "INSERT INTO runs (id, task, arch, seed, total_steps, variant, config, status, "
+            "attempts, steps_done, metrics_version, created_at) VALUES (1, 1, 'cen', 0, 100, "
+            "'scratch', '{}', 'succeeded', 1, 100, 0, '2026-01-01 00:00:00')"))
+        conn.execute(sa.text(
+            "INSERT INTO evaluations (id, run_id, status, config, created_at) "
+            "VALUES (7, 1, 'succeeded', '{}', '2026-01-01 00:00:00')"))
+        conn.execute(sa.text(
+            'INSERT INTO evaluation_episodes (evaluation_id, smoothness, "index", "return", '
+            "success, power, length, extra) VALUES (7, :smoothness, :index, :ret, :success, "
+            ":power, :length, '{}')"), eps)
+    command.upgrade(cfg, "head")
+    with engine.connect() as conn:
+        got = {r.smoothness: dict(r._mapping) for r in conn.execute(sa.text(
+            "SELECT * FROM evaluation_summaries WHERE evaluation_id = 7"))}
+    engine.dispose()
+    want = {r["smoothness"]: r for r in summarize(7, eps)}
+    assert got.keys() == want.keys() == {"1.0", "0.6"}
+    for k, row in want.items():
+        assert got[k] == pytest.approx(row)

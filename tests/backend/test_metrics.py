@@ -36,13 +36,26 @@ def test_appends_are_idempotent_and_ordered(client: httpx.Client, job: dict[str,
     m = client.get(f"/api/runs/{run_id}/metrics",
                    params={"keys": ["episode/return", "pi/kl", "missing"]}).json()
     assert m["episode/return"] == {"steps": [200, 400, 600, 800],
-                                   "values": [300.0, 600.0, 900.0, 12.0]}  # first write wins
+                                   "values": [300.0, 600.0, 900.0, 12.0],  # first write wins
+                                   "wall_times": [200.0, 400.0, 600.0, 0.0]}
     assert m["pi/kl"]["steps"] == [200, 400, 600]
-    assert m["missing"] == {"steps": [], "values": []}
+    assert m["missing"] == {"steps": [], "values": [], "wall_times": []}
     assert client.get(f"/api/runs/{run_id}/metric-keys").json() == ["episode/return", "pi/kl"]
-    assert client.get(f"/api/runs/{run_id}").json()["steps_done"] == 800
+    row = next(r for r in client.get("/api/runs", params={"limit": 500}).json()["items"]
+               if r["id"] == run_id)
+    assert row["latest"] == {}  # the runs table's metrics were not logged
+    assert w.metrics(job, [{"step": 900, "wall_time": 9.5, "values": {
+        "episode/success_ratio": 0.25, "steps_per_second": 1e3}},
+        {"step": 300, "values": {"episode/success_ratio": 0.5}}]).status_code == 200
+    latest = {"episode/success_ratio": 0.25, "steps_per_second": 1e3}  # at the last step
+    row = next(r for r in client.get("/api/runs", params={"limit": 500}).json()["items"]
+               if r["id"] == run_id)
+    assert row["latest"] == latest
+    assert client.get(f"/api/runs/{run_id}").json()["latest"] == latest
+    assert client.get(f"/api/runs/{run_id}").json()["steps_done"] == 900
     everything = client.get(f"/api/runs/{run_id}/metrics").json()
-    assert set(everything) == {"episode/return", "pi/kl"}
+    assert set(everything) == {"episode/return", "pi/kl", "episode/success_ratio",
+                               "steps_per_second"}
 
 
 @pytest.mark.parametrize(("records", "field"), [

@@ -13,7 +13,7 @@ from fastapi import Path as PathParam
 from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Authorized, ServicesDep
-from backend.models import ArtifactKind, JobKind, JobState
+from backend.models import ArtifactKind
 from backend.schemas import (
     MAX_ID,
     ArtifactPublic,
@@ -94,7 +94,4 @@ def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str
 
 @router.post("/jobs/{job_id}/finish")
 def finish(job_id: JobId, body: Finish, services: ServicesDep) -> JobPublic:
-    job = jobs.finish(services.db, job_id, body)
-    if job.kind == JobKind.EVALUATE and job.state == JobState.SUCCEEDED:
-        services.warmer.request_for_run(job.run_id)
-    return job
+    return jobs.finish(services.db, job_id, body)
