@@ -30,7 +30,8 @@ export interface paths {
         };
         /**
          * Compare
-         * @description The paper's table layout for ``task`` plus mean/std curves across seeds.
+         * @description The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
+         *     or for the selected ``runs`` of one task (``task`` if they have runs of it).
          */
         get: operations["compare_api_compare_get"];
         put?: never;
@@ -525,8 +526,17 @@ export interface components {
             reference_source: string;
             /** Rows */
             rows: components["schemas"]["CompareRow"][];
+            /** Run Ids */
+            run_ids: number[];
+            /**
+             * Source
+             * @enum {string}
+             */
+            source: "task" | "selection";
             /** Task */
             task: number;
+            /** Tasks */
+            tasks: number[];
         };
         /** CompareRow */
         CompareRow: {
@@ -988,6 +998,10 @@ export interface components {
             id: number;
             /** Label */
             label: string;
+            /** Latest */
+            latest?: {
+                [key: string]: number;
+            };
             /** Llc From */
             llc_from: number | null;
             /** Progress */
@@ -1024,6 +1038,8 @@ export interface components {
             steps: number[];
             /** Values */
             values: number[];
+            /** Wall Times */
+            wall_times: number[];
         };
         /** StudyCreate */
         StudyCreate: {
@@ -1239,11 +1255,14 @@ export interface operations {
     };
     compare_api_compare_get: {
         parameters: {
-            query: {
+            query?: {
                 curve_keys?: string[] | null;
-                grid_points?: number;
+                /** @description points per curve: 10, 25, 50, 100, 250, 500 */
+                grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
+                /** @description comma-separated run ids */
+                runs?: string | null;
                 /** @description 1, 2 or 3 */
-                task: number;
+                task?: number | null;
             };
             header?: never;
             path?: never;

@@ -3,19 +3,15 @@
 import { useMemo, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
-import { TERMINAL, type RunPublic, type Series } from "../api/types";
-import { alignSeries, cumulativeTime } from "../lib/aggregate";
+import { TERMINAL, type RunPublic } from "../api/types";
 import { archColor } from "../lib/archs";
 import { groupMetricKeys, LEG_COLORS, LINE_COLORS, type ChartGroup } from "../lib/metrics";
+import { alignSeries } from "../lib/series";
 import { smooth } from "../lib/smoothing";
 import { Chart, type LineSpec, type XKind } from "./Chart";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "./ui";
 
 const MAX_POINTS = 1000;
-const TIME_KEYS = ["time/collect_s", "time/train_s"];
-
-/** The service may send wall times beside steps; older ones do not. */
-type SeriesWithTime = Series & { wall_time?: number[] };
 
 function lineColor(group: ChartGroup, label: string, i: number, run: RunPublic): string {
   if (group.lines.length === 1) return archColor(run.arch);
@@ -33,33 +29,20 @@ export function RunCurves({ run }: { run: RunPublic }) {
   const curves = useApi(keyList.length ? `curves:${run.id}:${keyList.join(",")}` : null, () => unwrap(api.GET("/api/runs/{run_id}/metrics", {
     params: { path: { run_id: run.id }, query: { keys: keyList, max_points: MAX_POINTS } },
   })), live ? 3000 : null);
-  // Wall time from the per-iteration timings needs every point, not a downsampled curve.
-  const hasTimes = TIME_KEYS.some((k) => keyList.includes(k));
-  const times = useApi(xKind === "wall" && hasTimes ? `times:${run.id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/metrics", {
-    params: { path: { run_id: run.id }, query: { keys: TIME_KEYS } },
-  })), live ? 5000 : null);
 
   const groups = useMemo(() => groupMetricKeys(keyList), [keyList]);
   const shown = useMemo(() => groups.filter((g) => !filter || g.title.toLowerCase().includes(filter.toLowerCase())
     || g.lines.some((l) => l.key.includes(filter))), [groups, filter]);
 
   const charts = useMemo(() => {
-    const data = curves.data as Record<string, SeriesWithTime> | undefined;
+    const data = curves.data;
     if (!data) return [];
-    const allSteps = Object.values(data).flatMap((s) => s.steps);
-    const clock = xKind === "wall" && times.data
-      ? cumulativeTime(allSteps, times.data["time/collect_s"], times.data["time/train_s"])
-      : null;
-    const xOf = (s: SeriesWithTime): number[] => {
-      if (xKind !== "wall") return s.steps;
-      if (s.wall_time && s.wall_time.length === s.steps.length) return s.wall_time;
-      return clock ? s.steps.map((st) => clock.get(st) ?? 0) : [];
-    };
     return shown.map((g) => {
       const present = g.lines.filter((l) => data[l.key]);
+      // Wall time: the engine's training clock when each point was logged.
       const aligned = alignSeries(present.map((l) => {
-        const s = data[l.key] as SeriesWithTime;
-        return { x: xOf(s), y: s.values };
+        const s = data[l.key] as NonNullable<typeof data[string]>;
+        return { x: xKind === "wall" ? s.wall_times : s.steps, y: s.values };
       }));
       const [x, ...ys] = aligned;
       const lines: LineSpec[] = [];
@@ -71,7 +54,7 @@ export function RunCurves({ run }: { run: RunPublic }) {
       });
       return { group: g, x, lines };
     });
-  }, [curves.data, times.data, shown, smoothing, xKind, run]);
+  }, [curves.data, shown, smoothing, xKind, run]);
 
   if (keys.loading) return <Spinner label="Loading curves" />;
   if (keys.error && !keys.data) return <ErrorBanner error={keys.error} onRetry={keys.reload} />;
@@ -94,13 +77,12 @@ export function RunCurves({ run }: { run: RunPublic }) {
         </label>
         <Segmented label="x axis" value={xKind} onChange={setXKind} options={[
           { value: "steps", label: "Steps" },
-          { value: "wall", label: "Wall time", title: hasTimes ? "time since the run started (collect + train)" : "this run logs no timings" },
+          { value: "wall", label: "Wall time", title: "training time (collection and updates) when each point was logged" },
         ]} />
         <input type="search" className="search small" placeholder="Filter charts" value={filter} onChange={(e) => setFilter(e.target.value)} aria-label="Filter charts" />
         {curves.error && <span className="muted small">refresh failed: {curves.error.message}</span>}
         {live && <span className="live"><i className="live-dot" /> live</span>}
       </div>
-      {xKind === "wall" && !hasTimes && <div className="banner banner-info">This run logs no timings; the wall-time axis needs time/collect_s and time/train_s.</div>}
       {curves.loading && <Spinner label="Loading curves" />}
       <div className="chart-grid" data-testid="run-charts">
         {charts.map(({ group, x, lines }) => {

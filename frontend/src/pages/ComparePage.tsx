@@ -4,18 +4,17 @@
 import { useEffect, useMemo, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
-import type { RunPublic } from "../api/types";
+import type { CompareResponse, Curve, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
-import { alignSeries, band, smoothAggregate, type GroupedCurve } from "../lib/aggregate";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
 import {
   METRICS, bestCells, buildTable, cellId, formatCell, formatCi, toCsv, toLatex, type CompareTable,
 } from "../lib/table";
+import { alignSeries, band, smoothAggregate } from "../lib/series";
 import { Link, navigate, useLocation, withQuery } from "../router";
-import { fetchSelectionCompare, fetchTaskCompare, type CompareData } from "./compareData";
 
 const CURVE_CHOICES = [
   { key: "episode/success_ratio", label: "Success ratio" },
@@ -24,7 +23,7 @@ const CURVE_CHOICES = [
   { key: "episode/length", label: "Episode length" },
 ];
 const DEFAULT_CURVES = ["episode/success_ratio", "episode/return"];
-const GRID_CHOICES = [100, 250, 500];
+const GRID_CHOICES = [100, 250, 500] as const;
 
 function TableView({ table, showPaper, showCi }: { table: CompareTable; showPaper: boolean; showCi: boolean }) {
   const best = useMemo(() => bestCells(table), [table]);
@@ -82,7 +81,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
   );
 }
 
-function curveLines(curves: GroupedCurve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
+function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
   const smoothed = curves.map((c) => smoothAggregate(c, "ema", smoothing));
   const series = smoothed.flatMap((c) => {
     const b = band(c);
@@ -92,7 +91,7 @@ function curveLines(curves: GroupedCurve[], smoothing: number): { x: number[]; l
   const lines: LineSpec[] = smoothed.map((c, i) => {
     const seeds = Math.max(0, ...c.n);
     return {
-      label: `${archLabel(c.arch, c.variant)} (${seeds} seed${seeds === 1 ? "" : "s"})`,
+      label: `${c.label} (${seeds} seed${seeds === 1 ? "" : "s"})`,
       color: archColor(c.arch),
       dash: c.variant === "transfer" ? [6, 3] : undefined,
       values: ys[3 * i] ?? [],
@@ -103,7 +102,7 @@ function curveLines(curves: GroupedCurve[], smoothing: number): { x: number[]; l
   return { x, lines };
 }
 
-function caption(data: CompareData): string {
+function caption(data: CompareResponse): string {
   const t = TASK_NAME[data.task as 1 | 2 | 3] ?? "";
   return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
     + "mean (std), pooled over every evaluation episode of every seed; best of ours in bold; paper values in grey.";
@@ -119,7 +118,8 @@ export function ComparePage() {
     const k = (query.get("curves") ?? "").split(",").filter((x) => CURVE_CHOICES.some((c) => c.key === x));
     return k.length ? k : DEFAULT_CURVES;
   }, [query]);
-  const grid = GRID_CHOICES.includes(Number(query.get("grid"))) ? Number(query.get("grid")) : 250;
+  const gridParam = Number(query.get("grid"));
+  const grid = GRID_CHOICES.find((g) => g === gridParam) ?? 250;
   const [smoothing, setSmoothing] = useState(0);
   const [showPaper, setShowPaper] = useState(true);
   const [showCi, setShowCi] = useState(false);
@@ -128,9 +128,14 @@ export function ComparePage() {
   const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
 
   const key = JSON.stringify({ selection, task, keys, grid });
-  const data = useApi(key, () => (selection.length
-    ? fetchSelectionCompare(selection, task, keys, grid)
-    : fetchTaskCompare(task ?? 1, keys, grid)), 15000);
+  // Every number on this page comes from the service, for a task or a selection alike.
+  const data = useApi(key, () => unwrap(api.GET("/api/compare", {
+    params: { query: {
+      task: (task ?? undefined) as 1 | 2 | 3 | undefined,
+      runs: selection.length ? selection.join(",") : undefined,
+      curve_keys: keys, grid_points: grid as (typeof GRID_CHOICES)[number],
+    } },
+  })), 15000);
   const d = data.data;
   const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
   const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
@@ -187,7 +192,7 @@ export function ComparePage() {
       {d && table && (
         <>
           {d.source === "task" && ours.length === 0 && (
-            d.runIds.length === 0 && !anyCurves ? (
+            d.run_ids.length === 0 && !anyCurves ? (
               <div className="banner banner-info" data-testid="compare-empty">
                 <strong>No runs of Task {d.task} yet.</strong> The paper's numbers are below; launch a study to put yours beside them.{" "}
                 <Link className="button primary" to={`/launch?task=${d.task}&archs=${ARCHS.join(",")}&seeds=3`}>Launch a study</Link>
@@ -212,7 +217,7 @@ export function ComparePage() {
             <TableView table={table} showPaper={showPaper} showCi={showCi} />
             <p className="footnote muted small">
               Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>){d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
-              CI: {d.ciMethod}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
+              CI: {d.ci_method}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
             </p>
           </div>
 

@@ -2,7 +2,7 @@
 import { useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import { fetchLatest, speedOf } from "../api/latest";
+import { latestOf, speedOf } from "../api/latest";
 import { TERMINAL, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
@@ -105,7 +105,6 @@ export function RunPage({ id }: { id: number }) {
   const runQ = useApi(`run:${id}`, () => unwrap(api.GET("/api/runs/{run_id}", { params: { path: { run_id: id } } })), 2000);
   const run = runQ.data;
   const live = run ? !TERMINAL.has(run.status) : false;
-  const latest = useApi(run && run.status !== "queued" ? `latest:${id}:${run.status}` : null, () => fetchLatest(run as RunPublic), live ? 3000 : null);
   const evals = useApi(run ? `evals-watch:${id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/evaluations", { params: { path: { run_id: id } } })), 5000);
 
   if (!Number.isInteger(id) || id < 1) return <EmptyState title="No such run">Run ids are positive whole numbers.</EmptyState>;
@@ -117,7 +116,8 @@ export function RunPage({ id }: { id: number }) {
     return runQ.error ? <ErrorBanner error={runQ.error} onRetry={runQ.reload} /> : null;
   }
 
-  const speed = speedOf(run, latest.data);
+  const latest = latestOf(run);
+  const speed = speedOf(run, latest);
   const eta = run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null;
   const elapsed = run.started_at ? ((run.finished_at ? Date.parse(run.finished_at) : Date.now()) - Date.parse(run.started_at)) / 1000 : null;
   const watchable = (evals.data ?? []).filter((e) => e.status === "succeeded").at(-1);
@@ -162,7 +162,7 @@ export function RunPage({ id }: { id: number }) {
         <dl className="facts">
           <div><dt>Steps/s</dt><dd>{speed ? num(Math.round(speed)) : "–"}</dd></div>
           <div><dt>{run.status === "running" ? "ETA" : "Duration"}</dt><dd>{run.status === "running" ? duration(eta) : duration(elapsed)}</dd></div>
-          <div><dt>Success ratio</dt><dd>{fixed(latest.data?.successRatio, 3)}</dd></div>
+          <div><dt>Success ratio</dt><dd>{fixed(latest.successRatio, 3)}</dd></div>
           <div><dt>Attempts</dt><dd>{run.attempts}</dd></div>
           <div><dt>Worker</dt><dd>{run.worker ?? "–"}</dd></div>
           <div><dt>Started</dt><dd><Time iso={run.started_at} /></dd></div>

@@ -3,7 +3,7 @@
 import { useMemo, useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import { speedOf, useLatest, type Latest } from "../api/latest";
+import { latestOf, speedOf, type Latest } from "../api/latest";
 import { TERMINAL, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
@@ -95,21 +95,12 @@ export function RunsPage() {
 
   const items = runs.data?.items;
   const filtered = useMemo(() => (items ?? []).filter((r) => matches(r, q)), [items, q]);
-  // Only rows that can be on screen ask for their latest metrics (all, up to 200, when
-  // the table is sorted by one of those metrics).
-  const needsAll = sort === "speed" || sort === "eta" || sort === "success";
-  const latestFor = useMemo(() => {
-    if (needsAll) return filtered.slice(0, 200);
-    const base = filtered.map((run) => ({ run, latest: undefined, speed: null, eta: null }));
-    return sortRows(base, sort, dir).slice(page * PAGE, (page + 1) * PAGE).map((r) => r.run);
-  }, [filtered, needsAll, sort, dir, page]);
-  const latest = useLatest(latestFor);
   const now = runs.at ?? Date.now();
   const rows: Row[] = useMemo(() => filtered.map((run) => {
-    const l = latest.get(run.id);
+    const l = latestOf(run);
     const speed = speedOf(run, l, now);
     return { run, latest: l, speed, eta: run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null };
-  }), [filtered, latest, now]);
+  }), [filtered, now]);
   const sorted = useMemo(() => sortRows(rows, sort, dir), [rows, sort, dir]);
   const pages = Math.max(1, Math.ceil(sorted.length / PAGE));
   const visible = sorted.slice(page * PAGE, (page + 1) * PAGE);
