@@ -14,7 +14,16 @@ from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
 from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
-from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
+from backend.api.routes import (
+    compare,
+    evaluations,
+    health,
+    meta,
+    replays,
+    runs,
+    studies,
+    worker,
+)
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import jobs
@@ -79,7 +88,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, runs, studies, evaluations, compare, worker, replays):
+    for module in (health, meta, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
     app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
                        max_upload=settings.max_artifact_bytes)

@@ -8,6 +8,7 @@ from typing import Annotated, Any, Generic, Literal, TypeVar
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
 from backend.models import ArtifactKind, JobKind, JobState, Variant
+from worker.agents.architectures import ARCH_CODES, TASKS, validate_arch
 
 MAX_ID = 2**62
 MAX_STEPS = 10_000_000_000
@@ -17,8 +18,28 @@ MAX_METRIC_RECORDS = 10_000
 MAX_METRIC_VALUES = 200_000
 MAX_EPISODES = 100_000
 
-ArchCode = Literal["cen", "dec", "cc", "cd", "dd", "dc"]
-TaskId = Literal[1, 2, 3]
+def _arch(code: str) -> str:
+    try:
+        return validate_arch(code)
+    except ValueError as exc:
+        raise ValueError(str(exc).removeprefix("arch ")) from None
+
+
+ArchCode = Annotated[str, AfterValidator(_arch),
+                     Field(json_schema_extra={"enum": list(ARCH_CODES)})]
+"""An architecture of the catalogue (``worker.agents.architectures.ARCHITECTURES``)."""
+StrictInt = Annotated[int, Field(strict=True)]
+"""An integer in JSON: ``true`` or ``1.0`` is not one."""
+
+
+def _task(task: int) -> int:
+    if task not in TASKS:
+        known = ", ".join(map(str, TASKS[:-1])) + f" or {TASKS[-1]}"
+        raise ValueError(f"must be {known}; got {task!r}")
+    return task
+
+
+TaskId = Annotated[StrictInt, AfterValidator(_task), Field(json_schema_extra={"enum": list(TASKS)})]
 
 
 def _utf8(value: str) -> str:
@@ -32,7 +53,7 @@ def _utf8(value: str) -> str:
 
 Text = Annotated[str, StringConstraints(max_length=200), AfterValidator(_utf8)]
 LongText = Annotated[str, StringConstraints(max_length=20_000), AfterValidator(_utf8)]
-Id = Annotated[int, Field(ge=1, le=MAX_ID)]
+Id = Annotated[int, Field(ge=1, le=MAX_ID, strict=True)]
 Lease = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")]
 WorkerName = Annotated[
     str, StringConstraints(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_.:@-]+$")
@@ -54,8 +75,8 @@ class Input(BaseModel):
 class RunCreate(Input):
     task: TaskId
     arch: ArchCode
-    seed: int = Field(default=0, ge=0, le=MAX_SEED)
-    total_steps: int | None = Field(default=None, gt=0, le=MAX_STEPS)
+    seed: StrictInt = Field(default=0, ge=0, le=MAX_SEED)
+    total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)
     """Physics steps; omitted: the engine's default (the paper's compute)."""
     overrides: dict[Text, Any] = Field(default_factory=dict, max_length=64)
     """Any other TrainConfig field, e.g. batch_size, minibatch_size, epochs, n_envs, lr."""
@@ -101,8 +122,9 @@ class StudyCreate(Input):
     name: Text = ""
     tasks: list[TaskId] = Field(min_length=1, max_length=3)
     archs: list[ArchCode] = Field(min_length=1, max_length=6)
-    seeds: list[Annotated[int, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1, max_length=100)
-    total_steps: int | None = Field(default=None, gt=0, le=MAX_STEPS)
+    seeds: list[Annotated[StrictInt, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1,
+                                                                         max_length=100)
+    total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)
     overrides: dict[Text, Any] = Field(default_factory=dict, max_length=64)
     llc_from: dict[ArchCode, Id] = Field(default_factory=dict)
     """Per hierarchical architecture, the Task-1 run its Task-2/3 runs take the low level from."""
@@ -150,10 +172,10 @@ class Series(BaseModel):
 
 
 class EvaluationCreate(Input):
-    episodes: int = Field(ge=1, le=MAX_EPISODES)
+    episodes: StrictInt = Field(ge=1, le=MAX_EPISODES)
     smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
-    deterministic: bool = False
-    seed: int = Field(default=12345, ge=0, le=MAX_SEED)
+    deterministic: bool = Field(default=False, strict=True)
+    seed: StrictInt = Field(default=12345, ge=0, le=MAX_SEED)
 
 
 class EvaluationPublic(BaseModel):
@@ -355,3 +377,79 @@ class Health(BaseModel):
     schema_revision: str | None
     queued_jobs: int
     running_jobs: int
+
+
+# ---------------------------------------------------------------------------- catalogue
+
+
+class FieldMeta(BaseModel):
+    """One config field: what a form needs to offer it and check it."""
+
+    key: str
+    """The key in ``overrides`` (or the top-level request field)."""
+    path: str
+    """Where it lives in the engine's config (``ppo.n_epochs``)."""
+    type: Literal["integer", "number", "boolean", "string", "integer[]", "number[]",
+                  "string[]", "boolean[]"]
+    nullable: bool
+    default: Any
+    defaults_by_task: dict[str, Any] | None = None
+    """The resolved default per task, where the default depends on it (e.g. ``lr``)."""
+    help: str
+    """The field's documentation in the engine."""
+    minimum: float | None
+    maximum: float | None
+    """The engine's bound, or this service's limit where that is lower."""
+    exclusive_minimum: bool
+
+
+class TaskMeta(BaseModel):
+    id: int
+    name: str
+    description: str
+    max_steps: int
+    """Time limit in environment steps."""
+    time_limit_s: float
+
+
+class ArchMeta(BaseModel):
+    code: str
+    label: str
+    description: str
+    colour: str
+    hierarchical: bool
+    controllers: dict[str, int]
+    """Controllers per level (``flat``, or ``high`` and ``low``)."""
+    default_steps: int
+    """Physics-step budget when a run gives none (the reference's compute)."""
+
+
+class TerrainMeta(BaseModel):
+    smoothness: str
+    name: str
+
+
+class CurveMeta(BaseModel):
+    key: str
+    label: str
+
+
+class Meta(BaseModel):
+    """The catalogue: everything the dashboard offers, as the engine and service define it."""
+
+    tasks: list[TaskMeta]
+    architectures: list[ArchMeta]
+    """In the paper's row order."""
+    run_fields: list[FieldMeta]
+    """Top-level fields of a run request (seed, total_steps)."""
+    fields: list[FieldMeta]
+    """What ``overrides`` may set."""
+    evaluation: list[FieldMeta]
+    """Fields of an evaluation, with the paper's protocol as defaults."""
+    terrains: list[TerrainMeta]
+    """The paper's evaluation terrains."""
+    compare_curves: list[CurveMeta]
+    grid_points: list[int]
+    """Points per comparison curve that /api/compare accepts."""
+    latest_keys: list[str]
+    """Metrics whose last value each run of the runs list carries (``latest``)."""

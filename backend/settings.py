@@ -43,6 +43,16 @@ class Settings(BaseSettings):
     dashboard_dir: Path | None = None
     """Built dashboard served at /; None means ``frontend/dist`` of the checkout, if built."""
     sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
+    # Limits of what one run may ask for on this service (the engine's own are wider);
+    # a request beyond one gets 422 naming the field.
+    max_n_envs: int = Field(default=64, ge=1, le=256)
+    """Most parallel environments of one run (``n_envs``)."""
+    max_batch_size: int = Field(default=1_000_000, ge=1, le=10_000_000)
+    """Most physics steps per iteration (``batch_size``)."""
+    max_epochs: int = Field(default=100, ge=1, le=1000)
+    """Most SGD passes per batch (``epochs``)."""
+    max_total_steps: int = Field(default=1_000_000_000, ge=1, le=10_000_000_000)
+    """Largest physics-step budget of one run (``total_steps``)."""
 
     @field_validator("database_url")
     @classmethod

@@ -26,9 +26,12 @@ BINS: Final = 500
 """Bins of a stored rollup; every grid the comparison offers divides it."""
 GRID_POINTS: Final = (10, 25, 50, 100, 250, 500)
 """Points per comparison curve that may be asked for."""
-ROLLUP_KEYS: Final = ("episode/success_ratio", "episode/return", "episode/power_success",
-                      "episode/length")
-"""Curves the comparison offers; their rollups are kept as points arrive."""
+COMPARE_CURVES: Final = {"episode/success_ratio": "Success ratio", "episode/return": "Return",
+                         "episode/power_success": "Power (successful)",
+                         "episode/length": "Episode length"}
+"""Curves the comparison offers, with their labels."""
+ROLLUP_KEYS: Final = tuple(COMPARE_CURVES)
+"""Their rollups are kept as points arrive."""
 LATEST_KEYS: Final = ("episode/success_ratio", "steps_per_second")
 """Metrics whose last value the runs list carries (the runs table's columns)."""
 

@@ -30,7 +30,7 @@ from backend.schemas import (
     StudyCreate,
     StudyPublic,
 )
-from backend.services import aggregates
+from backend.services import aggregates, meta
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
 from worker.config import ConfigError, TrainConfig
@@ -156,6 +156,7 @@ def _new_run(
     if llc_from is not None:
         check_llc_source(session, llc_from, task, arch)
     cfg = resolve_config(task, arch, seed, total_steps, overrides, llc_from)
+    meta.check_limits(cfg, settings, dict(overrides))
     run = Run(
         study_id=study_id, task=cfg.task, arch=cfg.arch, seed=cfg.seed,
         total_steps=int(cfg.total_steps or 0), config=cfg.to_dict(),

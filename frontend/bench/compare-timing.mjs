@@ -19,7 +19,7 @@ try {
   for (let i = 0; i <= Number(values.repeats); i++) {
     await page.goto("about:blank");
     await page.goto(values.url + values.path, { waitUntil: "commit" });
-    await page.waitForFunction(() => document.documentElement.dataset.compareReady, null, { timeout: 60_000, polling: 50 });
+    await page.waitForFunction(() => document.documentElement?.dataset.compareReady, null, { timeout: 60_000, polling: 50 });
     const r = await page.evaluate(() => {
       const ready = performance.getEntriesByName("compare-ready").at(-1)?.startTime ?? NaN;
       const api = performance.getEntriesByType("resource").filter((e) => e.name.includes("/api/compare")).at(-1);

@@ -88,17 +88,59 @@ class Architecture:
         raise KeyError(f"architecture {self.label} has no {name} level")
 
 
-ARCH_CODES: Final[tuple[str, ...]] = ("cen", "dec", "cc", "cd", "dd", "dc")
-ARCH_LABELS: Final[dict[str, str]] = {
-    "cen": "Cen",
-    "dec": "Dec",
-    "cc": "C_C",
-    "cd": "C_D",
-    "dd": "D_D",
-    "dc": "D_C",
-}
-HIERARCHICAL: Final[frozenset[str]] = frozenset({"cc", "cd", "dd", "dc"})
-TASKS: Final[tuple[int, ...]] = (1, 2, 3)
+@dataclass(frozen=True)
+class ArchInfo:
+    """One architecture of the catalogue: what the service and the dashboard show of it."""
+
+    code: str
+    """Short id used in configs, URLs and the API (``cd``)."""
+    label: str
+    """The paper's name (``C_D``: central high level, decentralized low level)."""
+    description: str
+    """One line for people."""
+    colour: str
+    """The one colour of this architecture in every table and plot (Okabe-Ito based,
+    distinguishable with the common colour-vision deficiencies)."""
+    high: str | None
+    """``central`` or ``leg`` (one controller per leg) high level; None: a flat architecture."""
+    low: str
+    """``central`` or ``leg`` controllers of the flat or low level."""
+
+    @property
+    def hierarchical(self) -> bool:
+        return self.high is not None
+
+
+ARCHITECTURES: Final[tuple[ArchInfo, ...]] = (
+    ArchInfo("cen", "Cen", "one central policy", "#0072B2", None, "central"),
+    ArchInfo("dec", "Dec", "one policy per leg", "#E69F00", None, "leg"),
+    ArchInfo("cc", "C_C", "central high level, central low level", "#009E73", "central", "central"),
+    ArchInfo("cd", "C_D", "central high level, per-leg low level", "#CC79A7", "central", "leg"),
+    ArchInfo("dd", "D_D", "per-leg high and low levels", "#D55E00", "leg", "leg"),
+    ArchInfo("dc", "D_C", "per-leg high level, central low level", "#6A51A3", "leg", "central"),
+)
+"""Every architecture, in the paper's row order: adding one is one entry here."""
+ARCH_BY_CODE: Final[dict[str, ArchInfo]] = {a.code: a for a in ARCHITECTURES}
+ARCH_CODES: Final[tuple[str, ...]] = tuple(a.code for a in ARCHITECTURES)
+ARCH_LABELS: Final[dict[str, str]] = {a.code: a.label for a in ARCHITECTURES}
+HIERARCHICAL: Final[frozenset[str]] = frozenset(a.code for a in ARCHITECTURES if a.hierarchical)
+
+
+@dataclass(frozen=True)
+class TaskInfo:
+    """One task of the catalogue (spec section 4)."""
+
+    id: int
+    name: str
+    description: str
+
+
+TASK_INFO: Final[tuple[TaskInfo, ...]] = (
+    TaskInfo(1, "Navigate", "walk to a random target, dense reward"),
+    TaskInfo(2, "Seek", "reach a farther target, sparse reward"),
+    TaskInfo(3, "Maze", "15 x 15 m maze with two subgoals"),
+)
+TASKS: Final[tuple[int, ...]] = tuple(t.id for t in TASK_INFO)
 
 _ALL = slice(0, C.NU)
 _LATENT_ALL = tuple(range(C.LATENT_DIM))
@@ -189,17 +231,11 @@ def validate_task(task: object) -> int:
 def architecture(code: str, task: int) -> Architecture:
     """The architecture ``code`` (cen, dec, cc, cd, dd, dc) instantiated for ``task``."""
     code, task = validate_arch(code), validate_task(task)
+    info = ARCH_BY_CODE[code]
     levels: tuple[LevelSpec, ...]
-    if code == "cen":
-        levels = (_central_flat(task),)
-    elif code == "dec":
-        levels = (_leg_flat(task),)
-    elif code == "cc":
-        levels = (_central_high(task), _central_low())
-    elif code == "cd":
-        levels = (_central_high(task), _leg_low())
-    elif code == "dd":
-        levels = (_leg_high(task), _leg_low())
-    else:  # dc
-        levels = (_leg_high(task), _central_low())
-    return Architecture(code, ARCH_LABELS[code], task, levels)
+    if info.high is None:
+        levels = (_central_flat(task) if info.low == "central" else _leg_flat(task),)
+    else:
+        levels = (_central_high(task) if info.high == "central" else _leg_high(task),
+                  _central_low() if info.low == "central" else _leg_low())
+    return Architecture(code, info.label, task, levels)

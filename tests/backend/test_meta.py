@@ -1,0 +1,95 @@
+"""The catalogue (GET /api/meta) and the checks of a run request it describes: strict
+integers, the engine's bounds and the operator's limits, each a 422 naming the field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from tests.backend.server import TINY, running_server
+from worker.agents.architectures import ARCH_CODES, ARCHITECTURES
+
+
+def _post(client: httpx.Client, **body: Any) -> httpx.Response:
+    payload = {"task": 1, "arch": "cen", "seed": 0, "total_steps": 400, "overrides": TINY,
+               **body}
+    return client.post("/api/runs", json=payload)
+
+
+def test_meta_describes_tasks_architectures_and_fields(anon: httpx.Client) -> None:
+    meta = anon.get("/api/meta").json()
+    assert [a["code"] for a in meta["architectures"]] == list(ARCH_CODES)
+    cd = next(a for a in meta["architectures"] if a["code"] == "cd")
+    assert cd == {"code": "cd", "label": "C_D", "hierarchical": True, "colour": "#CC79A7",
+                  "controllers": {"high": 1, "low": 4}, "default_steps": 33_333_333,
+                  "description": next(a.description for a in ARCHITECTURES if a.code == "cd")}
+    assert [(t["id"], t["name"], t["time_limit_s"]) for t in meta["tasks"]] == [
+        (1, "Navigate", 15.0), (2, "Seek", 50.0), (3, "Maze", 80.0)]
+    fields = {f["key"]: f for f in meta["fields"]}
+    assert {"batch_size", "epochs", "minibatch_size", "n_envs", "lr", "gamma"} <= set(fields)
+    assert not {"task", "arch", "seed", "llc_from", "steps_rule"} & set(fields)
+    bs = fields["batch_size"]
+    assert (bs["type"], bs["default"], bs["minimum"]) == ("integer", 16_000, 1)
+    assert bs["maximum"] == 1_000_000  # the service's limit, below the engine's
+    assert fields["lr"]["defaults_by_task"] == {"1": 3e-4, "2": 3e-5, "3": 3e-5}
+    assert fields["lr"]["nullable"] and fields["lr"]["exclusive_minimum"]
+    assert fields["adaptive_kl"]["type"] == "boolean"
+    steps = next(f for f in meta["run_fields"] if f["key"] == "total_steps")
+    assert steps["maximum"] == 1_000_000_000
+    ev = {f["key"]: f["default"] for f in meta["evaluation"]}
+    assert ev["episodes"] == 100 and ev["smoothness"] == [1.0, 0.8, 0.6]
+    assert [t["name"] for t in meta["terrains"]] == ["flat", "uneven", "bumpy"]
+    assert 250 in meta["grid_points"] and meta["latest_keys"]
+    assert {c["key"] for c in meta["compare_curves"]} >= {"episode/return",
+                                                         "episode/success_ratio"}
+
+
+def test_the_bounds_in_meta_are_the_ones_enforced(anon: httpx.Client,
+                                                  client: httpx.Client) -> None:
+    """Every integer field is refused one past either bound, naming the field."""
+    for f in anon.get("/api/meta").json()["fields"]:
+        if f["type"] != "integer" or f["maximum"] is None:
+            continue
+        for bad in (f["maximum"] + 1, f["minimum"] - 1):
+            r = _post(client, overrides={**TINY, f["key"]: bad})
+            assert r.status_code == 422, (f["key"], bad, r.text)
+            assert r.json()["field"] == f"overrides.{f['key']}", r.text
+
+
+@pytest.mark.parametrize(("body", "field"), [
+    ({"total_steps": True}, "total_steps"),
+    ({"total_steps": 400.0}, "total_steps"),
+    ({"seed": True}, "seed"),
+    ({"task": True}, "task"),
+    ({"overrides": {**TINY, "epochs": True}}, "overrides.epochs"),
+    ({"overrides": {**TINY, "n_envs": 2.0}}, "overrides.n_envs"),
+    ({"overrides": {**TINY, "n_envs": 65}}, "overrides.n_envs"),
+    ({"overrides": {**TINY, "batch_size": 10**7}}, "overrides.batch_size"),
+    ({"overrides": {**TINY, "epochs": 1000}}, "overrides.epochs"),
+    ({"total_steps": 2 * 10**9}, "total_steps"),
+])
+def test_strict_integers_and_service_limits(client: httpx.Client, body: dict[str, Any],
+                                            field: str) -> None:
+    r = _post(client, **body)
+    assert r.status_code == 422, r.text
+    assert r.json()["field"] == field, r.text
+
+
+def test_the_operator_sets_the_limits(tmp_path: Path) -> None:
+    with running_server(tmp_path / "data", HDDRL_MAX_N_ENVS=4,
+                        HDDRL_MAX_TOTAL_STEPS=1000) as server, server.client() as c:
+        fields = {f["key"]: f for f in c.get("/api/meta").json()["fields"]}
+        assert fields["n_envs"]["maximum"] == 4
+        r = _post(c, overrides={**TINY, "n_envs": 8})
+        assert r.status_code == 422 and r.json()["field"] == "overrides.n_envs"
+        assert "at most 4" in r.json()["detail"] and "HDDRL_MAX_N_ENVS" in r.json()["detail"]
+        r = _post(c, total_steps=None)  # the default budget (40M) is beyond this service's
+        assert r.status_code == 422 and r.json()["field"] == "total_steps", r.text
+        assert _post(c).status_code == 201
+        study = c.post("/api/studies", json={"tasks": [1], "archs": ["cen"], "seeds": [0],
+                                              "total_steps": 400,
+                                              "overrides": {**TINY, "n_envs": 5}})
+        assert study.status_code == 422 and study.json()["field"] == "overrides.n_envs"
