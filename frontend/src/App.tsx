@@ -7,8 +7,9 @@ import { RunPage } from "./pages/RunPage";
 import { RunsPage } from "./pages/RunsPage";
 import { ViewerPage } from "./pages/ViewerPage";
 import { Link, match, navigate, useLocation } from "./router";
-import { EmptyState } from "./components/ui";
-import { useEffect } from "react";
+import { EmptyState, ErrorBanner, Spinner } from "./components/ui";
+import { installCatalog } from "./lib/archs";
+import { useEffect, type ReactNode } from "react";
 
 const NAV = [
   { to: "/runs", label: "Runs", active: (p: string) => p === "/" || p.startsWith("/runs") },
@@ -35,6 +36,18 @@ function TokenButton() {
       {token ? "Token saved" : "Set token"}
     </button>
   );
+}
+
+/** Renders its children once the service's catalogue (GET /api/meta) is installed. */
+function Catalog({ children }: { children: ReactNode }) {
+  const meta = useApi("meta", async () => {
+    const m = await unwrap(api.GET("/api/meta"));
+    installCatalog(m);
+    return m;
+  });
+  if (meta.data) return <>{children}</>;
+  if (meta.error) return <ErrorBanner error={meta.error} at={meta.at} onRetry={meta.reload} />;
+  return <Spinner label="Loading the catalogue" />;
 }
 
 function Page() {
@@ -78,7 +91,7 @@ export function App() {
         </div>
       </header>
       <main className="page">
-        <Page />
+        <Catalog><Page /></Catalog>
       </main>
     </AuthProvider>
   );

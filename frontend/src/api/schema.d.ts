@@ -93,6 +93,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/meta": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Meta
+         * @description What the dashboard offers and how the service checks it, from the engine's own
+         *     definitions and this service's limits.
+         */
+        get: operations["read_meta_api_meta_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/reference": {
         parameters: {
             query?: never;
@@ -440,6 +461,25 @@ export interface paths {
 export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
+        /** ArchMeta */
+        ArchMeta: {
+            /** Code */
+            code: string;
+            /** Colour */
+            colour: string;
+            /** Controllers */
+            controllers: {
+                [key: string]: number;
+            };
+            /** Default Steps */
+            default_steps: number;
+            /** Description */
+            description: string;
+            /** Hierarchical */
+            hierarchical: boolean;
+            /** Label */
+            label: string;
+        };
         /**
          * ArtifactKind
          * @enum {string}
@@ -580,6 +620,13 @@ export interface components {
             steps: number[];
             variant: components["schemas"]["Variant"];
         };
+        /** CurveMeta */
+        CurveMeta: {
+            /** Key */
+            key: string;
+            /** Label */
+            label: string;
+        };
         /** EpisodePublic */
         EpisodePublic: {
             /** Extra */
@@ -675,6 +722,37 @@ export interface components {
             };
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * FieldMeta
+         * @description One config field: what a form needs to offer it and check it.
+         */
+        FieldMeta: {
+            /** Default */
+            default: unknown;
+            /** Defaults By Task */
+            defaults_by_task?: {
+                [key: string]: unknown;
+            } | null;
+            /** Exclusive Minimum */
+            exclusive_minimum: boolean;
+            /** Help */
+            help: string;
+            /** Key */
+            key: string;
+            /** Maximum */
+            maximum: number | null;
+            /** Minimum */
+            minimum: number | null;
+            /** Nullable */
+            nullable: boolean;
+            /** Path */
+            path: string;
+            /**
+             * Type
+             * @enum {string}
+             */
+            type: "integer" | "number" | "boolean" | "string" | "integer[]" | "number[]" | "string[]" | "boolean[]";
         };
         /** Finish */
         Finish: {
@@ -777,6 +855,30 @@ export interface components {
          * @enum {string}
          */
         JobState: "queued" | "running" | "succeeded" | "failed" | "cancelled";
+        /**
+         * Meta
+         * @description The catalogue: everything the dashboard offers, as the engine and service define it.
+         */
+        Meta: {
+            /** Architectures */
+            architectures: components["schemas"]["ArchMeta"][];
+            /** Compare Curves */
+            compare_curves: components["schemas"]["CurveMeta"][];
+            /** Evaluation */
+            evaluation: components["schemas"]["FieldMeta"][];
+            /** Fields */
+            fields: components["schemas"]["FieldMeta"][];
+            /** Grid Points */
+            grid_points: number[];
+            /** Latest Keys */
+            latest_keys: string[];
+            /** Run Fields */
+            run_fields: components["schemas"]["FieldMeta"][];
+            /** Tasks */
+            tasks: components["schemas"]["TaskMeta"][];
+            /** Terrains */
+            terrains: components["schemas"]["TerrainMeta"][];
+        };
         /** MetricAppendResult */
         MetricAppendResult: {
             /** Inserted */
@@ -1087,6 +1189,26 @@ export interface components {
                 [key: string]: number;
             };
         };
+        /** TaskMeta */
+        TaskMeta: {
+            /** Description */
+            description: string;
+            /** Id */
+            id: number;
+            /** Max Steps */
+            max_steps: number;
+            /** Name */
+            name: string;
+            /** Time Limit S */
+            time_limit_s: number;
+        };
+        /** TerrainMeta */
+        TerrainMeta: {
+            /** Name */
+            name: string;
+            /** Smoothness */
+            smoothness: string;
+        };
         /**
          * TerrainPublic
          * @description What rebuilds the exact height field: ``AntTaskEnv(task, smoothness).reset(seed=seed)``
@@ -1180,6 +1302,7 @@ export interface components {
     headers: never;
     pathItems: never;
 }
+export type SchemaArchMeta = components['schemas']['ArchMeta'];
 export type SchemaArtifactKind = components['schemas']['ArtifactKind'];
 export type SchemaArtifactPublic = components['schemas']['ArtifactPublic'];
 export type SchemaClaimedJob = components['schemas']['ClaimedJob'];
@@ -1188,11 +1311,13 @@ export type SchemaClaimRequest = components['schemas']['ClaimRequest'];
 export type SchemaCompareResponse = components['schemas']['CompareResponse'];
 export type SchemaCompareRow = components['schemas']['CompareRow'];
 export type SchemaCurve = components['schemas']['Curve'];
+export type SchemaCurveMeta = components['schemas']['CurveMeta'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
+export type SchemaFieldMeta = components['schemas']['FieldMeta'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -1202,6 +1327,7 @@ export type SchemaInterval = components['schemas']['Interval'];
 export type SchemaJobKind = components['schemas']['JobKind'];
 export type SchemaJobPublic = components['schemas']['JobPublic'];
 export type SchemaJobState = components['schemas']['JobState'];
+export type SchemaMeta = components['schemas']['Meta'];
 export type SchemaMetricAppendResult = components['schemas']['MetricAppendResult'];
 export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
@@ -1216,6 +1342,8 @@ export type SchemaSeedSpread = components['schemas']['SeedSpread'];
 export type SchemaSeries = components['schemas']['Series'];
 export type SchemaStudyCreate = components['schemas']['StudyCreate'];
 export type SchemaStudyPublic = components['schemas']['StudyPublic'];
+export type SchemaTaskMeta = components['schemas']['TaskMeta'];
+export type SchemaTerrainMeta = components['schemas']['TerrainMeta'];
 export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
 export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
@@ -1368,6 +1496,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    read_meta_api_meta_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Meta"];
                 };
             };
         };

@@ -20,6 +20,11 @@ export type Interval = S["Interval"];
 export type Health = S["Health"];
 export type Variant = S["Variant"];
 export type EpisodePublic = S["EpisodePublic"];
+export type Meta = S["Meta"];
+/** Architecture codes and task ids as the schema enumerates them (from the catalogue). */
+export type ArchCode = S["RunCreate"]["arch"];
+export type TaskId = S["RunCreate"]["task"];
+export type FieldMeta = S["FieldMeta"];
 
 /** Terminal states: a run in one of them never changes again. */
 export const TERMINAL: ReadonlySet<JobState> = new Set(["succeeded", "failed", "cancelled"]);

@@ -3,7 +3,7 @@ import { useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import type { RunPublic } from "../api/types";
 import { useAuth } from "../auth";
-import { DEFAULT_EVAL } from "../lib/spec";
+import { evalDefaults } from "../lib/spec";
 import { TERRAIN_NAME } from "../lib/archs";
 import { Field, Modal } from "./ui";
 
@@ -14,9 +14,10 @@ export function EvaluateDialog({ runs, onClose }: {
   onClose: (notice?: { kind: "ok" | "error"; text: string }) => void;
 }) {
   const { withToken } = useAuth();
-  const [episodes, setEpisodes] = useState(String(DEFAULT_EVAL.episodes));
-  const [terrains, setTerrains] = useState<number[]>([...DEFAULT_EVAL.smoothness]);
-  const [deterministic, setDeterministic] = useState(DEFAULT_EVAL.deterministic);
+  const [defaults] = useState(evalDefaults);
+  const [episodes, setEpisodes] = useState(String(defaults.episodes));
+  const [terrains, setTerrains] = useState<number[]>([...defaults.smoothness]);
+  const [deterministic, setDeterministic] = useState(defaults.deterministic);
   const [busy, setBusy] = useState(false);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");

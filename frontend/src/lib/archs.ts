@@ -1,68 +1,73 @@
-// Architectures and tasks: codes, labels and the one colour each architecture has everywhere.
+// Architectures, tasks and terrains: the service's catalogue (GET /api/meta), installed
+// once at start (`installCatalog`), so that every table and plot uses the same codes,
+// labels and the one colour each architecture has. Nothing here is written by hand: a new
+// architecture is one entry in worker/agents/architectures.py.
+import type { Meta } from "../api/types";
 
-export const ARCHS = ["cen", "dec", "cc", "cd", "dd", "dc"] as const;
-export type Arch = (typeof ARCHS)[number];
+export type Arch = string;
+export type Task = number;
 
-export const HIERARCHICAL: ReadonlySet<string> = new Set(["cc", "cd", "dd", "dc"]);
+// Filled in place by installCatalog (module bindings stay the same objects).
+export const ARCHS: Arch[] = [];
+export const HIERARCHICAL: Set<string> = new Set();
+export const ARCH_LABEL: Record<string, string> = {};
+export const ARCH_HINT: Record<string, string> = {};
+export const ARCH_COLOR: Record<string, string> = {};
+/** Physics-step budget of a run that gives none. */
+export const ARCH_STEPS: Record<string, number> = {};
+export const TASKS: Task[] = [];
+export const TASK_NAME: Record<number, string> = {};
+export const TASK_HINT: Record<number, string> = {};
+/** The evaluation terrains of the paper's tables (smoothness keys as the API writes them). */
+export const TERRAINS: string[] = [];
+export const TERRAIN_NAME: Record<string, string> = {};
 
-export const ARCH_LABEL: Record<Arch, string> = {
-  cen: "Cen",
-  dec: "Dec",
-  cc: "C_C",
-  cd: "C_D",
-  dd: "D_D",
-  dc: "D_C",
-};
+let installed: Meta | null = null;
 
-export const ARCH_HINT: Record<Arch, string> = {
-  cen: "one central policy",
-  dec: "one policy per leg",
-  cc: "central high level, central low level",
-  cd: "central high level, per-leg low level",
-  dd: "per-leg high and low levels",
-  dc: "per-leg high level, central low level",
-};
+function refill<T>(target: Record<string | number, T>, entries: [string | number, T][]): void {
+  for (const k of Object.keys(target)) delete target[k];
+  for (const [k, v] of entries) target[k] = v;
+}
 
-/** Okabe-Ito based, distinguishable with the common colour-vision deficiencies. */
-export const ARCH_COLOR: Record<Arch, string> = {
-  cen: "#0072B2",
-  dec: "#E69F00",
-  cc: "#009E73",
-  cd: "#CC79A7",
-  dd: "#D55E00",
-  dc: "#6A51A3",
-};
+export function installCatalog(meta: Meta): void {
+  installed = meta;
+  const archs = meta.architectures;
+  ARCHS.splice(0, ARCHS.length, ...archs.map((a) => a.code));
+  HIERARCHICAL.clear();
+  archs.filter((a) => a.hierarchical).forEach((a) => HIERARCHICAL.add(a.code));
+  refill(ARCH_LABEL, archs.map((a) => [a.code, a.label]));
+  refill(ARCH_HINT, archs.map((a) => [a.code, a.description]));
+  refill(ARCH_COLOR, archs.map((a) => [a.code, a.colour]));
+  refill(ARCH_STEPS, archs.map((a) => [a.code, a.default_steps]));
+  TASKS.splice(0, TASKS.length, ...meta.tasks.map((t) => t.id));
+  refill(TASK_NAME, meta.tasks.map((t) => [t.id, t.name]));
+  refill(TASK_HINT, meta.tasks.map((t) => [t.id, t.description]));
+  TERRAINS.splice(0, TERRAINS.length, ...meta.terrains.map((t) => t.smoothness));
+  refill(TERRAIN_NAME, meta.terrains.map((t) => [t.smoothness, t.name]));
+}
+
+/** The installed catalogue (throws before installCatalog: the app waits for it). */
+export function catalog(): Meta {
+  if (!installed) throw new Error("the catalogue is not loaded yet");
+  return installed;
+}
 
 export function isArch(code: string): code is Arch {
-  return (ARCHS as readonly string[]).includes(code);
+  return ARCHS.includes(code);
 }
 
 export function archColor(code: string): string {
-  return isArch(code) ? ARCH_COLOR[code] : "#6b7280";
+  return ARCH_COLOR[code] ?? "#6b7280";
 }
 
 export function archLabel(code: string, variant?: string | null): string {
-  const base = isArch(code) ? ARCH_LABEL[code] : code;
+  const base = ARCH_LABEL[code] ?? code;
   return variant === "transfer" ? `${base}_TL` : base;
 }
 
-export const TASKS = [1, 2, 3] as const;
-export type Task = (typeof TASKS)[number];
-
-export const TASK_NAME: Record<Task, string> = { 1: "Navigate", 2: "Seek", 3: "Maze" };
-export const TASK_HINT: Record<Task, string> = {
-  1: "walk to a random target, dense reward",
-  2: "reach a farther target, sparse reward",
-  3: "15 x 15 m maze with two subgoals",
-};
-
 export function taskName(task: number): string {
-  return TASK_NAME[task as Task] ?? `Task ${task}`;
+  return TASK_NAME[task] ?? `Task ${task}`;
 }
-
-/** The three evaluation terrains of the paper's tables (smoothness keys as the API writes them). */
-export const TERRAINS = ["1.0", "0.8", "0.6"] as const;
-export const TERRAIN_NAME: Record<string, string> = { "1.0": "flat", "0.8": "uneven", "0.6": "bumpy" };
 
 export function terrainLabel(key: string): string {
   const name = TERRAIN_NAME[key];

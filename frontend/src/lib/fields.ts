@@ -1,8 +1,8 @@
 // Where the API's validation messages show in the launch form.
 import { isArch } from "./archs";
-import { HYPERPARAMS } from "./spec";
+import { FORM_FIELDS } from "./spec";
 
-const HP_KEYS: ReadonlySet<string> = new Set(HYPERPARAMS.map((h) => h.key));
+const HP_KEYS: ReadonlySet<string> = new Set(FORM_FIELDS.map((h) => h.key));
 
 /** The form field an API field name belongs to ("overrides.lr" -> "hp.lr"); "form" if none. */
 export function fieldOf(apiField: string, study: boolean): string {

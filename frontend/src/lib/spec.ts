@@ -1,31 +1,56 @@
-// The spec's training defaults (spec 8.1; worker/config.py), shown in the launch form.
-import { HIERARCHICAL } from "./archs";
+// The launch form's fields and the evaluation defaults, from the service's catalogue:
+// defaults, bounds and help text are the engine's (its config dataclasses), never copied here.
+import type { FieldMeta } from "../api/types";
+import { ARCH_STEPS, catalog } from "./archs";
 
-export const PAPER_STEPS = 40_000_000;
+/** Fields the form shows by name (the others go in its JSON box); labels are the form's. */
+export const FORM_FIELDS = [
+  { key: "batch_size", label: "Batch size" },
+  { key: "minibatch_size", label: "Minibatch" },
+  { key: "epochs", label: "Epochs" },
+  { key: "n_envs", label: "Environments" },
+  { key: "lr", label: "Learning rate" },
+] as const;
 
-export function defaultSteps(arch: string): number {
-  return HIERARCHICAL.has(arch) ? Math.round((PAPER_STEPS * 5) / 6) : PAPER_STEPS;
-}
-
-export function defaultLr(task: number): number {
-  return task === 1 ? 3e-4 : 3e-5;
-}
+export type HpKey = (typeof FORM_FIELDS)[number]["key"];
 
 export interface HyperParam {
-  key: "batch_size" | "minibatch_size" | "epochs" | "n_envs" | "lr";
+  key: HpKey;
   label: string;
+  /** The engine's documentation of the field. */
   hint: string;
   integer: boolean;
+  field: FieldMeta;
   defaultFor: (task: number) => number;
 }
 
-export const HYPERPARAMS: readonly HyperParam[] = [
-  { key: "batch_size", label: "Batch size", hint: "physics steps per iteration", integer: true, defaultFor: () => 16_000 },
-  { key: "minibatch_size", label: "Minibatch", hint: "SGD minibatch per controller", integer: true, defaultFor: () => 128 },
-  { key: "epochs", label: "Epochs", hint: "SGD passes per batch", integer: true, defaultFor: () => 10 },
-  { key: "n_envs", label: "Environments", hint: "parallel environments", integer: true, defaultFor: () => 8 },
-  { key: "lr", label: "Learning rate", hint: "3e-4 in Task 1, 3e-5 in Tasks 2 and 3", integer: false, defaultFor: defaultLr },
-];
+/** A field's default in `task` (some, like the learning rate, depend on it). */
+export function fieldDefault(f: FieldMeta, task: number): unknown {
+  return f.defaults_by_task?.[String(task)] ?? f.default;
+}
 
-/** Default evaluation (spec 9): 100 episodes on each of the three terrains. */
-export const DEFAULT_EVAL = { episodes: 100, smoothness: [1.0, 0.8, 0.6], deterministic: false };
+export function hyperParams(): HyperParam[] {
+  const byKey = new Map(catalog().fields.map((f) => [f.key, f]));
+  return FORM_FIELDS.flatMap(({ key, label }) => {
+    const field = byKey.get(key);
+    if (!field) return [];
+    return [{ key, label, hint: field.help, integer: field.type === "integer", field,
+      defaultFor: (task: number) => Number(fieldDefault(field, task)) }];
+  });
+}
+
+/** "1 to 64", "> 0 to 1": the bounds the service checks. */
+export function bounds(f: FieldMeta): string {
+  if (f.minimum == null || f.maximum == null) return "";
+  return `${f.exclusive_minimum ? "> " : ""}${f.minimum.toLocaleString("en-US")} to ${f.maximum.toLocaleString("en-US")}`;
+}
+
+export function defaultSteps(arch: string): number {
+  return ARCH_STEPS[arch] ?? 0;
+}
+
+/** The paper's evaluation protocol (spec 9), as the engine's EvalConfig defaults it. */
+export function evalDefaults(): { episodes: number; smoothness: number[]; deterministic: boolean } {
+  const d = Object.fromEntries(catalog().evaluation.map((f) => [f.key, f.default]));
+  return { episodes: Number(d.episodes), smoothness: (d.smoothness as number[]) ?? [], deterministic: Boolean(d.deterministic) };
+}

@@ -4,16 +4,14 @@
 import { useEffect, useMemo, useState } from "react";
 import { api, unwrap, ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import type { RunPublic } from "../api/types";
+import type { ArchCode, RunPublic, TaskId } from "../api/types";
 import { useAuth } from "../auth";
 import { Field } from "../components/ui";
 import { ARCHS, ARCH_COLOR, ARCH_HINT, ARCH_LABEL, HIERARCHICAL, TASKS, TASK_HINT, TASK_NAME, isArch, type Arch, type Task } from "../lib/archs";
 import { compactSteps, dateTime, parseSteps, relativeTime, withThousands } from "../lib/format";
 import { errorsByField } from "../lib/fields";
-import { HYPERPARAMS, defaultSteps, type HyperParam } from "../lib/spec";
+import { FORM_FIELDS, bounds, defaultSteps, hyperParams, type HpKey } from "../lib/spec";
 import { navigate, useLocation } from "../router";
-
-type HpKey = HyperParam["key"];
 
 export interface Draft {
   task: Task;
@@ -33,7 +31,7 @@ const DRAFT_KEY = "hddrl.launch.draft";
 export function emptyDraft(): Draft {
   return {
     task: 1, archs: ["cen"], seeds: "1", firstSeed: "0", steps: "",
-    hp: { batch_size: "", minibatch_size: "", epochs: "", n_envs: "", lr: "" }, extra: "", llc: {}, name: "",
+    hp: Object.fromEntries(FORM_FIELDS.map((f) => [f.key, ""])) as Record<HpKey, string>, extra: "", llc: {}, name: "",
   };
 }
 
@@ -55,12 +53,19 @@ function draftFromRun(run: RunPublic): Draft {
   d.archs = isArch(run.arch) ? [run.arch] : [];
   d.firstSeed = String(run.seed + 1);
   d.steps = run.total_steps === defaultSteps(run.arch) ? "" : String(run.total_steps);
-  for (const hp of HYPERPARAMS) {
-    const v = cfg[hp.key];
+  for (const hp of hyperParams()) {
+    const v = valueAt(cfg, hp.field.path) ?? cfg[hp.key];
     if (typeof v === "number" && v !== hp.defaultFor(run.task)) d.hp[hp.key] = String(v);
   }
   if (run.llc_from && isArch(run.arch)) d.llc[run.arch] = String(run.llc_from);
   return d;
+}
+
+/** The value at a dotted path of a (nested) config. */
+export function valueAt(cfg: Record<string, unknown>, path: string): unknown {
+  let v: unknown = cfg;
+  for (const part of path.split(".")) v = v && typeof v === "object" ? (v as Record<string, unknown>)[part] : undefined;
+  return v;
 }
 
 /** Numbers as numbers; anything else as typed, for the API to judge. */
@@ -78,6 +83,7 @@ export function LaunchPage() {
   const [draft, setDraft] = useState<Draft>(loadDraft);
   const [errors, setErrors] = useState<Errors>({});
   const [busy, setBusy] = useState(false);
+  const [HYPERPARAMS] = useState(hyperParams);
   const fromRun = query.get("from");
 
   // Prefill: ?from=<run id> copies a run; ?task=&archs=&seeds= comes from Compare's empty state.
@@ -144,7 +150,7 @@ export function LaunchPage() {
       return;
     }
     const overrides: Record<string, unknown> = { ...extra };
-    for (const hp of HYPERPARAMS) if (draft.hp[hp.key].trim()) overrides[hp.key] = value(draft.hp[hp.key]);
+    for (const hp of HYPERPARAMS) if (draft.hp[hp.key]?.trim()) overrides[hp.key] = value(draft.hp[hp.key]);
     const steps = draft.steps.trim() ? (parsedSteps ?? value(draft.steps)) : undefined;
     const seedStart = value(draft.firstSeed || "0");
     const llc = (arch: Arch): number | undefined => {
@@ -158,7 +164,7 @@ export function LaunchPage() {
       if (!isStudy) {
         const arch = draft.archs[0] as Arch;
         const run = await withToken(() => unwrap(api.POST("/api/runs", { body: {
-          task: draft.task, arch, seed: seedStart as number, total_steps: steps as number | undefined,
+          task: draft.task as TaskId, arch: arch as ArchCode, seed: seedStart as number, total_steps: steps as number | undefined,
           overrides, llc_from: transferArchs.includes(arch) ? llc(arch) : undefined,
         } })));
         navigate(`/runs/${run.id}`);
@@ -170,7 +176,7 @@ export function LaunchPage() {
           if (id) llcFrom[a] = id;
         }
         const study = await withToken(() => unwrap(api.POST("/api/studies", { body: {
-          name: draft.name.trim(), tasks: [draft.task], archs: draft.archs,
+          name: draft.name.trim(), tasks: [draft.task as TaskId], archs: draft.archs as ArchCode[],
           seeds: Array.from({ length: nSeeds }, (_, i) => start + i),
           total_steps: steps as number | undefined, overrides, llc_from: llcFrom,
         } })));
@@ -192,7 +198,7 @@ export function LaunchPage() {
   const sources = useApi(sourcesKey, async () => {
     const out: Partial<Record<Arch, RunPublic[]>> = {};
     await Promise.all(transferArchs.map(async (a) => {
-      const page = await unwrap(api.GET("/api/runs", { params: { query: { task: 1, arch: a, status: "succeeded", limit: 100 } } }));
+      const page = await unwrap(api.GET("/api/runs", { params: { query: { task: 1, arch: a as ArchCode, status: "succeeded", limit: 100 } } }));
       out[a] = page.items;
     }));
     return out;
@@ -270,8 +276,8 @@ export function LaunchPage() {
           <legend>Hyperparameters <span className="muted small">empty: the spec's default</span></legend>
           <div className="field-row five">
             {HYPERPARAMS.map((hp) => (
-              <Field key={hp.key} label={hp.label} htmlFor={`f-${hp.key}`} error={err(`hp.${hp.key}`)} hint={hp.hint}>
-                <input id={`f-${hp.key}`} name={hp.key} inputMode={hp.integer ? "numeric" : "decimal"} value={draft.hp[hp.key]}
+              <Field key={hp.key} label={hp.label} htmlFor={`f-${hp.key}`} error={err(`hp.${hp.key}`)} hint={<span title={bounds(hp.field)}>{hp.hint}</span>}>
+                <input id={`f-${hp.key}`} name={hp.key} inputMode={hp.integer ? "numeric" : "decimal"} value={draft.hp[hp.key] ?? ""}
                   placeholder={hp.integer ? String(hp.defaultFor(draft.task)) : hp.defaultFor(draft.task).toExponential(0).replace("e-", "e-")}
                   onChange={(e) => update("hp", { ...draft.hp, [hp.key]: e.target.value })} />
               </Field>

@@ -9,9 +9,9 @@ import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
-import { taskName } from "../lib/archs";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
-import { HYPERPARAMS, defaultSteps } from "../lib/spec";
+import { catalog, taskName } from "../lib/archs";
+import { defaultSteps, fieldDefault } from "../lib/spec";
 import { viewerUrl } from "../lib/viewer";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
@@ -44,10 +44,24 @@ function Checkpoints({ run }: { run: RunPublic }) {
   );
 }
 
+/** Nested config objects as dotted keys (``ppo.lr``), lists kept whole. */
+function flatten(cfg: Record<string, unknown>, prefix = ""): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(cfg)) {
+    if (v && typeof v === "object" && !Array.isArray(v)) Object.assign(out, flatten(v as Record<string, unknown>, `${prefix}${k}.`));
+    else out[prefix + k] = v;
+  }
+  return out;
+}
+
 function ConfigTable({ run }: { run: RunPublic }) {
-  const cfg = run.config as Record<string, unknown>;
+  const cfg = flatten(run.config as Record<string, unknown>);
+  // The engine's defaults, from the catalogue, by the field's place in the config.
   const defaults: Record<string, unknown> = { total_steps: defaultSteps(run.arch) };
-  for (const hp of HYPERPARAMS) defaults[hp.key] = hp.defaultFor(run.task);
+  for (const f of catalog().fields) {
+    const d = fieldDefault(f, run.task);
+    if (d != null) defaults[f.path in cfg ? f.path : f.key] = d;
+  }
   const keys = Object.keys(cfg).sort();
   return (
     <div className="stack">
@@ -60,7 +74,7 @@ function ConfigTable({ run }: { run: RunPublic }) {
         <tbody>
           {keys.map((k) => {
             const v = cfg[k];
-            const changed = k in defaults && v !== defaults[k];
+            const changed = k in defaults && JSON.stringify(v) !== JSON.stringify(defaults[k]);
             return (
               <tr key={k} className={changed ? "changed" : ""}>
                 <th>{k}</th>

@@ -4,7 +4,7 @@ import { useMemo, useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
 import { latestOf, speedOf, type Latest } from "../api/latest";
-import { TERMINAL, type RunPublic } from "../api/types";
+import { TERMINAL, type ArchCode, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, SkeletonRows, StatusBadge } from "../components/ui";
@@ -86,7 +86,7 @@ export function RunsPage() {
   const runs = useApi(key, () => unwrap(api.GET("/api/runs", {
     params: { query: {
       task: task ? (Number(task) as 1 | 2 | 3) : undefined,
-      arch: arch && isArch(arch) ? arch : undefined,
+      arch: arch && isArch(arch) ? (arch as ArchCode) : undefined,
       status: (status as RunPublic["status"]) || undefined,
       study: study ? Number(study) : undefined,
       offset, limit: SERVER_LIMIT,
