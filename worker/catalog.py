@@ -2,8 +2,9 @@
 evaluation conditions, read from where they are defined (never restated).
 
 Fields come from the config dataclasses: type and default from the field, help text from
-its attribute docstring, limits from the engine's own validation (the ``_int`` / ``_float``
-checks in ``resolve`` and ``validate``), nested dataclasses included. The service serves
+its attribute docstring (``worker.config.field_docs``), limits from the engine's own
+validation (the ``_int`` / ``_float`` checks in ``resolve`` and ``validate``), nested
+dataclasses included. The service serves
 this as ``GET /api/meta``; the dashboard's launch form, legends and evaluation dialog are
 built from it.
 """
@@ -22,9 +23,16 @@ from dataclasses import dataclass
 from functools import cache
 from typing import Any, Final
 
-from worker import config as config_module
 from worker.agents.architectures import ARCHITECTURES, TASK_INFO, architecture
-from worker.config import EvalConfig, TrainConfig, default_lr, default_steps
+from worker.config import (
+    CONFIG_KEYS,
+    PPO_ALIASES,
+    EvalConfig,
+    TrainConfig,
+    default_lr,
+    default_steps,
+    field_docs,
+)
 
 PHYSICS_DT: Final = 0.01
 """Seconds per physics step."""
@@ -53,21 +61,6 @@ class FieldInfo:
     minimum: float | None = None
     maximum: float | None = None
     exclusive_minimum: bool = False
-
-
-@cache
-def attribute_docs(cls: type) -> dict[str, str]:
-    """The attribute docstring of each field of a dataclass (the string after it)."""
-    tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
-    body = tree.body[0]
-    assert isinstance(body, ast.ClassDef)
-    docs: dict[str, str] = {}
-    for node, nxt in zip(body.body, body.body[1:], strict=False):
-        if (isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name)
-                and isinstance(nxt, ast.Expr) and isinstance(nxt.value, ast.Constant)
-                and isinstance(nxt.value.value, str)):
-            docs[node.target.id] = " ".join(nxt.value.value.split())
-    return docs
 
 
 @cache
@@ -106,14 +99,13 @@ def _type_name(tp: Any) -> tuple[str, bool]:
 
 def _aliases() -> dict[str, str]:
     """dataclass field name -> flat key, where they differ (``n_epochs`` -> ``epochs``)."""
-    aliases: dict[str, str] = getattr(config_module, "PPO_ALIASES", {})
-    return {v: k for k, v in aliases.items()}
+    return {v: k for k, v in PPO_ALIASES.items()}
 
 
 def walk_fields(cls: type, prefix: str = "") -> Iterator[FieldInfo]:
     """Every leaf field of a dataclass, nested dataclasses flattened in place."""
     hints = typing.get_type_hints(cls)
-    docs, limits, flat = attribute_docs(cls), checked_limits(cls), _aliases()
+    docs, limits, flat = field_docs(cls), checked_limits(cls), _aliases()
     for f in dataclasses.fields(cls):
         tp = hints[f.name]
         default = (f.default if f.default is not dataclasses.MISSING
@@ -132,8 +124,9 @@ def walk_fields(cls: type, prefix: str = "") -> Iterator[FieldInfo]:
 
 
 def launch_fields() -> list[FieldInfo]:
-    """The fields a run request may set as ``overrides``."""
-    return [f for f in walk_fields(TrainConfig) if f.key not in IDENTITY_FIELDS]
+    """The fields a run request may set as ``overrides`` (by their flat keys)."""
+    return [f for f in walk_fields(TrainConfig)
+            if f.key in CONFIG_KEYS and f.key not in IDENTITY_FIELDS]
 
 
 def run_field(name: str) -> FieldInfo:

@@ -32,12 +32,9 @@ from backend.schemas import (
 from backend.services import aggregates, meta
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
+from worker.catalog import IDENTITY_FIELDS
 from worker.config import CONFIG_KEYS, ConfigError, TrainConfig
 
-IDENTITY_FIELDS: Final = frozenset(
-    {"task", "arch", "seed", "total_steps", "llc_from", "init_from", "steps_rule"}
-)
-"""Config fields the request sets at the top level (or the service derives), not overrides."""
 CONFIG_FIELDS: Final = CONFIG_KEYS
 """Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
 _T = TypeVar("_T")

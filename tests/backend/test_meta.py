@@ -37,6 +37,8 @@ def test_meta_describes_tasks_architectures_and_fields(anon: httpx.Client) -> No
     assert fields["lr"]["defaults_by_task"] == {"1": 3e-4, "2": 3e-5, "3": 3e-5}
     assert fields["lr"]["nullable"] and fields["lr"]["exclusive_minimum"]
     assert fields["adaptive_kl"]["type"] == "boolean"
+    assert fields["epochs"]["path"] == "ppo.n_epochs"  # flat key, nested field
+    assert all(f["help"] for f in meta["fields"] + meta["evaluation"])  # the field docs
     steps = next(f for f in meta["run_fields"] if f["key"] == "total_steps")
     assert steps["maximum"] == 1_000_000_000
     ev = {f["key"]: f["default"] for f in meta["evaluation"]}
