@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import logging
-import math
 from collections.abc import MutableMapping
 from typing import Any
 
@@ -16,6 +15,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from backend.errors import PayloadTooLargeError, ServiceError
+from worker.jsonsafe import finite
 
 log = logging.getLogger(__name__)
 
@@ -28,18 +28,8 @@ class SafeJSONResponse(JSONResponse):
         try:
             return orjson.dumps(content, option=orjson.OPT_NON_STR_KEYS)
         except TypeError:
-            return json.dumps(_finite(content), ensure_ascii=True, default=str,
+            return json.dumps(finite(content), ensure_ascii=True, default=str,
                               separators=(",", ":")).encode("ascii")
-
-
-def _finite(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_finite(v) for v in value]
-    return value
 
 
 def _error(status: int, detail: str, field: str | None, kind: str, **extra: Any) -> JSONResponse:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import sqlalchemy as sa
@@ -30,6 +29,7 @@ from backend.services import aggregates
 from backend.services.runs import get_run
 from backend.settings import Settings
 from worker.config import ConfigError, EvalConfig
+from worker.jsonsafe import finite
 
 
 def smoothness_key(value: float | str) -> str:
@@ -132,7 +132,7 @@ def store_result(session: Session, ev: Evaluation, result: EvaluationResult) -> 
     session.execute(sa.delete(EvaluationEpisode)
                     .where(EvaluationEpisode.evaluation_id == ev.id))
     session.execute(sa.delete(EvaluationCell).where(EvaluationCell.evaluation_id == ev.id))
-    session.add_all(EvaluationCell(evaluation_id=ev.id, smoothness=k, stats=_finite(v))
+    session.add_all(EvaluationCell(evaluation_id=ev.id, smoothness=k, stats=finite(v))
                     for k, v in terrains.items())
     seen: set[tuple[str, int]] = set()
     rows = []
@@ -144,12 +144,12 @@ def store_result(session: Session, ev: Evaluation, result: EvaluationResult) -> 
         seen.add(key)
         rows.append({"evaluation_id": ev.id, "smoothness": key[0], "index": ep.index,
                      "ret": ep.return_, "success": ep.success, "power": ep.power,
-                     "length": ep.length, "extra": _finite(ep.model_extra or {})})
+                     "length": ep.length, "extra": finite(ep.model_extra or {})})
     if rows:
         session.execute(sa.insert(EvaluationEpisode), rows)
     aggregates.store_summaries(session, ev.id, rows)
     extra = {k: v for k, v in (result.model_extra or {}).items()}
-    ev.result = _finite(extra)
+    ev.result = finite(extra)
 
 
 def _parse_key(key: str) -> float:
@@ -161,17 +161,6 @@ def _parse_key(key: str) -> float:
     if not 0.0 <= value <= 1.0:
         raise InvalidInputError(f"result.terrains: {key!r} is not in [0, 1]",
                                 field="result.terrains")
-    return value
-
-
-def _finite(value: Any) -> Any:
-    """JSON that any client can parse: non-finite numbers become null."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {str(k): _finite(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_finite(v) for v in value]
     return value
 
 

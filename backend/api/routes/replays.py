@@ -4,19 +4,18 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Depends, Path, Query, Request, Response
+from fastapi import APIRouter, Depends, Query, Request, Response
 from fastapi.responses import RedirectResponse
 
 from backend.api.deps import CanRead, ServicesDep
-from backend.schemas import MAX_ID, Smoothness
+from backend.api.params import PathId, QueryId
+from backend.schemas import Smoothness
 from backend.services import replays
 from backend.services.replays import ReplayPublic, ReplaySource, ReplaySummary
 from backend.viewer.config import ViewerSettings, viewer_link
 
 router = APIRouter(tags=["replays"])
 
-ObjId = Annotated[int, Path(ge=1, le=MAX_ID)]
-OptId = Annotated[int | None, Query(ge=1, le=MAX_ID)]
 
 
 def _viewer_settings(request: Request) -> ViewerSettings:
@@ -37,8 +36,8 @@ ViewerBase = Annotated[str, Depends(_viewer_base)]
 
 @router.get("/api/runs/{run_id}/replays", dependencies=[CanRead])
 def list_replays(
-    run_id: ObjId, services: ServicesDep, viewer: ViewerBase,
-    source: ReplaySource | None = None, evaluation: OptId = None,
+    run_id: PathId, services: ServicesDep, viewer: ViewerBase,
+    source: ReplaySource | None = None, evaluation: QueryId = None,
     limit: Annotated[int, Query(ge=1, le=replays.MAX_LIST)] = replays.MAX_LIST,
 ) -> list[ReplaySummary]:
     """Live rollouts first (newest first), then evaluation episodes; each links the viewer."""
@@ -48,17 +47,17 @@ def list_replays(
 
 @router.get("/api/replays/{replay_id}", dependencies=[CanRead], response_model=None,
             responses={200: {"model": ReplayPublic}})
-def read_replay(replay_id: ObjId, services: ServicesDep, viewer: ViewerBase) -> Response:
+def read_replay(replay_id: PathId, services: ServicesDep, viewer: ViewerBase) -> Response:
     return Response(replays.read(services.db, services.store, replay_id, viewer),
                     media_type="application/json")
 
 
 @router.get("/api/viewer", status_code=307, response_class=RedirectResponse)
 def open_viewer(
-    viewer: ViewerBase, run: OptId = None, evaluation: OptId = None,
+    viewer: ViewerBase, run: QueryId = None, evaluation: QueryId = None,
     terrain: Smoothness | None = None,
     episode: Annotated[int | None, Query(ge=0, le=10**7)] = None,
-    replay: OptId = None, live: bool | None = None,
+    replay: QueryId = None, live: bool | None = None,
 ) -> RedirectResponse:
     """Redirect to the viewer on these episodes (the dashboard's "Watch").
 

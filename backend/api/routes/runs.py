@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Path, Query
+from fastapi import APIRouter, Query
 
 from backend.api.deps import Authorized, CanRead, ServicesDep
 from backend.api.errors import SafeJSONResponse
+from backend.api.params import Limit, Offset, PathId, QueryId
 from backend.errors import InvalidInputError
 from backend.models import ArtifactKind, JobState
 from backend.schemas import (
-    MAX_ID,
     ArchCode,
     ArtifactPublic,
     EvaluationCreate,
@@ -26,7 +26,7 @@ from backend.services import artifacts, evaluations, jobs, metrics, runs
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 
-RunId = Annotated[int, Path(ge=1, le=MAX_ID)]
+RunId = PathId
 MAX_KEYS = 100
 
 
@@ -41,9 +41,9 @@ def list_runs(
     task: Annotated[int | None, Query(ge=1, le=3)] = None,
     arch: ArchCode | None = None,
     status: JobState | None = None,
-    study: Annotated[int | None, Query(ge=1, le=MAX_ID)] = None,
-    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
-    limit: Annotated[int, Query(ge=1, le=500)] = 50,
+    study: QueryId = None,
+    offset: Offset = 0,
+    limit: Limit = 50,
 ) -> Page[RunPublic]:
     return runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
                           offset=offset, limit=limit)
@@ -104,6 +104,6 @@ def list_evaluations(run_id: RunId, services: ServicesDep) -> list[EvaluationPub
 @router.get("/{run_id}/artifacts", dependencies=[CanRead])
 def list_artifacts(
     run_id: RunId, services: ServicesDep, kind: ArtifactKind | None = None,
-    evaluation: Annotated[int | None, Query(ge=1, le=MAX_ID)] = None,
+    evaluation: QueryId = None,
 ) -> list[ArtifactPublic]:
     return artifacts.list_for_run(services.db, run_id, kind, evaluation)

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Annotated
-
-from fastapi import APIRouter, Path, Query
+from fastapi import APIRouter
 
 from backend.api.deps import Authorized, CanRead, ServicesDep
-from backend.schemas import MAX_ID, Page, StudyCreate, StudyPublic
+from backend.api.params import Limit, Offset, PathId
+from backend.schemas import Page, StudyCreate, StudyPublic
 from backend.services import runs
 
 router = APIRouter(prefix="/api/studies", tags=["studies"])
@@ -21,13 +20,12 @@ def create_study(body: StudyCreate, services: ServicesDep) -> StudyPublic:
 @router.get("", dependencies=[CanRead])
 def list_studies(
     services: ServicesDep,
-    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
-    limit: Annotated[int, Query(ge=1, le=500)] = 50,
+    offset: Offset = 0,
+    limit: Limit = 50,
 ) -> Page[StudyPublic]:
     return runs.list_studies(services.db, offset, limit)
 
 
 @router.get("/{study_id}", dependencies=[CanRead])
-def read_study(study_id: Annotated[int, Path(ge=1, le=MAX_ID)],
-               services: ServicesDep) -> StudyPublic:
+def read_study(study_id: PathId, services: ServicesDep) -> StudyPublic:
     return runs.get_study(services.db, study_id)
