@@ -15,7 +15,16 @@ from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
 from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
-from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
+from backend.api.routes import (
+    compare,
+    evaluations,
+    health,
+    meta,
+    replays,
+    runs,
+    studies,
+    worker,
+)
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import artifacts, jobs
@@ -81,8 +90,6 @@ def create_app(settings: Settings) -> FastAPI:
         if refreshed:
             log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
         await _collect_orphans(services)
-        for t in (1, 2, 3):  # the first Compare view should not pay for a cold cache
-            services.warmer.request(t)
         task = asyncio.create_task(_recover_forever(services))
         try:
             yield
@@ -104,7 +111,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, runs, studies, evaluations, compare, worker, replays):
+    for module in (health, meta, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

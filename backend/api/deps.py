@@ -13,7 +13,7 @@ from backend.auth import is_loopback, token_matches
 from backend.db import Database
 from backend.errors import UnauthorizedError
 from backend.services.artifacts import ArtifactStore
-from backend.services.compare import CompareCache, CompareWarmer
+from backend.services.compare import CompareCache
 from backend.services.metrics import KeyCache
 from backend.settings import Settings
 
@@ -34,10 +34,6 @@ class Services:
     schema_revision: str | None = None
     trouble: Trouble = field(default_factory=Trouble)
     """When the service last could not write, and why (see ``Trouble``)."""
-    warmer: CompareWarmer = field(init=False)
-
-    def __post_init__(self) -> None:
-        self.warmer = CompareWarmer(self.db, self.keys, self.compare_cache)
 
 
 def _services(request: Request) -> Services:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import errno
 import json
 import logging
-import math
 import threading
 import time
 from collections.abc import MutableMapping
@@ -27,6 +26,7 @@ from backend.errors import (
     UnauthorizedError,
     UnavailableError,
 )
+from worker.jsonsafe import finite
 
 log = logging.getLogger(__name__)
 
@@ -39,18 +39,8 @@ class SafeJSONResponse(JSONResponse):
         try:
             return orjson.dumps(content, option=orjson.OPT_NON_STR_KEYS)
         except TypeError:
-            return json.dumps(_finite(content), ensure_ascii=True, default=str,
+            return json.dumps(finite(content), ensure_ascii=True, default=str,
                               separators=(",", ":")).encode("ascii")
-
-
-def _finite(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_finite(v) for v in value]
-    return value
 
 
 def _error(status: int, detail: str, field: str | None, kind: str, *,

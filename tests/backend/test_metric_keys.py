@@ -66,8 +66,8 @@ def test_a_rolled_back_append_does_not_poison_the_key_cache(
     assert metrics.append(db, keys, job.job_id, job.lease, [_rec(20, b=2.0)], 100) == (1, 1)
     assert metrics.append(db, keys, job.job_id, job.lease, [_rec(10, a=1.0)], 100) == (1, 1)
     got = metrics.curves(db, KeyCache(), job.run.id, ["a", "b"], None)
-    assert got == {"a": {"steps": [10], "values": [1.0]},
-                   "b": {"steps": [20], "values": [2.0]}}
+    assert {k: (v["steps"], v["values"]) for k, v in got.items()} == {
+        "a": ([10], [1.0]), "b": ([20], [2.0])}
     assert metrics.curves(db, keys, job.run.id, ["a", "b"], None) == got
 
 

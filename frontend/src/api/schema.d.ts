@@ -51,7 +51,8 @@ export interface paths {
         };
         /**
          * Compare
-         * @description The paper's table layout for ``task`` plus mean/std curves across seeds.
+         * @description The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
+         *     or for the selected ``runs`` of one task (``task`` if they have runs of it).
          */
         get: operations["compare_api_compare_get"];
         put?: never;
@@ -105,6 +106,27 @@ export interface paths {
         };
         /** Health */
         get: operations["health_api_health_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/meta": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Meta
+         * @description What the dashboard offers and how the service checks it, from the engine's own
+         *     definitions and this service's limits.
+         */
+        get: operations["read_meta_api_meta_get"];
         put?: never;
         post?: never;
         delete?: never;
@@ -460,6 +482,25 @@ export interface paths {
 export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
+        /** ArchMeta */
+        ArchMeta: {
+            /** Code */
+            code: string;
+            /** Colour */
+            colour: string;
+            /** Controllers */
+            controllers: {
+                [key: string]: number;
+            };
+            /** Default Steps */
+            default_steps: number;
+            /** Description */
+            description: string;
+            /** Hierarchical */
+            hierarchical: boolean;
+            /** Label */
+            label: string;
+        };
         /**
          * ArtifactKind
          * @enum {string}
@@ -546,8 +587,17 @@ export interface components {
             reference_source: string;
             /** Rows */
             rows: components["schemas"]["CompareRow"][];
+            /** Run Ids */
+            run_ids: number[];
+            /**
+             * Source
+             * @enum {string}
+             */
+            source: "task" | "selection";
             /** Task */
             task: number;
+            /** Tasks */
+            tasks: number[];
         };
         /** CompareRow */
         CompareRow: {
@@ -590,6 +640,13 @@ export interface components {
             /** Steps */
             steps: number[];
             variant: components["schemas"]["Variant"];
+        };
+        /** CurveMeta */
+        CurveMeta: {
+            /** Key */
+            key: string;
+            /** Label */
+            label: string;
         };
         /** EpisodePublic */
         EpisodePublic: {
@@ -686,6 +743,37 @@ export interface components {
             };
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * FieldMeta
+         * @description One config field: what a form needs to offer it and check it.
+         */
+        FieldMeta: {
+            /** Default */
+            default: unknown;
+            /** Defaults By Task */
+            defaults_by_task?: {
+                [key: string]: unknown;
+            } | null;
+            /** Exclusive Minimum */
+            exclusive_minimum: boolean;
+            /** Help */
+            help: string;
+            /** Key */
+            key: string;
+            /** Maximum */
+            maximum: number | null;
+            /** Minimum */
+            minimum: number | null;
+            /** Nullable */
+            nullable: boolean;
+            /** Path */
+            path: string;
+            /**
+             * Type
+             * @enum {string}
+             */
+            type: "integer" | "number" | "boolean" | "string" | "integer[]" | "number[]" | "string[]" | "boolean[]";
         };
         /** Finish */
         Finish: {
@@ -784,6 +872,30 @@ export interface components {
          * @enum {string}
          */
         JobState: "queued" | "running" | "succeeded" | "failed" | "cancelled";
+        /**
+         * Meta
+         * @description The catalogue: everything the dashboard offers, as the engine and service define it.
+         */
+        Meta: {
+            /** Architectures */
+            architectures: components["schemas"]["ArchMeta"][];
+            /** Compare Curves */
+            compare_curves: components["schemas"]["CurveMeta"][];
+            /** Evaluation */
+            evaluation: components["schemas"]["FieldMeta"][];
+            /** Fields */
+            fields: components["schemas"]["FieldMeta"][];
+            /** Grid Points */
+            grid_points: number[];
+            /** Latest Keys */
+            latest_keys: string[];
+            /** Run Fields */
+            run_fields: components["schemas"]["FieldMeta"][];
+            /** Tasks */
+            tasks: components["schemas"]["TaskMeta"][];
+            /** Terrains */
+            terrains: components["schemas"]["TerrainMeta"][];
+        };
         /** MetricAppendResult */
         MetricAppendResult: {
             /** Inserted */
@@ -1011,6 +1123,10 @@ export interface components {
             id: number;
             /** Label */
             label: string;
+            /** Latest */
+            latest?: {
+                [key: string]: number;
+            };
             /** Llc From */
             llc_from: number | null;
             /** Progress */
@@ -1049,6 +1165,8 @@ export interface components {
             steps: number[];
             /** Values */
             values: number[];
+            /** Wall Times */
+            wall_times: number[];
         };
         /** StudyCreate */
         StudyCreate: {
@@ -1095,6 +1213,26 @@ export interface components {
             status_counts: {
                 [key: string]: number;
             };
+        };
+        /** TaskMeta */
+        TaskMeta: {
+            /** Description */
+            description: string;
+            /** Id */
+            id: number;
+            /** Max Steps */
+            max_steps: number;
+            /** Name */
+            name: string;
+            /** Time Limit S */
+            time_limit_s: number;
+        };
+        /** TerrainMeta */
+        TerrainMeta: {
+            /** Name */
+            name: string;
+            /** Smoothness */
+            smoothness: string;
         };
         /**
          * TerrainPublic
@@ -1197,6 +1335,7 @@ export interface components {
     headers: never;
     pathItems: never;
 }
+export type SchemaArchMeta = components['schemas']['ArchMeta'];
 export type SchemaArtifactKind = components['schemas']['ArtifactKind'];
 export type SchemaArtifactPublic = components['schemas']['ArtifactPublic'];
 export type SchemaClaimedJob = components['schemas']['ClaimedJob'];
@@ -1205,11 +1344,13 @@ export type SchemaClaimRequest = components['schemas']['ClaimRequest'];
 export type SchemaCompareResponse = components['schemas']['CompareResponse'];
 export type SchemaCompareRow = components['schemas']['CompareRow'];
 export type SchemaCurve = components['schemas']['Curve'];
+export type SchemaCurveMeta = components['schemas']['CurveMeta'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
+export type SchemaFieldMeta = components['schemas']['FieldMeta'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -1219,6 +1360,7 @@ export type SchemaInterval = components['schemas']['Interval'];
 export type SchemaJobKind = components['schemas']['JobKind'];
 export type SchemaJobPublic = components['schemas']['JobPublic'];
 export type SchemaJobState = components['schemas']['JobState'];
+export type SchemaMeta = components['schemas']['Meta'];
 export type SchemaMetricAppendResult = components['schemas']['MetricAppendResult'];
 export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
@@ -1234,6 +1376,8 @@ export type SchemaSeedSpread = components['schemas']['SeedSpread'];
 export type SchemaSeries = components['schemas']['Series'];
 export type SchemaStudyCreate = components['schemas']['StudyCreate'];
 export type SchemaStudyPublic = components['schemas']['StudyPublic'];
+export type SchemaTaskMeta = components['schemas']['TaskMeta'];
+export type SchemaTerrainMeta = components['schemas']['TerrainMeta'];
 export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
 export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaTokenCheck = components['schemas']['TokenCheck'];
@@ -1294,11 +1438,14 @@ export interface operations {
     };
     compare_api_compare_get: {
         parameters: {
-            query: {
+            query?: {
                 curve_keys?: string[] | null;
-                grid_points?: number;
+                /** @description points per curve: 10, 25, 50, 100, 250, 500 */
+                grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
+                /** @description comma-separated run ids */
+                runs?: string | null;
                 /** @description 1, 2 or 3 */
-                task: number;
+                task?: number | null;
             };
             header?: never;
             path?: never;
@@ -1404,6 +1551,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    read_meta_api_meta_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Meta"];
                 };
             };
         };

@@ -2,16 +2,16 @@
 import { useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import { fetchLatest, speedOf } from "../api/latest";
+import { latestOf, speedOf } from "../api/latest";
 import { TERMINAL, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
-import { taskName } from "../lib/archs";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
-import { HYPERPARAMS, defaultSteps } from "../lib/spec";
+import { catalog, taskName } from "../lib/archs";
+import { defaultSteps, fieldDefault } from "../lib/spec";
 import { viewerUrl } from "../lib/viewer";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
@@ -44,10 +44,24 @@ function Checkpoints({ run }: { run: RunPublic }) {
   );
 }
 
+/** Nested config objects as dotted keys (``ppo.lr``), lists kept whole. */
+function flatten(cfg: Record<string, unknown>, prefix = ""): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(cfg)) {
+    if (v && typeof v === "object" && !Array.isArray(v)) Object.assign(out, flatten(v as Record<string, unknown>, `${prefix}${k}.`));
+    else out[prefix + k] = v;
+  }
+  return out;
+}
+
 function ConfigTable({ run }: { run: RunPublic }) {
-  const cfg = run.config as Record<string, unknown>;
+  const cfg = flatten(run.config as Record<string, unknown>);
+  // The engine's defaults, from the catalogue, by the field's place in the config.
   const defaults: Record<string, unknown> = { total_steps: defaultSteps(run.arch) };
-  for (const hp of HYPERPARAMS) defaults[hp.key] = hp.defaultFor(run.task);
+  for (const f of catalog().fields) {
+    const d = fieldDefault(f, run.task);
+    if (d != null) defaults[f.path in cfg ? f.path : f.key] = d;
+  }
   const keys = Object.keys(cfg).sort();
   return (
     <div className="stack">
@@ -60,7 +74,7 @@ function ConfigTable({ run }: { run: RunPublic }) {
         <tbody>
           {keys.map((k) => {
             const v = cfg[k];
-            const changed = k in defaults && v !== defaults[k];
+            const changed = k in defaults && JSON.stringify(v) !== JSON.stringify(defaults[k]);
             return (
               <tr key={k} className={changed ? "changed" : ""}>
                 <th>{k}</th>
@@ -105,7 +119,6 @@ export function RunPage({ id }: { id: number }) {
   const runQ = useApi(`run:${id}`, () => unwrap(api.GET("/api/runs/{run_id}", { params: { path: { run_id: id } } })), 2000);
   const run = runQ.data;
   const live = run ? !TERMINAL.has(run.status) : false;
-  const latest = useApi(run && run.status !== "queued" ? `latest:${id}:${run.status}` : null, () => fetchLatest(run as RunPublic), live ? 3000 : null);
   const evals = useApi(run ? `evals-watch:${id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/evaluations", { params: { path: { run_id: id } } })), 5000);
 
   if (!Number.isInteger(id) || id < 1) return <EmptyState title="No such run">Run ids are positive whole numbers.</EmptyState>;
@@ -117,7 +130,8 @@ export function RunPage({ id }: { id: number }) {
     return runQ.error ? <ErrorBanner error={runQ.error} onRetry={runQ.reload} /> : null;
   }
 
-  const speed = speedOf(run, latest.data);
+  const latest = latestOf(run);
+  const speed = speedOf(run, latest);
   const eta = run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null;
   const elapsed = run.started_at ? ((run.finished_at ? Date.parse(run.finished_at) : Date.now()) - Date.parse(run.started_at)) / 1000 : null;
   const watchable = (evals.data ?? []).filter((e) => e.status === "succeeded").at(-1);
@@ -162,7 +176,7 @@ export function RunPage({ id }: { id: number }) {
         <dl className="facts">
           <div><dt>Steps/s</dt><dd>{speed ? num(Math.round(speed)) : "–"}</dd></div>
           <div><dt>{run.status === "running" ? "ETA" : "Duration"}</dt><dd>{run.status === "running" ? duration(eta) : duration(elapsed)}</dd></div>
-          <div><dt>Success ratio</dt><dd>{fixed(latest.data?.successRatio, 3)}</dd></div>
+          <div><dt>Success ratio</dt><dd>{fixed(latest.successRatio, 3)}</dd></div>
           <div><dt>Attempts</dt><dd>{run.attempts}</dd></div>
           <div><dt>Worker</dt><dd>{run.worker ?? "–"}</dd></div>
           <div><dt>Started</dt><dd><Time iso={run.started_at} /></dd></div>

@@ -3,8 +3,8 @@
 import { useMemo, useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import { speedOf, useLatest, type Latest } from "../api/latest";
-import { TERMINAL, type RunPublic } from "../api/types";
+import { latestOf, speedOf, type Latest } from "../api/latest";
+import { TERMINAL, type ArchCode, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, SkeletonRows, StatusBadge } from "../components/ui";
@@ -86,7 +86,7 @@ export function RunsPage() {
   const runs = useApi(key, () => unwrap(api.GET("/api/runs", {
     params: { query: {
       task: task ? (Number(task) as 1 | 2 | 3) : undefined,
-      arch: arch && isArch(arch) ? arch : undefined,
+      arch: arch && isArch(arch) ? (arch as ArchCode) : undefined,
       status: (status as RunPublic["status"]) || undefined,
       study: study ? Number(study) : undefined,
       offset, limit: SERVER_LIMIT,
@@ -95,21 +95,12 @@ export function RunsPage() {
 
   const items = runs.data?.items;
   const filtered = useMemo(() => (items ?? []).filter((r) => matches(r, q)), [items, q]);
-  // Only rows that can be on screen ask for their latest metrics (all, up to 200, when
-  // the table is sorted by one of those metrics).
-  const needsAll = sort === "speed" || sort === "eta" || sort === "success";
-  const latestFor = useMemo(() => {
-    if (needsAll) return filtered.slice(0, 200);
-    const base = filtered.map((run) => ({ run, latest: undefined, speed: null, eta: null }));
-    return sortRows(base, sort, dir).slice(page * PAGE, (page + 1) * PAGE).map((r) => r.run);
-  }, [filtered, needsAll, sort, dir, page]);
-  const latest = useLatest(latestFor);
   const now = runs.at ?? Date.now();
   const rows: Row[] = useMemo(() => filtered.map((run) => {
-    const l = latest.get(run.id);
+    const l = latestOf(run);
     const speed = speedOf(run, l, now);
     return { run, latest: l, speed, eta: run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null };
-  }), [filtered, latest, now]);
+  }), [filtered, now]);
   const sorted = useMemo(() => sortRows(rows, sort, dir), [rows, sort, dir]);
   const pages = Math.max(1, Math.ceil(sorted.length / PAGE));
   const visible = sorted.slice(page * PAGE, (page + 1) * PAGE);
