@@ -64,7 +64,11 @@ def build_parser() -> argparse.ArgumentParser:
     t = sub.add_parser("train", help="train one architecture on one task")
     t.add_argument("--task", type=int, required=True, choices=(1, 2, 3))
     t.add_argument("--arch", required=True, choices=ARCH_CODES)
-    t.add_argument("--seed", type=_nonneg_int, default=0)
+    seeds = t.add_mutually_exclusive_group()
+    seeds.add_argument("--seed", type=_nonneg_int, default=0)
+    seeds.add_argument("--seeds", type=_nonneg_int, nargs="+", default=None,
+                       help="train these seeds together as one pack: --out DIR holds "
+                            "DIR/seed-<k>/, each a normal run directory")
     t.add_argument("--steps", type=_positive_int, default=None,
                    help="physics steps (default 40M flat, 40M x 5/6 hierarchical)")
     t.add_argument("--out", type=Path, required=True, help="run directory (resumes if present)")
@@ -79,6 +83,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--smoothness", type=_number, default=None)
     t.add_argument("--env-workers", type=_positive_int, default=None,
                    help="processes stepping the environments (default 1: in this process)")
+    t.add_argument("--env-threads", type=_positive_int, default=None,
+                   help="threads stepping the environments (default: one per CPU)")
     t.add_argument("--bootstrap-timeouts", action="store_true")
     t.add_argument("--no-progress", action="store_true")
 
@@ -132,6 +138,7 @@ def _train(args: argparse.Namespace) -> int:
             "batch_size": args.batch_size, "minibatch_size": args.minibatch_size,
             "epochs": args.epochs, "n_envs": args.n_envs, "lr": args.lr,
             "smoothness": args.smoothness, "env_workers": args.env_workers,
+            "env_threads": args.env_threads,
         }.items() if v is not None
     }
     if args.bootstrap_timeouts:
@@ -141,10 +148,65 @@ def _train(args: argparse.Namespace) -> int:
         "llc_from": str(args.llc_from) if args.llc_from else None,
         "init_from": str(args.init_from) if args.init_from else None, **overrides,
     }).resolve()
+    if args.seeds is not None:
+        return _train_pack(cfg, args.seeds, args.out, not args.no_progress)
     result = train(cfg, args.out, progress=not args.no_progress)
     sys.stdout.write(json.dumps({"status": result.status, "steps": result.steps,
                                  "out": str(result.out_dir)}) + "\n")
     return 0
+
+
+def _train_pack(cfg: TrainConfig, seeds: list[int], out: Path, progress: bool) -> int:
+    """``--seeds``: one pack in ``out``, a run directory per seed; one JSON line per run."""
+    import dataclasses
+
+    from worker.config import pack_key
+    from worker.rundir import PackInfo, read_pack, seed_dir, write_pack
+    from worker.train import check_pack, train_pack
+
+    if len(set(seeds)) != len(seeds):
+        dups = sorted({s for s in seeds if seeds.count(s) > 1})
+        raise CliError(f"--seeds: seed {', '.join(map(str, dups))} is given twice")
+    if (out / "config.json").exists():
+        raise CliError(f"--out: {out} holds a single run, not a pack; use another --out")
+    configs = [dataclasses.replace(cfg, seed=s) for s in seeds]
+    info = PackInfo(pack_key(cfg), tuple(seeds))
+    stored = read_pack(out)
+    if stored is not None:
+        _check_same_pack(out, stored, info)
+    dirs = [seed_dir(out, s) for s in seeds]
+    check_pack(configs, dirs)  # refuses before anything is written
+    write_pack(out, info)
+    results = train_pack(configs, dirs, progress=progress)
+    failed = 0
+    for s, r in zip(seeds, results, strict=True):
+        rec = {"seed": s, "status": r.status, "steps": r.steps, "out": str(r.out_dir)}
+        if r.error is not None:
+            rec["error"] = r.error
+            failed += 1
+        sys.stdout.write(json.dumps(rec) + "\n")
+    return 1 if failed else 0
+
+
+def _check_same_pack(out: Path, stored: Any, given: Any) -> None:
+    """Resuming needs the same pack: same config (the budget may grow) and the same seeds."""
+    def core(key: str) -> dict[str, Any]:
+        data: dict[str, Any] = json.loads(key)
+        data.pop("total_steps", None)
+        data.pop("steps_rule", None)
+        data.update({f"ppo.{k}": v for k, v in data.pop("ppo", {}).items()})
+        return data
+
+    if core(stored.key) != core(given.key):
+        a, b = core(stored.key), core(given.key)
+        diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+        raise CliError(f"--out: {out} holds a different pack (differs in {', '.join(diff)}); "
+                       "use another --out")
+    if sorted(stored.seeds) != sorted(given.seeds):
+        raise CliError(
+            f"--out: {out} holds the pack of seeds {' '.join(map(str, stored.seeds))}; give "
+            "the same --seeds to resume it, or use another --out"
+        )
 
 
 def _evaluate(args: argparse.Namespace) -> int:

@@ -180,6 +180,9 @@ class TrainConfig:
     """Processes that step the environments (1: in this process); None picks one per core
     (at most n_envs / 2). Results do not depend on it. Default 1: on a 2-core machine the
     learner and the workers compete and it did not pay."""
+    env_threads: int | None = None
+    """Threads stepping the environments in this process (``env_workers`` 1); None: one per
+    CPU this process may use. Results do not depend on it."""
     steps_rule: str = ""
     """How total_steps was chosen (recorded in the run)."""
 
@@ -226,8 +229,9 @@ class TrainConfig:
         _int(cfg, "n_envs", 1, MAX_ENVS)
         _int(cfg, "hl_period", 1, 1000)
         _int(cfg, "torch_threads", 1, 256)
-        if cfg.env_workers is not None:
-            _int(cfg, "env_workers", 1, 256)
+        for name in ("env_workers", "env_threads"):
+            if getattr(cfg, name) is not None:
+                _int(cfg, name, 1, 256)
         if cfg.batch_size < cfg.n_envs:
             raise ConfigError(
                 f"batch_size ({cfg.batch_size}) must be at least n_envs ({cfg.n_envs})"
@@ -241,15 +245,7 @@ class TrainConfig:
                 raise ConfigError(f"{name} must be a path, got {v!r}")
         if not isinstance(cfg.steps_rule, str):
             raise ConfigError(f"steps_rule must be a string, got {cfg.steps_rule!r}")
-        if cfg.llc_from is not None and not cfg.hierarchical:
-            raise ConfigError(
-                f"llc_from: {cfg.arch} is a flat architecture and has no low level to load; "
-                "use init_from for a flat Task-3 transfer"
-            )
-        if cfg.llc_from is not None and cfg.task == 1:
-            raise ConfigError("llc_from: Task 1 trains its low level; transfer is for Tasks 2, 3")
-        if cfg.init_from is not None and (cfg.hierarchical or cfg.task != 3):
-            raise ConfigError("init_from: only flat architectures (cen, dec) in Task 3 use it")
+        _check_transfer(cfg)
         return cfg
 
     def to_dict(self) -> dict[str, Any]:
@@ -296,7 +292,7 @@ class TrainConfig:
 _TOP_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
 CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 """Every key :meth:`TrainConfig.from_dict` accepts at the top level (nested and flat forms)."""
-RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers"})
+RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads"})
 """Fields that change how fast a run goes, never what it computes."""
 
 
@@ -319,8 +315,8 @@ def pack_key(cfg: TrainConfig) -> str:
     """Canonical string of the resolved config without the seed (and the runtime knobs).
 
     Runs with equal keys may train together in one pack: same task, architecture, budget and
-    hyperparameters; only the seed differs. ``torch_threads`` and ``env_workers`` are left
-    out because they never change a run's results.
+    hyperparameters; only the seed differs. The runtime knobs (``torch_threads``,
+    ``env_workers``, ``env_threads``) are left out: they never change a run's results.
     """
     data = cfg.resolve().to_dict()
     for name in ("seed", *RUNTIME_FIELDS):
@@ -341,6 +337,18 @@ def field_docs(cls: type) -> dict[str, str]:
                 and isinstance(nxt.value.value, str)):
             docs[node.target.id] = " ".join(nxt.value.value.split())
     return docs
+
+
+def _check_transfer(cfg: TrainConfig) -> None:
+    if cfg.llc_from is not None and not cfg.hierarchical:
+        raise ConfigError(
+            f"llc_from: {cfg.arch} is a flat architecture and has no low level to load; "
+            "use init_from for a flat Task-3 transfer"
+        )
+    if cfg.llc_from is not None and cfg.task == 1:
+        raise ConfigError("llc_from: Task 1 trains its low level; transfer is for Tasks 2, 3")
+    if cfg.init_from is not None and (cfg.hierarchical or cfg.task != 3):
+        raise ConfigError("init_from: only flat architectures (cen, dec) in Task 3 use it")
 
 
 def _int(cfg: object, attr: str, lo: int, hi: int, name: str | None = None) -> None:

@@ -19,7 +19,6 @@ import json
 import os
 import pickle
 import re
-import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -156,7 +155,8 @@ def read_checkpoint_file(path: Path) -> dict[str, Any]:
         raise CheckpointError(
             f"checkpoint {path} refused: not a plain hddrl checkpoint ({why[:160]})"
         ) from None
-    except (RuntimeError, OSError, EOFError, ValueError, zipfile.BadZipFile) as exc:
+    except Exception as exc:
+        # Any other failure of a weights-only load: a torn or foreign file (nothing of it ran).
         line = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
         raise CheckpointError(f"checkpoint {path} is unreadable: {line}") from None
     if not isinstance(ckpt, dict) or ckpt.get("version") not in READABLE_VERSIONS:

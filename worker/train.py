@@ -13,7 +13,7 @@ import json
 import math
 import os
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -23,12 +23,20 @@ import numpy as np
 import numpy.typing as npt
 import torch as th
 
-from worker.agents.agent import LATENT_WIDTH, assemble, build_levels
+from worker.agents.agent import build_levels
 from worker.agents.architectures import Architecture, architecture
 from worker.agents.grouped import GroupedPPO
-from worker.agents.recurrent import GroupedLSTMStates
-from worker.config import ConfigError, PPOSettings, TrainConfig, config_diff
+from worker.agents.packed import StackedTrainer, can_stack
+from worker.config import (
+    RUNTIME_FIELDS,
+    ConfigError,
+    PPOSettings,
+    TrainConfig,
+    config_diff,
+    pack_key,
+)
 from worker.errors import CheckpointError, TrainingDiverged, TrainingError
+from worker.rollout import EpisodeTracker, PackRollout, RunRollout
 from worker.rundir import (
     CHECKPOINT,
     CONFIG_FILE,
@@ -45,17 +53,16 @@ from worker.rundir import (
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.model import ModelConfig
-from worker.sim.vector import make_vector_env
+from worker.sim.vector import VectorEnv, make_vector_env, obs_dim
 
 __all__ = [
     "CHECKPOINT", "CONFIG_FILE", "METRICS_FILE", "RUN_FILE", "CheckpointError", "FanoutSink",
     "JsonlSink", "MetricsSink", "TrainResult", "Trainer", "TrainingDiverged", "TrainingError",
     "load_checkpoint", "load_run_config", "make_env", "make_learners", "read_json",
-    "restore_learners", "train",
+    "restore_learners", "train", "train_pack",
 ]
 
-RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", "torch_threads",
-                                     "env_workers"})
+RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", *RUNTIME_FIELDS})
 """Config fields that may change when a run is resumed in the same directory."""
 
 
@@ -101,9 +108,11 @@ class FanoutSink:
 @dataclass(frozen=True)
 class TrainResult:
     status: str
-    """``finished`` or ``stopped``."""
+    """``finished``, ``stopped`` or (a run of a pack) ``failed``."""
     steps: int
     out_dir: Path
+    error: str | None = None
+    """Why it failed (``failed`` only)."""
 
 
 # ---------------------------------------------------------------------------- helpers
@@ -197,111 +206,46 @@ def check_transfer_source(src: Path, cfg: TrainConfig, what: str = "llc_from") -
     return src_cfg
 
 
-def _add(learner: GroupedPPO, ids: npt.NDArray[np.int64], obs: npt.NDArray[np.float32],
-         actions: npt.NDArray[np.float32], values: npt.NDArray[np.float32],
-         logp: npt.NDArray[np.float32], starts: npt.NDArray[np.bool_],
-         states: GroupedLSTMStates | None) -> None:
-    buf: Any = learner.rollout_buffer
-    if states is None:
-        buf.add(ids, obs, actions, values, logp, starts)
-    else:
-        buf.add(ids, obs, actions, values, logp, starts, lstm_states=states)
-
-
-# ---------------------------------------------------------------------------- episodes
-
-
-@dataclass
-class EpisodeTracker:
-    """Per-env accumulators of the running episodes and the list of finished ones."""
-
-    n_envs: int
-    hierarchical: bool
-
-    def __post_init__(self) -> None:
-        e = self.n_envs
-        self.ret_low = np.zeros(e)
-        self.ret_high = np.zeros(e)
-        self.length = np.zeros(e, dtype=np.int64)
-        self.power = np.zeros(e)
-        self.terms = np.zeros((e, len(R.TERM_NAMES)))
-        self.finished: list[dict[str, float]] = []
-
-    def step(self, low: npt.NDArray[np.float64], high: npt.NDArray[np.float64] | None,
-             terms: npt.NDArray[np.float64], power: npt.NDArray[np.float64]) -> None:
-        self.ret_low += low.sum(axis=1)
-        if high is not None:
-            self.ret_high += high.sum(axis=1)
-        self.length += 1
-        self.power += power
-        self.terms += terms
-
-    def end(self, i: int, success: bool) -> dict[str, float]:
-        rec = {
-            "return": float(self.ret_low[i] + self.ret_high[i]),
-            "return_low": float(self.ret_low[i]),
-            "return_high": float(self.ret_high[i]),
-            "length": float(self.length[i]),
-            "power": float(self.power[i]),
-            "success": float(success),
-        }
-        for k, name in enumerate(R.TERM_NAMES):
-            rec[f"reward/{name}"] = float(self.terms[i, k])
-        self.finished.append(rec)
-        self.ret_low[i] = self.ret_high[i] = self.power[i] = 0.0
-        self.length[i] = 0
-        self.terms[i] = 0.0
-        return rec
-
-    def summary(self) -> dict[str, float]:
-        eps, self.finished = self.finished, []
-        if not eps:
-            return {"episodes": 0.0}
-        out = {"episodes": float(len(eps))}
-        keys = ["return", "length", *[f"reward/{n}" for n in R.TERM_NAMES]]
-        if self.hierarchical:
-            keys += ["return_low", "return_high"]
-        for k in keys:
-            name = k if k.startswith("reward/") else f"episode/{k}"
-            out[name] = float(np.mean([e[k] for e in eps]))
-        succ = [e for e in eps if e["success"]]
-        out["episode/success_ratio"] = len(succ) / len(eps)
-        if succ:
-            out["episode/power_success"] = float(np.mean([e["power"] for e in succ]))
-        return out
-
-
-# ---------------------------------------------------------------------------- the trainer
+# ---------------------------------------------------------------------------- one run
 
 
 class Trainer:
-    """Collects ``batch_size`` physics steps per iteration and updates every trainable level."""
+    """One run: its learners (one per level), rollout state, counters and checkpoint.
 
-    def __init__(self, cfg: TrainConfig, out_dir: Path) -> None:
+    The environments belong to the pack (:class:`PackTrainer`), which steps them for all its
+    runs together; a Trainer alone (no pack) only loads, inspects and saves.
+    """
+
+    def __init__(self, cfg: TrainConfig, out_dir: Path, obs_dim_env: int | None = None) -> None:
         self.cfg = cfg
         self.out_dir = out_dir
         self.arch = architecture(cfg.arch, cfg.task)
-        th.set_num_threads(cfg.torch_threads)
-        th.manual_seed(cfg.seed)
+        th.manual_seed(cfg.seed)  # network initialisation
         self.n_envs = cfg.n_envs
         self.T = steps_per_env(cfg)
-        self.vec = make_vector_env([partial(make_env, cfg) for _ in range(self.n_envs)],
-                                   resolve_env_workers(cfg.env_workers, self.n_envs))
-        self.obs_dim_env = self.vec.obs_dim
+        self.obs_dim_env = obs_dim(make_env(cfg)) if obs_dim_env is None else obs_dim_env
         self.learners = make_learners(cfg, self.arch, self.n_envs, self.T)
         self.levels = build_levels(self.arch, self.learners, self.obs_dim_env)
-        self.low = self.levels.get(R.LOW) or self.levels[R.FLAT]
-        self.high = self.levels.get(R.HIGH)
+        self.rollout = RunRollout(self.levels, self.n_envs, seed=cfg.seed)
         self.iteration = 0
-        self.physics_steps = 0
         self.wall_time = 0.0
         self.llc_source: dict[str, Any] | None = None
+        self.saved_steps = 0
+        """Physics steps of the checkpoint on disk."""
+        self.seed_base = cfg.seed * 100_003
+        """Env i of this run starts with seed ``seed_base + i``."""
         if cfg.llc_from is not None:
             self._load_low_level(Path(cfg.llc_from))
         if cfg.init_from is not None:
             self._init_flat_from(Path(cfg.init_from))
-        self.tracker = EpisodeTracker(self.n_envs, self.arch.hierarchical)
-        self._reset_envs(seed_base=cfg.seed * 100_003)
+
+    @property
+    def physics_steps(self) -> int:
+        return self.rollout.physics_steps
+
+    @property
+    def tracker(self) -> EpisodeTracker:
+        return self.rollout.tracker
 
     # -- transfer ----------------------------------------------------------------------
     def _load_low_level(self, src: Path) -> None:
@@ -371,148 +315,16 @@ class Trainer:
         self.llc_source = {"run_dir": str(src.resolve()), "steps": int(ckpt["physics_steps"]),
                            "kind": "init_from"}
 
-    # -- environments --------------------------------------------------------------------
-    def _reset_envs(self, seed_base: int) -> None:
-        e = self.n_envs
-        self.obs = self.vec.reset([seed_base + i for i in range(e)])
-        self.latent = np.zeros((e, LATENT_WIDTH))
-        self.need_hl = np.ones(e, dtype=bool)
-        self.starts = np.ones(e, dtype=bool)  # next decision starts an episode
-        self.hl_starts = np.ones(e, dtype=bool)
-        self.hl_open = np.zeros(e, dtype=bool)
-        self.hl_reward = np.zeros((e, self.high.spec.n_groups if self.high else 0))
-        for lv in self.levels.values():
-            lv.reset_states(e)
-
-    # -- one iteration -------------------------------------------------------------------
-    def _high_decisions(self, buffers: bool) -> None:
-        high = self.high
-        assert high is not None
-        ids = np.flatnonzero(self.need_hl)
-        if ids.size == 0:
-            return
-        learner = high.learner
-        x = high.inputs(self.obs[ids])
-        if learner.trainable.any():
-            learner.obs_rms.update(x)
-        xn = learner.obs_rms.normalize(x)
-        actions, values, logp, states = high.act(xn, ids, self.hl_starts[ids],
-                                                 deterministic=False)
-        a = actions.numpy()
-        if buffers and learner.trainable.any():
-            _add(learner, ids, xn, a, values.numpy(), logp.numpy(), self.hl_starts[ids], states)
-            self.hl_open[ids] = True
-        lat = np.zeros((ids.size, LATENT_WIDTH))
-        assemble(high.spec, np.clip(a, -1.0, 1.0).astype(np.float64), lat)
-        self.latent[ids] = lat
-        self.hl_reward[ids] = 0.0
-        self.need_hl[ids] = False
-        self.hl_starts[ids] = False
-
-    def collect(self) -> None:
-        """Fill every trainable level's buffer with one batch (T steps per env)."""
-        low, high = self.low, self.high
-        low_train = bool(low.learner.trainable.any())
-        e = self.n_envs
-        ids_all = np.arange(e)
-        env_actions = np.zeros((e, 8))
-        for lv in self.levels.values():
-            # A high-level decision still open at the cut stays pending into this batch.
-            lv.learner.rollout_buffer.reset(carry_pending=True)
-        if self.high is not None:
-            self.hl_open &= self.high.learner.rollout_buffer.pending
-        for _ in range(self.T):
-            if high is not None:
-                self._high_decisions(buffers=True)
-            x = low.inputs(np.concatenate([self.obs, self.latent], axis=1)
-                           if high is not None else self.obs)
-            if low_train or not low.learner.obs_rms.frozen:
-                low.learner.obs_rms.update(x)
-            xn = low.learner.obs_rms.normalize(x)
-            actions, values, logp, states = low.act(xn, ids_all, self.starts,
-                                                    deterministic=False)
-            a = actions.numpy()
-            assemble(low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), env_actions)
-            if low_train:
-                _add(low.learner, ids_all, xn, a, values.numpy(), logp.numpy(), self.starts,
-                     states)
-            self.starts[:] = False
-            batch = self.vec.step(env_actions)
-            terms, power, truncated = batch.terms, batch.power, batch.truncated
-            dones = batch.terminated | batch.truncated
-            if high is not None:
-                self.need_hl |= batch.hl_decision | dones
-            self.obs = batch.obs
-            r_low = terms @ low.rewards.T
-            r_high = terms @ high.rewards.T if high is not None else None
-            self.tracker.step(r_low, r_high, terms, power)
-            if truncated.any():
-                self._bootstrap(truncated, batch.final_obs, r_low, r_high)
-            if low_train:
-                low.learner.rollout_buffer.set_outcome(ids_all, r_low, dones)
-            if high is not None and r_high is not None:
-                self.hl_reward += r_high
-                closing = np.flatnonzero(self.need_hl & self.hl_open)
-                if closing.size:
-                    high.learner.rollout_buffer.set_outcome(
-                        closing, self.hl_reward[closing], dones[closing])
-                    self.hl_open[closing] = False
-            for i in np.flatnonzero(dones):
-                self.tracker.end(int(i), bool(batch.success[i]))
-                self.starts[i] = True
-                self.hl_starts[i] = True
-                self.latent[i] = 0.0
-                if self.high is not None:
-                    self.need_hl[i] = True
-            self.physics_steps += e
-        self._finish_buffers()
-
-    def _bootstrap(self, truncated: npt.NDArray[np.bool_], final_obs: npt.NDArray[np.float64],
-                   r_low: npt.NDArray[np.float64], r_high: npt.NDArray[np.float64] | None,
-                   ) -> None:
-        """Timeouts as truncation (option): add gamma V(final obs) to each level's reward."""
-        ids = np.flatnonzero(truncated)
-        fin = final_obs[ids]
-        low, high = self.low, self.high
-        x = low.inputs(np.concatenate([fin, self.latent[ids]], axis=1) if high else fin)
-        v = low.values(low.learner.obs_rms.normalize(x), ids)
-        r_low[ids] += low.learner.gamma * v
-        if high is not None and r_high is not None:
-            xh = high.inputs(fin)
-            vh = high.values(high.learner.obs_rms.normalize(xh), ids)
-            r_high[ids] += high.learner.gamma * vh
-
-    def _finish_buffers(self) -> None:
-        for lv in self.levels.values():
-            learner = lv.learner
-            if not learner.trainable.any():
-                continue
-            buf = learner.rollout_buffer
-            if lv is self.high:
-                # Bootstrap with V at the pending decision (if any) or at the current obs.
-                x = lv.inputs(self.obs)
-                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs),
-                                   self.hl_starts)
-                pend = np.flatnonzero(buf.pending)
-                if pend.size:
-                    last_v[pend] = buf.values[buf.opened[pend] - 1, pend]
-                last_d = self.hl_starts & ~buf.pending
-            else:
-                full = (np.concatenate([self.obs, self.latent], axis=1)
-                        if self.high is not None else self.obs)
-                x = lv.inputs(full)
-                last_v = lv.values(learner.obs_rms.normalize(x), np.arange(self.n_envs),
-                                   self.starts)
-                last_d = self.starts.copy()
-            buf.compute_returns_and_advantage(last_v, last_d)
-
-    def update(self) -> dict[str, float]:
+    def update(self, done: Mapping[str, Mapping[str, npt.NDArray[np.float64]]] | None = None
+               ) -> dict[str, float]:
+        """Update every trainable level (those in ``done`` were updated by the pack, these are
+        their statistics); per-controller statistics; TrainingDiverged on non-finite ones."""
         out: dict[str, float] = {}
-        for lv in self.levels.values():
+        for level, lv in self.levels.items():
             learner = lv.learner
             if not learner.trainable.any() or learner.rollout_buffer.size() == 0:
                 continue
-            stats = learner.train()
+            stats = done[level] if done is not None and level in done else learner.train()
             for name, values in stats.items():
                 for g, ctrl in enumerate(lv.spec.controllers):
                     if learner.trainable[g]:
@@ -532,7 +344,7 @@ class Trainer:
         return out
 
     def close(self) -> None:
-        self.vec.close()
+        """Nothing to release (the pack owns the environments)."""
 
     # -- checkpoints ---------------------------------------------------------------------
     def checkpoint_state(self) -> dict[str, Any]:
@@ -548,47 +360,121 @@ class Trainer:
                 name: {**lv.learner.state_dict(), "frozen_rms": lv.learner.obs_rms.frozen}
                 for name, lv in self.levels.items()
             },
-            "torch_rng": th.get_rng_state(),
+            "torch_rng": self.rollout.noise.get_state(),
         }
 
     def save(self) -> None:
         save_checkpoint(self.out_dir, self.checkpoint_state())
+        self.saved_steps = self.physics_steps
 
     def restore(self, ckpt: dict[str, Any]) -> None:
         restore_learners({n: lv.learner for n, lv in self.levels.items()}, ckpt, self.out_dir)
         try:
             self.iteration = int(ckpt["iteration"])
-            self.physics_steps = int(ckpt["physics_steps"])
+            self.rollout.physics_steps = self.saved_steps = int(ckpt["physics_steps"])
             self.wall_time = float(ckpt["wall_time"])
             self.llc_source = ckpt.get("llc_source")
-            th.set_rng_state(ckpt["torch_rng"])
+            # Version 1 held the global generator's state: the same format.
+            self.rollout.noise.set_state(ckpt["torch_rng"])
         except (KeyError, TypeError, ValueError, RuntimeError) as exc:
             raise CheckpointError(
                 f"checkpoint of {self.out_dir} is incomplete: {_one_line(exc)}"
             ) from None
         # Episodes in flight at the checkpoint are not resumed: fresh, seeded episodes.
-        self._reset_envs(seed_base=self.cfg.seed * 100_003 + 7 * self.iteration + 1)
+        self.seed_base = self.cfg.seed * 100_003 + 7 * self.iteration + 1
 
 
-# ---------------------------------------------------------------------------- entry point
+# ---------------------------------------------------------------------------- packs
 
 
-def _prepare_dir(cfg: TrainConfig, out_dir: Path) -> bool:
-    """Create or validate the run directory; True if a checkpoint exists to resume."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+@dataclass
+class _Member:
+    """One run of a pack and how it is doing."""
+
+    trainer: Trainer
+    sink: FanoutSink
+    should_stop: Callable[[], bool] | None
+    status: str | None = None
+    """None while it trains; then ``finished``, ``stopped`` or ``failed``."""
+    error: TrainingError | None = None
+
+
+def check_pack(configs: Sequence[TrainConfig], out_dirs: Sequence[Path]) -> list[TrainConfig]:
+    """Resolve the configs and refuse a pack that cannot train together (one clear line).
+
+    Runs of a pack share everything but the seed (:func:`worker.config.pack_key`), have
+    distinct seeds and distinct directories, and every directory either is new or holds
+    the same run (its config may differ only in the resumable fields).
+    """
+    if not configs:
+        raise TrainingError("a pack needs at least one run")
+    if len(configs) != len(out_dirs):
+        raise TrainingError(f"{len(configs)} configs but {len(out_dirs)} run directories")
+    try:
+        cfgs = [c.resolve() for c in configs]
+    except ConfigError as exc:
+        raise TrainingError(str(exc)) from None
+    key = pack_key(cfgs[0])
+    for i, c in enumerate(cfgs[1:], start=1):
+        if pack_key(c) != key:
+            diff = config_diff(cfgs[0], c, ignore=frozenset({"seed"}) | RUNTIME_FIELDS)
+            raise TrainingError(
+                f"runs of a pack may differ only in the seed; run {i} (seed {c.seed}) differs "
+                f"in {'; '.join(diff)}"
+            )
+    seeds = [c.seed for c in cfgs]
+    dups = sorted({s for s in seeds if seeds.count(s) > 1})
+    if dups:
+        raise TrainingError(
+            f"seed {', '.join(map(str, dups))} is given twice; each run of a pack needs its "
+            "own seed"
+        )
+    dirs = [Path(d).resolve() for d in out_dirs]
+    if len(set(dirs)) != len(dirs):
+        raise TrainingError("two runs of the pack share a run directory")
+    for c, d in zip(cfgs, out_dirs, strict=True):
+        if _check_dir(c, Path(d)):
+            load_checkpoint(Path(d))  # a resume state that cannot load: refused up front
+    return cfgs
+
+
+def _check_dir(cfg: TrainConfig, out_dir: Path) -> bool:
+    """Refuse a directory holding another run; True if it holds a checkpoint to resume."""
+    if out_dir.exists() and not out_dir.is_dir():
+        raise TrainingError(f"{out_dir} is a file, not a run directory")
     if (out_dir / CONFIG_FILE).exists():
         diff = config_diff(load_run_config(out_dir), cfg, ignore=RESUMABLE_FIELDS)
         if diff:
             raise TrainingError(
                 f"{out_dir} holds a different run: {'; '.join(diff)}; use another --out"
             )
-    write_config(out_dir, cfg)
     return (out_dir / CHECKPOINT).exists()
 
 
 def _one_line(exc: BaseException) -> str:
     text = str(exc).strip()
     return (text.splitlines()[0][:200] if text else type(exc).__name__)
+
+
+def train_pack(
+    configs: Sequence[TrainConfig],
+    out_dirs: Sequence[Path],
+    sinks: Sequence[MetricsSink | None] | None = None,
+    should_stop: Sequence[Callable[[], bool] | None] | None = None,
+    progress: bool = False,
+) -> list[TrainResult]:
+    """Train R runs that differ only in their seeds together, each in its own directory.
+
+    All runs' environments are stepped together (threads), each level acts with one batched
+    forward for the pack, and each run keeps its own learners, normalisers, RNG streams,
+    checkpoint and metrics, so its results do not depend on its pack-mates. A run whose
+    ``should_stop`` returns True leaves at the next iteration (``stopped``, checkpoint kept);
+    a run that fails (e.g. diverges) ends ``failed`` with its error while the others go on.
+    Each run resumes from its own checkpoint. Incompatible inputs raise TrainingError before
+    anything is written.
+    """
+    results, _ = _train_pack(configs, out_dirs, sinks, should_stop, progress)
+    return results
 
 
 def train(
@@ -598,75 +484,155 @@ def train(
     should_stop: Callable[[], bool] | None = None,
     progress: bool = False,
 ) -> TrainResult:
-    """Train ``config`` in ``out_dir`` for ``total_steps`` physics steps, resuming if possible."""
+    """Train ``config`` in ``out_dir`` for ``total_steps`` physics steps, resuming if possible
+    (a pack of one; a failure is raised, e.g. :class:`TrainingDiverged`)."""
+    results, errors = _train_pack([config], [Path(out_dir)], [sink], [should_stop], progress)
+    if errors[0] is not None:
+        raise errors[0]
+    return results[0]
+
+
+def _train_pack(
+    configs: Sequence[TrainConfig],
+    out_dirs: Sequence[Path],
+    sinks: Sequence[MetricsSink | None] | None,
+    should_stop: Sequence[Callable[[], bool] | None] | None,
+    progress: bool,
+) -> tuple[list[TrainResult], list[TrainingError | None]]:
+    dirs = [Path(d) for d in out_dirs]
+    cfgs = check_pack(configs, dirs)
+    n = len(cfgs)
+    sink_list = list(sinks) if sinks is not None else [None] * n
+    stop_list = list(should_stop) if should_stop is not None else [None] * n
+    if len(sink_list) != n or len(stop_list) != n:
+        raise TrainingError(f"a pack of {n} runs needs {n} sinks and {n} stop checks")
+    resume = [_check_dir(c, d) for c, d in zip(cfgs, dirs, strict=True)]
+    lead = cfgs[0]
+    th.set_num_threads(lead.torch_threads)
+    factories = [partial(make_env, c) for c in cfgs for _ in range(c.n_envs)]
+    vec = make_vector_env(factories, resolve_env_workers(lead.env_workers, len(factories)),
+                          lead.env_threads)
+    members: list[_Member] = []
     try:
-        cfg = config.resolve()
-    except ConfigError as exc:
-        raise TrainingError(str(exc)) from None
-    out_dir = Path(out_dir)
-    resume = _prepare_dir(cfg, out_dir)
-    trainer = Trainer(cfg, out_dir)
-    try:
-        if resume:
-            trainer.restore(load_checkpoint(out_dir))
-            truncate_metrics(out_dir, trainer.physics_steps)
-    except BaseException:
-        trainer.close()
-        raise
-    total = int(cfg.total_steps or 0)
-    sinks: list[MetricsSink] = [JsonlSink(out_dir / METRICS_FILE)]
-    if sink is not None:
-        sinks.append(sink)
-    out = FanoutSink(*sinks)
-    bar = _progress_bar(total, trainer.physics_steps) if progress else None
-    status = "finished"
-    try:
-        _write_run(trainer, finished=trainer.physics_steps >= total)
-        while trainer.physics_steps < total:
-            if should_stop is not None and should_stop():
-                status = "stopped"
-                break
-            metrics = _iteration(trainer)
-            trainer.save()
-            _write_run(trainer, finished=trainer.physics_steps >= total)
-            out.log(trainer.physics_steps, metrics, trainer.wall_time)
-            if bar is not None:
-                _advance(bar, trainer, metrics, total)
+        trainers = [Trainer(c, d, vec.obs_dim) for c, d in zip(cfgs, dirs, strict=True)]
+        for t, r in zip(trainers, resume, strict=True):
+            if r:
+                t.restore(load_checkpoint(t.out_dir))
+        # Everything is validated and loaded: only now touch the directories.
+        for t, r in zip(trainers, resume, strict=True):
+            t.out_dir.mkdir(parents=True, exist_ok=True)
+            write_config(t.out_dir, t.cfg)
+            if r:
+                truncate_metrics(t.out_dir, t.physics_steps)
+        for t, sink, stop in zip(trainers, sink_list, stop_list, strict=True):
+            extra = [sink] if sink is not None else []
+            members.append(_Member(t, FanoutSink(JsonlSink(t.out_dir / METRICS_FILE), *extra),
+                                   stop))
+        _run_members(members, vec, progress)
     finally:
-        out.close()
-        trainer.close()
+        for m in members:
+            m.sink.close()
+        vec.close()
+    # A failed run reports the steps of its last good checkpoint (what it keeps).
+    results = [TrainResult(m.status or "stopped",
+                           m.trainer.saved_steps if m.error else m.trainer.physics_steps,
+                           m.trainer.out_dir, None if m.error is None else str(m.error))
+               for m in members]
+    return results, [m.error for m in members]
+
+
+def _run_members(members: list[_Member], vec: VectorEnv, progress: bool) -> None:
+    """The iterations of a pack until every run has finished, stopped or failed."""
+    lead = members[0].trainer
+    rollout = PackRollout([m.trainer.rollout for m in members], vec, lead.n_envs, lead.T)
+    rollout.reset([m.trainer.seed_base for m in members])
+    total = sum(int(m.trainer.cfg.total_steps or 0) for m in members)
+    bar = _progress_bar(total, sum(m.trainer.physics_steps for m in members)) if progress \
+        else None
+    active = list(range(len(members)))
+    stacked: dict[tuple[str, tuple[int, ...]], StackedTrainer] = {}
+    try:
+        for m in members:
+            _write_run(m.trainer, finished=m.trainer.physics_steps >= int(
+                m.trainer.cfg.total_steps or 0))
+        while True:
+            for m in (members[s] for s in active):
+                if m.trainer.physics_steps >= int(m.trainer.cfg.total_steps or 0):
+                    m.status = "finished"
+                elif m.should_stop is not None and m.should_stop():
+                    m.status = "stopped"
+            still = [s for s in active if members[s].status is None]
+            if not still:
+                break
+            if still != active:
+                active = still
+                rollout.set_active(active)
+            _pack_iteration([members[s] for s in active], rollout, stacked, tuple(active))
+            if bar is not None:
+                bar.n = min(sum(m.trainer.physics_steps for m in members), total)
+                bar.set_postfix({"runs": len(active)}, refresh=False)
+                bar.refresh()
+    finally:
         if bar is not None:
             bar.close()
-    if status == "finished":
-        _write_run(trainer, finished=True)
-    return TrainResult(status, trainer.physics_steps, out_dir)
+    for m in members:
+        if m.status == "finished":
+            _write_run(m.trainer, finished=True)
 
 
-def _iteration(trainer: Trainer) -> dict[str, float]:
+def _pack_iteration(active: list[_Member], rollout: PackRollout,
+                    stacked: dict[tuple[str, tuple[int, ...]], StackedTrainer],
+                    slots: tuple[int, ...]) -> None:
+    """Collect one batch for every active run, update each, then checkpoint and log it."""
     t0 = time.perf_counter()
-    trainer.collect()
+    rollout.collect()
     t1 = time.perf_counter()
-    train_stats = trainer.update()
+    done: list[dict[str, Any]] = [{} for _ in active]
+    for level in active[0].trainer.levels:
+        learners = [m.trainer.levels[level].learner for m in active]
+        if can_stack(learners):  # one batched update for the level of every run
+            key = (level, slots)
+            if key not in stacked:
+                stacked[key] = StackedTrainer(learners)
+            for d, st in zip(done, stacked[key].train(), strict=True):
+                d[level] = st
+    stats: list[dict[str, float] | None] = []
+    for m, d in zip(active, done, strict=True):
+        try:
+            stats.append(m.trainer.update(d))
+        except TrainingDiverged as exc:
+            m.status, m.error = "failed", exc
+            stats.append(None)
     t2 = time.perf_counter()
-    trainer.iteration += 1
-    trainer.wall_time += t2 - t0
-    steps = trainer.T * trainer.n_envs
-    metrics = {
-        "physics_steps": float(trainer.physics_steps),
-        "iteration": float(trainer.iteration),
-        "steps_per_second": steps / max(t2 - t0, 1e-9),
-        "time/collect_s": t1 - t0,
-        "time/train_s": t2 - t1,
-        **trainer.tracker.summary(),
-        **train_stats,
-    }
-    return metrics
+    rollout.sync()
+    for m, train_stats in zip(active, stats, strict=True):
+        trainer = m.trainer
+        if train_stats is None:
+            trainer.tracker.summary()  # its episodes are dropped with the failed update
+            continue
+        trainer.iteration += 1
+        trainer.wall_time += t2 - t0
+        steps = trainer.T * trainer.n_envs
+        metrics = {
+            "physics_steps": float(trainer.physics_steps),
+            "iteration": float(trainer.iteration),
+            "steps_per_second": steps / max(t2 - t0, 1e-9),
+            "time/collect_s": t1 - t0,
+            "time/train_s": t2 - t1,
+            "pack/runs": float(len(active)),
+            **trainer.tracker.summary(),
+            **train_stats,
+        }
+        trainer.save()
+        _write_run(trainer, finished=trainer.physics_steps >= int(trainer.cfg.total_steps or 0))
+        m.sink.log(trainer.physics_steps, metrics, trainer.wall_time)
 
 
 def _write_run(trainer: Trainer, finished: bool) -> None:
     write_run(trainer.out_dir, {
         "task": trainer.cfg.task,
         "arch": trainer.cfg.arch,
+        "seed": trainer.cfg.seed,
         "steps": trainer.physics_steps,
         "total_steps": trainer.cfg.total_steps,
         "iteration": trainer.iteration,
@@ -680,12 +646,3 @@ def _progress_bar(total: int, initial: int) -> Any:
     from tqdm import tqdm
 
     return tqdm(total=total, initial=initial, unit="step", dynamic_ncols=True)
-
-
-def _advance(bar: Any, trainer: Trainer, metrics: Mapping[str, float], total: int) -> None:
-    bar.n = min(trainer.physics_steps, total)
-    post = {"sps": f"{metrics['steps_per_second']:.0f}"}
-    if "episode/success_ratio" in metrics:
-        post["success"] = f"{metrics['episode/success_ratio']:.2f}"
-    bar.set_postfix(post, refresh=False)
-    bar.refresh()

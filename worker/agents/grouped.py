@@ -329,6 +329,15 @@ class GroupedPolicyBase(BasePolicy):
         The training loop's entry point; ``sequences`` gives the recurrent layout.
         """
 
+    @abstractmethod
+    def act_group_major(
+        self, obs: th.Tensor, states: Any = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, Any]:
+        """One acting step, the same call for both policies: mean, log-std (G, B, A),
+        values (G, B) and the next recurrent states (None for the feed-forward policy) for
+        observations (G, B, obs_dim). Recurrent ``states`` are used as given: the caller
+        zeroes them where an episode starts."""
+
     def _reset_log_std(self) -> None:
         if self.log_std is not None:
             with th.no_grad():
@@ -385,6 +394,12 @@ class GroupedActorCriticPolicy(GroupedPolicyBase):
         mean, log_std = self._split_head(self.actor(obs))
         values: th.Tensor = self.critic(obs)
         return mean, log_std, values.squeeze(-1)
+
+    def act_group_major(
+        self, obs: th.Tensor, states: Any = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, Any]:
+        mean, log_std, values = self.evaluate_group_major(obs)
+        return mean, log_std, values, None
 
     def distribution_params(self, obs: th.Tensor) -> tuple[th.Tensor, th.Tensor]:
         """Gaussian mean and log-std, each (B, G, A), for observations (B, G, obs_dim)."""

@@ -220,6 +220,15 @@ class GroupedRecurrentActorCriticPolicy(GroupedPolicyBase):
         mean, log_std = self._split_head(out.reshape(g, steps * s, -1))
         return mean, log_std, values.reshape(g, steps * s)
 
+    def act_group_major(
+        self, obs: th.Tensor, states: Any = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, Any]:
+        assert isinstance(states, GroupedLSTMStates), "the recurrent policy needs states"
+        no_starts = th.zeros(1, obs.shape[1], device=obs.device)
+        out, values, next_states = self._unroll(obs.unsqueeze(1), states, no_starts)
+        mean, log_std = self._split_head(out[:, 0])
+        return mean, log_std, values[:, 0], next_states
+
     def _step(
         self, obs: th.Tensor, states: GroupedLSTMStates, episode_starts: th.Tensor
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates]:

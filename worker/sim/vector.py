@@ -1,6 +1,7 @@
-"""Batches of task environments stepped together, in-process or in worker processes.
+"""Batches of task environments stepped together: in this process (one after the other, or
+in a persistent pool of threads: ``mujoco.mj_step`` releases the GIL) or in worker processes.
 
-Both kinds return the same :class:`StepBatch` arrays (no per-step info dicts) and reset
+All kinds return the same :class:`StepBatch` arrays (no per-step info dicts) and reset
 finished episodes automatically, so the trainer and the evaluator run unchanged on either.
 Environments are seeded identically in both, so they give bit-identical trajectories.
 """
@@ -8,9 +9,11 @@ Environments are seeded identically in both, so they give bit-identical trajecto
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import subprocess
 import sys
 from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from typing import Any
@@ -102,6 +105,57 @@ class SerialVectorEnv:
 
     def close(self) -> None:
         self.envs = []
+
+
+def available_cpus() -> int:
+    """CPUs this process may run on (its affinity mask, else the machine's count)."""
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return max(1, os.cpu_count() or 1)
+
+
+class ThreadedVectorEnv(SerialVectorEnv):
+    """Environments of this process stepped by a persistent pool of threads.
+
+    Each thread steps a contiguous block of the requested envs; the physics (``mj_step``)
+    runs without the GIL, so blocks overlap. Every env keeps its own model, data and RNG, so
+    the trajectories are bit-identical to :class:`SerialVectorEnv`'s.
+    """
+
+    def __init__(self, factories: Sequence[EnvFactory], threads: int) -> None:
+        super().__init__(factories)
+        self.threads = max(1, min(threads, self.n))
+        self._pool = ThreadPoolExecutor(self.threads, thread_name_prefix="hddrl-env")
+
+    def _blocks(self, count: int) -> list[range]:
+        bounds = np.linspace(0, count, min(self.threads, count) + 1).round().astype(int)
+        return [range(bounds[k], bounds[k + 1]) for k in range(len(bounds) - 1)]
+
+    def step(self, actions: F64, ids: Sequence[int] | None = None) -> StepBatch:
+        ids = list(range(self.n)) if ids is None else list(ids)
+        if len(ids) <= 1 or self.threads == 1:
+            return super().step(actions, ids)
+        envs = self.envs
+
+        def run(block: range) -> list[tuple[Any, ...]]:
+            return [_step_one(envs[ids[k]], actions[k]) for k in block]
+
+        futures = [self._pool.submit(run, b) for b in self._blocks(len(ids))]
+        return _pack([row for f in futures for row in f.result()])
+
+    def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
+        ids = list(range(self.n)) if ids is None else list(ids)
+        envs = self.envs
+
+        def run(block: range) -> list[Any]:
+            return [envs[ids[k]].reset(seed=seeds[k])[0] for k in block]
+
+        futures = [self._pool.submit(run, b) for b in self._blocks(len(ids))]
+        return np.stack([obs for f in futures for obs in f.result()])
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True)
+        super().close()
 
 
 def _serve(conn: Connection) -> None:
@@ -236,14 +290,19 @@ class ProcessVectorEnv:
             self.close()
 
 
-VectorEnv = SerialVectorEnv | ProcessVectorEnv
+VectorEnv = SerialVectorEnv | ThreadedVectorEnv | ProcessVectorEnv
 
 
-def make_vector_env(factories: Sequence[EnvFactory], workers: int) -> VectorEnv:
-    """In-process for ``workers`` <= 1, else that many worker processes."""
-    if workers <= 1:
+def make_vector_env(factories: Sequence[EnvFactory], workers: int,
+                    threads: int | None = 1) -> VectorEnv:
+    """``workers`` > 1: that many worker processes. Else in this process, stepped by
+    ``threads`` threads (None: one per CPU this process may use; 1: serially)."""
+    if workers > 1:
+        return ProcessVectorEnv(factories, workers)
+    n = available_cpus() if threads is None else threads
+    if n <= 1 or len(factories) <= 1:
         return SerialVectorEnv(factories)
-    return ProcessVectorEnv(factories, workers)
+    return ThreadedVectorEnv(factories, n)
 
 
 if __name__ == "__main__":

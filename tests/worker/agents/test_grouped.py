@@ -22,6 +22,7 @@ from worker.agents.grouped import (
     loss_inputs,
     ppo_terms,
 )
+from worker.agents.packed import StackedTrainer, can_stack
 from worker.agents.recurrent import (
     GroupedLSTM,
     GroupedLSTMStates,
@@ -599,3 +600,52 @@ def test_recurrent_training_replays_rollout_distribution() -> None:
     log_prob = gaussian_log_prob(actions, mean[:, real], log_std[:, real])
     th.testing.assert_close(log_prob, batch.old_log_prob.T[:, rows], atol=1e-5, rtol=0)
     th.testing.assert_close(values[:, real], batch.old_values.T[:, rows], atol=1e-5, rtol=0)
+
+
+def _feed_all(learner: GroupedPPO, data: dict[str, np.ndarray]) -> None:
+    """Give a learner every group of recorded feed-forward data."""
+    buf = learner.rollout_buffer
+    envs = np.arange(buf.n_envs)
+    for t in range(data["obs"].shape[0]):
+        buf.add(envs, data["obs"][t], data["act"][t], data["val"][t], data["logp"][t],
+                data["start"][t])
+        buf.set_outcome(envs, data["rew"][t], data["done"][t])
+    buf.compute_returns_and_advantage(data["last_val"], np.zeros(buf.n_envs, dtype=bool))
+
+
+@pytest.mark.parametrize("groups", [1, 3])
+@pytest.mark.parametrize("name", ["rllib_defaults", "free_std_no_vf_clip_raw_adv"])
+def test_pack_update_equals_separate_updates(name: str, groups: int) -> None:
+    """The run dimension: R runs' learners updated as one stacked learner == R separate
+    updates (own parameters, Adam, clipping, KL coefficient, advantage standardisation and
+    minibatch permutation), over two updates (Adam moments carried between them)."""
+    settings = VARIANTS[name]
+    runs, twins = [], []
+    for r in range(3):
+        run = GroupedPPO(groups, OBS, ACT, 2, 40, settings, seed=10 + r)
+        data = _rollout(run, steps=30, seed=r + 1, reward_scale=np.full(groups, 3.0 ** r))
+        run.rollout_buffer.compute_returns_and_advantage(data["last_val"],
+                                                         np.zeros(2, dtype=bool))
+        twin = GroupedPPO(groups, OBS, ACT, 2, 40, settings, seed=99)
+        twin.load_state_dict(run.state_dict())
+        _feed_all(twin, data)
+        runs.append(run)
+        twins.append(twin)
+    assert can_stack(runs)
+    stacked = StackedTrainer(runs)
+    for _ in range(2):
+        pack_stats = stacked.train()
+        for run, twin, stats in zip(runs, twins, pack_stats, strict=True):
+            alone = twin.train()
+            for key, value in alone.items():
+                np.testing.assert_allclose(stats[key], value, atol=1e-6, err_msg=key)
+            np.testing.assert_allclose(run.kl_coeff, twin.kl_coeff, atol=1e-12)
+            own = dict(run.policy.named_parameters())
+            for key, p in twin.policy.named_parameters():
+                np.testing.assert_allclose(own[key].detach(), p.detach(), atol=1e-6, err_msg=key)
+                a, b = run.policy.optimizer.state[own[key]], twin.policy.optimizer.state[p]
+                assert float(a["step"]) == float(b["step"])
+                np.testing.assert_allclose(a["exp_avg_sq"], b["exp_avg_sq"], atol=1e-9)
+            assert run.minibatch_rng.bit_generator.state == twin.minibatch_rng.bit_generator.state
+    assert not np.allclose(dict(runs[0].policy.named_parameters())["actor.head.weight"].detach(),
+                           dict(runs[1].policy.named_parameters())["actor.head.weight"].detach())

@@ -7,7 +7,7 @@ from functools import partial
 import numpy as np
 
 from worker.config import TrainConfig
-from worker.sim.vector import ProcessVectorEnv, SerialVectorEnv
+from worker.sim.vector import ProcessVectorEnv, SerialVectorEnv, ThreadedVectorEnv
 from worker.train import make_env
 
 
@@ -34,3 +34,23 @@ def test_process_and_serial_vector_envs_agree() -> None:
     finally:
         procs.close()
     assert all(p.poll() is not None for p in procs.procs) or not procs.procs
+
+
+def test_threaded_vector_env_is_bit_identical_to_serial() -> None:
+    cfg = TrainConfig(task=1, arch="cd", smoothness=0.8).resolve()
+    factories = [partial(make_env, cfg) for _ in range(5)]
+    serial, threaded = SerialVectorEnv(factories), ThreadedVectorEnv(factories, 3)
+    try:
+        np.testing.assert_array_equal(serial.reset([4, 5, 6, 7, 8]),
+                                      threaded.reset([4, 5, 6, 7, 8]))
+        rng = np.random.default_rng(1)
+        for _ in range(350):  # past the time limit of 300: auto-resets inside the threads
+            a = rng.uniform(-1, 1, size=(5, 8))
+            s, t = serial.step(a), threaded.step(a)
+            for field in ("obs", "terms", "power", "terminated", "truncated", "length", "qpos",
+                          "final_obs"):
+                np.testing.assert_array_equal(getattr(s, field), getattr(t, field))
+        sub = serial.step(np.ones((2, 8)), ids=[3, 1]), threaded.step(np.ones((2, 8)), ids=[3, 1])
+        np.testing.assert_array_equal(sub[0].obs, sub[1].obs)
+    finally:
+        threaded.close()
