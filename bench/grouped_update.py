@@ -23,8 +23,8 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv
 
-from worker.agents.grouped import GroupedPPO
-from worker.agents.recurrent import (
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )

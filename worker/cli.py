@@ -150,6 +150,8 @@ def _train(args: argparse.Namespace) -> int:
     }).resolve()
     if args.seeds is not None:
         return _train_pack(cfg, args.seeds, args.out, not args.no_progress)
+    if (args.out / "pack.json").exists():
+        raise CliError(f"--out: {args.out} holds a pack; give its --seeds, or use another --out")
     result = train(cfg, args.out, progress=not args.no_progress)
     sys.stdout.write(json.dumps({"status": result.status, "steps": result.steps,
                                  "out": str(result.out_dir)}) + "\n")

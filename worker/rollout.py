@@ -13,6 +13,7 @@ depend on the other groups of the batch, and its environments are seeded from it
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,8 +24,9 @@ import torch as th
 from gymnasium import spaces
 
 from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble
-from worker.agents.grouped import GroupedPolicyBase, gaussian_log_prob
-from worker.agents.recurrent import GroupedLSTMStates
+from worker.agents.ppo.core import gaussian_log_prob
+from worker.agents.ppo.policies import GroupedPolicyBase
+from worker.agents.ppo.recurrent import GroupedLSTMStates
 from worker.sim import rewards as R
 from worker.sim.vector import StepBatch, VectorEnv
 
@@ -264,6 +266,8 @@ class PackRollout:
         self.n_envs = n_envs
         self.T = steps_per_env
         self.names = list(self.all[0].levels)
+        self.physics_s = 0.0
+        """Seconds spent stepping the environments in the last :meth:`collect`."""
         self.set_active(range(len(self.all)))
 
     def set_active(self, slots: Sequence[int] | range) -> None:
@@ -297,6 +301,7 @@ class PackRollout:
         low_train = [bool(run.low.learner.trainable.any()) for run in runs]
         every = np.arange(e)
         env_actions = np.zeros((len(runs), e, 8))
+        self.physics_s = 0.0
         for run in runs:
             for lv in run.levels.values():
                 # A high-level decision still open at the cut stays pending into this batch.
@@ -322,7 +327,9 @@ class PackRollout:
                     _add(run.low, every, xn[k], a, v, lp, run.starts,
                          _slice(before, k, low.g, every))
                 run.starts[:] = False
+            t0 = time.perf_counter()
             batch = self.vec.step(env_actions.reshape(-1, 8), self.env_ids.tolist())
+            self.physics_s += time.perf_counter() - t0
             for k, run in enumerate(runs):
                 self._after_step(run, _rows(batch, slice(k * e, (k + 1) * e)), low_train[k],
                                  k)

@@ -25,8 +25,8 @@ import torch as th
 
 from worker.agents.agent import build_levels
 from worker.agents.architectures import Architecture, architecture
-from worker.agents.grouped import GroupedPPO
-from worker.agents.packed import StackedTrainer, can_stack
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.packed import StackedTrainer, can_stack
 from worker.config import (
     RUNTIME_FIELDS,
     ConfigError,
@@ -618,6 +618,7 @@ def _pack_iteration(active: list[_Member], rollout: PackRollout,
             "iteration": float(trainer.iteration),
             "steps_per_second": steps / max(t2 - t0, 1e-9),
             "time/collect_s": t1 - t0,
+            "time/physics_s": rollout.physics_s,
             "time/train_s": t2 - t1,
             "pack/runs": float(len(active)),
             **trainer.tracker.summary(),

@@ -123,6 +123,7 @@ def test_cli_pack_directories(tmp_path: Path, capsys: pytest.CaptureFixture[str]
          "holds the pack of seeds 0 1"),
         (_train("--seeds", "0", "1", "--steps", "240", "--out", str(out / "seed-0")),
          "holds a single run"),
+        (_train("--seed", "0", "--steps", "240", "--out", str(out)), "holds a pack"),
     ]
     for argv, message in refusals:
         assert main(argv) == 2

@@ -1,9 +1,10 @@
 """Running an architecture on a batch of environments: observation routing, the
 hierarchical step protocol, action assembly and reward routing.
 
-Shared by training (which also writes the transitions into each level's buffer) and
-evaluation. Hierarchical protocol (spec 6.3 with recommendation 7): when an env needs a
-high-level decision (episode start, end of a tau-window, a maze subgoal entered), the
+Evaluation acts through :class:`LevelRuntime`; training acts for a whole pack of runs
+through :mod:`worker.rollout`, which holds the per-run :class:`LevelRuntime` objects.
+Hierarchical protocol (spec 6.3 with recommendation 7): when an env needs a high-level
+decision (episode start, end of a tau-window, a maze subgoal entered), the
 high level acts first and the low level then acts on the new latent *in the same
 physics step*; there is no zero-reward dummy low-level transition at the boundary.
 """
@@ -11,15 +12,15 @@ physics step*; there is no zero-reward dummy low-level transition at the boundar
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 import torch as th
 
 from worker.agents.architectures import Architecture, LevelSpec
-from worker.agents.grouped import GroupedPPO
-from worker.agents.recurrent import GroupedLSTMStates
+from worker.agents.ppo.core import gaussian_log_prob
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.recurrent import GroupedLSTMStates, GroupedRecurrentActorCriticPolicy
 from worker.sim import constants as C
 from worker.sim import rewards as R
 
@@ -66,17 +67,25 @@ class LevelRuntime:
 
     def reset_states(self, n_envs: int) -> None:
         """Zero recurrent states for ``n_envs`` environments (recurrent levels only)."""
-        if self.recurrent:
-            policy: Any = self.learner.policy
+        policy = self.learner.policy
+        if isinstance(policy, GroupedRecurrentActorCriticPolicy):
             self.states = policy.initial_state(n_envs)
 
     def inputs(self, obs_latent: F64) -> F64:
         """Raw controller inputs (E, G, k) from (E, D + latent)."""
         return obs_latent[:, self.gather]
 
-    def _states(self, env_ids: npt.NDArray[np.int64]) -> GroupedLSTMStates:
+    def _states(self, env_ids: npt.NDArray[np.int64],
+                starts: npt.NDArray[np.bool_] | None) -> GroupedLSTMStates | None:
+        """The recurrent states of envs ``env_ids``, zeroed where ``starts`` (None: ff)."""
+        if not self.recurrent:
+            return None
         assert self.states is not None, "reset_states() first"
-        return GroupedLSTMStates(*(s[:, env_ids] for s in self.states))
+        states = [s[:, env_ids] for s in self.states]
+        if starts is not None and starts.any():
+            keep = th.from_numpy(~starts).to(states[0].dtype)[None, :, None]
+            states = [s * keep for s in states]
+        return GroupedLSTMStates(*states)
 
     def act(
         self,
@@ -86,35 +95,27 @@ class LevelRuntime:
         deterministic: bool,
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None]:
         """Actions unclipped (k, G, A), values (k, G), log-prob (k, G) for normalised x, and
-        (recurrent levels) the input states of this step, which the buffer stores."""
-        obs = th.from_numpy(x)
-        policy: Any = self.learner.policy
+        (recurrent levels) the input states of this step, which a buffer stores."""
+        obs = th.from_numpy(x).transpose(0, 1)
+        before = self._states(env_ids, None)
         with th.no_grad():
-            if not self.recurrent:
-                actions, values, logp = policy(obs, deterministic)
-                return actions, values, logp, None
+            mean, log_std, values, nxt = self.learner.policy.act_group_major(
+                obs, self._states(env_ids, starts))
+            actions = mean if deterministic else mean + th.exp(log_std) * th.randn_like(mean)
+            logp = gaussian_log_prob(actions, mean, log_std)
+        if nxt is not None and self.states is not None:
             ids = th.from_numpy(env_ids)
-            before = self._states(env_ids)
-            starts_t = th.from_numpy(starts.astype(np.float32))
-            actions, values, logp, after = policy(obs, before, starts_t, deterministic)
-            assert self.states is not None
-            for store, new in zip(self.states, after, strict=True):
+            for store, new in zip(self.states, nxt, strict=True):
                 store[:, ids] = new
-            return actions, values, logp, before
+        return actions.transpose(0, 1), values.T, logp.T, before
 
     def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64],
                starts: npt.NDArray[np.bool_] | None = None) -> F64:
         """V (k, G) of normalised inputs, without advancing recurrent state."""
-        obs = th.from_numpy(x)
-        policy: Any = self.learner.policy
+        obs = th.from_numpy(x).transpose(0, 1)
         with th.no_grad():
-            if self.recurrent:
-                st = np.zeros(len(env_ids), dtype=np.float32) if starts is None else starts
-                v = policy.predict_values(obs, self._states(env_ids),
-                                          th.from_numpy(st.astype(np.float32)))
-            else:
-                v = policy.predict_values(obs)
-        return np.asarray(v.numpy(), dtype=np.float64)
+            v = self.learner.policy.act_group_major(obs, self._states(env_ids, starts))[2]
+        return np.asarray(v.T.numpy(), dtype=np.float64)
 
 
 def build_levels(

@@ -9,21 +9,18 @@ import pytest
 import torch as th
 from torch.distributions import Normal, kl_divergence
 
-from worker.agents.grouped import (
-    GroupedActorCriticPolicy,
-    GroupedPPO,
-    GroupedRolloutBuffer,
+from worker.agents.ppo.buffers import GroupedRolloutBuffer
+from worker.agents.ppo.core import (
     GroupedRunningMeanStd,
     adapt_kl_coeff,
-    clipped_value_error,
     gaussian_entropy,
-    gaussian_kl,
     gaussian_log_prob,
-    loss_inputs,
-    ppo_terms,
 )
-from worker.agents.packed import StackedTrainer, can_stack
-from worker.agents.recurrent import (
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.loss import loss_inputs, ppo_terms
+from worker.agents.ppo.packed import StackedTrainer, can_stack
+from worker.agents.ppo.policies import GroupedActorCriticPolicy
+from worker.agents.ppo.recurrent import (
     GroupedLSTM,
     GroupedLSTMStates,
     GroupedRecurrentActorCriticPolicy,
@@ -32,6 +29,29 @@ from worker.agents.recurrent import (
 from worker.config import PPOSettings
 
 OBS, ACT = 5, 2
+
+
+def gaussian_kl(
+    mean0: th.Tensor, log_std0: th.Tensor, mean1: th.Tensor, log_std1: th.Tensor
+) -> th.Tensor:
+    """Reference: KL(p0 || p1) of diagonal Gaussians in closed form, summed over the last axis
+    (RLlib's PPO penalty is ``prev_dist.kl(curr_dist)``: p0 = old, p1 = new)."""
+    var_ratio = th.exp(2.0 * (log_std0 - log_std1))
+    mahalanobis = (mean0 - mean1).square() * th.exp(-2.0 * log_std1)
+    return (log_std1 - log_std0 + 0.5 * (var_ratio + mahalanobis) - 0.5).sum(-1)
+
+
+def clipped_value_error(
+    values: th.Tensor, old_values: th.Tensor, returns: th.Tensor, clip: float | None
+) -> th.Tensor:
+    """Reference: RLlib's elementwise value error max((V - R)^2, (V_clipped - R)^2), with
+    V_clipped = V_old + clip(V - V_old, -clip, clip) (absolute), no 1/2 factor."""
+    error = (values - returns).square()
+    if clip is None:
+        return error
+    clipped = old_values + (values - old_values).clamp(-clip, clip)
+    return th.maximum(error, (clipped - returns).square())
+
 SMALL = PPOSettings(lr=1e-2, n_epochs=3, minibatch_size=16, hidden=(16, 16))
 
 
@@ -288,7 +308,9 @@ def test_asynchronous_envs_pending_and_bootstrap() -> None:
     buf.compute_returns_and_advantage(last_values, np.array([True, False]))
     np.testing.assert_allclose(buf.advantages[:4, 0, 0], [1.5, 1.0, 3.0, 2.0])
 
-    marks = np.concatenate([b.observations[:, 0, 0].numpy() for b in buf.get(3)])
+    every = buf.training_batch().observations
+    plan = buf.minibatch_plan(3, np.random.default_rng(0))
+    marks = np.concatenate([every[mb.indices, 0, 0].numpy() for mb in plan])
     assert sorted(marks.tolist()) == [0.0, 1.0, 2.0, 3.0, 10.0, 11.0, 12.0]
     batch = buf.training_batch()
     assert batch.observations.shape == (7, 2, OBS)

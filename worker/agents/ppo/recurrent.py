@@ -6,7 +6,7 @@ is a separate copy with its own LSTM. States are zero at episode start. The
 buffer stores each transition's input LSTM states; training runs truncated
 BPTT over sequences of at most ``seq_len`` consecutive transitions of one env,
 cut at episode boundaries, padded and masked, starting from the stored states
-(RLlib ``max_seq_len`` 20). :class:`worker.agents.grouped.GroupedPPO` picks
+(RLlib ``max_seq_len`` 20). :class:`worker.agents.ppo.learner.GroupedPPO` picks
 these classes when ``PPOSettings.recurrent`` is set; its ``train`` is shared.
 """
 
@@ -23,12 +23,11 @@ import torch as th
 from gymnasium import spaces
 from torch import nn
 
-from worker.agents.grouped import (
+from worker.agents.ppo.buffers import GroupedRolloutBuffer
+from worker.agents.ppo.core import (
     BoolArray,
     FloatArray,
     GroupedLinear,
-    GroupedPolicyBase,
-    GroupedRolloutBuffer,
     IntArray,
     Minibatch,
     SequenceInfo,
@@ -37,6 +36,7 @@ from worker.agents.grouped import (
     grouped_affine,
     head_gains,
 )
+from worker.agents.ppo.policies import GroupedPolicyBase
 
 N_STATES = 4
 """LSTM state tensors per transition: actor h, c and critic h, c."""

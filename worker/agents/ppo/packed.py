@@ -21,13 +21,10 @@ import numpy.typing as npt
 import torch as th
 from gymnasium import spaces
 
-from worker.agents.grouped import (
-    CLIP_EPS,
-    GroupedActorCriticPolicy,
-    GroupedPPO,
-    LossInputs,
-    ppo_terms,
-)
+from worker.agents.ppo.core import CLIP_EPS
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.loss import LossInputs, ppo_terms
+from worker.agents.ppo.policies import GroupedActorCriticPolicy
 
 Stats = dict[str, npt.NDArray[np.float64]]
 
