@@ -14,7 +14,16 @@ from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
 from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
-from backend.api.routes import compare, evaluations, health, replays, runs, studies, worker
+from backend.api.routes import (
+    compare,
+    evaluations,
+    health,
+    meta,
+    replays,
+    runs,
+    studies,
+    worker,
+)
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import jobs
@@ -58,8 +67,6 @@ def create_app(settings: Settings) -> FastAPI:
         refreshed = await run_in_threadpool(jobs.refresh_leases, services.db)
         if refreshed:
             log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
-        for t in (1, 2, 3):  # the first Compare view should not pay for a cold cache
-            services.warmer.request(t)
         task = asyncio.create_task(_recover_forever(services))
         try:
             yield
@@ -81,7 +88,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, runs, studies, evaluations, compare, worker, replays):
+    for module in (health, meta, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
     app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
                        max_upload=settings.max_artifact_bytes)
