@@ -9,20 +9,18 @@ import pytest
 import torch as th
 from torch.distributions import Normal, kl_divergence
 
-from worker.agents.grouped import (
-    GroupedActorCriticPolicy,
-    GroupedPPO,
-    GroupedRolloutBuffer,
+from worker.agents.ppo.buffers import GroupedRolloutBuffer
+from worker.agents.ppo.core import (
     GroupedRunningMeanStd,
     adapt_kl_coeff,
-    clipped_value_error,
     gaussian_entropy,
-    gaussian_kl,
     gaussian_log_prob,
-    loss_inputs,
-    ppo_terms,
 )
-from worker.agents.recurrent import (
+from worker.agents.ppo.learner import GroupedPPO
+from worker.agents.ppo.loss import loss_inputs, ppo_terms
+from worker.agents.ppo.packed import StackedTrainer, can_stack
+from worker.agents.ppo.policies import GroupedActorCriticPolicy
+from worker.agents.ppo.recurrent import (
     GroupedLSTM,
     GroupedLSTMStates,
     GroupedRecurrentActorCriticPolicy,
@@ -31,6 +29,29 @@ from worker.agents.recurrent import (
 from worker.config import PPOSettings
 
 OBS, ACT = 5, 2
+
+
+def gaussian_kl(
+    mean0: th.Tensor, log_std0: th.Tensor, mean1: th.Tensor, log_std1: th.Tensor
+) -> th.Tensor:
+    """Reference: KL(p0 || p1) of diagonal Gaussians in closed form, summed over the last axis
+    (RLlib's PPO penalty is ``prev_dist.kl(curr_dist)``: p0 = old, p1 = new)."""
+    var_ratio = th.exp(2.0 * (log_std0 - log_std1))
+    mahalanobis = (mean0 - mean1).square() * th.exp(-2.0 * log_std1)
+    return (log_std1 - log_std0 + 0.5 * (var_ratio + mahalanobis) - 0.5).sum(-1)
+
+
+def clipped_value_error(
+    values: th.Tensor, old_values: th.Tensor, returns: th.Tensor, clip: float | None
+) -> th.Tensor:
+    """Reference: RLlib's elementwise value error max((V - R)^2, (V_clipped - R)^2), with
+    V_clipped = V_old + clip(V - V_old, -clip, clip) (absolute), no 1/2 factor."""
+    error = (values - returns).square()
+    if clip is None:
+        return error
+    clipped = old_values + (values - old_values).clamp(-clip, clip)
+    return th.maximum(error, (clipped - returns).square())
+
 SMALL = PPOSettings(lr=1e-2, n_epochs=3, minibatch_size=16, hidden=(16, 16))
 
 
@@ -287,7 +308,9 @@ def test_asynchronous_envs_pending_and_bootstrap() -> None:
     buf.compute_returns_and_advantage(last_values, np.array([True, False]))
     np.testing.assert_allclose(buf.advantages[:4, 0, 0], [1.5, 1.0, 3.0, 2.0])
 
-    marks = np.concatenate([b.observations[:, 0, 0].numpy() for b in buf.get(3)])
+    every = buf.training_batch().observations
+    plan = buf.minibatch_plan(3, np.random.default_rng(0))
+    marks = np.concatenate([every[mb.indices, 0, 0].numpy() for mb in plan])
     assert sorted(marks.tolist()) == [0.0, 1.0, 2.0, 3.0, 10.0, 11.0, 12.0]
     batch = buf.training_batch()
     assert batch.observations.shape == (7, 2, OBS)
@@ -599,3 +622,52 @@ def test_recurrent_training_replays_rollout_distribution() -> None:
     log_prob = gaussian_log_prob(actions, mean[:, real], log_std[:, real])
     th.testing.assert_close(log_prob, batch.old_log_prob.T[:, rows], atol=1e-5, rtol=0)
     th.testing.assert_close(values[:, real], batch.old_values.T[:, rows], atol=1e-5, rtol=0)
+
+
+def _feed_all(learner: GroupedPPO, data: dict[str, np.ndarray]) -> None:
+    """Give a learner every group of recorded feed-forward data."""
+    buf = learner.rollout_buffer
+    envs = np.arange(buf.n_envs)
+    for t in range(data["obs"].shape[0]):
+        buf.add(envs, data["obs"][t], data["act"][t], data["val"][t], data["logp"][t],
+                data["start"][t])
+        buf.set_outcome(envs, data["rew"][t], data["done"][t])
+    buf.compute_returns_and_advantage(data["last_val"], np.zeros(buf.n_envs, dtype=bool))
+
+
+@pytest.mark.parametrize("groups", [1, 3])
+@pytest.mark.parametrize("name", ["rllib_defaults", "free_std_no_vf_clip_raw_adv"])
+def test_pack_update_equals_separate_updates(name: str, groups: int) -> None:
+    """The run dimension: R runs' learners updated as one stacked learner == R separate
+    updates (own parameters, Adam, clipping, KL coefficient, advantage standardisation and
+    minibatch permutation), over two updates (Adam moments carried between them)."""
+    settings = VARIANTS[name]
+    runs, twins = [], []
+    for r in range(3):
+        run = GroupedPPO(groups, OBS, ACT, 2, 40, settings, seed=10 + r)
+        data = _rollout(run, steps=30, seed=r + 1, reward_scale=np.full(groups, 3.0 ** r))
+        run.rollout_buffer.compute_returns_and_advantage(data["last_val"],
+                                                         np.zeros(2, dtype=bool))
+        twin = GroupedPPO(groups, OBS, ACT, 2, 40, settings, seed=99)
+        twin.load_state_dict(run.state_dict())
+        _feed_all(twin, data)
+        runs.append(run)
+        twins.append(twin)
+    assert can_stack(runs)
+    stacked = StackedTrainer(runs)
+    for _ in range(2):
+        pack_stats = stacked.train()
+        for run, twin, stats in zip(runs, twins, pack_stats, strict=True):
+            alone = twin.train()
+            for key, value in alone.items():
+                np.testing.assert_allclose(stats[key], value, atol=1e-6, err_msg=key)
+            np.testing.assert_allclose(run.kl_coeff, twin.kl_coeff, atol=1e-12)
+            own = dict(run.policy.named_parameters())
+            for key, p in twin.policy.named_parameters():
+                np.testing.assert_allclose(own[key].detach(), p.detach(), atol=1e-6, err_msg=key)
+                a, b = run.policy.optimizer.state[own[key]], twin.policy.optimizer.state[p]
+                assert float(a["step"]) == float(b["step"])
+                np.testing.assert_allclose(a["exp_avg_sq"], b["exp_avg_sq"], atol=1e-9)
+            assert run.minibatch_rng.bit_generator.state == twin.minibatch_rng.bit_generator.state
+    assert not np.allclose(dict(runs[0].policy.named_parameters())["actor.head.weight"].detach(),
+                           dict(runs[1].policy.named_parameters())["actor.head.weight"].detach())

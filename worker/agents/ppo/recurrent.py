@@ -6,7 +6,7 @@ is a separate copy with its own LSTM. States are zero at episode start. The
 buffer stores each transition's input LSTM states; training runs truncated
 BPTT over sequences of at most ``seq_len`` consecutive transitions of one env,
 cut at episode boundaries, padded and masked, starting from the stored states
-(RLlib ``max_seq_len`` 20). :class:`worker.agents.grouped.GroupedPPO` picks
+(RLlib ``max_seq_len`` 20). :class:`worker.agents.ppo.learner.GroupedPPO` picks
 these classes when ``PPOSettings.recurrent`` is set; its ``train`` is shared.
 """
 
@@ -23,12 +23,11 @@ import torch as th
 from gymnasium import spaces
 from torch import nn
 
-from worker.agents.grouped import (
+from worker.agents.ppo.buffers import GroupedRolloutBuffer
+from worker.agents.ppo.core import (
     BoolArray,
     FloatArray,
     GroupedLinear,
-    GroupedPolicyBase,
-    GroupedRolloutBuffer,
     IntArray,
     Minibatch,
     SequenceInfo,
@@ -37,6 +36,7 @@ from worker.agents.grouped import (
     grouped_affine,
     head_gains,
 )
+from worker.agents.ppo.policies import GroupedPolicyBase
 
 N_STATES = 4
 """LSTM state tensors per transition: actor h, c and critic h, c."""
@@ -219,6 +219,15 @@ class GroupedRecurrentActorCriticPolicy(GroupedPolicyBase):
         out, values, _ = self._unroll(x, states, sequences.episode_starts)
         mean, log_std = self._split_head(out.reshape(g, steps * s, -1))
         return mean, log_std, values.reshape(g, steps * s)
+
+    def act_group_major(
+        self, obs: th.Tensor, states: Any = None
+    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, Any]:
+        assert isinstance(states, GroupedLSTMStates), "the recurrent policy needs states"
+        no_starts = th.zeros(1, obs.shape[1], device=obs.device)
+        out, values, next_states = self._unroll(obs.unsqueeze(1), states, no_starts)
+        mean, log_std = self._split_head(out[:, 0])
+        return mean, log_std, values[:, 0], next_states
 
     def _step(
         self, obs: th.Tensor, states: GroupedLSTMStates, episode_starts: th.Tensor
