@@ -339,16 +339,62 @@ def field_docs(cls: type) -> dict[str, str]:
     return docs
 
 
-def _check_transfer(cfg: TrainConfig) -> None:
-    if cfg.llc_from is not None and not cfg.hierarchical:
+@dataclass(frozen=True)
+class TransferSource:
+    """What the transfer rules need to know of a source run (a directory or a service row)."""
+
+    name: str
+    """How messages name it: a run directory, or ``run <id>``."""
+    task: int
+    arch: str
+    succeeded: bool
+    """Training finished (a directory's ``run.json``) or the service's run succeeded."""
+    state: str = "unfinished"
+    """Why it is not usable yet (``queued``, ``unfinished (120 of 400 steps)``, ...)."""
+
+
+TRANSFER_FIELDS: Final = ("llc_from", "init_from")
+"""The config fields that name a transfer source."""
+
+
+def check_transfer(what: str, task: int, arch: str, source: TransferSource | None = None) -> None:
+    """The transfer rules, for engine and service alike; raise :class:`ConfigError`.
+
+    ``llc_from``: a Task-2/3 run of a hierarchical architecture loads (and freezes) the low
+    level of a succeeded Task-1 run of the same architecture. ``init_from``: a flat Task-3
+    run starts from the networks of a succeeded Task-1 run of the same architecture.
+    Without ``source`` only the target's side is checked.
+    """
+    if what == "llc_from":
+        if arch not in HIERARCHICAL:
+            raise ConfigError(
+                f"llc_from: {arch} is a flat architecture and has no low level to load"
+                "; a flat Task-3 run can start from a Task-1 run with init_from"
+            )
+        if task == 1:
+            raise ConfigError(
+                "llc_from: Task 1 trains its low level; transfer is for Tasks 2 and 3")
+    elif what == "init_from":
+        if arch in HIERARCHICAL or task != 3:
+            raise ConfigError("init_from: only flat architectures (cen, dec) in Task 3 use it")
+    else:
+        raise ValueError(f"unknown transfer field {what!r}; known: {', '.join(TRANSFER_FIELDS)}")
+    if source is None:
+        return
+    if source.task != 1:
+        raise ConfigError(f"{what}: {source.name} is a Task-{source.task} run; use a Task-1 run")
+    if source.arch != arch:
         raise ConfigError(
-            f"llc_from: {cfg.arch} is a flat architecture and has no low level to load; "
-            "use init_from for a flat Task-3 transfer"
-        )
-    if cfg.llc_from is not None and cfg.task == 1:
-        raise ConfigError("llc_from: Task 1 trains its low level; transfer is for Tasks 2, 3")
-    if cfg.init_from is not None and (cfg.hierarchical or cfg.task != 3):
-        raise ConfigError("init_from: only flat architectures (cen, dec) in Task 3 use it")
+            f"{what}: {source.name} is a {source.arch} run; a {arch} run needs a {arch} source")
+    if not source.succeeded:
+        raise ConfigError(
+            f"{what}: {source.name} is {source.state}; only a succeeded run can be a source")
+
+
+def _check_transfer(cfg: TrainConfig) -> None:
+    for what in TRANSFER_FIELDS:
+        if getattr(cfg, what) is not None:
+            check_transfer(what, cfg.task, cfg.arch)
 
 
 def _int(cfg: object, attr: str, lo: int, hi: int, name: str | None = None) -> None:

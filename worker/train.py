@@ -32,6 +32,8 @@ from worker.config import (
     ConfigError,
     PPOSettings,
     TrainConfig,
+    TransferSource,
+    check_transfer,
     config_diff,
     pack_key,
 )
@@ -189,20 +191,18 @@ def params_sha256(learner: GroupedPPO, group: int) -> str:
 
 
 def check_transfer_source(src: Path, cfg: TrainConfig, what: str = "llc_from") -> TrainConfig:
-    """Refuse a transfer source that does not fit ``cfg``; return its config."""
+    """Refuse a transfer source that does not fit ``cfg`` (:func:`check_transfer`); return
+    its config."""
     src_cfg = load_run_config(src)
-    if src_cfg.arch != cfg.arch:
-        raise TrainingError(
-            f"{what}: {src} is a {src_cfg.arch} run; a {cfg.arch} run needs a {cfg.arch} source"
-        )
-    if src_cfg.task != 1:
-        raise TrainingError(f"{what}: {src} is a Task-{src_cfg.task} run; use a Task-1 run")
     run = read_json(src / RUN_FILE)
-    if not run.get("finished"):
-        raise TrainingError(
-            f"{what}: {src} is unfinished ({run.get('steps', 0)} of "
-            f"{src_cfg.total_steps} steps); finish it first"
-        )
+    source = TransferSource(
+        name=str(src), task=src_cfg.task, arch=src_cfg.arch, succeeded=bool(run.get("finished")),
+        state=f"unfinished ({run.get('steps', 0)} of {src_cfg.total_steps} steps)",
+    )
+    try:
+        check_transfer(what, cfg.task, cfg.arch, source)
+    except ConfigError as exc:
+        raise TrainingError(str(exc)) from None
     return src_cfg
 
 

@@ -30,22 +30,32 @@ from backend.schemas import (
 )
 from backend.services import aggregates, meta
 from backend.settings import Settings
-from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
+from worker.agents.architectures import ARCH_LABELS
 from worker.catalog import IDENTITY_FIELDS
-from worker.config import CONFIG_KEYS, ConfigError, TrainConfig
+from worker.config import CONFIG_KEYS, ConfigError, TrainConfig, TransferSource, check_transfer
 
 CONFIG_FIELDS: Final = CONFIG_KEYS
 """Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
 _T = TypeVar("_T")
 LLC_PREFIX: Final = "run:"
-"""Stored configs name a transfer source as ``run:<id>``; each worker maps it to a directory."""
+"""How the API shows a run's transfer source inside its config (``run:<id>``). The one stored
+reference is ``Run.llc_from_run_id``; the stored config leaves ``llc_from`` unset and each worker
+sets it to the directory it fetched the source into (migration 0003)."""
+
+
+def shown_config(run: Run) -> dict[str, Any]:
+    """The run's config as the API shows it: the source named as ``run:<id>``."""
+    config = dict(run.config)
+    if run.llc_from_run_id is not None:
+        config["llc_from"] = f"{LLC_PREFIX}{run.llc_from_run_id}"
+    return config
 
 
 def public(run: Run, latest: dict[str, float] | None = None) -> RunPublic:
     return RunPublic(
         id=run.id, study_id=run.study_id, task=run.task, arch=run.arch,
         label=ARCH_LABELS.get(run.arch, run.arch), seed=run.seed, total_steps=run.total_steps,
-        variant=run.variant, config=run.config, llc_from=run.llc_from_run_id,
+        variant=run.variant, config=shown_config(run), llc_from=run.llc_from_run_id,
         status=run.status, attempts=run.attempts, worker=run.worker, steps_done=run.steps_done,
         progress=min(1.0, run.steps_done / run.total_steps) if run.total_steps else 0.0,
         error=run.error, created_at=run.created_at, started_at=run.started_at,
@@ -64,43 +74,28 @@ def get_run(session: Session, run_id: int) -> Run:
 
 
 def check_llc_source(session: Session, src_id: int, task: int, arch: str) -> Run:
-    """The Task-1 run a Task-2/3 hierarchical run takes its frozen low level from."""
-    if arch not in HIERARCHICAL:
-        raise InvalidInputError(
-            f"llc_from: {arch} is a flat architecture and has no low level to load",
-            field="llc_from",
-        )
-    if task == 1:
-        raise InvalidInputError(
-            "llc_from: Task 1 trains its low level; transfer is for Tasks 2 and 3",
-            field="llc_from",
-        )
-    src = session.get(Run, src_id)
-    if src is None:
-        raise InvalidInputError(f"llc_from: run {src_id} does not exist", field="llc_from")
-    if src.task != 1:
-        raise InvalidInputError(
-            f"llc_from: run {src_id} is a Task-{src.task} run; the low level comes from a "
-            "Task-1 run", field="llc_from",
-        )
-    if src.arch != arch:
-        raise InvalidInputError(
-            f"llc_from: run {src_id} is a {src.arch} run; a {arch} run needs a {arch} source",
-            field="llc_from",
-        )
-    if src.status != JobState.SUCCEEDED:
-        raise InvalidInputError(
-            f"llc_from: run {src_id} is {src.status.value}; only a succeeded run can be a source",
-            field="llc_from",
-        )
+    """The Task-1 run a Task-2/3 hierarchical run takes its frozen low level from
+    (the engine's :func:`check_transfer`, on the database's row)."""
+    try:
+        check_transfer("llc_from", task, arch)
+        src = session.get(Run, src_id)
+        if src is None:
+            raise InvalidInputError(f"llc_from: run {src_id} does not exist", field="llc_from")
+        check_transfer("llc_from", task, arch, TransferSource(
+            name=f"run {src_id}", task=src.task, arch=src.arch,
+            succeeded=src.status == JobState.SUCCEEDED, state=src.status.value,
+        ))
+    except ConfigError as exc:
+        raise InvalidInputError(str(exc), field="llc_from") from None
     return src
 
 
 def resolve_config(
     task: int, arch: str, seed: int, total_steps: int | None,
-    overrides: Mapping[str, Any], llc_from: int | None,
+    overrides: Mapping[str, Any],
 ) -> TrainConfig:
-    """The engine's own validation, with errors naming the request field."""
+    """The engine's own validation, with errors naming the request field (the transfer
+    source is checked by :func:`check_llc_source` and stored beside the config)."""
     for key in overrides:
         if key in IDENTITY_FIELDS:
             raise InvalidInputError(
@@ -119,8 +114,6 @@ def resolve_config(
     data: dict[str, Any] = {**overrides, "task": task, "arch": arch, "seed": seed}
     if total_steps is not None:
         data["total_steps"] = total_steps
-    if llc_from is not None:
-        data["llc_from"] = f"{LLC_PREFIX}{llc_from}"
     try:
         return TrainConfig.from_dict(data).resolve()
     except ConfigError as exc:
@@ -151,7 +144,7 @@ def _new_run(
 ) -> Run:
     if llc_from is not None:
         check_llc_source(session, llc_from, task, arch)
-    cfg = resolve_config(task, arch, seed, total_steps, overrides, llc_from)
+    cfg = resolve_config(task, arch, seed, total_steps, overrides)
     meta.check_limits(cfg, settings, dict(overrides))
     run = Run(
         study_id=study_id, task=cfg.task, arch=cfg.arch, seed=cfg.seed,

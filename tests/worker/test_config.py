@@ -13,6 +13,8 @@ from worker.config import (
     EvalConfig,
     PPOSettings,
     TrainConfig,
+    TransferSource,
+    check_transfer,
     field_docs,
     pack_key,
 )
@@ -87,3 +89,31 @@ def test_pack_key_ignores_seed_and_runtime_knobs_only() -> None:
              dataclasses.replace(base, n_envs=4)]
     assert len({pack_key(c) for c in other} | {pack_key(base)}) == len(other) + 1
     assert "seed" not in json.loads(pack_key(base))
+
+
+@pytest.mark.parametrize(("what", "task", "arch", "source", "match"), [
+    ("llc_from", 2, "cen", None, "cen is a flat architecture"),
+    ("llc_from", 1, "cd", None, "Task 1 trains its low level"),
+    ("init_from", 3, "cd", None, "only flat architectures"),
+    ("init_from", 2, "cen", None, "only flat architectures"),
+    ("llc_from", 3, "cd", TransferSource("run 4", 2, "cd", True), "run 4 is a Task-2 run"),
+    ("llc_from", 2, "cd", TransferSource("run 4", 1, "dd", True),
+     "run 4 is a dd run; a cd run needs a cd source"),
+    ("init_from", 3, "dec", TransferSource("/r", 1, "dec", False, "queued"),
+     "init_from: /r is queued; only a succeeded run"),
+])
+def test_transfer_rules_name_what_does_not_fit(what: str, task: int, arch: str,
+                                               source: TransferSource | None,
+                                               match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        check_transfer(what, task, arch, source)
+
+
+def test_transfer_rules_accept_the_paper_transfers() -> None:
+    for task in (2, 3):
+        check_transfer("llc_from", task, "dc", TransferSource("run 1", 1, "dc", True))
+    check_transfer("init_from", 3, "cen", TransferSource("run 1", 1, "cen", True))
+    # The engine's resolve() applies the target's side.
+    with pytest.raises(ConfigError, match="flat architecture"):
+        TrainConfig(task=2, arch="dec", llc_from="/r").resolve()
+    assert TrainConfig(task=2, arch="dd", llc_from="/r").resolve().llc_from == "/r"
