@@ -175,7 +175,10 @@ class EvaluationCreate(Input):
     episodes: StrictInt = Field(ge=1, le=MAX_EPISODES)
     smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
     deterministic: bool = Field(default=False, strict=True)
-    seed: StrictInt = Field(default=12345, ge=0, le=MAX_SEED)
+    seed: StrictInt | None = Field(default=None, ge=0, le=MAX_SEED)
+    """None (the default): derived from the run, so every run faces its own draws
+    (independent episodes). A value: those draws, the same for every run given it (paired,
+    for head-to-head comparisons)."""
 
 
 class EvaluationPublic(BaseModel):
@@ -340,10 +343,58 @@ class CompareRow(BaseModel):
     label: str
     seeds: list[int]
     runs: list[int]
+    steps: list[int]
+    """Physics steps each evaluated run had trained (its evaluated checkpoint), in ``runs``
+    order."""
     terrains: dict[str, TerrainStats]
     paper: dict[str, dict[str, float | None]] | None
     """The paper's values for this row (Tables 1-3), when it reports one."""
     paper_label: str | None
+    paper_steps: int | None
+    """The paper's budget for this row in physics steps (40M RLlib timesteps; x 5/6 for
+    hierarchical architectures)."""
+    paper_seeds: int | None
+    """Trials the paper pooled (10)."""
+
+
+class Estimate(BaseModel):
+    value: float | None
+    low: float | None
+    high: float | None
+    """The 95% stratified bootstrap interval (``aggregate_method``)."""
+    runs: int
+    """Runs the estimate is over (all terrains together for ``all``)."""
+
+
+class IqmCell(BaseModel):
+    success_ratio: Estimate
+    return_mean: Estimate
+
+
+class Improvement(BaseModel):
+    """P(A > B): the chance a run of A scores above a run of B (ties count half)."""
+
+    a: str
+    b: str
+    terrain: str
+    """A terrain, or ``all`` (the mean over the terrains both rows have)."""
+    metric: Literal["success_ratio", "return_mean"]
+    value: float | None
+    low: float | None
+    high: float | None
+
+
+class ProfileCurve(BaseModel):
+    fraction: list[float]
+    low: list[float]
+    high: list[float]
+
+
+class PerformanceProfile(BaseModel):
+    taus: list[float]
+    """Success-ratio thresholds."""
+    rows: dict[str, dict[str, ProfileCurve]]
+    """Row label -> terrain (or ``all``) -> fraction of runs above each tau."""
 
 
 class Curve(BaseModel):
@@ -369,6 +420,12 @@ class CompareResponse(BaseModel):
     curves: dict[str, list[Curve]]
     ci_method: str
     reference_source: str
+    iqm: dict[str, dict[str, IqmCell]]
+    """Row label -> terrain (or ``all``, stratified over terrains) -> interquartile means."""
+    probability_of_improvement: list[Improvement]
+    """Every ordered pair of rows with runs, per terrain and ``all``."""
+    performance_profile: PerformanceProfile
+    aggregate_method: str
 
 
 class Health(BaseModel):

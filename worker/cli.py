@@ -93,7 +93,10 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--episodes", type=_positive_int, default=100)
     e.add_argument("--smoothness", type=_number, nargs="+", default=[1.0, 0.8, 0.6])
     e.add_argument("--deterministic", action="store_true")
-    e.add_argument("--seed", type=_nonneg_int, default=12345)
+    e.add_argument("--seed", type=_nonneg_int, default=None,
+                   help="draws of terrains, starts and targets (default: derived from the run, "
+                        "so every run faces its own draws; give one value to several runs to "
+                        "evaluate them on the same draws)")
     e.add_argument("--n-envs", type=_positive_int, default=10)
     e.add_argument("--out", type=Path, required=True, help="result JSON file")
     e.add_argument("--replays", type=Path, default=None,

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field, fields
 from functools import cache
 from typing import Any, Final
 
+import numpy as np
+
 from worker.agents.architectures import HIERARCHICAL, validate_arch, validate_task
 
 PAPER_STEPS: Final = 40_000_000
@@ -35,6 +37,22 @@ DEFAULT_LR: Final = 3e-4
 
 class ConfigError(ValueError):
     """A configuration value is invalid; the message names the field."""
+
+
+EVAL_SEED_SALT: Final = 0x45564C31
+"""Keeps derived evaluation seeds apart from any training seed stream ("EVL1")."""
+PAIRED_SEED: Final = 12345
+"""The one seed every evaluation used before seeds were derived; the dashboard's default
+for paired evaluations."""
+
+
+def evaluation_seed(*parts: int) -> int:
+    """An evaluation seed in [0, 2^31) derived from a run's identity (the service: its id and
+    training seed; the CLI: task, architecture index, variant and training seed)."""
+    if not parts or any(isinstance(p, bool) or not isinstance(p, int) or p < 0 for p in parts):
+        raise ConfigError(f"evaluation_seed: non-negative integers, got {parts!r}")
+    ss = np.random.SeedSequence([EVAL_SEED_SALT, *parts])
+    return int(ss.generate_state(1, dtype=np.uint32)[0] >> 1)
 
 
 def default_steps(arch: str) -> int:
@@ -385,8 +403,11 @@ class EvalConfig:
     """Terrains to evaluate; a fresh random terrain before every episode."""
     deterministic: bool = False
     """Mean actions instead of the reference's stochastic sampling."""
-    seed: int = 12345
-    """Seeds terrains, start poses, targets and action noise."""
+    seed: int | None = None
+    """Seeds terrains, start poses, targets and action noise. None: derived from the run
+    (:func:`evaluation_seed`), so runs face independent draws; one value given to several
+    runs evaluates them on the same draws (paired). Evaluations stored before seeds were
+    derived used 12345."""
     n_envs: int = 10
     """Episodes run side by side (batched policy calls)."""
     record: bool = True
@@ -394,7 +415,8 @@ class EvalConfig:
 
     def resolve(self) -> EvalConfig:
         _int(self, "episodes", 1, 100_000)
-        _int(self, "seed", 0, 2**31 - 1)
+        if self.seed is not None:
+            _int(self, "seed", 0, 2**31 - 1)
         _int(self, "n_envs", 1, MAX_ENVS)
         if not self.smoothness:
             raise ConfigError("smoothness must list at least one value")

@@ -20,8 +20,8 @@ import numpy.typing as npt
 import torch as th
 
 from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble, build_levels
-from worker.agents.architectures import architecture
-from worker.config import ConfigError, EvalConfig, TrainConfig
+from worker.agents.architectures import ARCH_CODES, architecture
+from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
 from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
 from worker.sim import rewards as R
@@ -114,6 +114,13 @@ def episode_seed(seed: int, smoothness: float, index: int) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
+def run_evaluation_seed(cfg: TrainConfig) -> int:
+    """The evaluation seed of a run directory evaluated without one (the CLI): derived from
+    its task, architecture, variant and training seed, so its seeds face different draws."""
+    variant = 1 if cfg.llc_from is not None or cfg.init_from is not None else 0
+    return evaluation_seed(cfg.task, ARCH_CODES.index(cfg.arch), variant, cfg.seed)
+
+
 def _cell(eps: list[dict[str, Any]]) -> dict[str, Any]:
     ret = np.array([e["return"] for e in eps])
     length = np.array([e["length"] for e in eps])
@@ -133,7 +140,7 @@ def _cell(eps: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def _run_cell(policy: Policy, cfg: EvalConfig, smoothness: float,
+def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float,
               replay_dir: Path | None, tick: Callable[[], None]) -> list[dict[str, Any]]:
     n = min(cfg.n_envs, cfg.episodes)
     envs = [make_env(policy.cfg, smoothness=smoothness) for _ in range(n)]
@@ -155,7 +162,7 @@ def _run_cell(policy: Policy, cfg: EvalConfig, smoothness: float,
             active[i] = False
             return
         slot_index[i] = next_index
-        seed = episode_seed(cfg.seed, smoothness, next_index)
+        seed = episode_seed(seed_base, smoothness, next_index)
         next_index += 1
         o, _ = envs[i].reset(seed=seed)
         obs[i] = o
@@ -237,8 +244,9 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
         raise TrainingError(str(exc)) from None
     run_dir = Path(run_dir)
     policy = Policy(run_dir, min(cfg.n_envs, cfg.episodes))
+    seed = run_evaluation_seed(policy.cfg) if cfg.seed is None else cfg.seed
     run = read_json(run_dir / RUN_FILE)
-    th.manual_seed(cfg.seed)
+    th.manual_seed(seed)
     bar: Any = None
     if progress:
         from tqdm import tqdm
@@ -253,7 +261,7 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
     episodes: list[dict[str, Any]] = []
     try:
         for s in cfg.smoothness:
-            eps = _run_cell(policy, cfg, s, replay_dir, tick)
+            eps = _run_cell(policy, cfg, seed, s, replay_dir, tick)
             terrains[f"{s:.1f}" if math.isclose(s * 10, round(s * 10)) else str(s)] = _cell(eps)
             episodes += eps
     finally:
@@ -266,7 +274,7 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
         "steps": policy.steps,
         "finished": bool(run.get("finished")),
         "deterministic": cfg.deterministic,
-        "seed": cfg.seed,
+        "seed": seed,
         "terrains": terrains,
         "episodes": episodes,
         "replay_dir": str(replay_dir) if replay_dir is not None and cfg.record else None,

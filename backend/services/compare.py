@@ -31,11 +31,16 @@ from backend.schemas import (
     CompareResponse,
     CompareRow,
     Curve,
+    Estimate,
+    Improvement,
     Interval,
+    IqmCell,
+    PerformanceProfile,
+    ProfileCurve,
     SeedSpread,
     TerrainStats,
 )
-from backend.services import reference
+from backend.services import reference, rl_stats
 from backend.services.aggregates import (
     GRID_POINTS,
     ROLLUP_KEYS,
@@ -45,8 +50,11 @@ from backend.services.aggregates import (
 )
 from backend.services.metrics import KeyCache
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
+from worker.config import default_steps
 
 BOOTSTRAP_SAMPLES: Final = 2000
+PAPER_TRIALS: Final = 10
+"""Seeds the paper pooled per row (10 trials x 100 episodes)."""
 CI_METHOD: Final = (
     "95% percentile bootstrap of the pooled value, 2000 resamples of whole seeds "
     "(of episodes when a row has one seed), fixed RNG seed per cell"
@@ -223,10 +231,14 @@ def compare(
             runs = [r for r in chosen if r.task == task]
         latest = _latest(s, task, [r.id for r in runs] if run_ids is not None else None)
         table_key = ("table", tuple(sorted(latest.items())))
-        tables = cache.get(table_key)
-        if tables is None:
-            tables = _tables(s, runs, latest)
-            cache.put(table_key, tables, 4096 * (1 + sum(len(t) for t in tables.values())))
+        hit = cache.get(table_key)
+        if hit is None:
+            tables, scores = _tables(s, runs, latest)
+            stats = _run_statistics(scores)
+            hit = (tables, stats, _steps(s, latest))
+            cache.put(table_key, hit, 4096 * (1 + sum(len(t) for t in tables.values()))
+                      + 64 * 2**10 * (1 + len(scores)) ** 2 // 8)
+        tables, stats, steps_of = hit
         curves = {k: _curves(s, keys, cache, runs, k, grid_points) for k in curve_keys}
     groups: dict[tuple[str, str], list[Any]] = {}
     for r in runs:
@@ -241,14 +253,20 @@ def compare(
         rows.append(CompareRow(
             arch=arch, variant=Variant(variant), label=_label(arch, variant),
             seeds=sorted({r.seed for r in evaluated}), runs=[r.id for r in evaluated],
+            steps=[steps_of.get(latest[r.id], r.steps_done) for r in evaluated],
             terrains=tables.get((arch, variant), {}),
             paper=paper["terrains"] if paper else None,
             paper_label=paper["label"] if paper else None,
+            paper_steps=default_steps(arch) if paper and arch in ARCH_LABELS else None,
+            paper_seeds=PAPER_TRIALS if paper else None,
         ))
+    iqm_, improvement, profile = stats
     return CompareResponse(
         task=task, source="task" if run_ids is None else "selection", tasks=tasks,
         run_ids=[r.id for r in runs], rows=rows, curves=curves, ci_method=CI_METHOD,
-        reference_source=str(reference.reference()["source"]))
+        reference_source=str(reference.reference()["source"]),
+        iqm=iqm_, probability_of_improvement=improvement, performance_profile=profile,
+        aggregate_method=rl_stats.METHOD)
 
 
 _ARCH_ORDER: Final = {a: i for i, a in enumerate(ARCH_CODES)}
@@ -278,11 +296,15 @@ def _latest(s: Session, task: int, run_ids: list[int] | None) -> dict[int, int]:
     return out
 
 
+Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float]]]]
+"""(arch, variant) -> terrain -> (run id, success ratio, mean return) of each run."""
+
+
 def _tables(
     s: Session, runs: Sequence[Any], latest: dict[int, int],
-) -> dict[tuple[str, str], dict[str, TerrainStats]]:
+) -> tuple[dict[tuple[str, str], dict[str, TerrainStats]], Scores]:
     if not latest:
-        return {}
+        return {}, {}
     run_of_eval = {ev: run_id for run_id, ev in latest.items()}
     meta = {r.id: r for r in runs}
     rows: list[EvaluationSummary] = []
@@ -297,14 +319,94 @@ def _tables(
             (run.id, SeedCell(r.evaluation_id, r.episodes, r.successes, r.return_sum,
                               r.return_m2, r.power_n, r.power_sum, r.power_m2, r.length_sum)))
     out: dict[tuple[str, str], dict[str, TerrainStats]] = {}
+    scores: Scores = {}
     for group, terrains in cells.items():
         out[group] = {}
+        scores[group] = {}
         for k in sorted(terrains, key=float, reverse=True):
-            seeds = [c for _, c in sorted(terrains[k], key=lambda x: x[0])]
+            ordered = sorted(terrains[k], key=lambda x: x[0])
+            seeds = [c for _, c in ordered]
             eps = _episodes(s, seeds[0].evaluation_id, k) if len(seeds) == 1 else None
             # One generator per cell: a cell's interval does not move when another changes.
             out[group][k] = pooled_cell(seeds, np.random.default_rng(0), eps)
+            scores[group][k] = [(run_id, c.successes / c.episodes, c.return_sum / c.episodes)
+                                for run_id, c in ordered if c.episodes]
+    return out, scores
+
+
+def _steps(s: Session, latest: dict[int, int]) -> dict[int, int]:
+    """evaluation id -> the physics steps of the checkpoint it evaluated."""
+    out: dict[int, int] = {}
+    evals = sorted(latest.values())
+    for i in range(0, len(evals), 500):
+        for ev_id, result in s.execute(sa.select(Evaluation.id, Evaluation.result)
+                                       .where(Evaluation.id.in_(evals[i:i + 500]))).all():
+            steps = (result or {}).get("steps")
+            if isinstance(steps, int) and not isinstance(steps, bool):
+                out[int(ev_id)] = steps
     return out
+
+
+ALL_TERRAINS: Final = "all"
+METRICS: Final = ("success_ratio", "return_mean")
+
+
+def _run_statistics(scores: Scores) -> tuple[
+        dict[str, dict[str, IqmCell]], list[Improvement], PerformanceProfile]:
+    """IQM, probability of improvement and performance profiles (``rl_stats``) per row,
+    per terrain and over all terrains (stratified), from each run's score."""
+    groups = sorted(scores, key=lambda g: _row_order(*g))
+
+    def strata(group: tuple[str, str], metric: int, terrain: str) -> list[FArray]:
+        cells = scores[group]
+        keys = sorted(cells, key=float, reverse=True) if terrain == ALL_TERRAINS else [terrain]
+        return [np.array([row[metric] for row in cells[k]], dtype=np.float64)
+                for k in keys if k in cells]
+
+    def terrains_of(group: tuple[str, str]) -> list[str]:
+        return [*sorted(scores[group], key=float, reverse=True), ALL_TERRAINS]
+
+    iqm_: dict[str, dict[str, IqmCell]] = {}
+    profiles: dict[str, dict[str, ProfileCurve]] = {}
+    for g in groups:
+        label = _label(*g)
+        iqm_[label], profiles[label] = {}, {}
+        for t in terrains_of(g):
+            cell = {}
+            for m, name in enumerate(METRICS, start=1):
+                st = strata(g, m, t)
+                e = rl_stats.iqm_estimate(st)
+                cell[name] = Estimate(value=e.value, low=e.low, high=e.high,
+                                      runs=sum(x.size for x in st))
+            iqm_[label][t] = IqmCell(**cell)
+            prof = rl_stats.performance_profile(strata(g, 1, t))
+            if prof is not None:
+                profiles[label][t] = ProfileCurve(fraction=prof.fraction, low=prof.low,
+                                                  high=prof.high)
+    improvement: list[Improvement] = []
+    for i, ga in enumerate(groups):
+        for gb in groups[i + 1:]:
+            shared = [t for t in scores[ga] if t in scores[gb]]
+            shared = [*sorted(shared, key=float, reverse=True), ALL_TERRAINS] if shared else []
+            for t in shared:
+                for m, name in enumerate(METRICS, start=1):
+                    sa_, sb = strata(ga, m, t), strata(gb, m, t)
+                    if t == ALL_TERRAINS:  # the strata both rows have, aligned
+                        keys = [k for k in sorted(scores[ga], key=float, reverse=True)
+                                if k in scores[gb]]
+                        sa_ = [np.array([r[m] for r in scores[ga][k]]) for k in keys]
+                        sb = [np.array([r[m] for r in scores[gb][k]]) for k in keys]
+                    e = rl_stats.probability_of_improvement(sa_, sb)
+                    la, lb = _label(*ga), _label(*gb)
+                    improvement.append(Improvement(a=la, b=lb, terrain=t, metric=name,  # type: ignore[arg-type]
+                                                   value=e.value, low=e.low, high=e.high))
+                    # P(B > A) = 1 - P(A > B), draw for draw: the reverse interval mirrors.
+                    improvement.append(Improvement(
+                        a=lb, b=la, terrain=t, metric=name,  # type: ignore[arg-type]
+                        value=None if e.value is None else 1.0 - e.value,
+                        low=None if e.high is None else 1.0 - e.high,
+                        high=None if e.low is None else 1.0 - e.low))
+    return iqm_, improvement, PerformanceProfile(taus=list(rl_stats.PROFILE_TAUS), rows=profiles)
 
 
 def _episodes(s: Session, evaluation_id: int, smoothness: str) -> FArray:

@@ -28,7 +28,7 @@ from backend.schemas import (
 from backend.services import aggregates
 from backend.services.runs import get_run
 from backend.settings import Settings
-from worker.config import ConfigError, EvalConfig
+from worker.config import ConfigError, EvalConfig, evaluation_seed
 from worker.jsonsafe import finite
 
 
@@ -53,19 +53,23 @@ def create(
             f"episodes: {body.episodes} episodes x {len(body.smoothness)} terrains is more than "
             f"{MAX_EPISODES} episodes", field="episodes",
         )
-    try:
-        cfg = EvalConfig(episodes=body.episodes, smoothness=tuple(body.smoothness),
-                         deterministic=body.deterministic, seed=body.seed).resolve()
-    except ConfigError as exc:
-        raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
     with db.write() as s:
         run = get_run(s, run_id)
         if run.status in (JobState.FAILED, JobState.CANCELLED):
             raise ConflictError(f"run {run_id} {run.status.value}; there is nothing to evaluate",
                            field="run_id")
+        paired = body.seed is not None
+        seed = body.seed if body.seed is not None else evaluation_seed(run.id, run.seed)
+        try:
+            cfg = EvalConfig(episodes=body.episodes, smoothness=tuple(body.smoothness),
+                             deterministic=body.deterministic, seed=seed).resolve()
+        except ConfigError as exc:
+            raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
+        # The seed is always recorded, so the worker (and a replay) needs no derivation.
         config: dict[str, Any] = {
             "episodes": cfg.episodes, "smoothness": list(cfg.smoothness),
             "deterministic": cfg.deterministic, "seed": cfg.seed,
+            "draws": "paired" if paired else "run",
         }
         ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
         s.add(ev)

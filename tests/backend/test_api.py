@@ -6,6 +6,7 @@ import httpx
 import pytest
 
 from tests.backend.server import TINY, ProtocolWorker, ServerProcess, create_run
+from worker.config import evaluation_seed
 
 
 def test_health_and_openapi(anon: httpx.Client) -> None:
@@ -183,3 +184,28 @@ def test_reference_values_are_served(anon: httpx.Client) -> None:
     t1 = {r["arch"]: r for r in full["tasks"]["1"]}
     assert t1["dd"]["terrains"]["0.6"]["power_success_mean"] == 580.76
     assert t1["dc"]["in_paper"] is False
+
+
+def test_evaluation_draws_are_derived_per_run_or_paired(client: httpx.Client) -> None:
+    """No seed: each run's own draws, recorded; a seed given to several runs: the same draws."""
+    a, b = create_run(client, seed=71), create_run(client, arch="dec", seed=71)
+
+    def queue(run: dict[str, object], **extra: object) -> dict[str, object]:
+        r = client.post(f"/api/runs/{run['id']}/evaluations",
+                        json={"episodes": 2, "smoothness": [1.0], **extra})
+        assert r.status_code == 201, r.text
+        config: dict[str, object] = r.json()["config"]
+        return config
+
+    own_a, own_b = queue(a), queue(b)
+    assert own_a["seed"] == evaluation_seed(int(str(a["id"])), 71)
+    assert own_b["seed"] == evaluation_seed(int(str(b["id"])), 71)
+    assert own_a["seed"] != own_b["seed"] and own_a["draws"] == own_b["draws"] == "run"
+    assert queue(a) == own_a  # derived again: the same draws for the same run
+    paired = [queue(r, seed=12345) for r in (a, b)]
+    assert all(c["seed"] == 12345 and c["draws"] == "paired" for c in paired)
+    stored = client.get(f"/api/runs/{a['id']}/evaluations").json()
+    assert [e["config"]["seed"] for e in stored] == [own_a["seed"], own_a["seed"], 12345]
+    r = client.post(f"/api/runs/{a['id']}/evaluations",
+                    json={"episodes": 2, "smoothness": [1.0], "seed": -3})
+    assert r.status_code == 422 and r.json()["field"] == "seed"

@@ -259,3 +259,51 @@ def test_the_migration_summarizes_stored_evaluations(tmp_path: Path) -> None:
     assert got.keys() == want.keys() == {"1.0", "0.6"}
     for k, row in want.items():
         assert got[k] == pytest.approx(row)
+
+
+def test_rliable_aggregates_and_budgets_from_the_runs(study: tuple[ServerProcess, Any]
+                                                     ) -> None:
+    """IQM, P(A > B) and profiles over each run's score, as worked out from its episodes."""
+    server, runs = study
+    with server.client(auth=False) as c:
+        res = c.get("/api/compare", params={"task": 1}).json()
+
+    def score(arch: str, s: float) -> list[float]:
+        return [float(np.mean([e["success"] for e in r["episodes"] if e["smoothness"] == s]))
+                for r in sorted(runs.values(), key=lambda r: r["id"]) if r["arch"] == arch]
+
+    cd, cen = score("cd", 1.0), score("cen", 1.0)
+    iqm_cd = res["iqm"]["C_D"]["1.0"]["success_ratio"]
+    assert iqm_cd["value"] == pytest.approx(np.mean(cd)) and iqm_cd["runs"] == 2  # n < 4
+    assert iqm_cd["low"] <= iqm_cd["value"] <= iqm_cd["high"]
+    both = score("cd", 1.0) + score("cd", 0.6)
+    assert res["iqm"]["C_D"]["all"]["success_ratio"]["value"] == pytest.approx(
+        np.sort(both)[1:3].mean())  # 4 scores over two terrains: the middle two
+    assert res["iqm"]["C_D"]["all"]["success_ratio"]["runs"] == 4
+    assert "Dd" not in res["iqm"] and set(res["iqm"]) == {"Cen", "C_D"}
+
+    def poi(x: list[float], y: list[float]) -> float:
+        return float(np.mean([(a > b) + 0.5 * (a == b) for a in x for b in y]))
+
+    by = {(p["a"], p["b"], p["terrain"], p["metric"]): p
+          for p in res["probability_of_improvement"]}
+    p = by[("Cen", "C_D", "1.0", "success_ratio")]
+    assert p["value"] == pytest.approx(poi(cen, cd))
+    q = by[("C_D", "Cen", "1.0", "success_ratio")]
+    assert q["value"] == pytest.approx(1 - p["value"]) and q["low"] == pytest.approx(1 - p["high"])
+    mean_terrains = np.mean([poi(score("cen", s), score("cd", s)) for s in (1.0, 0.6)])
+    assert by[("Cen", "C_D", "all", "success_ratio")]["value"] == pytest.approx(mean_terrains)
+    assert ("Cen", "C_D", "0.6", "return_mean") in by
+    prof = res["performance_profile"]
+    assert prof["taus"][0] == 0.0 and prof["taus"][-1] == 1.0 and len(prof["taus"]) == 21
+    curve = prof["rows"]["C_D"]["1.0"]
+    for tau, f in zip(prof["taus"], curve["fraction"], strict=True):
+        assert f == pytest.approx(np.mean([x > tau for x in cd]))
+    assert "stratified" in res["aggregate_method"]
+    # Budgets: each evaluated run's steps and seeds, the paper's 40M (x 5/6 hierarchical).
+    rows = {(r["arch"], r["variant"]): r for r in res["rows"]}
+    # (These evaluation results name no checkpoint steps: the run's trained steps stand in.)
+    assert rows[("cd", "scratch")]["steps"] == [400, 400]
+    assert rows[("cd", "scratch")]["paper_steps"] == 33_333_333
+    assert rows[("cen", "scratch")]["paper_steps"] == 40_000_000
+    assert rows[("cen", "scratch")]["paper_seeds"] == 10

@@ -13,6 +13,7 @@ from worker.config import (
     EvalConfig,
     PPOSettings,
     TrainConfig,
+    evaluation_seed,
     field_docs,
     pack_key,
 )
@@ -87,3 +88,16 @@ def test_pack_key_ignores_seed_and_runtime_knobs_only() -> None:
              dataclasses.replace(base, n_envs=4)]
     assert len({pack_key(c) for c in other} | {pack_key(base)}) == len(other) + 1
     assert "seed" not in json.loads(pack_key(base))
+
+
+def test_evaluation_seeds_are_derived_stably_and_apart() -> None:
+    seeds = {evaluation_seed(run_id, 0) for run_id in range(1, 201)}
+    assert len(seeds) == 200 and all(0 <= s < 2**31 for s in seeds)
+    assert evaluation_seed(7, 3) == evaluation_seed(7, 3) != evaluation_seed(3, 7)
+    assert evaluation_seed(5, 0) == 2129625119  # fixed forever: stored derivations replay
+    for bad in ((), (-1,), (True,), (1.5,)):
+        with pytest.raises(ConfigError, match="evaluation_seed"):
+            evaluation_seed(*bad)  # type: ignore[arg-type]
+    assert EvalConfig().resolve().seed is None
+    with pytest.raises(ConfigError, match="seed must be in"):
+        EvalConfig(seed=-1).resolve()

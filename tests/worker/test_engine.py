@@ -15,8 +15,9 @@ import torch as th
 from worker.agents.agent import reward_matrix
 from worker.agents.architectures import ARCH_CODES, HIERARCHICAL, architecture
 from worker.config import EvalConfig, TrainConfig
-from worker.evaluate import Policy, evaluate, load_replay
+from worker.evaluate import Policy, episode_seed, evaluate, load_replay, run_evaluation_seed
 from worker.inspect_run import describe
+from worker.rundir import load_run_config
 from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.train import TrainingError, train
@@ -299,3 +300,15 @@ def test_flat_task3_init_from_task1(task1_runs: dict[str, Path], tmp_path: Path,
     other = "cen" if arch == "dec" else "dec"
     with pytest.raises(TrainingError, match=f"init_from: .* is a {other} run; a {arch} run"):
         train(_cfg(3, arch, init_from=str(task1_runs[other])), tmp_path / "bad")
+
+
+def test_evaluation_without_a_seed_draws_per_run(task1_runs: dict[str, Path]) -> None:
+    """Runs evaluated without a seed face their own draws, recorded as ``seed``."""
+    cfg = EvalConfig(episodes=1, smoothness=(1.0,), n_envs=1, record=False)
+    seeds = {}
+    for name in ("cd", "dec"):
+        result = evaluate(task1_runs[name], cfg)
+        assert result["seed"] == run_evaluation_seed(load_run_config(task1_runs[name]))
+        assert result["episodes"][0]["seed"] == episode_seed(result["seed"], 1.0, 0)
+        seeds[name] = result["seed"]
+    assert seeds["cd"] != seeds["dec"]

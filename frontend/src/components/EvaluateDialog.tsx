@@ -8,6 +8,8 @@ import { TERRAIN_NAME } from "../lib/archs";
 import { Field, Modal } from "./ui";
 
 const TERRAIN_CHOICES = [1.0, 0.8, 0.6];
+/** The seed every evaluation used before draws were derived per run. */
+const PAIRED_SEED = 12345;
 
 export function EvaluateDialog({ runs, onClose }: {
   runs: readonly RunPublic[];
@@ -18,6 +20,9 @@ export function EvaluateDialog({ runs, onClose }: {
   const [episodes, setEpisodes] = useState(String(defaults.episodes));
   const [terrains, setTerrains] = useState<number[]>([...defaults.smoothness]);
   const [deterministic, setDeterministic] = useState(defaults.deterministic);
+  // Independent: each run its own draws (derived by the service). Paired: one seed for all.
+  const [paired, setPaired] = useState(false);
+  const [seed, setSeed] = useState(String(PAIRED_SEED));
   const [busy, setBusy] = useState(false);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");
@@ -31,7 +36,10 @@ export function EvaluateDialog({ runs, onClose }: {
       try {
         await withToken(() => unwrap(api.POST("/api/runs/{run_id}/evaluations", {
           params: { path: { run_id: run.id } },
-          body: { episodes: Number(episodes.trim() || NaN) as number, smoothness: terrains, deterministic },
+          body: {
+            episodes: Number(episodes.trim() || NaN) as number, smoothness: terrains, deterministic,
+            ...(paired ? { seed: Number(seed.trim() || NaN) as number } : {}),
+          },
         })));
         ok++;
       } catch (exc) {
@@ -78,6 +86,21 @@ export function EvaluateDialog({ runs, onClose }: {
           <input type="checkbox" checked={deterministic} onChange={(e) => setDeterministic(e.target.checked)} />
           Deterministic actions (the paper sampled them)
         </label>
+        <Field label="Draws" error={errors.seed}
+          hint="Terrains, start poses and targets. Own draws per run make episodes of different runs independent; paired draws suit head-to-head comparisons.">
+          <div className="stack">
+            <label className="check-label">
+              <input type="radio" name="eval-draws" checked={!paired} onChange={() => setPaired(false)} />
+              Each run its own draws (independent)
+            </label>
+            <label className="check-label">
+              <input type="radio" name="eval-draws" checked={paired} onChange={() => setPaired(true)} />
+              The same draws for every run (paired), seed
+              <input id="eval-seed" aria-label="Paired seed" inputMode="numeric" value={seed} disabled={!paired}
+                onChange={(e) => setSeed(e.target.value)} style={{ width: "8em" }} />
+            </label>
+          </div>
+        </Field>
         {errors.form && <div className="banner banner-error">{errors.form}</div>}
         <div className="row gap">
           <button type="submit" className="primary" disabled={busy || usable.length === 0}>
