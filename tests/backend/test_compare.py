@@ -303,7 +303,10 @@ def test_rliable_aggregates_and_budgets_from_the_runs(study: tuple[ServerProcess
     # Budgets: each evaluated run's steps and seeds, the paper's 40M (x 5/6 hierarchical).
     rows = {(r["arch"], r["variant"]): r for r in res["rows"]}
     # (These evaluation results name no checkpoint steps: the run's trained steps stand in.)
-    assert rows[("cd", "scratch")]["steps"] == [400, 400]
+    with server.client(auth=False) as c:
+        done = [c.get(f"/api/runs/{i}").json()["steps_done"]
+                for i in rows[("cd", "scratch")]["runs"]]
+    assert rows[("cd", "scratch")]["steps"] == done and all(d > 0 for d in done)
     assert rows[("cd", "scratch")]["paper_steps"] == 33_333_333
     assert rows[("cen", "scratch")]["paper_steps"] == 40_000_000
     assert rows[("cen", "scratch")]["paper_seeds"] == 10
