@@ -177,9 +177,22 @@ async function main() {
     await cen.waitFor();
     const seeds = (await cen.locator("td").first().textContent())?.trim();
     check(seeds === "1", `the Cen row counts one seed (got ${seeds})`);
-    const cell = (await cen.locator("td").nth(1).textContent())?.trim() ?? "";
+    const cell = (await cen.locator("td").nth(2).textContent())?.trim() ?? ""; // seeds, steps, return
     check(/^-?\d+\.\d\d \(\d+\.\d\d\)$/.test(cell), `the Cen return cell reads mean (std) (got "${cell}")`);
     check((await table.locator("tr.paper-row").count()) >= 6, "the paper's rows are beside ours");
+    const budget = (await cen.getByTestId("row-steps").textContent())?.trim() ?? "";
+    check(/^\d+(\.\d+)?[kM]?$/.test(budget), `the Cen row shows the steps it trained (got "${budget}")`);
+    const paperBudget = (await table.locator("tr.paper-row[data-arch=cen]").getByTestId("row-steps").textContent())?.trim();
+    check(paperBudget === "40M", `the paper's Cen row shows its 40M budget (got "${paperBudget}")`);
+    // The evaluation drew its own episodes: a seed derived from the run, recorded.
+    const evs = await fetch(`${base}/api/runs/${runId}/evaluations`).then((r) => r.json());
+    check(evs[0]?.config?.draws === "run" && Number.isInteger(evs[0]?.config?.seed), `the evaluation records its own draws (${JSON.stringify(evs[0]?.config)})`);
+    // The aggregates beside the table: IQM of the run's success ratios with intervals.
+    const iqm = page.getByTestId("iqm-table");
+    await iqm.waitFor();
+    const iqmCell = (await iqm.locator("tr[data-row=Cen] td").first().textContent())?.trim() ?? "";
+    check(/^\d\.\d{3} \[\d\.\d{3}, \d\.\d{3}\]$/.test(iqmCell), `the IQM cell reads value [low, high] (got "${iqmCell}")`);
+    await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
 
@@ -188,9 +201,13 @@ async function main() {
     const csvText = readFileSync(join(ARTIFACTS, "compare-task1.csv"), "utf8");
     check(csvText.startsWith("architecture,variant,source,seeds"), "the CSV export has its header");
     check(csvText.includes("Cen,scratch,ours,1,"), "the CSV export has our Cen row");
+    check(csvText.includes("\nstatistic,row,versus,terrain,metric,tau,value,ci95 low,ci95 high,runs\n"), "the CSV export has the aggregates block");
+    check(/\niqm,Cen,,all,success_ratio,/.test(csvText) && csvText.includes("\nperformance_profile,Cen,"), "the CSV export has IQM and profiles");
     const [tex] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-latex").click()]);
     await tex.saveAs(join(ARTIFACTS, "compare-task1.tex"));
-    check(readFileSync(join(ARTIFACTS, "compare-task1.tex"), "utf8").includes("\\begin{tabular}"), "the LaTeX export is a tabular");
+    const texText = readFileSync(join(ARTIFACTS, "compare-task1.tex"), "utf8");
+    check(texText.includes("\\begin{tabular}"), "the LaTeX export is a tabular");
+    check(texText.includes("interquartile mean"), "the LaTeX export has the IQM table");
 
     // 7. The runs table shows the finished run; a deep link survives a reload.
     await page.getByRole("link", { name: "Runs", exact: true }).first().click();

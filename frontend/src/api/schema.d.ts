@@ -556,12 +556,23 @@ export interface components {
         };
         /** CompareResponse */
         CompareResponse: {
+            /** Aggregate Method */
+            aggregate_method: string;
             /** Ci Method */
             ci_method: string;
             /** Curves */
             curves: {
                 [key: string]: components["schemas"]["Curve"][];
             };
+            /** Iqm */
+            iqm: {
+                [key: string]: {
+                    [key: string]: components["schemas"]["IqmCell"];
+                };
+            };
+            performance_profile: components["schemas"]["PerformanceProfile"];
+            /** Probability Of Improvement */
+            probability_of_improvement: components["schemas"]["Improvement"][];
             /** Reference Source */
             reference_source: string;
             /** Rows */
@@ -592,10 +603,16 @@ export interface components {
             } | null;
             /** Paper Label */
             paper_label: string | null;
+            /** Paper Seeds */
+            paper_seeds: number | null;
+            /** Paper Steps */
+            paper_steps: number | null;
             /** Runs */
             runs: number[];
             /** Seeds */
             seeds: number[];
+            /** Steps */
+            steps: number[];
             /** Terrains */
             terrains: {
                 [key: string]: components["schemas"]["TerrainStats"];
@@ -663,6 +680,17 @@ export interface components {
         } & {
             [key: string]: unknown;
         };
+        /** Estimate */
+        Estimate: {
+            /** High */
+            high: number | null;
+            /** Low */
+            low: number | null;
+            /** Runs */
+            runs: number;
+            /** Value */
+            value: number | null;
+        };
         /** EvaluationCreate */
         EvaluationCreate: {
             /**
@@ -672,11 +700,8 @@ export interface components {
             deterministic?: boolean;
             /** Episodes */
             episodes: number;
-            /**
-             * Seed
-             * @default 12345
-             */
-            seed?: number;
+            /** Seed */
+            seed?: number | null;
             /** Smoothness */
             smoothness: number[];
         };
@@ -802,12 +827,40 @@ export interface components {
             /** Detail */
             detail?: components["schemas"]["ValidationError"][];
         };
+        /**
+         * Improvement
+         * @description P(A > B): the chance a run of A scores above a run of B (ties count half).
+         */
+        Improvement: {
+            /** A */
+            a: string;
+            /** B */
+            b: string;
+            /** High */
+            high: number | null;
+            /** Low */
+            low: number | null;
+            /**
+             * Metric
+             * @enum {string}
+             */
+            metric: "success_ratio" | "return_mean";
+            /** Terrain */
+            terrain: string;
+            /** Value */
+            value: number | null;
+        };
         /** Interval */
         Interval: {
             /** High */
             high: number | null;
             /** Low */
             low: number | null;
+        };
+        /** IqmCell */
+        IqmCell: {
+            return_mean: components["schemas"]["Estimate"];
+            success_ratio: components["schemas"]["Estimate"];
         };
         /**
          * JobKind
@@ -931,6 +984,26 @@ export interface components {
             offset: number;
             /** Total */
             total: number;
+        };
+        /** PerformanceProfile */
+        PerformanceProfile: {
+            /** Rows */
+            rows: {
+                [key: string]: {
+                    [key: string]: components["schemas"]["ProfileCurve"];
+                };
+            };
+            /** Taus */
+            taus: number[];
+        };
+        /** ProfileCurve */
+        ProfileCurve: {
+            /** Fraction */
+            fraction: number[];
+            /** High */
+            high: number[];
+            /** Low */
+            low: number[];
         };
         /**
          * ReplayPublic
@@ -1314,6 +1387,7 @@ export type SchemaCurve = components['schemas']['Curve'];
 export type SchemaCurveMeta = components['schemas']['CurveMeta'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
+export type SchemaEstimate = components['schemas']['Estimate'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
@@ -1323,7 +1397,9 @@ export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
 export type SchemaHeartbeatReply = components['schemas']['HeartbeatReply'];
 export type SchemaHttpValidationError = components['schemas']['HTTPValidationError'];
+export type SchemaImprovement = components['schemas']['Improvement'];
 export type SchemaInterval = components['schemas']['Interval'];
+export type SchemaIqmCell = components['schemas']['IqmCell'];
 export type SchemaJobKind = components['schemas']['JobKind'];
 export type SchemaJobPublic = components['schemas']['JobPublic'];
 export type SchemaJobState = components['schemas']['JobState'];
@@ -1333,6 +1409,8 @@ export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
 export type SchemaPageRunPublic = components['schemas']['Page_RunPublic_'];
 export type SchemaPageStudyPublic = components['schemas']['Page_StudyPublic_'];
+export type SchemaPerformanceProfile = components['schemas']['PerformanceProfile'];
+export type SchemaProfileCurve = components['schemas']['ProfileCurve'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
 export type SchemaReplaySummary = components['schemas']['ReplaySummary'];

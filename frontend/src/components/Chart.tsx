@@ -17,7 +17,8 @@ export interface LineSpec {
   faint?: boolean;
 }
 
-export type XKind = "steps" | "wall";
+/** "ratio": a threshold in [0, 1] (performance profiles). */
+export type XKind = "steps" | "wall" | "ratio";
 
 export interface ChartProps {
   title: string;
@@ -41,6 +42,7 @@ function withAlpha(hex: string, alpha: number): string {
 }
 
 function xFormatter(kind: XKind): (v: number) => string {
+  if (kind === "ratio") return (v) => v.toFixed(2);
   return kind === "wall" ? (v) => duration(v) : (v) => compactSteps(v);
 }
 
@@ -204,7 +206,7 @@ export function Chart({ title, x, xKind, lines, height = 220, syncKey, exportNam
     <figure className="chart" data-testid={testId}>
       <figcaption>
         <span className="chart-title" title={title}>{title}</span>
-        <span className="chart-x">{empty ? "" : `${xKind === "wall" ? "t" : "step"} ${fmtX(x[at] ?? 0)}`}</span>
+        <span className="chart-x">{empty ? "" : `${xKind === "wall" ? "t" : xKind === "ratio" ? "τ" : "step"} ${fmtX(x[at] ?? 0)}`}</span>
         {exportName && !empty && (
           <button type="button" className="icon-button" title="Download as PNG"
             onClick={() => plot.current && exportPng(plot.current, title, legend.map((e) => e.line), exportName)}>

@@ -13,7 +13,7 @@ const stats = (ret: number, ratio: number, power: number | null) => ({
 
 const rows: RowLike[] = [
   {
-    arch: "cen", variant: "scratch", seeds: [0, 1], runs: [1, 2],
+    arch: "cen", variant: "scratch", seeds: [0, 1], runs: [1, 2], steps: [1_000_000, 500_000], paper_steps: 40_000_000,
     terrains: { "1.0": stats(99.081, 0.971, 879.47), "0.8": stats(90, 0.9, 800) },
     paper: { "1.0": { return_mean: 99.08, return_std: 22.48, success_ratio: 0.971, power_success_mean: 879.47, power_success_std: 364.65 } },
     paper_label: "Cen",
@@ -85,12 +85,13 @@ describe("toCsv", () => {
   it("writes one column per value at full precision", () => {
     const csv = toCsv(buildTable(1, rows), { includePaper: true, includeCi: false });
     const lines = csv.trim().split("\n");
-    expect(lines[0]?.split(",").slice(0, 11)).toEqual([
-      "architecture", "variant", "source", "seeds", "runs",
+    expect(lines[0]?.split(",").slice(0, 12)).toEqual([
+      "architecture", "variant", "source", "seeds", "runs", "steps",
       "1.0 episodes", "1.0 Return mean", "1.0 Return std", "1.0 Ratio mean", "1.0 P_suc mean", "1.0 P_suc std",
     ]);
-    expect(lines[1]?.startsWith("Cen,scratch,ours,2,1 2,100,99.081,1.234,0.971,879.47,10,")).toBe(true);
-    expect(lines[2]?.startsWith("Cen,scratch,paper,,,,99.08,22.48,0.971,879.47,364.65")).toBe(true);
+    expect(lines[1]?.startsWith("Cen,scratch,ours,2,1 2,1000000 500000,100,99.081,1.234,0.971,879.47,10,")).toBe(true);
+    expect(lines[2]?.startsWith("Cen,scratch,paper,10,,40000000,,99.08,22.48,0.971,879.47,364.65")).toBe(true);
+    expect(lines[3]?.startsWith("Dec,scratch,ours,1,3,,100,")).toBe(true); // no steps known
     expect(lines).toHaveLength(5);
   });
 
@@ -113,8 +114,10 @@ describe("toLatex", () => {
     expect(tex).toContain("\\multicolumn{3}{c}{Smoothness 1.0}");
     expect(tex).toContain("\\cmidrule(lr){2-4} \\cmidrule(lr){5-7} \\cmidrule(lr){8-10}");
     expect(tex).toContain("C\\_D (1) & \\textbf{120.000 (1.234)} & 0.500 & \\textbf{400.00 (10.00)}");
-    expect(tex).toContain("\\quad\\textit{paper} & \\textcolor{gray}{\\textit{99.080 (22.480)}}");
+    expect(tex).toContain("\\quad\\textit{paper (10, 40M)} & \\textcolor{gray}{\\textit{99.080 (22.480)}}");
     expect(tex).toContain(" & -- & ");
+    expect(tex).toContain("Cen (2, 500k–1M) & ");
+    expect(tex).toContain("\\quad\\textit{paper (10, 40M)}");
   });
 
   it("escapes LaTeX's special characters", () => {

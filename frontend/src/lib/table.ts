@@ -1,6 +1,7 @@
 // The paper's table (rows: architectures; columns: terrains x Return, Ratio, P_suc):
 // shaping, "mean (std)" formatting, best-cell highlighting, CSV and LaTeX export.
 import { HIERARCHICAL, TERRAINS, archLabel } from "./archs";
+import { compactSteps } from "./format";
 
 export type MetricKey = "return" | "ratio" | "psuc";
 
@@ -33,6 +34,8 @@ export interface TableRow {
   source: "ours" | "paper";
   seeds: number[];
   runs: number[];
+  /** Physics steps each evaluated run trained (ours), or the paper's budget (one value). */
+  steps: number[];
   episodes: Record<string, number>;
   cells: Record<string, Record<MetricKey, CellValue>>;
 }
@@ -68,6 +71,8 @@ export interface RowLike {
   terrains: Record<string, StatsLike>;
   paper?: Record<string, Record<string, number | null>> | null;
   paper_label?: string | null;
+  steps?: number[];
+  paper_steps?: number | null;
 }
 
 const EMPTY: CellValue = { mean: null, std: null, ci: null };
@@ -93,7 +98,7 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
       episodes[t] = r.terrains[t]?.episodes ?? 0;
     }
     out.push({ arch: r.arch, variant: r.variant, label: archLabel(r.arch, r.variant), source: "ours",
-      seeds: r.seeds, runs: r.runs, episodes, cells });
+      seeds: r.seeds, runs: r.runs, steps: r.steps ?? [], episodes, cells });
     if (r.paper) {
       const pc: TableRow["cells"] = {};
       for (const t of terrains) {
@@ -101,10 +106,18 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
         pc[t] = cellsOf(p ? (p as unknown as StatsLike) : undefined, false);
       }
       out.push({ arch: r.arch, variant: r.variant, label: r.paper_label ?? archLabel(r.arch, r.variant),
-        source: "paper", seeds: [], runs: [], episodes: {}, cells: pc });
+        source: "paper", seeds: [], runs: [], steps: r.paper_steps != null ? [r.paper_steps] : [], episodes: {}, cells: pc });
     }
   }
   return { task, terrains: [...terrains], rows: out, digits: digitsFor(task) };
+}
+
+/** "1M", "500k–1M": the budget a row trained (its runs' range). */
+export function formatSteps(steps: readonly number[]): string {
+  if (!steps.length) return "–";
+  const lo = Math.min(...steps);
+  const hi = Math.max(...steps);
+  return lo === hi ? compactSteps(lo) : `${compactSteps(lo)}–${compactSteps(hi)}`;
 }
 
 export function metric(key: MetricKey): MetricDef {
@@ -177,7 +190,7 @@ function csvField(v: string | number | null | undefined): string {
 
 /** Full-precision numbers, one column per value; empty where there is none. */
 export function toCsv(table: CompareTable, opts: ExportOptions): string {
-  const head = ["architecture", "variant", "source", "seeds", "runs"];
+  const head = ["architecture", "variant", "source", "seeds", "runs", "steps"];
   for (const t of table.terrains) {
     head.push(`${t} episodes`);
     for (const m of METRICS) {
@@ -190,7 +203,8 @@ export function toCsv(table: CompareTable, opts: ExportOptions): string {
   for (const r of table.rows) {
     if (r.source === "paper" && !opts.includePaper) continue;
     const row: (string | number | null)[] = [
-      r.label, r.variant, r.source, r.source === "ours" ? r.seeds.length : null, r.runs.join(" "),
+      r.label, r.variant, r.source, r.source === "ours" ? r.seeds.length : r.steps.length ? 10 : null,
+      r.runs.join(" "), r.steps.join(" "),
     ];
     for (const t of table.terrains) {
       row.push(r.source === "ours" ? (r.episodes[t] ?? 0) : null);
@@ -247,7 +261,10 @@ export function toLatex(table: CompareTable, opts: ExportOptions & { caption: st
         cells.push(r.source === "paper" ? `\\textcolor{gray}{\\textit{${text}}}` : text);
       }
     }
-    const name = r.source === "paper" ? `\\quad\\textit{paper}` : latexEscape(r.label) + (r.seeds.length ? ` (${r.seeds.length})` : "");
+    const budget = r.steps.length ? `, ${formatSteps(r.steps)}` : "";
+    const name = r.source === "paper"
+      ? `\\quad\\textit{paper${r.steps.length ? ` (10${budget})` : ""}}`
+      : latexEscape(r.label) + (r.seeds.length ? ` (${r.seeds.length}${budget})` : "");
     lines.push(`${name} & ${cells.join(" & ")} \\\\`);
   });
   lines.push("\\bottomrule", "\\end{tabular}", "\\end{table}");

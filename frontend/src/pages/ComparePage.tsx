@@ -11,8 +11,11 @@ import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
 import {
-  METRICS, bestCells, buildTable, cellId, formatCell, formatCi, toCsv, toLatex, type CompareTable,
+  METRICS, bestCells, buildTable, cellId, formatCell, formatCi, formatSteps, toCsv, toLatex, type CompareTable,
 } from "../lib/table";
+import {
+  ALL, aggregateTerrains, aggregatesCsv, aggregatesLatex, formatEst, improvementMatrix, terrainName, type Aggregates,
+} from "../lib/aggregates";
 import { alignSeries, band, smoothAggregate } from "../lib/series";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
@@ -34,6 +37,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
           <tr>
             <th rowSpan={2} className="left">Architecture</th>
             <th rowSpan={2} className="num" title="Evaluated seeds pooled in the row">Seeds</th>
+            <th rowSpan={2} className="num" title="Physics steps trained: each evaluated run's checkpoint (ours), the paper's budget (paper rows)">Steps</th>
             {table.terrains.map((t) => <th key={t} colSpan={METRICS.length} className="group">{terrainLabel(t)}</th>)}
           </tr>
           <tr>
@@ -58,6 +62,9 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
                 <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}` : "no evaluated run"}>
                   {paper ? <span className="muted">10</span> : r.seeds.length || <span className="muted">0</span>}
                 </td>
+                <td className="num" data-testid="row-steps" title={r.steps.length ? r.steps.map((x) => x.toLocaleString("en-US")).join(", ") + " physics steps" : undefined}>
+                  {paper ? <span className="muted">{formatSteps(r.steps)}</span> : formatSteps(r.steps)}
+                </td>
                 {table.terrains.map((t) => METRICS.map((m) => {
                   const c = r.cells[t]?.[m.key] ?? { mean: null, std: null, ci: null };
                   const isBest = best.has(cellId(i, t, m.key));
@@ -77,6 +84,74 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
           })}
         </tbody>
       </table>
+    </div>
+  );
+}
+
+function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; archOf: ReadonlyMap<string, string> }) {
+  const terrains = aggregateTerrains(agg);
+  const [terrain, setTerrain] = useState(ALL);
+  const rows = useMemo(() => Object.keys(agg.iqm), [agg]);
+  const matrix = useMemo(() => improvementMatrix(agg, terrain, "success_ratio"), [agg, terrain]);
+  const profile = useMemo(() => {
+    const lines: LineSpec[] = rows.flatMap((label) => {
+      const c = agg.performance_profile.rows[label]?.[terrain];
+      if (!c) return [];
+      const arch = archOf.get(label);
+      return [{ label, color: arch ? archColor(arch) : "#888", dash: label.endsWith("_TL") ? [6, 3] : undefined,
+        values: c.fraction, band: { lower: c.low, upper: c.high }, width: 2 }];
+    });
+    return lines;
+  }, [agg, rows, terrain, archOf]);
+  if (!terrains.length) return <EmptyState title="No evaluated runs">The aggregates need at least one evaluated run.</EmptyState>;
+  return (
+    <div className="stack" data-testid="compare-aggregates">
+      <div className="table-wrap">
+        <table className="compare-table" data-testid="iqm-table">
+          <thead>
+            <tr>
+              <th className="left">Architecture</th>
+              {terrains.map((t) => <th key={t} className="num">IQM success · {t === ALL ? "all" : terrainLabel(t)}</th>)}
+              {terrains.map((t) => <th key={`r${t}`} className="num">IQM return · {t === ALL ? "all" : t}</th>)}
+            </tr>
+          </thead>
+          <tbody>
+            {rows.map((label) => (
+              <tr key={label} className="ours-row" data-row={label}>
+                <th className="left">{label}</th>
+                {terrains.map((t) => {
+                  const e = agg.iqm[label]?.[t]?.success_ratio;
+                  return <td key={t} className="num" title={e ? `${e.runs} run-terrain scores` : undefined}>{formatEst(e)}</td>;
+                })}
+                {terrains.map((t) => <td key={`r${t}`} className="num">{formatEst(agg.iqm[label]?.[t]?.return_mean, 2)}</td>)}
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      </div>
+      <div className="row gap">
+        <Segmented label="Terrain" value={terrain} onChange={(t) => setTerrain(t)}
+          options={terrains.map((t) => ({ value: t, label: t === ALL ? "All terrains" : t }))} />
+      </div>
+      {rows.length > 1 && (
+        <div className="table-wrap">
+          <table className="compare-table" data-testid="improvement-table">
+            <caption className="muted small">P(row &gt; column): chance a run of the row has a higher success ratio than a run of the column ({terrainName(terrain)}), 95% CI</caption>
+            <thead><tr><th className="left">row \ column</th>{matrix.labels.map((l) => <th key={l} className="num">{l}</th>)}</tr></thead>
+            <tbody>
+              {matrix.labels.map((l, i) => (
+                <tr key={l}><th className="left">{l}</th>
+                  {(matrix.cells[i] ?? []).map((c, j) => <td key={j} className="num">{c ? formatEst(c, 2) : ""}</td>)}
+                </tr>
+              ))}
+            </tbody>
+          </table>
+        </div>
+      )}
+      {profile.length > 0 && (
+        <Chart title={`Performance profile (${terrainName(terrain)}): fraction of runs with success ratio > τ`} x={agg.performance_profile.taus}
+          xKind="ratio" lines={profile} height={240} yRange={[0, 1]} exportName={`${stem}-profile`} testId="performance-profile" />
+      )}
     </div>
   );
 }
@@ -105,7 +180,8 @@ function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: L
 function caption(data: CompareResponse): string {
   const t = TASK_NAME[data.task as 1 | 2 | 3] ?? "";
   return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
-    + "mean (std), pooled over every evaluation episode of every seed; best of ours in bold; paper values in grey.";
+    + "mean (std), pooled over every evaluation episode of every seed; in brackets: seeds, physics steps trained; "
+    + "best of ours in bold; paper values in grey.";
 }
 
 export function ComparePage() {
@@ -158,8 +234,9 @@ export function ComparePage() {
 
   const activeTask = d?.task ?? task ?? 1;
   const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}`;
-  const exportCsv = () => table && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true })], { type: "text/csv" }), `${stem}.csv`);
-  const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) })], { type: "text/x-tex" }), `${stem}.tex`);
+  // The exports carry the aggregates below the table (CSV: a second, tidy block).
+  const exportCsv = () => table && d && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true }) + "\n" + aggregatesCsv(d)], { type: "text/csv" }), `${stem}.csv`);
+  const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) }) + "\n" + aggregatesLatex(d, d.task)], { type: "text/x-tex" }), `${stem}.tex`);
 
   const findUnevaluated = async () => {
     const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, status: "succeeded", limit: 500 } } }));
@@ -219,6 +296,14 @@ export function ComparePage() {
               Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>){d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
               CI: {d.ci_method}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
             </p>
+          </div>
+
+          <div className="card">
+            <div className="card-head">
+              <h2>Aggregates over runs <span className="muted small">rliable: IQM, probability of improvement, performance profile</span></h2>
+            </div>
+            <AggregatesView agg={d} stem={stem} archOf={new Map(d.rows.map((r) => [r.label, r.arch]))} />
+            <p className="footnote muted small">{d.aggregate_method}.</p>
           </div>
 
           <div className="card">
