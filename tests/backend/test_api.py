@@ -209,3 +209,13 @@ def test_evaluation_draws_are_derived_per_run_or_paired(client: httpx.Client) ->
     r = client.post(f"/api/runs/{a['id']}/evaluations",
                     json={"episodes": 2, "smoothness": [1.0], "seed": -3})
     assert r.status_code == 422 and r.json()["field"] == "seed"
+
+
+def test_tokens_say_what_they_allow(server: ServerProcess, anon: httpx.Client) -> None:
+    read = {"Authorization": f"Bearer {(server.data_dir / 'token.read').read_text().strip()}"}
+    assert anon.get("/api/auth").status_code == 401  # never open, not even locally
+    assert anon.get("/api/auth", headers=server.auth).json() == {"scope": "full"}
+    assert anon.get("/api/auth", headers=read).json() == {"scope": "read"}
+    body = {"task": 1, "arch": "cen", "total_steps": 400}
+    assert anon.post("/api/runs", json=body, headers=read).status_code == 401
+    assert anon.post("/api/worker/claim", json={"worker": "w"}, headers=read).status_code == 401

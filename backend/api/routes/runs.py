@@ -45,18 +45,26 @@ def list_runs(
     offset: Offset = 0,
     limit: Limit = 50,
 ) -> Page[RunPublic]:
-    return runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
+    page = runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
                           offset=offset, limit=limit)
+    jobs.stalled(services.db, services.settings, page.items, _trouble(services))
+    return page
+
+
+def _trouble(services: ServicesDep) -> str | None:
+    return services.trouble.recent(services.settings.heartbeat_timeout_s)
 
 
 @router.get("/{run_id}", dependencies=[CanRead])
 def read_run(run_id: RunId, services: ServicesDep) -> RunPublic:
-    return runs.read_run(services.db, run_id)
+    run = runs.read_run(services.db, run_id)
+    jobs.stalled(services.db, services.settings, [run], _trouble(services))
+    return run
 
 
 @router.post("/{run_id}/cancel", dependencies=[Authorized])
 def cancel_run(run_id: RunId, services: ServicesDep) -> RunPublic:
-    return runs.cancel_run(services.db, run_id)
+    return jobs.cancel_run(services.db, run_id)
 
 
 @router.get("/{run_id}/jobs", dependencies=[CanRead])
