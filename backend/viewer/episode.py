@@ -30,6 +30,18 @@ TERRAIN_MARGIN_M: Final = 6.0
 """Terrain drawn around the path and the target (the field is 800 m x 80 m)."""
 TERRAIN_MAX_SIDE: Final = 200
 """Most vertices along one side of the drawn terrain; larger crops are decimated."""
+GRID_STEP_M: Final = 1.0
+"""Spacing of the grid lines draped over the terrain (more on large patches)."""
+GRID_MAX_LINES: Final = 120
+"""Most grid lines along one axis; the spacing doubles until the patch fits."""
+GRID_LIFT_M: Final = 0.008
+"""Grid lines float this far above the surface so they are not hidden in it."""
+SHADE_MIN_SPAN_M: Final = 0.05
+"""Height span that uses the whole colour ramp at least: flatter patches stay one colour,
+bumps of 0.1 m on a rougher patch still cover a good part of it."""
+SHADE_STOPS: Final = np.array([[58, 92, 64], [122, 156, 92], [206, 196, 132], [246, 238, 214]],
+                              dtype=np.float64)
+"""Colour ramp from the lowest to the highest point of the drawn terrain (green to sand)."""
 SINKING_MARKERS: Final = C.MAZE_MARKER_BODIES[1:]
 """Task-3 subgoal markers (firs, second) that the env sinks once their cell is entered."""
 
@@ -41,6 +53,45 @@ class TerrainPatch:
     vertices: npt.NDArray[np.float32]
     faces: npt.NDArray[np.uint32]
     z_offset: float
+    colors: npt.NDArray[np.uint8]
+    """(vertices, 3) RGB by height (:func:`height_colors`), so bumps read without lighting."""
+    grid: npt.NDArray[np.float32]
+    """(segments, 2, 3) grid lines draped over the surface, every :data:`GRID_STEP_M` or more."""
+
+
+def height_colors(z: npt.ArrayLike) -> npt.NDArray[np.uint8]:
+    """RGB per height on :data:`SHADE_STOPS`, stretched over the heights' own span."""
+    h = np.asarray(z, dtype=np.float64)
+    if h.size == 0:
+        return np.zeros((0, 3), dtype=np.uint8)
+    mid = 0.5 * (h.min() + h.max())
+    span = max(float(np.ptp(h)), SHADE_MIN_SPAN_M)
+    t = np.clip(0.5 + (h - mid) / span, 0.0, 1.0) * (len(SHADE_STOPS) - 1)
+    k = np.minimum(t.astype(np.int64), len(SHADE_STOPS) - 2)
+    w = (t - k)[..., None]
+    rgb: F64 = SHADE_STOPS[k] * (1 - w) + SHADE_STOPS[k + 1] * w
+    out: npt.NDArray[np.uint8] = np.round(rgb).astype(np.uint8).reshape(*h.shape, 3)
+    return out
+
+
+def draped_grid(x: F64, y: F64, z: F64) -> npt.NDArray[np.float32]:
+    """Line segments at fixed x and fixed y over the surface ``z[row, col]`` on ``(y, x)``."""
+    step = GRID_STEP_M
+    while max(np.ptp(x), np.ptp(y)) / step > GRID_MAX_LINES:
+        step *= 2
+    parts = []
+    for xi in np.arange(np.ceil(x[0] / step) * step, x[-1] + 1e-9, step):
+        zs = np.array([np.interp(xi, x, row) for row in z])
+        parts.append(np.stack([np.full_like(y, xi), y, zs], axis=1))
+    for yj in np.arange(np.ceil(y[0] / step) * step, y[-1] + 1e-9, step):
+        zs = np.array([np.interp(yj, y, col) for col in z.T])
+        parts.append(np.stack([x, np.full_like(x, yj), zs], axis=1))
+    segments = [np.stack([p[:-1], p[1:]], axis=1) for p in parts if len(p) > 1]
+    if not segments:
+        return np.zeros((0, 2, 3), dtype=np.float32)
+    out = np.concatenate(segments)
+    out[..., 2] += GRID_LIFT_M
+    return out.astype(np.float32)
 
 
 @dataclass(frozen=True)
@@ -180,7 +231,9 @@ def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
     # Two counter-clockwise triangles (seen from above) per grid cell.
     faces = np.concatenate([np.stack([k, k + 1, k + nc + 1], axis=1),
                             np.stack([k, k + nc + 1, k + nc], axis=1)]).astype(np.uint32)
-    return TerrainPatch(vertices=vertices, faces=faces, z_offset=env.terrain_offset)
+    return TerrainPatch(vertices=vertices, faces=faces, z_offset=env.terrain_offset,
+                        colors=height_colors(vertices[:, 2]),
+                        grid=draped_grid(x, y, z.astype(np.float64)))
 
 
 def _hidden_from(task: int, torso_xy: F64) -> dict[str, int]:

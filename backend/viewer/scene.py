@@ -23,7 +23,7 @@ PATH_CHUNK: Final = 40
 is re-sent, so drawing the path so far costs little per frame."""
 PATH_COLOR: Final = (30, 110, 230)
 TARGET_COLOR: Final = (220, 40, 40)
-TERRAIN_COLOR: Final = (176, 196, 160)
+GRID_COLOR: Final = (40, 52, 40)
 LABEL_LIFT_M: Final = 0.7
 
 Mesh = tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32]]
@@ -90,9 +90,15 @@ class EpisodeScene:
         for group in ("bodies", "walls", "path"):
             self._frame(f"{ROOT}/{group}")
         patch = ep.terrain
-        self._add(f"{ROOT}/floor", self.scene.add_mesh_simple(
-            f"{ROOT}/floor", patch.vertices, patch.faces, color=TERRAIN_COLOR,
-            side="double", cast_shadow=False))
+        # Shaded by height and gridded: uniform shading hides bumps of 0.1 m (issue 15.4).
+        floor = trimesh.Trimesh(patch.vertices, patch.faces, vertex_colors=patch.colors,
+                                process=False)
+        self._add(f"{ROOT}/floor", self.scene.add_mesh_trimesh(
+            f"{ROOT}/floor", floor, cast_shadow=False))
+        if len(patch.grid):
+            self._add(f"{ROOT}/floor_grid", self.scene.add_line_segments(
+                f"{ROOT}/floor_grid", patch.grid, GRID_COLOR, thickness=1.0,
+                thickness_units="screen"))
         for i, name in enumerate(ep.body_names):
             self.bodies[name] = self._frame(f"{ROOT}/bodies/{name}")
             self.bodies[name].position = ep.xpos[0, i]

@@ -220,3 +220,38 @@ def test_websockets_from_other_origins_are_closed(viewer: Viewer) -> None:
 def test_the_viewer_checks_tokens_with_the_api(viewer: Viewer, server: ServerProcess) -> None:
     assert viewer.authorized(server.token)
     assert not viewer.authorized("not-the-token") and not viewer.authorized("")
+
+
+def test_bumpy_terrain_is_shaded_by_height_and_gridded(viewer: Viewer, server: ServerProcess,
+                                                       tmp_path: Path) -> None:
+    """At smoothness 0.6 bumps of 0.1 m must read at a glance (issue 15.4): the drawn
+    floor's colours follow its height and a grid lies on its surface."""
+    import numpy as np
+
+    from backend.viewer.episode import GRID_LIFT_M
+
+    with httpx.Client(base_url=server.url, headers=server.auth) as c:
+        run, _ = live_run(c, 1, [record_episode(tmp_path, 1, 0.6, seed=41, steps=20)])
+    episode = viewer.episode(viewer.api.replays(run["id"])[0])
+    patch = episode.terrain
+    z = patch.vertices[:, 2].astype(np.float64)
+    assert np.ptp(z) > 0.1  # the patch is bumpy
+    brightness = patch.colors.astype(np.int64).sum(axis=1)
+    order = np.argsort(z, kind="stable")
+    assert np.all(np.diff(brightness[order]) >= 0)  # higher is lighter, everywhere
+    # Two points 0.1 m apart in height differ clearly in colour.
+    lo, hi = np.quantile(z, 0.3), np.quantile(z, 0.3) + 0.1
+    gap = np.interp(hi, z[order], brightness[order]) - np.interp(lo, z[order], brightness[order])
+    assert gap > 60, gap
+    # The grid is draped over the surface: each line point sits just above the nearest vertex.
+    points = patch.grid.reshape(-1, 3)
+    assert len(points) > 100
+    sample = points[:: max(1, len(points) // 200)]
+    nearest = np.argmin(((patch.vertices[None, :, :2] - sample[:, None, :2]) ** 2).sum(-1), 1)
+    assert np.abs(sample[:, 2] - GRID_LIFT_M - patch.vertices[nearest, 2]).max() < 0.05
+
+    scene = EpisodeScene(viewer.server.scene, episode)
+    try:
+        assert {"/episode/floor", "/episode/floor_grid"} <= set(scene.nodes)
+    finally:
+        scene.remove()
