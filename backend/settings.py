@@ -36,13 +36,23 @@ class Settings(BaseSettings):
     """Bearer token file; None means ``DATA_DIR/token`` (created on first start)."""
     open_local_reads: bool = True
     """GET requests from a loopback address need no token."""
+    allowed_hosts: str = ""
+    """Comma-separated host names the API answers to (the ``Host`` header) besides
+    localhost, 127.0.0.1 and [::1]; ``hddrl up --host NAME`` adds NAME. ``*``: any (only
+    behind a proxy that checks the name itself)."""
     max_body_bytes: int = Field(default=16 * 2**20, ge=1024, le=2**31)
-    """Largest JSON request body."""
+    """Largest JSON request body of the worker protocol (metric batches, results)."""
+    max_form_bytes: int = Field(default=256 * 2**10, ge=1024, le=2**31)
+    """Largest request body of every other route (launching runs, studies, evaluations)."""
     max_artifact_bytes: int = Field(default=4 * 2**30, ge=1024, le=2**40)
     """Largest artifact upload (checkpoints, replays)."""
     dashboard_dir: Path | None = None
     """Built dashboard served at /; None means ``frontend/dist`` of the checkout, if built."""
     sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
+    max_metric_keys_per_run: int = Field(default=2_000, ge=1, le=1_000_000)
+    """Distinct metric names one run may report (the engine logs a few dozen per level)."""
+    max_replay_bytes: int = Field(default=64 * 2**20, ge=1024, le=2**34)
+    """Largest decompressed replay the API reads (a small file can inflate to gigabytes)."""
     # Limits of what one run may ask for on this service (the engine's own are wider);
     # a request beyond one gets 422 naming the field.
     max_n_envs: int = Field(default=64, ge=1, le=256)
@@ -76,12 +86,27 @@ class Settings(BaseSettings):
         return f"sqlite:///{(self.data_dir / 'hddrl.db').resolve()}"
 
     @property
+    def host_names(self) -> frozenset[str]:
+        return frozenset(h.strip() for h in self.allowed_hosts.split(",") if h.strip())
+
+    def with_host(self, host: str) -> Settings:
+        """These settings, also answering to the address the server listens on."""
+        if host in ("", "0.0.0.0", "::") or host in self.host_names:
+            return self
+        return self.model_copy(update={"allowed_hosts": ",".join((*self.host_names, host))})
+
+    @property
     def artifact_dir(self) -> Path:
         return self.data_dir / "artifacts"
 
     @property
     def token_path(self) -> Path:
         return self.token_file if self.token_file is not None else self.data_dir / "token"
+
+    @property
+    def read_token_path(self) -> Path:
+        """A second token that allows reads only (the viewer's): beside the token."""
+        return self.token_path.with_name(self.token_path.name + ".read")
 
     @property
     def recovery_every_s(self) -> float:
