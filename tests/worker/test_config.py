@@ -15,6 +15,7 @@ from worker.config import (
     TrainConfig,
     TransferSource,
     check_transfer,
+    evaluation_seed,
     field_docs,
     pack_key,
 )
@@ -117,3 +118,16 @@ def test_transfer_rules_accept_the_paper_transfers() -> None:
     with pytest.raises(ConfigError, match="flat architecture"):
         TrainConfig(task=2, arch="dec", llc_from="/r").resolve()
     assert TrainConfig(task=2, arch="dd", llc_from="/r").resolve().llc_from == "/r"
+
+
+def test_evaluation_seeds_are_derived_stably_and_apart() -> None:
+    seeds = {evaluation_seed(run_id, 0) for run_id in range(1, 201)}
+    assert len(seeds) == 200 and all(0 <= s < 2**31 for s in seeds)
+    assert evaluation_seed(7, 3) == evaluation_seed(7, 3) != evaluation_seed(3, 7)
+    assert evaluation_seed(5, 0) == 2129625119  # fixed forever: stored derivations replay
+    for bad in ((), (-1,), (True,), (1.5,)):
+        with pytest.raises(ConfigError, match="evaluation_seed"):
+            evaluation_seed(*bad)  # type: ignore[arg-type]
+    assert EvalConfig().resolve().seed is None
+    with pytest.raises(ConfigError, match="seed must be in"):
+        EvalConfig(seed=-1).resolve()
