@@ -313,6 +313,9 @@ class ArchMeta(BaseModel):
     """Controllers per level (``flat``, or ``high`` and ``low``)."""
     default_steps: int
     """Physics-step budget when a run gives none (the reference's compute)."""
+    reward_terms: dict[str, list[str]] = Field(default_factory=dict)
+    """Task -> the reward terms (``reward/<term>`` metrics) some level of this architecture
+    is trained on there; the dashboard hides the others by default."""
 
 
 class TerrainMeta(BaseModel):

@@ -24,6 +24,7 @@ from functools import cache
 from typing import Any, Final
 
 from worker.agents.architectures import ARCHITECTURES, TASK_INFO, architecture
+from worker.sim import rewards as R
 from worker.config import (
     CONFIG_KEYS,
     PPO_ALIASES,
@@ -147,6 +148,13 @@ def tasks() -> list[dict[str, Any]]:
              "default_lr": default_lr(t.id)} for t in TASK_INFO]
 
 
+def reward_terms(code: str, task: int) -> list[str]:
+    """The reward terms some level of architecture ``code`` is trained on in ``task``, in
+    :data:`worker.sim.rewards.TERM_NAMES` order (the env reports every term regardless)."""
+    used = {t for lv in architecture(code, task).levels for t in R.ROUTES[(task, lv.level)]}
+    return [t for t in R.TERM_NAMES if t in used]
+
+
 def architectures() -> list[dict[str, Any]]:
     out = []
     for a in ARCHITECTURES:
@@ -154,5 +162,6 @@ def architectures() -> list[dict[str, Any]]:
         out.append({"code": a.code, "label": a.label, "description": a.description,
                     "colour": a.colour, "hierarchical": a.hierarchical,
                     "controllers": {lv.level: lv.n_groups for lv in arch.levels},
-                    "default_steps": default_steps(a.code)})
+                    "default_steps": default_steps(a.code),
+                    "reward_terms": {str(t.id): reward_terms(a.code, t.id) for t in TASK_INFO}})
     return out

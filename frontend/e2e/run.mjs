@@ -155,6 +155,11 @@ async function main() {
     await page.getByTestId("chart-episode/return").locator("canvas").first().waitFor();
     const charts = await page.locator("[data-testid=run-charts] .chart").count();
     check(charts >= 5, `the run page shows its curves (${charts} charts)`);
+    // Reward terms the architecture is not trained on (Cen, Task 1: the high level's) are hidden until asked for.
+    check(await page.getByTestId("chart-reward/window_progress").count() === 0, "unused reward terms are hidden");
+    await page.getByTestId("all-reward-terms").check();
+    await page.getByTestId("chart-reward/window_progress").waitFor();
+    await page.getByTestId("all-reward-terms").uncheck();
     await page.getByRole("radio", { name: "Wall time" }).click();
     await page.waitForTimeout(500);
     await page.getByRole("radio", { name: "Steps" }).click();

@@ -23,6 +23,7 @@ def test_meta_describes_tasks_architectures_and_fields(anon: httpx.Client) -> No
     meta = anon.get("/api/meta").json()
     assert [a["code"] for a in meta["architectures"]] == list(ARCH_CODES)
     cd = next(a for a in meta["architectures"] if a["code"] == "cd")
+    assert "window_progress" in cd.pop("reward_terms")["1"]
     assert cd == {"code": "cd", "label": "C_D", "hierarchical": True, "colour": "#CC79A7",
                   "controllers": {"high": 1, "low": 4}, "default_steps": 33_333_333,
                   "description": next(a.description for a in ARCHITECTURES if a.code == "cd")}

@@ -35,3 +35,17 @@ def test_the_bounds_are_the_validators(f: catalog.FieldInfo) -> None:
     for bad in (f.maximum + step, f.minimum if f.exclusive_minimum else f.minimum - step):
         with pytest.raises(ConfigError, match=f.key):
             TrainConfig.from_dict({**base, f.key: bad}).resolve()
+
+
+def test_reward_terms_follow_the_routes() -> None:
+    """What a run page shows by default: only the terms an architecture is trained on."""
+    from worker.sim import rewards as R
+
+    dec = catalog.reward_terms("dec", 1)
+    assert not {R.HL_SUCCESS_BONUS, R.WINDOW_PROGRESS, R.SUBGOAL} & set(dec)
+    assert {R.VELOCITY, R.SUCCESS_BONUS, *R.CTRL_COST.values()} <= set(dec)
+    assert set(catalog.reward_terms("cd", 1)) == set(R.TERM_NAMES) - {R.SUBGOAL}
+    assert catalog.reward_terms("cc", 2) == [R.HL_SUCCESS_BONUS]  # frozen low levels
+    assert catalog.reward_terms("cen", 3) == [R.SUBGOAL, *R.CTRL_COST.values()]
+    by_code = {a["code"]: a for a in catalog.architectures()}
+    assert by_code["dec"]["reward_terms"]["1"] == dec

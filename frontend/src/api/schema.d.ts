@@ -500,6 +500,10 @@ export interface components {
             hierarchical: boolean;
             /** Label */
             label: string;
+            /** Reward Terms */
+            reward_terms?: {
+                [key: string]: string[];
+            };
         };
         /**
          * ArtifactKind

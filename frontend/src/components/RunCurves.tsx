@@ -4,8 +4,8 @@ import { useMemo, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import { TERMINAL, type RunPublic } from "../api/types";
-import { archColor } from "../lib/archs";
-import { groupMetricKeys, LEG_COLORS, LINE_COLORS, type ChartGroup } from "../lib/metrics";
+import { archColor, archLabel, rewardTermsUsed } from "../lib/archs";
+import { groupMetricKeys, LEG_COLORS, LINE_COLORS, unusedRewardKeys, type ChartGroup } from "../lib/metrics";
 import { alignSeries } from "../lib/series";
 import { smooth } from "../lib/smoothing";
 import { Chart, type LineSpec, type XKind } from "./Chart";
@@ -23,6 +23,7 @@ export function RunCurves({ run }: { run: RunPublic }) {
   const [smoothing, setSmoothing] = useState(0.6);
   const [xKind, setXKind] = useState<XKind>("steps");
   const [filter, setFilter] = useState("");
+  const [allTerms, setAllTerms] = useState(false);
 
   const keys = useApi(`keys:${run.id}`, () => unwrap(api.GET("/api/runs/{run_id}/metric-keys", { params: { path: { run_id: run.id } } })), live ? 5000 : null);
   const keyList = useMemo(() => keys.data ?? [], [keys.data]);
@@ -30,7 +31,10 @@ export function RunCurves({ run }: { run: RunPublic }) {
     params: { path: { run_id: run.id }, query: { keys: keyList, max_points: MAX_POINTS } },
   })), live ? 3000 : null);
 
-  const groups = useMemo(() => groupMetricKeys(keyList), [keyList]);
+  // Terms the architecture is not trained on are logged too (all zero or unrelated): hidden by default.
+  const unused = useMemo(() => unusedRewardKeys(keyList, rewardTermsUsed(run.arch, run.task)), [keyList, run.arch, run.task]);
+  const groups = useMemo(() => groupMetricKeys(allTerms ? keyList : keyList.filter((k) => !unused.has(k))),
+    [keyList, unused, allTerms]);
   const shown = useMemo(() => groups.filter((g) => !filter || g.title.toLowerCase().includes(filter.toLowerCase())
     || g.lines.some((l) => l.key.includes(filter))), [groups, filter]);
 
@@ -80,6 +84,12 @@ export function RunCurves({ run }: { run: RunPublic }) {
           { value: "wall", label: "Wall time", title: "training time (collection and updates) when each point was logged" },
         ]} />
         <input type="search" className="search small" placeholder="Filter charts" value={filter} onChange={(e) => setFilter(e.target.value)} aria-label="Filter charts" />
+        {unused.size > 0 && (
+          <label className="check-label" title={[...unused].join(", ")}>
+            <input type="checkbox" checked={allTerms} onChange={(e) => setAllTerms(e.target.checked)} data-testid="all-reward-terms" />
+            All reward terms ({unused.size} unused by {archLabel(run.arch)})
+          </label>
+        )}
         {curves.error && <span className="muted small">refresh failed: {curves.error.message}</span>}
         {live && <span className="live"><i className="live-dot" /> live</span>}
       </div>

@@ -56,6 +56,13 @@ export function isArch(code: string): code is Arch {
   return ARCHS.includes(code);
 }
 
+/** The reward terms ``arch`` is trained on in ``task`` (from the engine's reward routes);
+ * null when the catalogue does not say (an unknown code or an older service: show all). */
+export function rewardTermsUsed(arch: string, task: number): ReadonlySet<string> | null {
+  const terms = installed?.architectures.find((a) => a.code === arch)?.reward_terms?.[String(task)];
+  return terms ? new Set(terms) : null;
+}
+
 export function archColor(code: string): string {
   return ARCH_COLOR[code] ?? "#6b7280";
 }

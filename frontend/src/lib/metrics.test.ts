@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { groupMetricKeys } from "./metrics";
+import { rewardTermsUsed } from "./archs";
+import { groupMetricKeys, unusedRewardKeys } from "./metrics";
 
 describe("groupMetricKeys", () => {
   it("makes one chart per statistic with a line per controller, and groups legs", () => {
@@ -15,5 +16,16 @@ describe("groupMetricKeys", () => {
     ]);
     expect(groups[2]?.lines.map((l) => l.label)).toEqual(["FL", "HR"]);
     expect(groups[4]?.lines.map((l) => l.label)).toEqual(["policy_FL", "policy_HR"]);
+  });
+});
+
+describe("unusedRewardKeys", () => {
+  it("hides the terms an architecture is not trained on (Dec in Task 1)", () => {
+    const keys = ["reward/velocity", "reward/ctrl_cost_FL", "reward/hl_success_bonus", "reward/window_progress",
+      "reward/subgoal", "episode/return"];
+    expect([...unusedRewardKeys(keys, rewardTermsUsed("dec", 1))].sort()).toEqual(
+      ["reward/hl_success_bonus", "reward/subgoal", "reward/window_progress"]);
+    expect([...unusedRewardKeys(keys, rewardTermsUsed("cd", 1))]).toEqual(["reward/subgoal"]);
+    expect(unusedRewardKeys(keys, rewardTermsUsed("nope", 1)).size).toBe(0);
   });
 });

@@ -59,6 +59,13 @@ export function groupMetricKeys(keys: readonly string[]): ChartGroup[] {
   );
 }
 
+/** ``reward/<term>`` keys whose term is not in ``used`` (the env logs every term, whatever
+ * the architecture is trained on); none when ``used`` is unknown. */
+export function unusedRewardKeys(keys: readonly string[], used: ReadonlySet<string> | null): Set<string> {
+  if (!used) return new Set();
+  return new Set(keys.filter((k) => k.startsWith("reward/") && !used.has(k.slice(7))));
+}
+
 /** Line colours inside one run's chart (controllers, legs); architectures keep their own. */
 export const LINE_COLORS = ["#0b5cad", "#d9480f", "#2b8a3e", "#862e9c", "#e67700", "#0c8599", "#c2255c", "#5c940d"];
 export const LEG_COLORS: Record<string, string> = { FL: "#0b5cad", FR: "#d9480f", HL: "#2b8a3e", HR: "#862e9c" };
