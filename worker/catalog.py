@@ -24,7 +24,6 @@ from functools import cache
 from typing import Any, Final
 
 from worker.agents.architectures import ARCHITECTURES, TASK_INFO, architecture
-from worker.sim import rewards as R
 from worker.config import (
     CONFIG_KEYS,
     PPO_ALIASES,
@@ -34,6 +33,7 @@ from worker.config import (
     default_steps,
     field_docs,
 )
+from worker.sim import rewards as R
 
 PHYSICS_DT: Final = 0.01
 """Seconds per physics step."""
