@@ -9,6 +9,8 @@ import secrets
 from pathlib import Path
 
 from backend.errors import ServiceError
+from worker.protocol import TokenFileError as ProtocolTokenError
+from worker.protocol import read_token_file
 
 
 class TokenFileError(ServiceError):
@@ -31,12 +33,9 @@ def ensure_token(path: Path) -> str:
 
 def read_token(path: Path) -> str:
     try:
-        token = path.read_text(encoding="utf-8").strip()
-    except OSError as exc:
-        raise TokenFileError(f"cannot read token file {path}: {exc}") from None
-    if len(token) < 16:
-        raise TokenFileError(f"token file {path} holds no usable token (at least 16 characters)")
-    return token
+        return read_token_file(path)
+    except ProtocolTokenError as exc:
+        raise TokenFileError(str(exc)) from None
 
 
 def token_matches(header: str | None, token: str) -> bool:

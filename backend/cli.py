@@ -29,13 +29,13 @@ from backend.errors import ServiceError
 from backend.settings import Settings, load_settings
 from backend.static import login_url
 from backend.viewer.server import start_beside_api
+from worker.restarts import Restarts
 
 log = logging.getLogger("hddrl")
 
 STOP_WORKERS_S: Final = 12.0
 """How long workers get to checkpoint and hand their job back before they are killed."""
 STOP_SERVER_S: Final = 5.0
-RESTART_BACKOFF_MAX_S: Final = 30.0
 PARENT_ENV: Final = "HDDRL_WORKER_PARENT_PID"
 """Tells a local worker whose child it is, so it stops if ``up`` dies without cleaning up."""
 
@@ -140,9 +140,7 @@ def worker_command(server_url: str, token_file: Path) -> list[str]:
 @dataclass
 class _Slot:
     proc: subprocess.Popen[bytes] | None = None
-    started: float = 0.0
-    failures: int = 0
-    next_start: float = 0.0
+    restarts: Restarts = field(default_factory=Restarts)
     history: list[int] = field(default_factory=list)
 
 
@@ -159,16 +157,13 @@ class WorkerPool:
         for i, slot in enumerate(self.slots):
             if slot.proc is not None and slot.proc.poll() is not None:
                 code = slot.proc.returncode
-                quick = now - slot.started < 10
-                slot.failures = slot.failures + 1 if quick else 0
-                delay = min(RESTART_BACKOFF_MAX_S, 2.0 ** slot.failures) if quick else 0.0
-                slot.next_start = now + delay
+                delay = slot.restarts.ended(now)
                 log.warning("worker %d (pid %d) exited with %s; restarting in %.0f s",
                             i, slot.proc.pid, code, delay)
                 slot.proc = None
-            if slot.proc is None and now >= slot.next_start:
+            if slot.proc is None and slot.restarts.due(now):
                 slot.proc = subprocess.Popen(self.command, env=self.env)
-                slot.started = now
+                slot.restarts.start(now)
                 slot.history.append(slot.proc.pid)
                 log.info("worker %d started (pid %d)", i, slot.proc.pid)
 

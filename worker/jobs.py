@@ -55,6 +55,9 @@ from worker.protocol import (
     HeartbeatReply,
     JobKind,
     Outcome,
+    TokenFileError,
+    read_token_file,
+    safe_name,
 )
 from worker.protocol import Heartbeat as HeartbeatBody
 
@@ -130,11 +133,9 @@ class WorkerOptions:
     def from_env(cls, server: str, token_file: str, name: str | None) -> WorkerOptions:
         path = Path(token_file)
         try:
-            token = path.read_text(encoding="utf-8").strip()
-        except OSError as exc:
-            raise WorkerError(f"cannot read token file {path}: {exc}") from None
-        if not token:
-            raise WorkerError(f"token file {path} is empty")
+            token = read_token_file(path)
+        except TokenFileError as exc:
+            raise WorkerError(str(exc)) from None
         env = os.environ
         parent = env.get("HDDRL_WORKER_PARENT_PID")
         return cls(
@@ -162,8 +163,7 @@ def _env_float(name: str, default: float) -> float:
 
 
 def default_name() -> str:
-    raw = f"{socket.gethostname()}-{os.getpid()}"
-    return re.sub(r"[^A-Za-z0-9_.:@-]", "-", raw)[:200]
+    return safe_name(f"{socket.gethostname()}-{os.getpid()}")
 
 
 # ---------------------------------------------------------------------------- HTTP

@@ -9,7 +9,9 @@ the web stack or the database: a worker needs only pydantic and httpx.
 from __future__ import annotations
 
 import enum
+import re
 from datetime import datetime
+from pathlib import Path
 from typing import Annotated, Any, Final
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
@@ -235,3 +237,32 @@ class ErrorBody(BaseModel):
 
 LEASE_LOST: Final = "LeaseLostError"
 """``ErrorBody.error`` of a 409 that means: this worker no longer holds the job."""
+
+
+# ---------------------------------------------------------------------------- credentials, names
+
+MIN_TOKEN_CHARS: Final = 16
+
+
+class TokenFileError(ValueError):
+    """A token file cannot be used; the message names the file and why."""
+
+
+def read_token_file(path: Path) -> str:
+    """The bearer token in ``path`` (the service's, a worker's, the viewer's: one reader)."""
+    try:
+        token = path.read_text(encoding="utf-8").strip()
+    except OSError as exc:
+        raise TokenFileError(f"cannot read token file {path}: {exc}") from None
+    if len(token) < MIN_TOKEN_CHARS:
+        raise TokenFileError(f"token file {path} holds no usable token "
+                             f"(at least {MIN_TOKEN_CHARS} characters)")
+    return token
+
+
+_UNSAFE_NAME = re.compile(r"[^A-Za-z0-9_.:@-]")
+
+
+def safe_name(raw: str, limit: int = 200) -> str:
+    """A worker name the service records: unsafe characters as ``-``, at most ``limit``."""
+    return _UNSAFE_NAME.sub("-", raw)[:limit]

@@ -19,7 +19,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import os
-import re
 import shutil
 import signal
 import socket
@@ -28,7 +27,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import FrameType
 from typing import Any, Final
@@ -37,6 +36,8 @@ import ray
 from ray.exceptions import RayActorError, RayError
 
 from worker.jobs import Worker, WorkerError, WorkerOptions
+from worker.protocol import safe_name
+from worker.restarts import Restarts
 
 log = logging.getLogger("hddrl.ray")
 
@@ -49,13 +50,11 @@ STOP_WORKERS_S: Final = 12.0
 LOCAL_OBJECT_STORE_BYTES: Final = 128 * 2**20
 """Nothing travels through Ray's object store (artifacts go over HTTP), so keep it small."""
 PLACEMENT_GRACE_S: Final = 2.0
-QUICK_EXIT_S: Final = 10.0
-RESTART_BACKOFF_MAX_S: Final = 30.0
 
 
 def worker_name(node: str, index: int) -> str:
     """``ray-<node>-<n>``, the name the service records with each job the loop runs."""
-    safe = re.sub(r"[^A-Za-z0-9_.:@-]", "-", node)[:150] or "node"
+    safe = safe_name(node, 150) or "node"
     return f"ray-{safe}-{index}"
 
 
@@ -152,9 +151,7 @@ class _Slot:
     placed: Any = None
     """The ObjectRef of its ``name`` call: ready once the actor runs on a node."""
     name: str | None = None
-    started: float = 0.0
-    failures: int = 0
-    next_start: float = 0.0
+    restarts: Restarts = field(default_factory=Restarts)
     starts: int = 0
     exit_code: int | None = None
     """Set once the loop ended by itself (stopped, ``max_jobs``, bad settings): not restarted."""
@@ -199,7 +196,7 @@ class RayWorkerPool:
                     self._ended(slot)
         now = time.monotonic()
         for slot in self.slots:
-            if slot.ref is None and slot.exit_code is None and now >= slot.next_start:
+            if slot.ref is None and slot.exit_code is None and slot.restarts.due(now):
                 self._start(slot, now)
 
     def _collect_placements(self, timeout: float = 0.0) -> None:
@@ -216,7 +213,7 @@ class RayWorkerPool:
         slot.ref = slot.actor.run.remote(self.server, self.token, slot.index, self.max_jobs)
         slot.placed = slot.actor.name.remote(slot.index)
         slot.name = None
-        slot.started = now
+        slot.restarts.start(now)
         slot.starts += 1
         log.info("worker %d: actor requested (%d CPU)", slot.index, self.cpus)
 
@@ -241,11 +238,7 @@ class RayWorkerPool:
             slot.exit_code = code
             slot.actor = slot.ref = slot.placed = None
             return
-        now = time.monotonic()
-        quick = now - slot.started < QUICK_EXIT_S
-        slot.failures = slot.failures + 1 if quick else 0
-        delay = min(RESTART_BACKOFF_MAX_S, 2.0 ** slot.failures) if quick else 0.0
-        slot.next_start = now + delay
+        delay = slot.restarts.ended(time.monotonic())
         slot.actor = slot.ref = slot.placed = None
         if delay:
             log.warning("worker %d: replaced in %.0f s", slot.index, delay)

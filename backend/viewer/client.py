@@ -6,10 +6,15 @@ the API (``hddrl up``) or on its own (``python -m backend.viewer --api URL``).
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any
 
 import httpx
+
+from worker.protocol import TokenFileError, read_token_file
+
+log = logging.getLogger(__name__)
 
 
 class ViewerError(Exception):
@@ -26,7 +31,10 @@ class ApiClient:
     def from_token_file(cls, api_url: str, token_file: Path | None) -> ApiClient:
         token = None
         if token_file is not None and token_file.is_file():
-            token = token_file.read_text(encoding="utf-8").strip() or None
+            try:
+                token = read_token_file(token_file)
+            except TokenFileError as exc:  # as before: no token; the page asks for one
+                log.warning("%s; the viewer starts without a token", exc)
         return cls(api_url, token)
 
     def close(self) -> None:
