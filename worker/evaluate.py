@@ -8,12 +8,10 @@ population std, power of successful episodes only, as the reference computed the
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Final
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -23,46 +21,12 @@ from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble, build_leve
 from worker.agents.architectures import ARCH_CODES, architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
+from worker.replay import REPLAY_VERSION, Recording, episode_file
 from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import obs_dim
 from worker.train import make_env, make_learners, restore_learners
-
-REPLAY_VERSION: Final = 1
-
-
-@dataclass
-class Recording:
-    """One episode's trajectory, stored as a compressed ``.npz`` replay."""
-
-    qpos: list[np.ndarray] = field(default_factory=list)
-    actions: list[np.ndarray] = field(default_factory=list)
-    power: list[float] = field(default_factory=list)
-    latent_t: list[int] = field(default_factory=list)
-    latents: list[np.ndarray] = field(default_factory=list)
-
-    def save(self, path: Path, meta: dict[str, Any]) -> None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp.npz")
-        np.savez_compressed(
-            tmp,
-            qpos=np.asarray(self.qpos, dtype=np.float32),
-            actions=np.asarray(self.actions, dtype=np.float32).reshape(-1, 8),
-            power=np.asarray(self.power, dtype=np.float32),
-            latent_t=np.asarray(self.latent_t, dtype=np.int32),
-            latents=np.asarray(self.latents, dtype=np.float32).reshape(-1, LATENT_WIDTH),
-            meta=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
-        )
-        tmp.replace(path)
-
-
-def load_replay(path: Path) -> dict[str, Any]:
-    """A replay file as arrays plus its ``meta`` dict."""
-    with np.load(path) as z:
-        out: dict[str, Any] = {k: z[k] for k in z.files if k != "meta"}
-        out["meta"] = json.loads(bytes(z["meta"]).decode())
-    return out
 
 
 class Policy:
@@ -221,7 +185,7 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
                     "final_distance": float(info["distance"]),
                 }
                 if cfg.record and replay_dir is not None:
-                    name = f"s{smoothness:.2f}_ep{slot_index[i]:04d}.npz"
+                    name = episode_file(smoothness, slot_index[i])
                     rec[i].save(replay_dir / name, {
                         **ep, "version": REPLAY_VERSION, "task": policy.cfg.task,
                         "arch": policy.cfg.arch, "deterministic": cfg.deterministic,

@@ -60,6 +60,7 @@ from worker.protocol import (
     safe_name,
 )
 from worker.protocol import Heartbeat as HeartbeatBody
+from worker.replay import evaluation_name
 
 log = logging.getLogger("hddrl.worker")
 
@@ -774,7 +775,7 @@ class Worker:
         if replay_dir.is_dir():
             for path in sorted(replay_dir.rglob("*.npz")):
                 rel = path.relative_to(replay_dir).as_posix()
-                self._upload(job, path, f"evaluations/{ev_id}/{rel}", "replay", None, None)
+                self._upload(job, path, evaluation_name(ev_id, rel), "replay", None, None)
         self._finish(job, Outcome.SUCCEEDED, result=payload)
         shutil.rmtree(replay_dir, ignore_errors=True)
         log.info("job %d: evaluation %d stored", job.id, ev_id)

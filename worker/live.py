@@ -13,6 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Final
 
+from worker.replay import live_name
+
 LIVE_DIR: Final = ".live"
 """Scratch directory inside the run directory."""
 LIVE_SLOTS: Final = 8
@@ -58,7 +60,7 @@ class LiveRecorder:
             th.random.set_rng_state(rng)
         (path,) = out.glob("*.npz")
         slot = (iteration // self.every) % LIVE_SLOTS
-        return LiveReplay(path=path, name=f"live/{slot:02d}.npz", step=step)
+        return LiveReplay(path=path, name=live_name(slot), step=step)
 
     @staticmethod
     def discard(replay: LiveReplay) -> None:

@@ -1,8 +1,8 @@
 """Replays: a run's recorded episodes, stored as ``.npz`` artifacts of kind ``replay``.
 
-The engine writes them (``worker.evaluate.Recording``): evaluation jobs upload one per
-episode as ``evaluations/<evaluation>/s<smoothness>_ep<index>.npz``, training jobs upload
-live rollouts as ``live/<slot>.npz`` (``worker.live``). A replay's id is its artifact's
+The engine writes them and ``worker.replay`` owns the format and the names: evaluation jobs
+upload one per episode as ``evaluations/<evaluation>/s<smoothness>_ep<index>.npz``, training
+jobs upload live rollouts as ``live/<slot>.npz``. A replay's id is its artifact's
 id. The files are read here with numpy alone, so the API never imports the learning code.
 
 The types live here rather than in ``backend.schemas`` because only these routes use them.
@@ -11,9 +11,7 @@ The types live here rather than in ``backend.schemas`` because only these routes
 from __future__ import annotations
 
 import enum
-import json
 import math
-import re
 import zipfile
 from collections.abc import Mapping
 from datetime import datetime
@@ -32,11 +30,10 @@ from backend.models import Artifact, ArtifactKind
 from backend.services.artifacts import ArtifactStore
 from backend.services.runs import get_run
 from backend.viewer.config import viewer_link
+from worker.replay import LIVE_PREFIX, META_KEY, decode_meta, parse_evaluation_name
 from worker.sim import constants as C
 from worker.sim import terrain as T
 
-EVALUATION_NAME: Final = re.compile(r"^evaluations/(\d+)/s(\d+(?:\.\d+)?)_ep(\d+)\.npz$")
-LIVE_PREFIX: Final = "live/"
 LATENT_WIDTH: Final = C.LATENT_DIM
 MAX_LIST: Final = 10_000
 
@@ -139,12 +136,12 @@ def _check_size(path: Path, keys: list[str] | None, max_bytes: int) -> None:
 
 def _load(path: Path, *, meta_only: bool, max_bytes: int = MAX_META_BYTES) -> dict[str, Any]:
     try:
-        _check_size(path, ["meta"] if meta_only else None,
+        _check_size(path, [META_KEY] if meta_only else None,
                     MAX_META_BYTES if meta_only else max_bytes)
         with np.load(path, allow_pickle=False) as z:
-            keys = ["meta"] if meta_only else list(z.files)
+            keys = [META_KEY] if meta_only else list(z.files)
             out: dict[str, Any] = {k: z[k] for k in keys}
-        meta = json.loads(bytes(out.pop("meta")).decode("utf-8"))
+        meta = decode_meta(out.pop(META_KEY))
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, UnicodeDecodeError) as exc:
         raise ReplayUnreadableError(f"{path.name} is not a readable replay: {exc}") from None
     if not isinstance(meta, dict):
@@ -203,7 +200,7 @@ def _arrays(raw: Mapping[str, Any], name: str) -> dict[str, np.ndarray]:
 def source_of(name: str) -> ReplaySource:
     if name.startswith(LIVE_PREFIX):
         return ReplaySource.LIVE
-    if EVALUATION_NAME.match(name):
+    if parse_evaluation_name(name) is not None:
         return ReplaySource.EVALUATION
     return ReplaySource.OTHER
 
@@ -224,12 +221,12 @@ def _flag(meta: Mapping[str, Any], key: str) -> bool | None:
 
 def _summary(art: Artifact, meta: Mapping[str, Any] | None, viewer_base: str) -> ReplaySummary:
     m = meta or {}
-    match = EVALUATION_NAME.match(art.name)
+    named = parse_evaluation_name(art.name)
     smoothness = _num(m, "smoothness", float)
     episode = _num(m, "index", int)
-    if match is not None:  # the name says it even when the file cannot be read
-        smoothness = float(match.group(2)) if smoothness is None else smoothness
-        episode = int(match.group(3)) if episode is None else episode
+    if named is not None:  # the name says it even when the file cannot be read
+        smoothness = named.smoothness if smoothness is None else smoothness
+        episode = named.episode if episode is None else episode
     return ReplaySummary(
         id=art.id, run_id=art.run_id, evaluation_id=art.evaluation_id,
         source=source_of(art.name), name=art.name, step=art.step, task=_num(m, "task", int),

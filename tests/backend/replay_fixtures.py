@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 
 from tests.backend.server import ProtocolWorker, create_run
-from worker.evaluate import REPLAY_VERSION, Recording
+from worker.replay import REPLAY_VERSION, Recording, live_name
 from worker.sim.envs import AntTaskEnv
 
 
@@ -77,7 +77,7 @@ def claim_own(client: httpx.Client, run: dict[str, Any], kind: str = "train") ->
 
 
 def upload_live(client: httpx.Client, job: dict[str, Any], slot: int, rec: Recorded) -> None:
-    r = ProtocolWorker(client).upload(job, f"live/{slot:02d}.npz", rec.path.read_bytes(),
+    r = ProtocolWorker(client).upload(job, live_name(slot), rec.path.read_bytes(),
                                       kind="replay", step=400 * (slot + 1))
     assert r.status_code == 201, r.text
 

@@ -15,8 +15,9 @@ import torch as th
 from worker.agents.agent import reward_matrix
 from worker.agents.architectures import ARCH_CODES, HIERARCHICAL, architecture
 from worker.config import EvalConfig, TrainConfig
-from worker.evaluate import Policy, episode_seed, evaluate, load_replay, run_evaluation_seed
+from worker.evaluate import Policy, episode_seed, evaluate, run_evaluation_seed
 from worker.inspect_run import describe
+from worker.replay import load_replay
 from worker.rundir import load_run_config
 from worker.sim import constants as C
 from worker.sim import rewards as R
