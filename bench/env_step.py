@@ -16,7 +16,8 @@ import numpy as np
 
 import worker.sim  # noqa: F401
 from worker.sim import constants as C
-from worker.sim.envs import TASK_IDS, AntTaskEnv
+from worker.sim.constants import TASK_IDS
+from worker.sim.envs import AntTaskEnv
 
 
 def raw_rate(env: AntTaskEnv, actions: np.ndarray) -> float:

@@ -157,3 +157,9 @@ DT: Final = 0.05
 HEALTHY_Z: Final = (0.2, 1.0)
 RESET_NOISE: Final = 0.1
 GEAR: Final = 150.0
+
+NAVIGATE_ID: Final = "hddrl/Navigate-v0"
+SEEK_ID: Final = "hddrl/Seek-v0"
+MAZE_ID: Final = "hddrl/Maze-v0"
+TASK_IDS: Final[dict[int, str]] = {1: NAVIGATE_ID, 2: SEEK_ID, 3: MAZE_ID}
+"""Gymnasium ids of the three tasks (registered by ``import worker.sim``)."""

@@ -23,11 +23,6 @@ from worker.sim import model as M
 from worker.sim import rewards as R
 from worker.sim import terrain
 
-NAVIGATE_ID: Final = "hddrl/Navigate-v0"
-SEEK_ID: Final = "hddrl/Seek-v0"
-MAZE_ID: Final = "hddrl/Maze-v0"
-TASK_IDS: Final[dict[int, str]] = {1: NAVIGATE_ID, 2: SEEK_ID, 3: MAZE_ID}
-
 SUCCESS_RADIUS: Final = 0.25
 
 
@@ -367,17 +362,3 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
             "t": t,
         }
         return obs, reward, terminated, truncated, info
-
-
-def _make(task: int) -> Any:
-    def factory(**kwargs: Any) -> AntTaskEnv:
-        return AntTaskEnv(task=task, **kwargs)
-
-    return factory
-
-
-def register_envs() -> None:
-    """Register the three task ids with Gymnasium (idempotent)."""
-    for task, env_id in TASK_IDS.items():
-        if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=_make(task), disable_env_checker=True)

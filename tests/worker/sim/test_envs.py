@@ -14,7 +14,8 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import worker.sim  # noqa: F401  (registers the ids)
 from worker.sim import rewards as R
-from worker.sim.envs import TASK_IDS, AntTaskEnv
+from worker.sim.constants import TASK_IDS
+from worker.sim.envs import AntTaskEnv
 
 IDS = list(TASK_IDS.values())
 
