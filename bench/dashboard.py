@@ -219,7 +219,7 @@ def main() -> int:
     port = a.port or free_port()
     base = f"http://127.0.0.1:{port}"
     env = {**os.environ, "HDDRL_DASHBOARD_DIR": str(FRONTEND / "dist")}
-    proc = subprocess.Popen([sys.executable, "-m", "worker.cli", "serve", "--port", str(port),
+    proc = subprocess.Popen([sys.executable, "-m", "hddrl", "serve", "--port", str(port),
                              "--data-dir", str(data)], cwd=ROOT, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:

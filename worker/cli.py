@@ -1,24 +1,34 @@
-"""The ``hddrl`` command line.
+"""The engine's commands of the ``hddrl`` command line (assembled in ``hddrl.cli``).
 
 ``train``, ``evaluate`` and ``inspect`` run the engine locally; ``worker`` runs a job loop
-against a service, ``ray-workers`` runs N of them on a Ray cluster; ``up`` and ``serve`` start
-the service (imported lazily, so a compute machine needs no web stack nor Ray). Bad input
-exits with status 2 and one line.
+against a service, ``ray-workers`` runs N of them on a Ray cluster. ``python -m worker.cli``
+runs these alone (a compute machine needs no web stack nor Ray). ``hddrl train``'s config
+flags are derived from :class:`TrainConfig` and :class:`PPOSettings`, their field docs the
+help. Bad input exits with status 2 and one line.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
-from collections.abc import Sequence
+import typing
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any, Final, NoReturn
 
 from worker.agents.architectures import ARCH_CODES
-from worker.config import ConfigError, EvalConfig, TrainConfig
+from worker.config import (
+    PPO_ALIASES,
+    ConfigError,
+    EvalConfig,
+    PPOSettings,
+    TrainConfig,
+    field_docs,
+)
 
-EXIT_USAGE = 2
+EXIT_USAGE: Final = 2
 
 
 class CliError(Exception):
@@ -40,7 +50,7 @@ def _positive_int(text: str) -> int:
     return v
 
 
-def _nonneg_int(text: str) -> int:
+def nonneg_int(text: str) -> int:
     try:
         v = int(text)
     except ValueError:
@@ -57,16 +67,93 @@ def _number(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="hddrl", description=__doc__)
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+TRAIN_FLAGS_FIXED: Final = frozenset(
+    {"task", "arch", "seed", "total_steps", "llc_from", "init_from", "steps_rule", "ppo",
+     "recurrent"})
+"""Config fields without a derived flag: given by the flags written out below (``--steps``,
+``--llc-from``, ...), chosen by the engine (``recurrent``) or recorded (``steps_rule``)."""
+FLAG_NAMES: Final = {v: k for k, v in PPO_ALIASES.items()}
+"""A field whose flag has another name: ``n_epochs`` is ``--epochs``."""
+FLAG_CHOICES: Final[dict[str, tuple[str, ...]]] = {}
+"""Fields whose value is one of a few words."""
+_DEST: Final = "config__"
 
+
+def _integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+
+
+def config_flags() -> list[tuple[str, str, Any, Any, str]]:
+    """``(flag, config key, annotation, default, help)`` of every derived ``train`` flag:
+    the fields of TrainConfig and (flat) of PPOSettings, in declaration order."""
+    out = []
+    for cls, prefix in ((TrainConfig, ""), (PPOSettings, "ppo.")):
+        hints = typing.get_type_hints(cls)
+        docs = field_docs(cls)
+        for f in dataclasses.fields(cls):
+            if f.name in TRAIN_FLAGS_FIXED:
+                continue
+            key = FLAG_NAMES.get(f.name, f.name)
+            default: Any = None
+            if f.default is not dataclasses.MISSING:
+                default = f.default
+            elif f.default_factory is not dataclasses.MISSING:
+                default = f.default_factory()
+            shown = default if default is not None else "chosen by the engine"
+            out.append((f"--{key.replace('_', '-')}", key, hints[f.name], default,
+                        f"{docs.get(f.name, '')} ({prefix}{f.name}; default: {shown})"))
+    return out
+
+
+def _add_config_flag(parser: argparse.ArgumentParser, flag: str, key: str, hint: Any,
+                     helptext: str) -> None:
+    kinds = set(typing.get_args(hint)) - {type(None)} or {hint}
+    common: dict[str, Any] = {"dest": _DEST + key, "default": None,
+                              "help": helptext.replace("%", "%%")}
+    if kinds == {bool}:
+        parser.add_argument(flag, action=argparse.BooleanOptionalAction, **common)
+    elif kinds == {int}:
+        parser.add_argument(flag, type=_integer, metavar="N", **common)
+    elif kinds <= {int, float}:
+        parser.add_argument(flag, type=_number, metavar="X", **common)
+    elif kinds == {str}:
+        parser.add_argument(flag, choices=FLAG_CHOICES.get(key), **common)
+    elif typing.get_origin(hint) is tuple:
+        parser.add_argument(flag, type=_positive_int, nargs="+", metavar="N", **common)
+    else:  # a new field of a type the command line cannot give: a clear message in the tests
+        raise TypeError(f"{key}: no command-line form for {hint!r}")
+
+
+def config_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    """The config keys given on the command line (flat form)."""
+    return {k.removeprefix(_DEST): v for k, v in vars(args).items()
+            if k.startswith(_DEST) and v is not None}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The engine's commands alone (``python -m worker.cli``); ``hddrl.cli`` adds the
+    service's."""
+    p = new_parser(__doc__)
+    add_commands(p.add_subparsers(dest="command", required=True, parser_class=_Parser))
+    return p
+
+
+def new_parser(description: str | None) -> argparse.ArgumentParser:
+    """The top-level ``hddrl`` parser: its errors raise :class:`CliError` (one line, 2)."""
+    return _Parser(prog="hddrl", description=description)
+
+
+def add_commands(sub: Any) -> None:
+    """Add the engine's commands to ``sub`` (an ``add_subparsers()`` result)."""
     t = sub.add_parser("train", help="train one architecture on one task")
     t.add_argument("--task", type=int, required=True, choices=(1, 2, 3))
     t.add_argument("--arch", required=True, choices=ARCH_CODES)
     seeds = t.add_mutually_exclusive_group()
-    seeds.add_argument("--seed", type=_nonneg_int, default=0)
-    seeds.add_argument("--seeds", type=_nonneg_int, nargs="+", default=None,
+    seeds.add_argument("--seed", type=nonneg_int, default=0)
+    seeds.add_argument("--seeds", type=nonneg_int, nargs="+", default=None,
                        help="train these seeds together as one pack: --out DIR holds "
                             "DIR/seed-<k>/, each a normal run directory")
     t.add_argument("--steps", type=_positive_int, default=None,
@@ -74,26 +161,19 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--out", type=Path, required=True, help="run directory (resumes if present)")
     t.add_argument("--llc-from", type=Path, default=None,
                    help="finished Task-1 run of the same architecture to take the low level from")
-    t.add_argument("--init-from", type=Path, default=None)
-    t.add_argument("--batch-size", type=_positive_int, default=None)
-    t.add_argument("--minibatch-size", type=_positive_int, default=None)
-    t.add_argument("--epochs", type=_positive_int, default=None)
-    t.add_argument("--n-envs", type=_positive_int, default=None)
-    t.add_argument("--lr", type=_number, default=None)
-    t.add_argument("--smoothness", type=_number, default=None)
-    t.add_argument("--env-workers", type=_positive_int, default=None,
-                   help="processes stepping the environments (default 1: in this process)")
-    t.add_argument("--env-threads", type=_positive_int, default=None,
-                   help="threads stepping the environments (default: one per CPU)")
-    t.add_argument("--bootstrap-timeouts", action="store_true")
+    t.add_argument("--init-from", type=Path, default=None,
+                   help="finished Task-1 run of the same flat architecture whose networks "
+                        "start a flat Task-3 run")
     t.add_argument("--no-progress", action="store_true")
+    for flag, key, hint, _default, helptext in config_flags():
+        _add_config_flag(t, flag, key, hint, helptext)
 
     e = sub.add_parser("evaluate", help="evaluate a run on several terrains")
     e.add_argument("run_dir", type=Path)
     e.add_argument("--episodes", type=_positive_int, default=100)
     e.add_argument("--smoothness", type=_number, nargs="+", default=[1.0, 0.8, 0.6])
     e.add_argument("--deterministic", action="store_true")
-    e.add_argument("--seed", type=_nonneg_int, default=None,
+    e.add_argument("--seed", type=nonneg_int, default=None,
                    help="draws of terrains, starts and targets (default: derived from the run, "
                         "so every run faces its own draws; give one value to several runs to "
                         "evaluate them on the same draws)")
@@ -122,30 +202,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--num-workers", type=_positive_int, required=True)
     r.add_argument("--cpus-per-worker", type=_positive_int, default=1)
 
-    for name, helptext in (("up", "service, dashboard, viewer and local workers"),
-                           ("serve", "the API only")):
-        s = sub.add_parser(name, help=helptext)
-        s.add_argument("--host", default="127.0.0.1")
-        s.add_argument("--port", type=_nonneg_int, default=8000)
-        s.add_argument("--data-dir", default=None)
-        if name == "up":
-            s.add_argument("--workers", type=_nonneg_int, default=1)
-    return p
 
 
 def _train(args: argparse.Namespace) -> int:
     from worker.train import train
 
-    overrides: dict[str, Any] = {
-        k: v for k, v in {
-            "batch_size": args.batch_size, "minibatch_size": args.minibatch_size,
-            "epochs": args.epochs, "n_envs": args.n_envs, "lr": args.lr,
-            "smoothness": args.smoothness, "env_workers": args.env_workers,
-            "env_threads": args.env_threads,
-        }.items() if v is not None
-    }
-    if args.bootstrap_timeouts:
-        overrides["bootstrap_timeouts"] = True
+    overrides = config_overrides(args)
     cfg = TrainConfig.from_dict({
         "task": args.task, "arch": args.arch, "seed": args.seed, "total_steps": args.steps,
         "llc_from": str(args.llc_from) if args.llc_from else None,
@@ -269,28 +331,20 @@ def _ray_workers(args: argparse.Namespace) -> int:
                            args.cpus_per_worker)
 
 
-def _up(args: argparse.Namespace) -> int:
-    from backend.cli import up
-
-    return up(args.host, args.port, args.data_dir, args.workers)
-
-
-def _serve(args: argparse.Namespace) -> int:
-    from backend.cli import serve
-
-    return serve(args.host, args.port, args.data_dir)
+COMMANDS: Final[dict[str, Callable[[argparse.Namespace], int]]] = {
+    "train": _train, "evaluate": _evaluate, "inspect": _inspect, "worker": _worker,
+    "ray-workers": _ray_workers}
 
 
-COMMANDS = {"train": _train, "evaluate": _evaluate, "inspect": _inspect, "worker": _worker,
-            "ray-workers": _ray_workers, "up": _up, "serve": _serve}
-
-
-def main(argv: Sequence[str] | None = None) -> int:
+def main(argv: Sequence[str] | None = None,
+         parser: Callable[[], argparse.ArgumentParser] = build_parser,
+         commands: Mapping[str, Callable[[argparse.Namespace], int]] = COMMANDS) -> int:
+    """Parse, run the command; user errors as one line and status 2."""
     from worker.errors import TrainingError
 
     try:
-        args = build_parser().parse_args(argv)
-        return int(COMMANDS[args.command](args))
+        args = parser().parse_args(argv)
+        return int(commands[args.command](args))
     except (CliError, ConfigError, TrainingError) as exc:
         sys.stderr.write(f"error: {exc}\n")
         return EXIT_USAGE

@@ -20,7 +20,7 @@ from tests.backend.server import free_port, wait_for
 def _up(tmp_path: Path, stdout: int, stderr: int) -> tuple[subprocess.Popen[bytes], str]:
     port = free_port()
     proc = subprocess.Popen(
-        [sys.executable, "-m", "worker.cli", "up", "--port", str(port), "--data-dir",
+        [sys.executable, "-m", "hddrl", "up", "--port", str(port), "--data-dir",
          str(tmp_path / "data"), "--workers", "0"], stdout=stdout, stderr=stderr,
         env={**os.environ, "HDDRL_VIEWER_ENABLED": "false"})
     url = f"http://127.0.0.1:{port}"

@@ -187,7 +187,7 @@ def test_up_with_four_workers_racing_for_twenty_jobs(tmp_path: Path) -> None:
     data = tmp_path / "data"
     log = (tmp_path / "up.log").open("wb")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "worker.cli", "up", "--port", str(port), "--data-dir", str(data),
+        [sys.executable, "-m", "hddrl", "up", "--port", str(port), "--data-dir", str(data),
          "--workers", "4"], stdout=log, stderr=subprocess.STDOUT,
         env={**os.environ, **FAST_WORKER, "HDDRL_POLL_S": "0.1"})
     url = f"http://127.0.0.1:{port}"

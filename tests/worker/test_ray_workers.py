@@ -28,8 +28,8 @@ import pytest
 import ray
 import yaml
 
+from hddrl.cli import build_parser
 from tests.backend.server import TINY, ServerProcess, create_run, running_server, wait_for
-from worker.cli import build_parser
 from worker.ray_workers import RayWorkerPool, connect, worker_name
 
 ROOT = Path(__file__).resolve().parents[2]

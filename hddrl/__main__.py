@@ -1,0 +1,7 @@
+"""``python -m hddrl``: the same as the ``hddrl`` command."""
+
+import sys
+
+from hddrl.cli import main
+
+sys.exit(main())

@@ -1,0 +1,31 @@
+"""The ``hddrl`` entry point: the engine's commands (train, evaluate, inspect, worker,
+ray-workers) and the service's (up, serve). Each side declares its own; neither imports
+the other, and declaring them loads neither the learner nor the web stack."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from backend import commands as service
+from worker import cli as engine
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = engine.new_parser(__doc__)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=type(p))
+    engine.add_commands(sub)
+    service.add_commands(sub)
+    return p
+
+
+COMMANDS = {**engine.COMMANDS, **service.COMMANDS}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return engine.main(argv, parser=build_parser, commands=COMMANDS)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
