@@ -43,6 +43,7 @@ from typing import Any, Final
 import httpx
 from pydantic import ValidationError
 
+from worker.jsonsafe import finite
 from worker.live import LiveRecorder, LiveReplay
 from worker.protocol import (
     LEASE_LOST,
@@ -289,19 +290,6 @@ def sha256_file(path: Path) -> str:
         for block in iter(lambda: fh.read(1 << 20), b""):
             h.update(block)
     return h.hexdigest()
-
-
-def finite(value: Any) -> Any:
-    """JSON-safe copy: numpy scalars to Python, non-finite floats to null."""
-    if isinstance(value, Mapping):
-        return {str(k): finite(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [finite(v) for v in value]
-    if hasattr(value, "item") and callable(value.item):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 # ---------------------------------------------------------------------------- one job
