@@ -94,6 +94,7 @@ class Job(Base):
     __table_args__ = (
         sa.Index("ix_jobs_state_id", "state", "id"),
         sa.Index("ix_jobs_state_heartbeat", "state", "heartbeat_at"),
+        sa.Index("ix_jobs_state_pack_key", "state", "pack_key", "id"),
     )
 
     id: Mapped[int] = mapped_column(primary_key=True)
@@ -107,6 +108,11 @@ class Job(Base):
     lease: Mapped[str | None] = mapped_column(sa.String(64))
     heartbeat_at: Mapped[datetime | None]
     cancel_requested: Mapped[bool] = mapped_column(default=False)
+    pack_key: Mapped[str | None] = mapped_column(sa.String(64))
+    """Hash of ``worker.config.pack_key`` of a train job's config: jobs with equal keys may
+    train together in one pack (one claim). None: claimed alone (and jobs stored before)."""
+    pack_id: Mapped[int | None]
+    """While in a pack: the id of the pack's first job (the same on every member)."""
     error: Mapped[str | None] = mapped_column(sa.Text)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     started_at: Mapped[datetime | None]

@@ -18,7 +18,9 @@ from worker.protocol import (
     ArtifactKind,
     ArtifactPublic,
     ClaimedJob,
+    ClaimedPack,
     ClaimedRun,
+    ClaimPackRequest,
     ClaimRequest,
     EpisodeRecord,
     EvaluationResult,
@@ -44,7 +46,8 @@ from worker.protocol import (
 
 __all__ = [
     "MAX_EPISODES", "MAX_ID", "MAX_METRIC_RECORDS", "MAX_METRIC_VALUES", "MAX_STEPS",
-    "ArtifactKind", "ArtifactPublic", "ClaimRequest", "ClaimedJob", "ClaimedRun",
+    "ArtifactKind", "ArtifactPublic", "ClaimPackRequest", "ClaimRequest", "ClaimedJob",
+    "ClaimedPack", "ClaimedRun",
     "EpisodeRecord", "EvaluationResult", "Finish", "Finite", "Heartbeat", "HeartbeatReply",
     "Input", "JobKind", "JobPublic", "JobState", "Lease", "LongText", "MetricAppendResult",
     "MetricBatch", "MetricName", "MetricRecord", "Outcome", "Smoothness", "Text", "WorkerName",
@@ -121,6 +124,9 @@ class RunPublic(BaseModel):
     stalled: str | None = None
     """Set while the run is running but its worker cannot report (or has not for a while):
     why, e.g. the service's disk is full."""
+    pack: list[int] = Field(default_factory=list)
+    """While it trains in a pack (one process, runs differing only in their seeds): the
+    runs of the pack, itself included."""
 
 
 T = TypeVar("T")

@@ -36,9 +36,10 @@ import time
 from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from types import FrameType
-from typing import Any, Final
+from typing import TYPE_CHECKING, Any, Final, TypeVar
 
 import httpx
 from pydantic import ValidationError
@@ -46,8 +47,11 @@ from pydantic import ValidationError
 from worker.live import LiveRecorder, LiveReplay
 from worker.protocol import (
     LEASE_LOST,
+    MAX_PACK,
     ArtifactPublic,
     ClaimedJob,
+    ClaimedPack,
+    ClaimPackRequest,
     ClaimRequest,
     ErrorBody,
     EvaluationResult,
@@ -58,7 +62,11 @@ from worker.protocol import (
 )
 from worker.protocol import Heartbeat as HeartbeatBody
 
+if TYPE_CHECKING:
+    from worker.config import TrainConfig
+
 log = logging.getLogger("hddrl.worker")
+_T = TypeVar("_T")
 
 CHECKPOINT: Final = "checkpoints/latest.pt"
 RUN_FILES: Final = ("config.json", "run.json", CHECKPOINT)
@@ -111,6 +119,8 @@ class WorkerOptions:
             training iterations, for the viewer's live mode (``HDDRL_LIVE_EVERY``; 0: never).
         cpus: CPUs this worker was given (a Ray actor's); a run's ``torch_threads`` and
             ``env_workers`` are capped at it. None: no cap.
+        pack_size: train up to this many queued runs that differ only in their seeds
+            together, in one process (``HDDRL_PACK_SIZE``; 1: one job at a time).
     """
 
     server: str
@@ -125,6 +135,7 @@ class WorkerOptions:
     parent_pid: int | None = None
     live_every: int = 5
     cpus: int | None = None
+    pack_size: int = 1
 
     @classmethod
     def from_env(cls, server: str, token_file: str, name: str | None) -> WorkerOptions:
@@ -145,6 +156,7 @@ class WorkerOptions:
             retry_max_s=_env_float("HDDRL_RETRY_MAX_S", 10.0),
             parent_pid=int(parent) if parent and parent.isdigit() else None,
             live_every=int(_env_float("HDDRL_LIVE_EVERY", 5.0)),
+            pack_size=max(1, min(MAX_PACK, int(_env_float("HDDRL_PACK_SIZE", 1.0)))),
         )
 
 
@@ -629,21 +641,35 @@ class Worker:
             log.info("worker %s: working in %s", self.opts.name, self.work_dir)
             while not self.stopping() and (max_jobs is None or done < max_jobs):
                 try:
-                    resp = self.api.request("POST", "/api/worker/claim", json=ClaimRequest(
-                        worker=self.opts.name).model_dump(mode="json"))
+                    claimed = self._claim(max_jobs - done if max_jobs is not None else None)
                 except StoppedError:
                     break
-                if resp.status_code == 204:
+                if not claimed:
                     self.shutdown.wait(self.opts.poll_s)
                     continue
-                self.run_job(Job(ClaimedJob.model_validate(resp.json()), self.stopping))
-                done += 1
+                jobs = [Job(c, self.stopping) for c in claimed]
+                if len(jobs) == 1:
+                    self.run_job(jobs[0])
+                else:
+                    self.run_pack(jobs)
+                done += len(jobs)
         finally:
             self.api.close()
             if self._dir is not None:
                 self._dir.close()
                 self._dir = None
         return 0
+
+    def _claim(self, room: int | None) -> list[ClaimedJob]:
+        """The next job, or (``HDDRL_PACK_SIZE`` > 1) a pack of train jobs."""
+        size = self.opts.pack_size if room is None else min(self.opts.pack_size, room)
+        if size <= 1:
+            resp = self.api.request("POST", "/api/worker/claim", json=ClaimRequest(
+                worker=self.opts.name).model_dump(mode="json"))
+            return [] if resp.status_code == 204 else [ClaimedJob.model_validate(resp.json())]
+        resp = self.api.request("POST", "/api/worker/claim-pack", json=ClaimPackRequest(
+            worker=self.opts.name, max_jobs=size).model_dump(mode="json"))
+        return [] if resp.status_code == 204 else ClaimedPack.model_validate(resp.json()).jobs
 
     def run_job(self, job: Job) -> None:
         log.info("job %d: %s of run %d (attempt %d)", job.id, job.claim.kind.value, job.run_id,
@@ -673,9 +699,10 @@ class Worker:
             beat.join(5)
 
     # -- training --------------------------------------------------------------------------
-    def _train(self, job: Job) -> None:
+    def _prepare(self, job: Job) -> tuple[TrainConfig, Path] | None:
+        """The job's config and run directory, synced with the service; None (after
+        finishing it as failed) if the job cannot start."""
         from worker.config import TrainConfig
-        from worker.train import TrainingDiverged, train
 
         out_dir = self.work_dir / f"run-{job.run_id}"
         config = dict(job.claim.run.config)
@@ -686,15 +713,26 @@ class Worker:
                 config["llc_from"] = str(self._fetch_run(int(source)))
             if self.opts.cpus is not None:
                 config.update(thread_limits(config, self.opts.cpus))
-            cfg = TrainConfig.from_dict(config)
+            return TrainConfig.from_dict(config), out_dir
         except (LeaseLostError, StoppedError, TransientError):
             raise
         except Exception as exc:  # the job cannot start; say why instead of crashing
             self._finish(job, Outcome.FAILED, error=f"could not prepare the run: {exc}")
-            return
+            return None
+
+    def _sink(self, job: Job, cfg: TrainConfig, out_dir: Path) -> ServiceSink:
         live = (LiveRecorder(out_dir, self.opts.live_every, cfg.smoothness)
                 if self.opts.live_every > 0 else None)
-        sink = ServiceSink(self.opts, job, out_dir, live)
+        return ServiceSink(self.opts, job, out_dir, live)
+
+    def _train(self, job: Job) -> None:
+        from worker.train import TrainingDiverged, train
+
+        prepared = self._prepare(job)
+        if prepared is None:
+            return
+        cfg, out_dir = prepared
+        sink = self._sink(job, cfg, out_dir)
         outcome, error, steps = Outcome.SUCCEEDED, None, None
         try:
             result = train(cfg, out_dir, sink=sink, should_stop=job.should_stop)
@@ -705,6 +743,12 @@ class Worker:
             outcome, error = Outcome.FAILED, f"training diverged: {exc}"
         except Exception as exc:
             outcome, error = Outcome.FAILED, f"{type(exc).__name__}: {exc}"
+        self._conclude(job, out_dir, sink, outcome, error, steps)
+
+    def _conclude(self, job: Job, out_dir: Path, sink: ServiceSink, outcome: Outcome,
+                  error: str | None, steps: int | None) -> None:
+        """Deliver what training left (metrics, then the checkpoint, then the run files)
+        and finish the job."""
         if job.lost.is_set():
             raise LeaseLostError("lease lost while training")
         stopping = outcome == Outcome.RELEASED
@@ -718,6 +762,67 @@ class Worker:
                 self._upload(job, path, name, "file", None, deadline)
         self._finish(job, outcome, error=error, steps=steps, deadline=deadline)
         log.info("job %d: %s%s", job.id, outcome.value, f" ({error})" if error else "")
+
+    def run_pack(self, jobs: list[Job]) -> None:
+        """Train jobs whose runs differ only in their seeds together (``train_pack``); each
+        keeps its own lease, heartbeat, cancel, checkpoint and finish."""
+        log.info("pack of %d: jobs %s (runs %s)", len(jobs), [j.id for j in jobs],
+                 [j.run_id for j in jobs])
+        beats = [Heartbeat(self.opts, j) for j in jobs]
+        for b in beats:
+            b.start()
+        try:
+            from worker.train import train_pack  # seconds to import: the leases beat meanwhile
+
+            members: list[tuple[Job, TrainConfig, Path]] = []
+            for job in jobs:
+                prepared = self._guard(job, partial(self._prepare, job))
+                if prepared is not None:
+                    members.append((job, *prepared))
+            if not members:
+                return
+            sinks = [self._sink(j, c, d) for j, c, d in members]
+            try:
+                results = train_pack([c for _, c, _ in members], [d for _, _, d in members],
+                                     sinks=list(sinks),
+                                     should_stop=[j.should_stop for j, _, _ in members])
+                ends: list[tuple[Outcome, str | None, int | None]] = [
+                    (Outcome.SUCCEEDED, None, r.steps) if r.status == "finished"
+                        else (Outcome.FAILED, f"training failed: {r.error}", r.steps)
+                        if r.status == "failed"
+                        else (Outcome.CANCELLED if j.cancelled.is_set() else Outcome.RELEASED,
+                              None, r.steps)
+                        for (j, _, _), r in zip(members, results, strict=True)]
+            except Exception as exc:  # the pack as a whole could not train
+                log.exception("pack of %d failed", len(members))
+                ends = [(Outcome.FAILED, f"{type(exc).__name__}: {exc}", None)] * len(members)
+            for (job, _, out_dir), sink, (outcome, error, steps) in zip(members, sinks, ends,
+                                                                         strict=True):
+                self._guard(job, partial(self._conclude, job, out_dir, sink, outcome, error,
+                                         steps))
+        finally:
+            for b in beats:
+                b.done.set()
+            for b in beats:
+                b.join(5)
+
+    def _guard(self, job: Job, fn: Callable[[], _T]) -> _T | None:
+        """``fn`` for one job of a pack, its failure ending that job only (as ``run_job``)."""
+        try:
+            return fn()
+        except LeaseLostError as exc:
+            log.warning("job %d: lease lost (%s); dropping it", job.id, exc)
+        except StoppedError as exc:
+            log.warning("job %d: %s; handing it back", job.id, exc)
+            self._finish_quietly(job, Outcome.RELEASED, None)
+        except RefusedError as exc:
+            log.error("job %d: %s", job.id, exc)
+            self._finish_quietly(job, Outcome.FAILED, f"the service refused a report: {exc}")
+        except Exception as exc:
+            log.exception("job %d: worker error", job.id)
+            self._finish_quietly(job, Outcome.RETRY, f"worker {self.opts.name}: "
+                                                     f"{type(exc).__name__}: {exc}")
+        return None
 
     def _sync_run_dir(self, job: Job, out_dir: Path) -> None:
         """Make the local run directory start where the service's checkpoint is."""

@@ -114,6 +114,12 @@ class ClaimRequest(Input):
     worker: WorkerName
 
 
+class ClaimPackRequest(Input):
+    worker: WorkerName
+    max_jobs: int = Field(ge=1, le=MAX_PACK)
+    """Most jobs to take: train jobs whose runs differ only in their seeds (one pack)."""
+
+
 class ClaimedRun(BaseModel):
     id: int
     task: int
@@ -136,6 +142,12 @@ class ClaimedJob(BaseModel):
     evaluation_config: dict[str, Any] | None
     checkpoint: ArtifactPublic | None
     """The run's latest checkpoint on the server: where a requeued job resumes."""
+
+
+class ClaimedPack(BaseModel):
+    """Jobs claimed together: each has its own lease, heartbeat, cancel and finish."""
+
+    jobs: list[ClaimedJob]
 
 
 # ---------------------------------------------------------------------------- while running

@@ -41,7 +41,7 @@ from worker.jobs import Worker, WorkerError, WorkerOptions
 log = logging.getLogger("hddrl.ray")
 
 FORWARDED_ENV: Final = ("HDDRL_CHECKPOINT_INTERVAL_S", "HDDRL_POLL_S", "HDDRL_RETRY_MAX_S",
-                         "HDDRL_LIVE_EVERY")
+                         "HDDRL_LIVE_EVERY", "HDDRL_PACK_SIZE")
 """Worker settings the actors take from the driver's environment. Not ``HDDRL_WORK_DIR``:
 that is a path of the node, read from the node's own environment."""
 STOP_WORKERS_S: Final = 12.0

@@ -53,21 +53,35 @@ def public(job: Job) -> JobPublic:
     )
 
 
-def _candidates(max_jobs: int) -> sa.Select[Any]:
+def _candidates() -> sa.Select[int, JobKind, str | None]:
     # Evaluations wait in the queue until their run has succeeded.
     run_done = sa.exists().where(Run.id == Job.run_id, Run.status == JobState.SUCCEEDED)
     return (
-        sa.select(Job.id)
+        sa.select(Job.id, Job.kind, Job.pack_key)
         .where(Job.state == JobState.QUEUED, sa.or_(Job.kind == JobKind.TRAIN, run_done))
         .order_by(Job.id)
-        .limit(max_jobs)
+        .limit(1)
+        .with_for_update(skip_locked=True, of=Job)
+    )
+
+
+def _pack_mates(first: int, key: str, n: int) -> sa.Select[Any]:
+    """Up to ``n`` more queued train jobs that may train with job ``first``."""
+    return (
+        sa.select(Job.id)
+        .where(Job.state == JobState.QUEUED, Job.kind == JobKind.TRAIN, Job.pack_key == key,
+               Job.id != first)
+        .order_by(Job.id)
+        .limit(n)
         .with_for_update(skip_locked=True, of=Job)
     )
 
 
 def claim(db: Database, settings: Settings, worker: str,
           max_jobs: int = 1, *, recover: bool = True) -> list[ClaimedJob]:
-    """Give the oldest claimable job(s) to ``worker``; empty when there is none.
+    """Give the oldest claimable job to ``worker``; with ``max_jobs`` > 1, also up to
+    ``max_jobs - 1`` more train jobs of the same pack key (a pack: runs that differ only
+    in their seeds). Empty when there is none. All in one transaction: atomic.
 
     ``recover``: requeue lost jobs first (not while the service itself could not write).
     """
@@ -78,13 +92,20 @@ def claim(db: Database, settings: Settings, worker: str,
         if s.scalar(sa.select(Job.id).where(Job.state == JobState.QUEUED).limit(1)) is None:
             return []
     with db.write() as s:
-        ids = s.scalars(_candidates(max_jobs)).all()
+        first = s.execute(_candidates()).one_or_none()
+        if first is None:
+            return []
+        ids = [int(first.id)]
+        if max_jobs > 1 and first.kind == JobKind.TRAIN and first.pack_key is not None:
+            ids += [int(i) for i in s.scalars(_pack_mates(first.id, first.pack_key,
+                                                          max_jobs - 1))]
+        pack_id = ids[0] if len(ids) > 1 else None
         claimed = []
         for job_id in ids:
             job = s.get_one(Job, job_id)
             lease = secrets.token_urlsafe(24)
             transition(s, job, JobState.RUNNING, expect={JobState.QUEUED}, worker=worker,
-                       lease=lease)
+                       lease=lease, pack_id=pack_id)
             claimed.append(_claimed(s, settings, job, lease))
         return claimed
 
@@ -121,13 +142,14 @@ def lock_job(session: Session, job_id: int) -> Job:
 def transition(
     session: Session, job: Job, to: JobState, *, expect: Collection[JobState],
     error: str | None = None, worker: str | None = None, lease: str | None = None,
-    uncounted: bool = False,
+    uncounted: bool = False, pack_id: int | None = None,
 ) -> None:
     """Move a held job (see :func:`lock_job`) from one of ``expect`` to ``to``, and its run
     (training) or evaluation to match. The only place that writes either state.
 
     ``error`` is the reason shown on the job and its run (kept when None on a requeue);
-    ``worker`` and ``lease`` are the new attempt's when ``to`` is running; ``uncounted``
+    ``worker``, ``lease`` and ``pack_id`` are the new attempt's when ``to`` is running
+    (a requeued job leaves its pack); ``uncounted``
     gives a requeued job its attempt back (the worker shut down; not the job's fault).
     """
     if job.state not in expect:
@@ -136,12 +158,12 @@ def transition(
     now = utcnow()
     job.state = to
     if to == JobState.RUNNING:
-        job.worker, job.lease, job.heartbeat_at = worker, lease, now
+        job.worker, job.lease, job.heartbeat_at, job.pack_id = worker, lease, now, pack_id
         job.attempts += 1
         job.cancel_requested = False
         job.started_at = job.started_at or now
     elif to == JobState.QUEUED:
-        job.lease, job.worker = None, None
+        job.lease, job.worker, job.pack_id = None, None, None
         if uncounted:
             job.attempts = max(0, job.attempts - 1)
         if error is not None:
@@ -333,14 +355,26 @@ def recover_stale(db: Database, settings: Settings) -> int:
 
 def stalled(db: Database, settings: Settings, items: Sequence[RunPublic],
             trouble: str | None) -> None:
-    """Say on each running run whose worker cannot report (or has not for a while) why."""
+    """Say on each running run whose worker cannot report (or has not for a while) why,
+    and which runs it trains with (its pack)."""
     running = [r for r in items if r.status == JobState.RUNNING]
     if not running:
         return
     with db.read() as s:
-        beats = dict(s.execute(sa.select(Job.run_id, Job.heartbeat_at).where(
+        rows = s.execute(sa.select(Job.run_id, Job.heartbeat_at, Job.pack_id).where(
             Job.run_id.in_([r.id for r in running]), Job.kind == JobKind.TRAIN,
-            Job.state == JobState.RUNNING)).tuples().all())
+            Job.state == JobState.RUNNING)).all()
+        beats = {r.run_id: r.heartbeat_at for r in rows}
+        packs = {r.run_id: r.pack_id for r in rows if r.pack_id is not None}
+        mates: dict[int, list[int]] = {}
+        if packs:
+            for run_id, pack_id in s.execute(sa.select(Job.run_id, Job.pack_id).where(
+                    Job.pack_id.in_(set(packs.values())), Job.state == JobState.RUNNING)
+                    .order_by(Job.run_id)).tuples():
+                mates.setdefault(int(pack_id or 0), []).append(int(run_id))
+    for run in running:
+        if run.id in packs:
+            run.pack = mates.get(packs[run.id], [run.id])
     now = utcnow()
     late = 2 * settings.heartbeat_interval_s
     for run in running:

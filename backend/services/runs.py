@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 from collections.abc import Mapping
 from typing import Any, Final, TypeVar
@@ -32,7 +33,7 @@ from backend.services import aggregates, meta
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS, HIERARCHICAL
 from worker.catalog import IDENTITY_FIELDS
-from worker.config import CONFIG_KEYS, ConfigError, TrainConfig
+from worker.config import CONFIG_KEYS, ConfigError, TrainConfig, pack_key
 
 CONFIG_FIELDS: Final = CONFIG_KEYS
 """Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
@@ -162,8 +163,13 @@ def _new_run(
     session.add(run)
     session.flush()
     session.add(Job(kind=JobKind.TRAIN, run_id=run.id, state=JobState.QUEUED,
-                    max_attempts=settings.max_attempts))
+                    max_attempts=settings.max_attempts, pack_key=pack_hash(cfg)))
     return run
+
+
+def pack_hash(cfg: TrainConfig) -> str:
+    """What jobs that may share a pack have in common (``worker.config.pack_key``)."""
+    return hashlib.sha256(pack_key(cfg).encode()).hexdigest()
 
 
 def create_run(db: Database, settings: Settings, body: RunCreate) -> RunPublic:

@@ -7,11 +7,18 @@ import stat
 import threading
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from tests.backend.postgres import DATABASES, database_env
-from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
+from tests.backend.server import (
+    TINY,
+    ProtocolWorker,
+    ServerProcess,
+    create_run,
+    running_server,
+)
 from worker.jobs import Api, RefusedError, WorkerOptions
 
 
@@ -235,3 +242,72 @@ def test_artifact_names_form_a_tree_and_errors_name_no_server_path(
         assert r.status_code == 404 and str(fresh.data_dir.parent) not in r.text
         assert "/" not in r.json()["detail"].replace("out/a", "")
         w.complete_training(job)
+
+
+def test_a_pack_claim_takes_runs_differing_only_in_their_seeds(fresh: ServerProcess) -> None:
+    with fresh.client() as c:
+        same = [create_run(c, seed=i)["id"] for i in range(5)]
+        other = create_run(c, seed=9, overrides={**TINY, "lr": 1e-4})["id"]
+        w = ProtocolWorker(c, "packer")
+
+        def claim_pack(n: int) -> list[dict[str, Any]]:
+            r = c.post("/api/worker/claim-pack", json={"worker": "packer", "max_jobs": n})
+            assert r.status_code in (200, 204), r.text
+            return r.json()["jobs"] if r.status_code == 200 else []
+
+        first = claim_pack(3)
+        assert [j["run"]["id"] for j in first] == same[:3]
+        assert len({j["lease"] for j in first}) == 3  # each job its own lease
+        for j in first:
+            run = c.get(f"/api/runs/{j['run']['id']}").json()
+            assert run["status"] == "running" and run["pack"] == same[:3]
+        # Each member keeps its own heartbeat and cancel.
+        c.post(f"/api/runs/{same[1]}/cancel")
+        assert [w.heartbeat(j).json()["cancel"] for j in first] == [False, True, False]
+        assert w.finish(first[1], "cancelled").status_code == 200
+        assert c.get(f"/api/runs/{same[0]}").json()["pack"] == [same[0], same[2]]
+        second = claim_pack(8)
+        assert [j["run"]["id"] for j in second] == same[3:]  # not the other config's run
+        third = claim_pack(8)
+        assert [j["run"]["id"] for j in third] == [other]
+        assert claim_pack(8) == []
+        assert c.post("/api/worker/claim-pack", json={"worker": "p", "max_jobs": 0}
+                      ).status_code == 422
+        for j in first[::2] + second + third:
+            w.complete_training(j)
+
+
+def test_pack_claims_from_many_threads_hand_out_each_job_once(fresh: ServerProcess) -> None:
+    with fresh.client() as c:
+        keys = {create_run(c, seed=i)["id"]: 1 for i in range(12)}
+        keys |= {create_run(c, seed=i, overrides={**TINY, "epochs": 2})["id"]: 2
+                 for i in range(12)}
+    packs: list[list[dict[str, Any]]] = []
+    lock = threading.Lock()
+    start = threading.Barrier(8)
+
+    def claimer(name: str) -> None:
+        with fresh.client() as c:
+            start.wait()
+            while True:
+                r = c.post("/api/worker/claim-pack", json={"worker": name, "max_jobs": 4})
+                assert r.status_code in (200, 204), r.text
+                if r.status_code == 204:
+                    return
+                with lock:
+                    packs.append(r.json()["jobs"])
+
+    threads = [threading.Thread(target=claimer, args=(f"p{i}",)) for i in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(60)
+    got = [j["run"]["id"] for p in packs for j in p]
+    assert sorted(got) == sorted(keys)  # every job, each exactly once
+    for p in packs:
+        assert 1 <= len(p) <= 4 and len({keys[j["run"]["id"]] for j in p}) == 1
+    with fresh.client() as c:
+        w = ProtocolWorker(c)
+        for p in packs:
+            for j in p:
+                w.complete_training(j)

@@ -334,3 +334,21 @@ def test_local_workers_never_share_files(service: ServerProcess, tmp_path: Path)
     assert not errors, errors
     assert hashlib.sha256(dest.read_bytes()).hexdigest() == art["sha256"]
     assert [p.name for p in dest.parent.iterdir()] == ["latest.pt"]  # no temporary files left
+
+
+def test_a_worker_trains_a_pack_of_seeds_together(service: ServerProcess, workers: Any) -> None:
+    with service.client() as c:
+        same = [create_run(c, seed=70 + i, total_steps=1000)["id"] for i in range(3)]
+        other = create_run(c, seed=80, total_steps=400, overrides={**TINY, "epochs": 2})["id"]
+        pool = workers(service)
+        pool.start("packer", HDDRL_PACK_SIZE="4")
+        shown = wait_for(lambda: (r := run_state(c, same[0]))["pack"] and r, 120,
+                         "the pack to be running", 0.1)
+        assert shown["pack"] == same  # the run names its pack-mates while they train
+        for run_id in same:
+            done = wait_status(c, run_id, "succeeded", 180)
+            assert done["worker"] == "packer" and done["attempts"] == 1
+            assert steps_of(c, run_id) == list(range(200, 1200, 200))
+        assert wait_status(c, other, "succeeded", 120)["pack"] == []
+        assert steps_of(c, other) == [200, 400]
+        assert f"runs {same}" in pool.log("packer")  # one claim, one process

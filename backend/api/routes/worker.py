@@ -18,6 +18,8 @@ from backend.schemas import (
     MAX_ID,
     ArtifactPublic,
     ClaimedJob,
+    ClaimedPack,
+    ClaimPackRequest,
     ClaimRequest,
     Finish,
     Heartbeat,
@@ -40,6 +42,17 @@ def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
     trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
     got = jobs.claim(services.db, services.settings, body.worker, recover=trouble is None)
     return got[0] if got else Response(status_code=204)
+
+
+@router.post("/claim-pack", response_model=None,
+             responses={200: {"model": ClaimedPack}, 204: {"description": "no job"}})
+def claim_pack(body: ClaimPackRequest, services: ServicesDep) -> ClaimedPack | Response:
+    """The oldest claimable job and up to ``max_jobs - 1`` queued train jobs whose runs
+    differ from its run only in their seeds, each with its own lease."""
+    trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
+    got = jobs.claim(services.db, services.settings, body.worker, body.max_jobs,
+                     recover=trouble is None)
+    return ClaimedPack(jobs=got) if got else Response(status_code=204)
 
 
 @router.post("/jobs/{job_id}/heartbeat")

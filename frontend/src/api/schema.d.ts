@@ -407,6 +407,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/worker/claim-pack": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Claim Pack
+         * @description The oldest claimable job and up to ``max_jobs - 1`` queued train jobs whose runs
+         *     differ from its run only in their seeds, each with its own lease.
+         */
+        post: operations["claim_pack_api_worker_claim_pack_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/worker/jobs/{job_id}/artifacts/{name}": {
         parameters: {
             query?: never;
@@ -551,6 +572,14 @@ export interface components {
             max_attempts: number;
             run: components["schemas"]["ClaimedRun"];
         };
+        /**
+         * ClaimedPack
+         * @description Jobs claimed together: each has its own lease, heartbeat, cancel and finish.
+         */
+        ClaimedPack: {
+            /** Jobs */
+            jobs: components["schemas"]["ClaimedJob"][];
+        };
         /** ClaimedRun */
         ClaimedRun: {
             /** Arch */
@@ -569,6 +598,13 @@ export interface components {
             task: number;
             /** Total Steps */
             total_steps: number;
+        };
+        /** ClaimPackRequest */
+        ClaimPackRequest: {
+            /** Max Jobs */
+            max_jobs: number;
+            /** Worker */
+            worker: string;
         };
         /** ClaimRequest */
         ClaimRequest: {
@@ -1129,6 +1165,8 @@ export interface components {
             };
             /** Llc From */
             llc_from: number | null;
+            /** Pack */
+            pack?: number[];
             /** Progress */
             progress: number;
             /** Seed */
@@ -1339,7 +1377,9 @@ export type SchemaArchMeta = components['schemas']['ArchMeta'];
 export type SchemaArtifactKind = components['schemas']['ArtifactKind'];
 export type SchemaArtifactPublic = components['schemas']['ArtifactPublic'];
 export type SchemaClaimedJob = components['schemas']['ClaimedJob'];
+export type SchemaClaimedPack = components['schemas']['ClaimedPack'];
 export type SchemaClaimedRun = components['schemas']['ClaimedRun'];
+export type SchemaClaimPackRequest = components['schemas']['ClaimPackRequest'];
 export type SchemaClaimRequest = components['schemas']['ClaimRequest'];
 export type SchemaCompareResponse = components['schemas']['CompareResponse'];
 export type SchemaCompareRow = components['schemas']['CompareRow'];
@@ -2154,6 +2194,46 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ClaimedJob"];
+                };
+            };
+            /** @description no job */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    claim_pack_api_worker_claim_pack_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ClaimPackRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClaimedPack"];
                 };
             };
             /** @description no job */
