@@ -8,7 +8,7 @@ import type { CompareResponse, Curve, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
-import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, terrainLabel } from "../lib/archs";
+import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
 import {
   METRICS, bestCells, buildTable, cellId, formatCell, formatCi, toCsv, toLatex, type CompareTable,
@@ -16,12 +16,6 @@ import {
 import { alignSeries, band, smoothAggregate } from "../lib/series";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
-const CURVE_CHOICES = [
-  { key: "episode/success_ratio", label: "Success ratio" },
-  { key: "episode/return", label: "Return" },
-  { key: "episode/power_success", label: "Power (successful)" },
-  { key: "episode/length", label: "Episode length" },
-];
 const DEFAULT_CURVES = ["episode/success_ratio", "episode/return"];
 const GRID_CHOICES = [100, 250, 500] as const;
 
@@ -109,6 +103,8 @@ function caption(data: CompareResponse): string {
 }
 
 export function ComparePage() {
+  // The curves the service keeps aggregates of, with their labels (the catalogue).
+  const CURVE_CHOICES = catalog().compare_curves;
   const { path, query } = useLocation();
   const runsParam = query.get("runs");
   const selection = useMemo(() => (runsParam ?? "").split(",").map(Number).filter((n) => Number.isInteger(n) && n > 0), [runsParam]);
