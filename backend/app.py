@@ -27,6 +27,7 @@ from backend.api.routes import (
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import jobs
+from backend.services import meta as meta_service
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
 from backend.static import mount_dashboard
@@ -93,5 +94,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
                        max_upload=settings.max_artifact_bytes)
     # Last: the dashboard's catch-all route must not shadow an API route.
-    mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist")
+    catalogue = meta_service.meta(settings).model_dump(mode="json")  # computed once, here
+    mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist",
+                    catalogue=lambda: catalogue)
     return app

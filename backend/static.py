@@ -14,8 +14,10 @@ in the browser's local storage.
 from __future__ import annotations
 
 import html
+import json
+from collections.abc import Callable
 from pathlib import Path
-from typing import Final
+from typing import Any, Final
 from urllib.parse import quote
 
 from fastapi import FastAPI, Request
@@ -34,11 +36,14 @@ def login_url(base_url: str, token: str) -> str:
     return f"{base_url.rstrip('/')}/#token={quote(token, safe='')}"
 
 
-def mount_dashboard(app: FastAPI, dist_dir: Path) -> None:
+def mount_dashboard(app: FastAPI, dist_dir: Path,
+                    catalogue: Callable[[], Any] | None = None) -> None:
     """Serve ``dist_dir`` at ``/`` with a single-page-app fallback.
 
     Call it after every API router is included: the catch-all route matches last. Without
     a build, every page explains how to make one (status 503) and the API works as usual.
+    ``catalogue`` (the public ``/api/meta`` body: no run data) is embedded in the page, so
+    the dashboard starts without a round trip for it.
     """
     dist = dist_dir.resolve()
 
@@ -56,10 +61,22 @@ def mount_dashboard(app: FastAPI, dist_dir: Path) -> None:
         if "." in path.rsplit("/", 1)[-1]:
             # A missing file (an old asset, a typo), not a page of the app.
             return Response(f"/{path} not found\n", status_code=404, media_type="text/plain")
-        return FileResponse(index, media_type="text/html", headers={"Cache-Control": NO_CACHE})
+        if catalogue is None:
+            return FileResponse(index, media_type="text/html",
+                                headers={"Cache-Control": NO_CACHE})
+        return HTMLResponse(_with_catalogue(index.read_text(encoding="utf-8"), catalogue()),
+                            headers={"Cache-Control": NO_CACHE})
 
     app.add_api_route("/{path:path}", dashboard, methods=["GET", "HEAD"],
                       include_in_schema=False, name="dashboard")
+
+
+def _with_catalogue(page: str, data: Any) -> str:
+    """``page`` with ``data`` as a JSON script element (every ``<`` escaped: no text in it
+    can end the element)."""
+    text = json.dumps(data, separators=(",", ":")).replace("<", "\\u003c")
+    tag = f'<script id="hddrl-meta" type="application/json">{text}</script>'
+    return page.replace("</head>", f"{tag}</head>", 1)
 
 
 def _file_in(root: Path, path: str) -> Path | None:

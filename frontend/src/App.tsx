@@ -8,8 +8,9 @@ import { RunsPage } from "./pages/RunsPage";
 import { ViewerPage } from "./pages/ViewerPage";
 import { Link, match, navigate, useLocation } from "./router";
 import { EmptyState, ErrorBanner, Spinner } from "./components/ui";
+import type { Meta } from "./api/types";
 import { installCatalog } from "./lib/archs";
-import { useEffect, type ReactNode } from "react";
+import { useEffect, useState, type ReactNode } from "react";
 
 const NAV = [
   { to: "/runs", label: "Runs", active: (p: string) => p === "/" || p.startsWith("/runs") },
@@ -38,14 +39,29 @@ function TokenButton() {
   );
 }
 
+/** The catalogue the service embeds in the page (no round trip), if it did. */
+function embeddedCatalog(): Meta | null {
+  const text = document.getElementById("hddrl-meta")?.textContent;
+  try {
+    return text ? (JSON.parse(text) as Meta) : null;
+  } catch {
+    return null;
+  }
+}
+
 /** Renders its children once the service's catalogue (GET /api/meta) is installed. */
 function Catalog({ children }: { children: ReactNode }) {
-  const meta = useApi("meta", async () => {
+  const [embedded] = useState(() => {
+    const m = embeddedCatalog();
+    if (m) installCatalog(m);
+    return m;
+  });
+  const meta = useApi(embedded ? null : "meta", async () => {
     const m = await unwrap(api.GET("/api/meta"));
     installCatalog(m);
     return m;
   });
-  if (meta.data) return <>{children}</>;
+  if (embedded || meta.data) return <>{children}</>;
   if (meta.error) return <ErrorBanner error={meta.error} at={meta.at} onRetry={meta.reload} />;
   return <Spinner label="Loading the catalogue" />;
 }

@@ -3,6 +3,8 @@ integers, the engine's bounds and the operator's limits, each a 422 naming the f
 
 from __future__ import annotations
 
+import json
+import re
 from pathlib import Path
 from typing import Any
 
@@ -81,9 +83,19 @@ def test_strict_integers_and_service_limits(client: httpx.Client, body: dict[str
 
 
 def test_the_operator_sets_the_limits(tmp_path: Path) -> None:
-    with running_server(tmp_path / "data", HDDRL_MAX_N_ENVS=4,
-                        HDDRL_MAX_TOTAL_STEPS=1000) as server, server.client() as c:
-        fields = {f["key"]: f for f in c.get("/api/meta").json()["fields"]}
+    """... and the page embeds the catalogue (the dashboard starts without a request)."""
+    dist = tmp_path / "dist"
+    dist.mkdir()
+    (dist / "index.html").write_text("<html><head><title>t</title></head><body></body></html>")
+    with running_server(tmp_path / "data", HDDRL_MAX_N_ENVS=4, HDDRL_MAX_TOTAL_STEPS=1000,
+                        HDDRL_DASHBOARD_DIR=dist) as server, server.client() as c:
+        meta = c.get("/api/meta").json()
+        page = c.get("/compare?task=1").text
+        embedded = re.search(r'<script id="hddrl-meta" type="application/json">(.*?)</script>'
+                             r"</head>", page)
+        assert embedded is not None and "<" not in embedded.group(1)
+        assert json.loads(embedded.group(1)) == meta
+        fields = {f["key"]: f for f in meta["fields"]}
         assert fields["n_envs"]["maximum"] == 4
         r = _post(c, overrides={**TINY, "n_envs": 8})
         assert r.status_code == 422 and r.json()["field"] == "overrides.n_envs"
