@@ -169,15 +169,17 @@ def bootstrap(n: FArray, s_ret: FArray, s_succ: FArray, s_pow: FArray, n_pow: FA
     """Intervals of pooled return mean, success ratio and power over successes.
 
     Each unit (a seed, or an episode) gives its count and sums; the pooled statistics are
-    ratios of sums, so a resample is a weight vector.
+    ratios of sums over the units drawn.
     """
     k = n.size
-    w = rng.multinomial(k, np.full(k, 1.0 / k), size=BOOTSTRAP_SAMPLES).astype(np.float64)
+    # Each row resamples k units with replacement; sums over the drawn units.
+    idx = rng.integers(0, k, size=(BOOTSTRAP_SAMPLES, k))
+    total, n_ok = n[idx].sum(axis=1), n_pow[idx].sum(axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
         samples = {
-            "return_mean": (w @ s_ret) / (w @ n),
-            "success_ratio": (w @ s_succ) / (w @ n),
-            "power_success_mean": (w @ s_pow) / (w @ n_pow),
+            "return_mean": s_ret[idx].sum(axis=1) / total,
+            "success_ratio": s_succ[idx].sum(axis=1) / total,
+            "power_success_mean": s_pow[idx].sum(axis=1) / n_ok,
         }
     out = {}
     for key, vals in samples.items():
