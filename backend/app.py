@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import time
 from collections.abc import AsyncIterator
 from pathlib import Path
 
@@ -13,7 +14,7 @@ from fastapi import FastAPI
 from starlette.concurrency import run_in_threadpool
 
 from backend.api.deps import Services
-from backend.api.errors import BodyLimit, SafeJSONResponse, install_error_handlers
+from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
 from backend.api.routes import (
     compare,
     evaluations,
@@ -26,7 +27,7 @@ from backend.api.routes import (
 )
 from backend.auth import ensure_token
 from backend.db import Database
-from backend.services import jobs
+from backend.services import artifacts, jobs
 from backend.services import meta as meta_service
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
@@ -43,13 +44,34 @@ def build_services(settings: Settings) -> Services:
     with db.read() as s:
         revision = s.execute(sa.text("SELECT version_num FROM alembic_version")).scalar()
     return Services(settings=settings, db=db, token=ensure_token(settings.token_path),
+                    read_token=ensure_token(settings.read_token_path),
                     store=ArtifactStore(settings.artifact_dir), schema_revision=revision)
 
 
+ORPHAN_SWEEP_S = 3600.0
+
+
+async def _collect_orphans(services: Services) -> None:
+    try:
+        n = await run_in_threadpool(artifacts.collect_orphans, services.db, services.store)
+    except Exception:  # the next sweep retries
+        log.exception("collecting orphaned artifact files failed")
+        return
+    if n:
+        log.info("removed %d artifact file(s) no record points at", n)
+
+
 async def _recover_forever(services: Services) -> None:
-    """Requeue jobs of lost workers even when no worker asks for work."""
+    """Requeue jobs of lost workers even when no worker asks for work; now and then,
+    remove artifact files that interrupted uploads left behind."""
+    swept = time.monotonic()
     while True:
         await asyncio.sleep(services.settings.recovery_every_s)
+        if time.monotonic() - swept > ORPHAN_SWEEP_S:
+            swept = time.monotonic()
+            await _collect_orphans(services)
+        if services.trouble.recent(services.settings.heartbeat_timeout_s):
+            continue  # workers could not report: their silence is not theirs to pay for
         try:
             n = await run_in_threadpool(jobs.recover_stale, services.db, services.settings)
         except Exception:  # a failed sweep must not end the loop; the next one retries
@@ -68,6 +90,7 @@ def create_app(settings: Settings) -> FastAPI:
         refreshed = await run_in_threadpool(jobs.refresh_leases, services.db)
         if refreshed:
             log.info("%d running job(s) get one heartbeat timeout to reconnect", refreshed)
+        await _collect_orphans(services)
         task = asyncio.create_task(_recover_forever(services))
         try:
             yield
@@ -91,8 +114,10 @@ def create_app(settings: Settings) -> FastAPI:
     install_error_handlers(app)
     for module in (health, meta, runs, studies, evaluations, compare, worker, replays):
         app.include_router(module.router)
-    app.add_middleware(BodyLimit, max_json=settings.max_body_bytes,
-                       max_upload=settings.max_artifact_bytes)
+    app.state.trouble = services.trouble
+    app.add_middleware(Gate, token=services.token, hosts=settings.host_names,
+                       max_json=settings.max_body_bytes, max_upload=settings.max_artifact_bytes,
+                       max_form=settings.max_form_bytes)
     # Last: the dashboard's catch-all route must not shadow an API route.
     catalogue = meta_service.meta(settings).model_dump(mode="json")  # computed once, here
     mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist",

@@ -16,7 +16,6 @@ from backend.models import (
     Job,
     JobKind,
     JobState,
-    utcnow,
 )
 from backend.schemas import (
     MAX_EPISODES,
@@ -162,8 +161,3 @@ def _parse_key(key: str) -> float:
         raise InvalidInputError(f"result.terrains: {key!r} is not in [0, 1]",
                                 field="result.terrains")
     return value
-
-
-def mark_ended(ev: Evaluation, state: JobState, error: str | None) -> None:
-    ev.status, ev.finished_at = state, utcnow()
-    ev.error = None if state == JobState.SUCCEEDED else error

@@ -118,8 +118,29 @@ class ReplayPublic(ReplaySummary):
 # ---------------------------------------------------------------------------- files
 
 
-def _load(path: Path, *, meta_only: bool) -> dict[str, Any]:
+class ReplayTooLargeError(ReplayUnreadableError):
+    """The replay is larger, unpacked, than the service reads."""
+
+
+MAX_META_BYTES: Final = 1 << 20
+
+
+def _check_size(path: Path, keys: list[str] | None, max_bytes: int) -> None:
+    """Refuse before inflating: a few kilobytes of zeros can unpack to gigabytes."""
+    with zipfile.ZipFile(path) as zf:
+        infos = [i for i in zf.infolist()
+                 if keys is None or i.filename.removesuffix(".npy") in keys]
+        total = sum(i.file_size for i in infos)
+    if total > max_bytes:
+        raise ReplayTooLargeError(
+            f"{path.name} unpacks to {total} bytes; the service reads at most {max_bytes} "
+            "(HDDRL_MAX_REPLAY_BYTES)")
+
+
+def _load(path: Path, *, meta_only: bool, max_bytes: int = MAX_META_BYTES) -> dict[str, Any]:
     try:
+        _check_size(path, ["meta"] if meta_only else None,
+                    MAX_META_BYTES if meta_only else max_bytes)
         with np.load(path, allow_pickle=False) as z:
             keys = ["meta"] if meta_only else list(z.files)
             out: dict[str, Any] = {k: z[k] for k in keys}
@@ -141,6 +162,10 @@ def _cached_meta(path: str, sha256: str) -> Mapping[str, Any] | None:
     except ReplayUnreadableError:
         return None
     return meta
+
+
+def _meta_of(path: Path | None, sha256: str) -> Mapping[str, Any] | None:
+    return None if path is None else _cached_meta(str(path), sha256)
 
 
 def _arrays(raw: Mapping[str, Any], name: str) -> dict[str, np.ndarray]:
@@ -239,23 +264,23 @@ def list_for_run(db: Database, store: ArtifactStore, run_id: int, viewer_base: s
         rows = [a for a in s.scalars(sa.select(Artifact).where(*conds)).all()
                 if source is None or source_of(a.name) == source]
         s.expunge_all()
-    items = [_summary(a, _cached_meta(str(store.path(a.run_id, a.name)), a.sha256),
-                      viewer_base) for a in rows]
+    items = [_summary(a, _meta_of(store.file_of(a), a.sha256), viewer_base) for a in rows]
     items.sort(key=_order)
     return items[:limit]
 
 
-def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str) -> bytes:
+def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
+         max_bytes: int) -> bytes:
     """The replay as JSON (``ReplayPublic``), serialized here: its arrays are large."""
     with db.read() as s:
         art = s.get(Artifact, replay_id)
         if art is None or art.kind != ArtifactKind.REPLAY:
             raise NotFoundError(f"replay {replay_id} does not exist", field="replay_id")
         s.expunge(art)
-    path = store.path(art.run_id, art.name)
-    if not path.is_file():
+    path = store.file_of(art)
+    if path is None:
         raise NotFoundError(f"replay {replay_id} has no file", field="replay_id")
-    raw = _load(path, meta_only=False)
+    raw = _load(path, meta_only=False, max_bytes=max_bytes)
     meta: dict[str, Any] = raw["meta"]
     arrays = _arrays(raw, art.name)
     summary = _summary(art, meta, viewer_base)
