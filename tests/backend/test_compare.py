@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import sqlalchemy as sa
 
+from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
 RNG = np.random.default_rng(5)
@@ -27,10 +28,13 @@ def _episodes(n: int, p_success: float, shift: float) -> list[dict[str, Any]]:
     return out
 
 
-@pytest.fixture(scope="module")
-def study(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[ServerProcess,
-                                                                      dict[int, Any]]]:
-    with running_server(tmp_path_factory.mktemp("compare") / "data") as server:
+@pytest.fixture(scope="module", params=DATABASES)
+def study(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
+          ) -> Iterator[tuple[ServerProcess, dict[int, Any]]]:
+    """Three runs, trained and evaluated through the worker protocol, on SQLite and then on
+    PostgreSQL: every comparison test runs on both."""
+    with running_server(tmp_path_factory.mktemp("compare") / "data",
+                        **database_env(request)) as server:
         with server.client() as c:
             w = ProtocolWorker(c, "compare")
             runs = {r["id"]: r for r in (create_run(c, arch="cd", seed=0),
@@ -171,7 +175,8 @@ def test_aggregates_are_stored_and_agree_with_the_raw_data(
     from backend.settings import load_settings
 
     server, runs = study
-    db = Database(load_settings(data_dir=server.data_dir))
+    db = Database(load_settings(data_dir=server.data_dir,
+                                database_url=server.env.get("HDDRL_DATABASE_URL")))
     try:
         with db.read() as s:
             n_summaries = s.execute(sa.text("SELECT COUNT(*) FROM evaluation_summaries")).scalar()
