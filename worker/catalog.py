@@ -33,6 +33,7 @@ from worker.config import (
     default_steps,
     field_docs,
 )
+from worker.sim import rewards as R
 
 PHYSICS_DT: Final = 0.01
 """Seconds per physics step."""
@@ -66,21 +67,34 @@ class FieldInfo:
 @cache
 def checked_limits(cls: type) -> dict[str, tuple[float, float, bool]]:
     """attr -> (low, high, low excluded) from the ``_int`` / ``_float`` calls of ``cls``'s
-    validation methods, the bounds evaluated in the config module."""
+    validation methods, the bounds evaluated in the config module. A call may name its
+    field by a loop variable over a tuple of names (``for name in ("a", "b"): _int(...)``).
+    """
     tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
     names = vars(sys.modules[cls.__module__])
+    loops: dict[int, list[str]] = {}  # id of a loop variable's Name node -> the names
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.For) and isinstance(node.target, ast.Name)
+                and isinstance(node.iter, ast.Tuple | ast.List)):
+            values = [e.value for e in node.iter.elts if isinstance(e, ast.Constant)]
+            for inner in ast.walk(node):
+                if isinstance(inner, ast.Name) and inner.id == node.target.id:
+                    loops[id(inner)] = [str(v) for v in values]
     out: dict[str, tuple[float, float, bool]] = {}
     for node in ast.walk(tree):
         if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                and node.func.id in ("_int", "_float") and len(node.args) >= 4
-                and isinstance(node.args[1], ast.Constant)):
+                and node.func.id in ("_int", "_float") and len(node.args) >= 4):
             continue
+        target = node.args[1]
+        fields = ([str(target.value)] if isinstance(target, ast.Constant)
+                  else loops.get(id(target), []))
         # Our own source: the bounds are constant expressions over the module's names.
         lo, hi = (eval(compile(ast.Expression(a), "<limits>", "eval"), dict(names))
                   for a in node.args[2:4])
         open_low = any(k.arg == "open_low" and isinstance(k.value, ast.Constant)
                        and k.value.value is True for k in node.keywords)
-        out[str(node.args[1].value)] = (lo, hi, open_low)
+        for name in fields:
+            out[name] = (lo, hi, open_low)
     return out
 
 
@@ -147,6 +161,13 @@ def tasks() -> list[dict[str, Any]]:
              "default_lr": default_lr(t.id)} for t in TASK_INFO]
 
 
+def reward_terms(code: str, task: int) -> list[str]:
+    """The reward terms some level of architecture ``code`` is trained on in ``task``, in
+    :data:`worker.sim.rewards.TERM_NAMES` order (the env reports every term regardless)."""
+    used = {t for lv in architecture(code, task).levels for t in R.ROUTES[(task, lv.level)]}
+    return [t for t in R.TERM_NAMES if t in used]
+
+
 def architectures() -> list[dict[str, Any]]:
     out = []
     for a in ARCHITECTURES:
@@ -154,5 +175,6 @@ def architectures() -> list[dict[str, Any]]:
         out.append({"code": a.code, "label": a.label, "description": a.description,
                     "colour": a.colour, "hierarchical": a.hierarchical,
                     "controllers": {lv.level: lv.n_groups for lv in arch.levels},
-                    "default_steps": default_steps(a.code)})
+                    "default_steps": default_steps(a.code),
+                    "reward_terms": {str(t.id): reward_terms(a.code, t.id) for t in TASK_INFO}})
     return out

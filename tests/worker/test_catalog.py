@@ -17,6 +17,10 @@ def test_every_config_field_is_described_once() -> None:
         f"ppo.{f.name}" for f in dataclasses.fields(PPOSettings)]
     assert sorted(paths) == sorted(want)
     assert all(f.help for f in fields)
+    # Every number has the bounds its validation checks (a list of widths has none).
+    assert all(f.maximum is not None for f in fields
+               if f.type in ("integer", "number") and f.key != "task"), [
+        f.key for f in fields if f.type in ("integer", "number") and f.maximum is None]
     launch = {f.key for f in catalog.launch_fields()}
     assert {"epochs", "lr", "batch_size"} <= launch
     assert not launch & (catalog.IDENTITY_FIELDS | {"recurrent", "n_epochs"})
@@ -35,3 +39,17 @@ def test_the_bounds_are_the_validators(f: catalog.FieldInfo) -> None:
     for bad in (f.maximum + step, f.minimum if f.exclusive_minimum else f.minimum - step):
         with pytest.raises(ConfigError, match=f.key):
             TrainConfig.from_dict({**base, f.key: bad}).resolve()
+
+
+def test_reward_terms_follow_the_routes() -> None:
+    """What a run page shows by default: only the terms an architecture is trained on."""
+    from worker.sim import rewards as R
+
+    dec = catalog.reward_terms("dec", 1)
+    assert not {R.HL_SUCCESS_BONUS, R.WINDOW_PROGRESS, R.SUBGOAL} & set(dec)
+    assert {R.VELOCITY, R.SUCCESS_BONUS, *R.CTRL_COST.values()} <= set(dec)
+    assert set(catalog.reward_terms("cd", 1)) == set(R.TERM_NAMES) - {R.SUBGOAL}
+    assert catalog.reward_terms("cc", 2) == [R.HL_SUCCESS_BONUS]  # frozen low levels
+    assert catalog.reward_terms("cen", 3) == [R.SUBGOAL, *R.CTRL_COST.values()]
+    by_code = {a["code"]: a for a in catalog.architectures()}
+    assert by_code["dec"]["reward_terms"]["1"] == dec
