@@ -85,6 +85,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="processes stepping the environments (default 1: in this process)")
     t.add_argument("--env-threads", type=_positive_int, default=None,
                    help="threads stepping the environments (default: one per CPU)")
+    t.add_argument("--backend", choices=("mujoco", "warp"), default=None,
+                   help="simulation: mujoco (C MuJoCo, default) or warp (MuJoCo Warp, the "
+                        "warp extra; all envs of the pack in one batched simulation)")
+    t.add_argument("--device", default=None,
+                   help="warp backend: cpu (default), cuda or cuda:N")
     t.add_argument("--bootstrap-timeouts", action="store_true")
     t.add_argument("--no-progress", action="store_true")
 
@@ -138,7 +143,7 @@ def _train(args: argparse.Namespace) -> int:
             "batch_size": args.batch_size, "minibatch_size": args.minibatch_size,
             "epochs": args.epochs, "n_envs": args.n_envs, "lr": args.lr,
             "smoothness": args.smoothness, "env_workers": args.env_workers,
-            "env_threads": args.env_threads,
+            "env_threads": args.env_threads, "backend": args.backend, "device": args.device,
         }.items() if v is not None
     }
     if args.bootstrap_timeouts:

@@ -21,6 +21,7 @@ from functools import cache
 from typing import Any, Final
 
 from worker.agents.architectures import HIERARCHICAL, validate_arch, validate_task
+from worker.sim.backends import validate_backend
 
 PAPER_STEPS: Final = 40_000_000
 """The reference's budget: 40M RLlib timesteps."""
@@ -183,6 +184,12 @@ class TrainConfig:
     env_threads: int | None = None
     """Threads stepping the environments in this process (``env_workers`` 1); None: one per
     CPU this process may use. Results do not depend on it."""
+    backend: str = "mujoco"
+    """Simulation backend: ``mujoco`` (C MuJoCo, exact) or ``warp`` (MuJoCo Warp, all envs
+    of a pack as worlds of one batched simulation; the ``warp`` extra, docs/warp.md)."""
+    device: str = "cpu"
+    """Where the ``warp`` backend simulates: ``cpu``, ``cuda`` or ``cuda:N`` (``mujoco``:
+    cpu only)."""
     steps_rule: str = ""
     """How total_steps was chosen (recorded in the run)."""
 
@@ -237,6 +244,10 @@ class TrainConfig:
                 f"batch_size ({cfg.batch_size}) must be at least n_envs ({cfg.n_envs})"
             )
         _float(cfg, "smoothness", 0.0, 1.0)
+        try:
+            validate_backend(cfg.backend, cfg.device)
+        except ValueError as exc:
+            raise ConfigError(str(exc)) from None
         _bools(cfg, ("bootstrap_timeouts", "freeze_llc_normalizer", "legacy_capsule_mass",
                      "stale_invweight"))
         for name in ("llc_from", "init_from"):
@@ -292,8 +303,9 @@ class TrainConfig:
 _TOP_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
 CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 """Every key :meth:`TrainConfig.from_dict` accepts at the top level (nested and flat forms)."""
-RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads"})
-"""Fields that change how fast a run goes, never what it computes."""
+RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads", "device"})
+"""Fields that change how fast a run goes, never what it computes (``device``: the same
+Warp simulation on the CPU or a GPU; ``backend`` does change the physics)."""
 
 
 def flat_items(cfg: TrainConfig) -> dict[str, Any]:

@@ -28,7 +28,8 @@ from worker.agents.ppo.core import gaussian_log_prob
 from worker.agents.ppo.policies import GroupedPolicyBase
 from worker.agents.ppo.recurrent import GroupedLSTMStates
 from worker.sim import rewards as R
-from worker.sim.vector import StepBatch, VectorEnv
+from worker.sim.backends import EnvBatch
+from worker.sim.vector import StepBatch
 
 F64 = npt.NDArray[np.float64]
 F32 = npt.NDArray[np.float32]
@@ -259,7 +260,7 @@ class PackRollout:
     Env ``i`` of run slot ``r`` is env ``r * n_envs + i`` of ``vec``.
     """
 
-    def __init__(self, runs: Sequence[RunRollout], vec: VectorEnv, n_envs: int,
+    def __init__(self, runs: Sequence[RunRollout], vec: EnvBatch, n_envs: int,
                  steps_per_env: int) -> None:
         self.all = list(runs)
         self.vec = vec

@@ -51,9 +51,10 @@ from worker.rundir import (
     write_run,
 )
 from worker.sim import rewards as R
+from worker.sim.backends import EnvBatch, make_env_batch
 from worker.sim.envs import AntTaskEnv
 from worker.sim.model import ModelConfig
-from worker.sim.vector import VectorEnv, make_vector_env, obs_dim
+from worker.sim.vector import obs_dim
 
 __all__ = [
     "CHECKPOINT", "CONFIG_FILE", "METRICS_FILE", "RUN_FILE", "CheckpointError", "FanoutSink",
@@ -510,8 +511,8 @@ def _train_pack(
     lead = cfgs[0]
     th.set_num_threads(lead.torch_threads)
     factories = [partial(make_env, c) for c in cfgs for _ in range(c.n_envs)]
-    vec = make_vector_env(factories, resolve_env_workers(lead.env_workers, len(factories)),
-                          lead.env_threads)
+    vec = make_env_batch(factories, lead.backend, lead.device,
+                         resolve_env_workers(lead.env_workers, len(factories)), lead.env_threads)
     members: list[_Member] = []
     try:
         trainers = [Trainer(c, d, vec.obs_dim) for c, d in zip(cfgs, dirs, strict=True)]
@@ -541,7 +542,7 @@ def _train_pack(
     return results, [m.error for m in members]
 
 
-def _run_members(members: list[_Member], vec: VectorEnv, progress: bool) -> None:
+def _run_members(members: list[_Member], vec: EnvBatch, progress: bool) -> None:
     """The iterations of a pack until every run has finished, stopped or failed."""
     lead = members[0].trainer
     rollout = PackRollout([m.trainer.rollout for m in members], vec, lead.n_envs, lead.T)

@@ -8,9 +8,10 @@ device or an NVIDIA GPU, ``worker.sim.warp_env``; needs the ``warp`` extra).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Final, Protocol
+from typing import TYPE_CHECKING, Final, Protocol
 
-from worker.sim.vector import F64, EnvFactory, StepBatch, make_vector_env
+if TYPE_CHECKING:  # kept light: worker.config imports validate_backend
+    from worker.sim.vector import F64, EnvFactory, StepBatch
 
 BACKENDS: Final = ("mujoco", "warp")
 DEVICES: Final = ("cpu", "cuda")
@@ -46,11 +47,14 @@ def validate_backend(backend: object, device: object) -> tuple[str, str]:
 
 
 def make_env_batch(factories: Sequence[EnvFactory], backend: str = "mujoco",
-                   device: str = "cpu", workers: int = 1) -> EnvBatch:
-    """A vector env over ``factories`` on ``backend`` (``workers``: C MuJoCo processes)."""
+                   device: str = "cpu", workers: int = 1, threads: int | None = 1) -> EnvBatch:
+    """A vector env over ``factories`` on ``backend``; ``workers`` and ``threads`` are the
+    C MuJoCo backend's processes and threads (:func:`worker.sim.vector.make_vector_env`)."""
     backend, device = validate_backend(backend, device)
     if backend == "mujoco":
-        return make_vector_env(factories, workers)
+        from worker.sim.vector import make_vector_env
+
+        return make_vector_env(factories, workers, threads)
     from worker.sim.warp_env import WarpSettings, WarpVectorEnv  # the optional extra
 
     return WarpVectorEnv.from_factories(factories, WarpSettings(device=device))
