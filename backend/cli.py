@@ -64,11 +64,15 @@ def _start_server(settings: Settings, host: str, port: int) -> tuple[uvicorn.Ser
                                                                       threading.Thread]:
     settings.data_dir.mkdir(parents=True, exist_ok=True)
     migrate.upgrade(settings.db_url)
+    settings = settings.with_host(host)
     app = create_app(settings)
     log.info("API token in %s (send it as 'Authorization: Bearer <token>')",
              settings.token_path.resolve())
     if not is_loopback(host):
         log.warning("listening on %s: reads from other hosts need the token too", host)
+    if host in ("", "0.0.0.0", "::") and not settings.host_names:
+        log.warning("listening on all interfaces: set HDDRL_ALLOWED_HOSTS to the names "
+                    "clients use to reach this machine (others get 400)")
     config = uvicorn.Config(app, host=host, port=port, log_level="warning", lifespan="on",
                             timeout_graceful_shutdown=3)
     server = uvicorn.Server(config)
@@ -182,6 +186,22 @@ class WorkerPool:
                 p.wait()
 
 
+def _show_dashboard(url: str, token_path: Path) -> None:
+    """The sign-in link goes to the terminal of the person who ran ``up``, never to the
+    logs (files, journald, CI output): those name only the token file."""
+    log.info("dashboard: %s (sign in with the token in %s)", url, token_path.resolve())
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            is_tty = stream.isatty()
+        except (AttributeError, ValueError):
+            is_tty = False
+        if is_tty:
+            # The fragment never reaches a server.
+            stream.write(f"\n  Dashboard: {login_url(url, read_token(token_path))}\n\n")
+            stream.flush()
+            return
+
+
 def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
     """Migrations, the API (and the dashboard, when built) and ``workers`` local workers."""
     _configure_logging()
@@ -200,9 +220,10 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
            "HDDRL_WORK_DIR": os.environ.get("HDDRL_WORK_DIR",
                                             str((settings.data_dir / "work").resolve()))}
     pool = WorkerPool(workers, worker_command(url, settings.token_path.resolve()), env)
-    # The fragment never reaches a server; this line is for the person who ran `up`.
-    log.info("dashboard: %s", login_url(url, read_token(settings.token_path)))
-    viewer = start_beside_api(host, port, url, settings.token_path.resolve())
+    _show_dashboard(url, settings.token_path)
+    # The viewer reads with the read-only token; browsers show it the full one.
+    viewer = start_beside_api(host, port, url, settings.read_token_path.resolve(),
+                              settings.with_host(host).host_names)
     code = 0
     try:
         while not stop.event.is_set():

@@ -37,8 +37,9 @@ JobId = Annotated[int, PathParam(ge=1, le=MAX_ID)]
 @router.post("/claim", response_model=None,
              responses={200: {"model": ClaimedJob}, 204: {"description": "no job"}})
 def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
-    job = jobs.claim(services.db, services.settings, body.worker)
-    return job if job is not None else Response(status_code=204)
+    trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
+    got = jobs.claim(services.db, services.settings, body.worker, recover=trouble is None)
+    return got[0] if got else Response(status_code=204)
 
 
 @router.post("/jobs/{job_id}/heartbeat")
@@ -49,7 +50,8 @@ def heartbeat(job_id: JobId, body: Heartbeat, services: ServicesDep) -> Heartbea
 @router.post("/jobs/{job_id}/metrics")
 def append_metrics(job_id: JobId, body: MetricBatch, services: ServicesDep) -> MetricAppendResult:
     received, inserted = metrics.append(services.db, services.keys, job_id, body.lease,
-                                        body.records)
+                                        body.records,
+                                        services.settings.max_metric_keys_per_run)
     return MetricAppendResult(received=received, inserted=inserted)
 
 
@@ -68,9 +70,9 @@ async def upload_artifact(
 ) -> ArtifactPublic:
     """Stream a file of the job's run (its path in the run directory is ``name``)."""
     artifacts.check_name(name)
-    job = await run_in_threadpool(_held, services, job_id, x_lease)
-    tmp, size, sha = await services.store.receive(
-        job.run_id, name, request.stream(), services.settings.max_artifact_bytes)
+    await run_in_threadpool(_held, services, job_id, x_lease, name)
+    tmp, size, sha = await services.store.receive(request.stream(),
+                                                  services.settings.max_artifact_bytes)
     try:
         return await run_in_threadpool(_commit, services, job_id, x_lease, tmp, name, kind,
                                        size, sha, step)
@@ -78,9 +80,11 @@ async def upload_artifact(
         tmp.unlink(missing_ok=True)
 
 
-def _held(services: ServicesDep, job_id: int, lease: str) -> JobPublic:
+def _held(services: ServicesDep, job_id: int, lease: str, name: str) -> JobPublic:
     with services.db.read() as s:
-        return jobs.public(jobs.held_job(s, job_id, lease))
+        job = jobs.held_job(s, job_id, lease)
+        artifacts.check_tree(s, job.run_id, name)  # before a large body is read, not after
+        return jobs.public(job)
 
 
 def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str,
