@@ -329,7 +329,6 @@ class WarpVectorEnv:
         self.slots = n if self.smoothness != 1.0 else 1
         mc = build_slots_model(replace(model_config or M.ModelConfig(), maze=self.cfg.maze),
                               self.slots)
-        self.model_c = mc
         model, self.floor_raise = without_floor_margin(mc)
         self._floor = mujoco.mj_name2id(mc, mujoco.mjtObj.mjOBJ_GEOM, C.FLOOR_GEOM)
         self._qpos0 = mc.qpos0.copy()
@@ -346,6 +345,7 @@ class WarpVectorEnv:
             s = self.settings
             self.d = mjw.make_data(model, nworld=n, nconmax=s.nconmax, njmax=s.njmax,
                                    naconmax=n * s.nconmax)
+        del mc, model  # the host copies of the terrain slots (6.4 MB each) are not needed
         self._t = {name: wp.to_torch(getattr(self.d, name)) for name in (
             "qpos", "qvel", "qacc_warmstart", "ctrl", "act", "time", "qfrc_smooth",
             "qfrc_constraint", "geom_xpos", "overflow")}
