@@ -12,6 +12,7 @@ viewer itself reads the API with the read-only token.
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 import logging
@@ -26,6 +27,9 @@ from urllib.parse import urlsplit
 import viser
 from pydantic import ValidationError
 from viser import _messages
+from websockets.asyncio.server import Server as WebsocketServer
+from websockets.asyncio.server import ServerConnection
+from websockets.http11 import Request, Response
 
 from backend.viewer.client import ApiClient, ViewerError
 from backend.viewer.config import ViewerSettings, load_viewer_settings
@@ -99,6 +103,7 @@ class Viewer:
         self.server._websock_server.on_client_connect(self._check_origin)
         self.server.on_client_connect(self._connect)
         self.server.on_client_disconnect(self._disconnect)
+        self._guard_framing()
         self._clock = threading.Thread(target=self._run_clock, name="viewer-clock",
                                        daemon=True)
         self._clock.start()
@@ -146,6 +151,36 @@ class Viewer:
         return int(episode.summary["run_id"])
 
     # ------------------------------------------------------------------ who may look
+    def frame_ancestors(self) -> str:
+        """Pages that may embed the viewer: its own and the dashboard's (the API's origin
+        under every host name the service answers to), no other site (clickjacking)."""
+        api = self.api.http.base_url
+        port = f":{api.port}" if api.port else ""
+        names = sorted({*self.hosts, str(api.host)})
+        sources = [f"{scheme}://{f'[{n}]' if ':' in n else n}{port}"
+                   for n in names for scheme in ("http", "https")]
+        return " ".join(["'self'", *sources])
+
+    def _guard_framing(self) -> None:
+        """Send ``Content-Security-Policy: frame-ancestors ...`` with every response.
+
+        viser serves its page from its websockets server and offers no hook on the
+        response; websockets calls its server's ``process_response`` on every HTTP
+        answer, so it is set there, on the one server bound to this viewer's port.
+        """
+        policy = f"frame-ancestors {self.frame_ancestors()}"
+
+        def add_policy(_conn: ServerConnection, _req: Request, response: Response) -> None:
+            response.headers["Content-Security-Policy"] = policy
+            response.headers["X-Content-Type-Options"] = "nosniff"
+
+        for obj in gc.get_objects():
+            if isinstance(obj, WebsocketServer) and any(
+                    sock.getsockname()[1] == self.port for sock in obj.sockets):
+                obj.process_response = add_policy
+                return
+        raise ViewerError("cannot set the viewer's framing policy: its server was not found")
+
     def origin_allowed(self, origin: str | None, host: str | None) -> bool:
         """A browser page of the viewer itself (or a client that is no browser page)."""
         if host is not None and _host_name(host) not in self.hosts:

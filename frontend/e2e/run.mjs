@@ -174,6 +174,16 @@ async function main() {
     check(await page.getByText("0.8 uneven").isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
+    // 5b. Watch it inside the dashboard: the viewer in an iframe, unlocked by the token in the fragment.
+    await page.locator("[data-testid^=evaluation-]").getByRole("link", { name: /Watch/ }).first().click();
+    await page.getByTestId("viewer-embed").waitFor();
+    const src = (await page.locator("iframe.viewer-frame").getAttribute("src")) ?? "";
+    check(src.includes("#token=") && !src.split("#")[0].includes("token"), `the token rides in the fragment only (${src.split("#")[0]})`);
+    const viewer = page.frameLocator("iframe.viewer-frame");
+    await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 90_000 });
+    check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
+    await shot("06b-run-watch");
+
     // 6. Compare: the table with our row and the paper's, and the curves.
     await page.getByRole("link", { name: "Compare", exact: true }).first().click();
     const table = page.getByTestId("compare-table");

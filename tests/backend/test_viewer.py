@@ -255,3 +255,16 @@ def test_bumpy_terrain_is_shaded_by_height_and_gridded(viewer: Viewer, server: S
         assert {"/episode/floor", "/episode/floor_grid"} <= set(scene.nodes)
     finally:
         scene.remove()
+
+
+def test_only_the_viewer_and_the_dashboard_may_frame_it(viewer: Viewer,
+                                                       server: ServerProcess) -> None:
+    """The dashboard embeds the viewer (issue 15.3); another site must not (clickjacking)."""
+    r = httpx.get(f"http://127.0.0.1:{viewer.port}/", timeout=10)
+    assert r.status_code == 200
+    policy = r.headers["content-security-policy"]
+    assert policy.startswith("frame-ancestors 'self' ")
+    sources = policy.split()[2:]
+    assert server.url.rstrip("/") in sources  # the dashboard's origin
+    assert f"http://localhost:{server.url.rsplit(':', 1)[1].rstrip('/')}" in sources
+    assert "*" not in sources and not any("attacker" in s for s in sources)

@@ -5,7 +5,6 @@ import { TERMINAL, type EvaluationPublic, type RunPublic } from "../api/types";
 import { terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
 import { digitsFor, formatCell } from "../lib/table";
-import { viewerUrl } from "../lib/viewer";
 import { Link } from "../router";
 import { EmptyState, ErrorBanner, SkeletonRows, StatusBadge, Time } from "./ui";
 
@@ -37,9 +36,9 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
         </span>
         <div className="grow" />
         {ev.status === "succeeded" && (
-          <a className="button" href={viewerUrl(run.id, ev.id)} target="_blank" rel="noreferrer" title="Open the 3D viewer on this evaluation's episodes">
+          <Link className="button" to={`/runs/${run.id}?tab=watch&evaluation=${ev.id}`} title="Watch this evaluation's episodes in 3D">
             Watch ▶
-          </a>
+          </Link>
         )}
       </header>
       {ev.error && <div className="banner banner-error"><pre>{ev.error}</pre></div>}

@@ -8,14 +8,14 @@ import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
+import { ViewerEmbed } from "../components/ViewerEmbed";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
 import { catalog, taskName } from "../lib/archs";
 import { defaultSteps, fieldDefault } from "../lib/spec";
-import { viewerUrl } from "../lib/viewer";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
-type Tab = "curves" | "evaluations" | "checkpoints" | "config" | "jobs";
+type Tab = "curves" | "watch" | "evaluations" | "checkpoints" | "config" | "jobs";
 
 function Checkpoints({ run }: { run: RunPublic }) {
   const arts = useApi(`arts:${run.id}`, () => unwrap(api.GET("/api/runs/{run_id}/artifacts", { params: { path: { run_id: run.id } } })),
@@ -158,11 +158,10 @@ export function RunPage({ id }: { id: number }) {
         <span className="muted">Task {run.task} · {taskName(run.task)} · seed {run.seed}</span>
         <StatusBadge status={run.status} />
         <div className="grow" />
-        <a className={`button${watchable ? "" : " disabled"}`} href={watchable ? viewerUrl(run.id, watchable.id) : undefined}
-          target="_blank" rel="noreferrer" aria-disabled={!watchable}
-          title={watchable ? "Open the 3D viewer on an evaluated episode" : "Evaluate the run first: the viewer replays evaluation episodes"}>
+        <button type="button" onClick={() => navigate(withQuery(path, query, { tab: "watch" }), { replace: true })}
+          title={watchable ? "Watch an evaluated episode in 3D" : "Watch the run's live episodes in 3D (evaluate it to replay evaluation episodes)"}>
           Watch ▶
-        </a>
+        </button>
         <button type="button" disabled={run.status === "failed" || run.status === "cancelled"} onClick={() => setDialog("evaluate")}>Evaluate…</button>
         <Link className="button" to={`/compare?task=${run.task}`}>Compare Task {run.task}</Link>
         {live && <button type="button" className="danger-ghost" onClick={() => setDialog("cancel")}>Cancel run</button>}
@@ -194,12 +193,14 @@ export function RunPage({ id }: { id: number }) {
 
       <Tabs<Tab> value={tab} onChange={(t) => navigate(withQuery(path, query, { tab: t === "curves" ? null : t }), { replace: true })} tabs={[
         { id: "curves", label: "Curves" },
+        { id: "watch", label: "Watch" },
         { id: "evaluations", label: `Evaluations${evals.data?.length ? ` (${evals.data.length})` : ""}` },
         { id: "checkpoints", label: "Checkpoints" },
         { id: "config", label: "Config" },
         { id: "jobs", label: "Jobs" },
       ]} />
       {tab === "curves" && <RunCurves run={run} />}
+      {tab === "watch" && <ViewerEmbed runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
       {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
       {tab === "checkpoints" && <Checkpoints run={run} />}
       {tab === "config" && <ConfigTable run={run} />}
