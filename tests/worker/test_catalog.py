@@ -17,6 +17,10 @@ def test_every_config_field_is_described_once() -> None:
         f"ppo.{f.name}" for f in dataclasses.fields(PPOSettings)]
     assert sorted(paths) == sorted(want)
     assert all(f.help for f in fields)
+    # Every number has the bounds its validation checks (a list of widths has none).
+    assert all(f.maximum is not None for f in fields
+               if f.type in ("integer", "number") and f.key != "task"), [
+        f.key for f in fields if f.type in ("integer", "number") and f.maximum is None]
     launch = {f.key for f in catalog.launch_fields()}
     assert {"epochs", "lr", "batch_size"} <= launch
     assert not launch & (catalog.IDENTITY_FIELDS | {"recurrent", "n_epochs"})
