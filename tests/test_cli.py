@@ -30,12 +30,12 @@ def test_todays_train_flags_keep_their_meaning() -> None:
         *BASE, "--seed", "3", "--steps", "400", "--llc-from", "src", "--batch-size", "120",
         "--minibatch-size", "32", "--epochs", "2", "--n-envs", "4", "--lr", "1e-4",
         "--smoothness", "0.8", "--env-workers", "2", "--env-threads", "3",
-        "--bootstrap-timeouts", "--no-progress"])
+        "--bootstrap-timeouts", "--backend", "warp", "--device", "cuda:1", "--no-progress"])
     assert (args.seed, args.steps, str(args.llc_from), args.no_progress) == (3, 400, "src", True)
     over = config_overrides(args)
     assert over == {"batch_size": 120, "minibatch_size": 32, "epochs": 2, "n_envs": 4,
                     "lr": 1e-4, "smoothness": 0.8, "env_workers": 2, "env_threads": 3,
-                    "bootstrap_timeouts": True}
+                    "bootstrap_timeouts": True, "backend": "warp", "device": "cuda:1"}
     cfg = TrainConfig.from_dict({"task": 2, "arch": "cd", **over})
     assert (cfg.ppo.n_epochs, cfg.ppo.lr, cfg.bootstrap_timeouts) == (2, 1e-4, True)
     assert config_overrides(build_parser().parse_args(BASE)) == {}
@@ -57,7 +57,8 @@ def test_every_settable_field_has_a_flag_with_its_doc_as_help() -> None:
 
 
 @pytest.mark.parametrize("extra", [["--gamma", "x"], ["--n-envs", "0"], ["--epochs", "1.5"],
-                                   ["--kl-target", "-1"], ["--nope"]])
+                                   ["--kl-target", "-1"], ["--nope"],
+                                   ["--backend", "bullet"], ["--device", "tpu"]])
 def test_bad_train_flags_are_one_line_and_status_2(extra: list[str],
                                                    capsys: pytest.CaptureFixture[str]) -> None:
     assert main([*BASE, "--llc-from", "/none", *extra]) == 2

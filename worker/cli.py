@@ -27,6 +27,7 @@ from worker.config import (
     TrainConfig,
     field_docs,
 )
+from worker.sim.backends import BACKENDS
 
 EXIT_USAGE: Final = 2
 
@@ -74,7 +75,7 @@ TRAIN_FLAGS_FIXED: Final = frozenset(
 ``--llc-from``, ...), chosen by the engine (``recurrent``) or recorded (``steps_rule``)."""
 FLAG_NAMES: Final = {v: k for k, v in PPO_ALIASES.items()}
 """A field whose flag has another name: ``n_epochs`` is ``--epochs``."""
-FLAG_CHOICES: Final[dict[str, tuple[str, ...]]] = {}
+FLAG_CHOICES: Final[dict[str, tuple[str, ...]]] = {"backend": BACKENDS}
 """Fields whose value is one of a few words."""
 _DEST: Final = "config__"
 
@@ -120,7 +121,9 @@ def _add_config_flag(parser: argparse.ArgumentParser, flag: str, key: str, hint:
     elif kinds <= {int, float}:
         parser.add_argument(flag, type=_number, metavar="X", **common)
     elif kinds == {str}:
-        parser.add_argument(flag, choices=FLAG_CHOICES.get(key), **common)
+        choices = FLAG_CHOICES.get(key)
+        parser.add_argument(flag, choices=choices, metavar=None if choices else key.upper(),
+                            **common)
     elif typing.get_origin(hint) is tuple:
         parser.add_argument(flag, type=_positive_int, nargs="+", metavar="N", **common)
     else:  # a new field of a type the command line cannot give: a clear message in the tests
