@@ -167,6 +167,14 @@ class Series(BaseModel):
 # ---------------------------------------------------------------------------- evaluations
 
 
+ConditionName = Literal["nominal", "leg_disabled", "leg_weak", "payload", "obs_noise"]
+"""``worker.config.CONDITIONS`` (a test keeps the two equal)."""
+
+
+def _nominal() -> list[ConditionName]:
+    return ["nominal"]
+
+
 class EvaluationCreate(Input):
     episodes: StrictInt = Field(ge=1, le=MAX_EPISODES)
     smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
@@ -175,6 +183,14 @@ class EvaluationCreate(Input):
     """None (the default): derived from the run, so every run faces its own draws
     (independent episodes). A value: those draws, the same for every run given it (paired,
     for head-to-head comparisons)."""
+    conditions: list[ConditionName] = Field(default_factory=_nominal, min_length=1,
+                                            max_length=5)
+    """Robustness conditions (``worker.config.EvalConfig.condition``); one evaluation each,
+    on the same draws."""
+    leg: Literal["FL", "HL", "HR", "FR"] = "FL"
+    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)
+    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False)
+    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False)
 
 
 class EvaluationPublic(BaseModel):
@@ -186,6 +202,9 @@ class EvaluationPublic(BaseModel):
     error: str | None
     created_at: datetime
     finished_at: datetime | None
+    batch: list[int] | None = None
+    """On creation: the evaluations this request queued (one per condition), this one
+    first."""
 
 
 class EpisodePublic(BaseModel):
@@ -317,6 +336,10 @@ class CompareResponse(BaseModel):
     """Every ordered pair of rows with runs, per terrain and ``all``."""
     performance_profile: PerformanceProfile
     aggregate_method: str
+    condition: ConditionName
+    """The robustness condition of the evaluations in the table (``nominal`` by default)."""
+    conditions: list[str]
+    """Conditions these runs have succeeded evaluations of."""
 
 
 class Health(BaseModel):

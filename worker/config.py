@@ -39,6 +39,12 @@ class ConfigError(ValueError):
     """A configuration value is invalid; the message names the field."""
 
 
+CONDITIONS: Final = ("nominal", "leg_disabled", "leg_weak", "payload", "obs_noise")
+"""Robustness conditions of an evaluation (issue 13.4; the paper's future work)."""
+LEG_NAMES: Final = ("FL", "HL", "HR", "FR")
+"""Legs a condition may name (``worker.sim.constants.LEGS``)."""
+
+
 EVAL_SEED_SALT: Final = 0x45564C31
 """Keeps derived evaluation seeds apart from any training seed stream ("EVL1")."""
 PAIRED_SEED: Final = 12345
@@ -412,6 +418,19 @@ class EvalConfig:
     """Episodes run side by side (batched policy calls)."""
     record: bool = True
     """Keep per-step trajectories (qpos, actions, power, latents) for replays."""
+    condition: str = "nominal"
+    """Robustness condition: nominal, leg_disabled (the leg's two actuators' control
+    forced to 0), leg_weak (its actuators at ``weak_factor`` strength), payload (torso mass
+    and inertia x ``payload_factor``), obs_noise (Gaussian noise of std ``obs_noise_std``
+    on every observation the policy sees)."""
+    leg: str = "FL"
+    """The leg of leg_disabled and leg_weak: FL, HL, HR or FR."""
+    weak_factor: float = 0.5
+    """Control scale of the weak leg's actuators (leg_weak)."""
+    payload_factor: float = 1.5
+    """Torso mass multiplier (payload; 1.5: +50 %)."""
+    obs_noise_std: float = 0.1
+    """Std of the observation noise (obs_noise), in observation units."""
 
     def resolve(self) -> EvalConfig:
         _int(self, "episodes", 1, 100_000)
@@ -425,4 +444,36 @@ class EvalConfig:
                 raise ConfigError(f"smoothness values must be in [0, 1], got {s!r}")
         if len(set(self.smoothness)) != len(self.smoothness):
             raise ConfigError(f"smoothness values must be distinct, got {list(self.smoothness)}")
-        return dataclasses.replace(self, smoothness=tuple(float(s) for s in self.smoothness))
+        if self.condition not in CONDITIONS:
+            raise ConfigError(f"condition must be one of {', '.join(CONDITIONS)}; "
+                              f"got {self.condition!r}")
+        if self.leg not in LEG_NAMES:
+            raise ConfigError(f"leg must be one of {', '.join(LEG_NAMES)}; got {self.leg!r}")
+        _float(self, "weak_factor", 0.0, 1.0)
+        _float(self, "payload_factor", 0.0, 10.0, open_low=True)
+        _float(self, "obs_noise_std", 0.0, 10.0)
+        return dataclasses.replace(self, smoothness=tuple(float(s) for s in self.smoothness),
+                                   weak_factor=float(self.weak_factor),
+                                   payload_factor=float(self.payload_factor),
+                                   obs_noise_std=float(self.obs_noise_std))
+
+    @classmethod
+    def from_record(cls, raw: dict[str, Any]) -> EvalConfig:
+        """The config an evaluation recorded (the service's ``config``): records from before
+        derived seeds have seed 12345, those from before conditions are nominal."""
+        cond = dict(raw.get("condition") or {"name": "nominal"})
+        name = cond.pop("name", "nominal")
+        unknown = set(cond) - {"leg", "weak_factor", "payload_factor", "obs_noise_std"}
+        if unknown:
+            raise ConfigError(f"condition: unknown parameter {sorted(unknown)[0]!r}")
+        return cls(episodes=int(raw["episodes"]),
+                   smoothness=tuple(float(s) for s in raw["smoothness"]),
+                   deterministic=bool(raw.get("deterministic", False)),
+                   seed=int(raw.get("seed", PAIRED_SEED)), condition=str(name), **cond)
+
+    def condition_params(self) -> dict[str, Any]:
+        """The condition and the parameters it uses (what an evaluation records)."""
+        used = {"leg_disabled": ("leg",), "leg_weak": ("leg", "weak_factor"),
+                "payload": ("payload_factor",), "obs_noise": ("obs_noise_std",)}
+        return {"name": self.condition,
+                **{k: getattr(self, k) for k in used.get(self.condition, ())}}

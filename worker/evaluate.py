@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Final
 
+import mujoco
 import numpy as np
 import numpy.typing as npt
 import torch as th
@@ -24,6 +25,7 @@ from worker.agents.architectures import ARCH_CODES, architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
 from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
+from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import obs_dim
@@ -140,10 +142,43 @@ def _cell(eps: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+class Condition:
+    """A robustness condition (``EvalConfig.condition``) applied around the environment:
+    on the model (payload), on the controls sent (a disabled or weak leg) or on what the
+    policy observes (noise); the environment itself, its rewards and power are unchanged."""
+
+    def __init__(self, cfg: EvalConfig, seed: int, smoothness: float) -> None:
+        self.name = cfg.condition
+        self.scale = np.ones(C.NU)
+        if self.name in ("leg_disabled", "leg_weak"):
+            k = C.ACTUATOR_LEG_ORDER.index(cfg.leg)  # ctrl runs FR, FL, HL, HR
+            self.scale[2 * k:2 * k + 2] = 0.0 if self.name == "leg_disabled" else cfg.weak_factor
+        self.payload = cfg.payload_factor if self.name == "payload" else 1.0
+        self.noise = cfg.obs_noise_std if self.name == "obs_noise" else 0.0
+        self.rng = np.random.default_rng([seed, round(smoothness * 1000), 0x4E4F49])
+
+    def prepare(self, env: AntTaskEnv) -> None:
+        if self.payload != 1.0:
+            torso = mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
+            env.model.body_mass[torso] *= self.payload
+            env.model.body_inertia[torso] *= self.payload  # the same body, denser
+
+    def controls(self, actions: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+        return actions * self.scale if self.name in ("leg_disabled", "leg_weak") else actions
+
+    def observe(self, obs: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+        if self.noise == 0.0:
+            return obs
+        return obs + self.rng.normal(0.0, self.noise, size=obs.shape)
+
+
 def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float,
               replay_dir: Path | None, tick: Callable[[], None]) -> list[dict[str, Any]]:
     n = min(cfg.n_envs, cfg.episodes)
     envs = [make_env(policy.cfg, smoothness=smoothness) for _ in range(n)]
+    cond = Condition(cfg, seed_base, smoothness)
+    for e in envs:
+        cond.prepare(e)
     episodes: list[dict[str, Any]] = []
     next_index = 0
     slot_index: list[int] = [-1] * n
@@ -180,12 +215,14 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
         if policy.high is not None:
             ids = np.flatnonzero(need_hl & active)
             if ids.size:
-                latent[ids] = policy.decide_high(obs, ids, starts, cfg.deterministic)
+                latent[ids] = policy.decide_high(cond.observe(obs), ids, starts,
+                                                 cfg.deterministic)
                 need_hl[ids] = False
                 for j in ids.tolist():
                     rec[j].latent_t.append(len(rec[j].actions))
                     rec[j].latents.append(latent[j].copy())
-        actions = policy.act_low(obs, latent, starts, cfg.deterministic)
+        actions = cond.controls(policy.act_low(cond.observe(obs), latent, starts,
+                                               cfg.deterministic))
         starts[:] = False
         for i in np.flatnonzero(active).tolist():
             env: AntTaskEnv = envs[i]
@@ -221,11 +258,13 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
                     "final_distance": float(info["distance"]),
                 }
                 if cfg.record and replay_dir is not None:
-                    name = f"s{smoothness:.2f}_ep{slot_index[i]:04d}.npz"
+                    prefix = "" if cfg.condition == "nominal" else f"{cfg.condition}_"
+                    name = f"{prefix}s{smoothness:.2f}_ep{slot_index[i]:04d}.npz"
                     rec[i].save(replay_dir / name, {
                         **ep, "version": REPLAY_VERSION, "task": policy.cfg.task,
                         "arch": policy.cfg.arch, "deterministic": cfg.deterministic,
                         "hl_period": policy.cfg.hl_period,
+                        "condition": cfg.condition_params(),
                     })
                     ep["replay"] = name
                 episodes.append(ep)
@@ -275,6 +314,7 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
         "finished": bool(run.get("finished")),
         "deterministic": cfg.deterministic,
         "seed": seed,
+        "condition": cfg.condition_params(),
         "terrains": terrains,
         "episodes": episodes,
         "replay_dir": str(replay_dir) if replay_dir is not None and cfg.record else None,

@@ -756,10 +756,7 @@ class Worker:
         try:
             run_dir = self._fetch_run(job.run_id)
             raw = dict(job.claim.evaluation_config or {})
-            cfg = EvalConfig(episodes=int(raw["episodes"]),
-                             smoothness=tuple(float(s) for s in raw["smoothness"]),
-                             deterministic=bool(raw.get("deterministic", False)),
-                             seed=int(raw.get("seed", 12345)))
+            cfg = EvalConfig.from_record(raw)
             replay_dir = self.work_dir / "evaluations" / f"evaluation-{ev_id}"
             shutil.rmtree(replay_dir, ignore_errors=True)
             result = evaluate(run_dir, cfg, replay_dir=replay_dir)

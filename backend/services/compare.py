@@ -48,9 +48,10 @@ from backend.services.aggregates import (
     nice_span,
     stored_rollups,
 )
+from backend.services.evaluations import condition_of
 from backend.services.metrics import KeyCache
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
-from worker.config import default_steps
+from worker.config import CONDITIONS, default_steps
 
 BOOTSTRAP_SAMPLES: Final = 2000
 PAPER_TRIALS: Final = 10
@@ -201,7 +202,7 @@ def bootstrap(n: FArray, s_ret: FArray, s_succ: FArray, s_pow: FArray, n_pow: FA
 def compare(
     db: Database, keys: KeyCache, cache: CompareCache, task: int | None = None,
     curve_keys: Sequence[str] = DEFAULT_CURVE_KEYS, grid_points: int = 100,
-    run_ids: Sequence[int] | None = None,
+    run_ids: Sequence[int] | None = None, condition: str = "nominal",
 ) -> CompareResponse:
     """All runs of ``task``, or the runs ``run_ids`` of one task (``task`` if the selection
     has runs of it, else its lowest task)."""
@@ -229,7 +230,8 @@ def compare(
             tasks = sorted({int(r.task) for r in chosen})
             task = task if task in tasks else tasks[0]
             runs = [r for r in chosen if r.task == task]
-        latest = _latest(s, task, [r.id for r in runs] if run_ids is not None else None)
+        latest, conditions = _latest(s, task, [r.id for r in runs] if run_ids is not None
+                                     else None, condition)
         table_key = ("table", tuple(sorted(latest.items())))
         hit = cache.get(table_key)
         if hit is None:
@@ -266,7 +268,8 @@ def compare(
         run_ids=[r.id for r in runs], rows=rows, curves=curves, ci_method=CI_METHOD,
         reference_source=str(reference.reference()["source"]),
         iqm=iqm_, probability_of_improvement=improvement, performance_profile=profile,
-        aggregate_method=rl_stats.METHOD)
+        aggregate_method=rl_stats.METHOD, condition=condition,  # type: ignore[arg-type]
+        conditions=conditions)
 
 
 _ARCH_ORDER: Final = {a: i for i, a in enumerate(ARCH_CODES)}
@@ -282,18 +285,27 @@ def _label(arch: str, variant: str) -> str:
     return f"{base}_TL" if variant == Variant.TRANSFER.value else base
 
 
-def _latest(s: Session, task: int, run_ids: list[int] | None) -> dict[int, int]:
-    """run id -> its latest succeeded evaluation."""
-    q = (sa.select(Evaluation.run_id, sa.func.max(Evaluation.id))
-         .where(Evaluation.status == JobState.SUCCEEDED).group_by(Evaluation.run_id))
+def _latest(s: Session, task: int, run_ids: list[int] | None, condition: str
+            ) -> tuple[dict[int, int], list[str]]:
+    """run id -> its latest succeeded evaluation under ``condition``; and the conditions
+    these runs have succeeded evaluations of (nominal first)."""
+    q = (sa.select(Evaluation.run_id, Evaluation.id, Evaluation.config)
+         .where(Evaluation.status == JobState.SUCCEEDED))
+    rows: list[Any] = []
     if run_ids is None:
-        return {int(r): int(e) for r, e in s.execute(
-            q.join(Run, Run.id == Evaluation.run_id).where(Run.task == task)).all()}
+        rows = list(s.execute(q.join(Run, Run.id == Evaluation.run_id)
+                              .where(Run.task == task)).all())
+    else:
+        for i in range(0, len(run_ids), 500):
+            rows += s.execute(q.where(Evaluation.run_id.in_(run_ids[i:i + 500]))).all()
     out: dict[int, int] = {}
-    for i in range(0, len(run_ids), 500):
-        out.update({int(r): int(e) for r, e in s.execute(
-            q.where(Evaluation.run_id.in_(run_ids[i:i + 500]))).all()})
-    return out
+    seen: set[str] = set()
+    for run_id, ev_id, config in rows:
+        name = condition_of(config)
+        seen.add(name)
+        if name == condition and ev_id > out.get(int(run_id), -1):
+            out[int(run_id)] = int(ev_id)
+    return out, [c for c in CONDITIONS if c in seen]
 
 
 Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float]]]]

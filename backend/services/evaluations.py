@@ -36,6 +36,12 @@ def smoothness_key(value: float | str) -> str:
     return str(float(value))
 
 
+def condition_of(config: dict[str, Any] | None) -> str:
+    """The condition an evaluation ran under (those stored before conditions: nominal)."""
+    cond = (config or {}).get("condition")
+    return str(cond.get("name", "nominal")) if isinstance(cond, dict) else "nominal"
+
+
 def public(ev: Evaluation, cells: list[EvaluationCell]) -> EvaluationPublic:
     return EvaluationPublic(
         id=ev.id, run_id=ev.run_id, status=ev.status, config=ev.config,
@@ -47,10 +53,14 @@ def public(ev: Evaluation, cells: list[EvaluationCell]) -> EvaluationPublic:
 def create(
     db: Database, settings: Settings, run_id: int, body: EvaluationCreate,
 ) -> EvaluationPublic:
-    if body.episodes * len(body.smoothness) > MAX_EPISODES:
+    if len(set(body.conditions)) != len(body.conditions):
+        raise InvalidInputError(f"conditions: each at most once, got {body.conditions}",
+                                field="conditions")
+    if body.episodes * len(body.smoothness) * len(body.conditions) > MAX_EPISODES:
         raise InvalidInputError(
-            f"episodes: {body.episodes} episodes x {len(body.smoothness)} terrains is more than "
-            f"{MAX_EPISODES} episodes", field="episodes",
+            f"episodes: {body.episodes} episodes x {len(body.smoothness)} terrains x "
+            f"{len(body.conditions)} conditions is more than {MAX_EPISODES} episodes",
+            field="episodes",
         )
     with db.write() as s:
         run = get_run(s, run_id)
@@ -59,24 +69,33 @@ def create(
                            field="run_id")
         paired = body.seed is not None
         seed = body.seed if body.seed is not None else evaluation_seed(run.id, run.seed)
-        try:
-            cfg = EvalConfig(episodes=body.episodes, smoothness=tuple(body.smoothness),
-                             deterministic=body.deterministic, seed=seed).resolve()
-        except ConfigError as exc:
-            raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
-        # The seed is always recorded, so the worker (and a replay) needs no derivation.
-        config: dict[str, Any] = {
-            "episodes": cfg.episodes, "smoothness": list(cfg.smoothness),
-            "deterministic": cfg.deterministic, "seed": cfg.seed,
-            "draws": "paired" if paired else "run",
-        }
-        ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
-        s.add(ev)
+        created: list[Evaluation] = []
+        for condition in body.conditions:
+            try:
+                cfg = EvalConfig(episodes=body.episodes, smoothness=tuple(body.smoothness),
+                                 deterministic=body.deterministic, seed=seed,
+                                 condition=condition, leg=body.leg,
+                                 weak_factor=body.weak_factor,
+                                 payload_factor=body.payload_factor,
+                                 obs_noise_std=body.obs_noise_std).resolve()
+            except ConfigError as exc:
+                raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
+            # The seed is always recorded, so the worker (and a replay) needs no derivation.
+            config: dict[str, Any] = {
+                "episodes": cfg.episodes, "smoothness": list(cfg.smoothness),
+                "deterministic": cfg.deterministic, "seed": cfg.seed,
+                "draws": "paired" if paired else "run", "condition": cfg.condition_params(),
+            }
+            ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
+            s.add(ev)
+            s.flush()
+            s.add(Job(kind=JobKind.EVALUATE, run_id=run_id, evaluation_id=ev.id,
+                      state=JobState.QUEUED, max_attempts=settings.max_attempts))
+            created.append(ev)
         s.flush()
-        s.add(Job(kind=JobKind.EVALUATE, run_id=run_id, evaluation_id=ev.id,
-                  state=JobState.QUEUED, max_attempts=settings.max_attempts))
-        s.flush()
-        return public(ev, [])
+        out = public(created[0], [])
+        out.batch = [e.id for e in created]
+        return out
 
 
 def list_for_run(db: Database, run_id: int) -> list[EvaluationPublic]:

@@ -163,9 +163,10 @@ async function main() {
     // 5. Evaluate it from the run page.
     await page.getByRole("button", { name: "Evaluate…" }).click();
     await page.locator("#eval-episodes").fill("2");
-    await page.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    await page.getByTestId("condition-payload").check(); // a robustness condition beside nominal
+    await page.getByRole("button", { name: /Queue 2 evaluations/ }).click();
     await page.getByRole("tab", { name: /Evaluations/ }).waitFor();
-    await page.locator("[data-testid^=evaluation-] .status-succeeded").waitFor({ timeout: TRAIN_TIMEOUT_MS });
+    await page.locator("[data-testid^=evaluation-] .status-succeeded").nth(1).waitFor({ timeout: TRAIN_TIMEOUT_MS });
     check(await page.getByText("0.8 uneven").isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
@@ -195,6 +196,13 @@ async function main() {
     await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
+    // The payload condition's table: the same row, its own evaluation.
+    await page.getByRole("radio", { name: "Torso payload" }).click();
+    await page.waitForURL(/condition=payload/);
+    await table.locator("tr.ours-row[data-arch=cen] td").first().filter({ hasText: "1" }).waitFor();
+    await shot("07b-compare-payload");
+    await page.getByRole("radio", { name: "Nominal" }).click();
+    await page.waitForURL((u) => !u.search.includes("condition="));
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));

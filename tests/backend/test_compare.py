@@ -310,3 +310,55 @@ def test_rliable_aggregates_and_budgets_from_the_runs(study: tuple[ServerProcess
     assert rows[("cd", "scratch")]["paper_steps"] == 33_333_333
     assert rows[("cen", "scratch")]["paper_steps"] == 40_000_000
     assert rows[("cen", "scratch")]["paper_seeds"] == 10
+
+
+def test_conditions_are_evaluated_stored_and_compared_apart(
+        study: tuple[ServerProcess, Any]) -> None:
+    """One evaluation per condition; Compare shows one condition's evaluations at a time."""
+    server, runs = study
+    cd = min(r["id"] for r in runs.values() if r["arch"] == "cd")
+    with server.client() as c:
+        before = c.get("/api/compare", params={"task": 1}).json()
+        r = c.post(f"/api/runs/{cd}/evaluations", json={
+            "episodes": 5, "smoothness": [1.0], "conditions": ["payload", "leg_weak"],
+            "leg": "HR", "weak_factor": 0.25})
+        assert r.status_code == 201, r.text
+        made = r.json()
+        assert len(made["batch"]) == 2 and made["batch"][0] == made["id"]
+        configs = {e["config"]["condition"]["name"]: e["config"]
+                   for e in c.get(f"/api/runs/{cd}/evaluations").json()
+                   if e["id"] in made["batch"]}
+        assert configs["payload"]["condition"] == {"name": "payload", "payload_factor": 1.5}
+        assert configs["leg_weak"]["condition"] == {"name": "leg_weak", "leg": "HR",
+                                                    "weak_factor": 0.25}
+        assert configs["payload"]["seed"] == configs["leg_weak"]["seed"]  # the same draws
+        w = ProtocolWorker(c, "conditions")
+        while (job := w.claim()) is not None:
+            eps = [{"smoothness": 1.0, "index": i, "return": 1.0 + i, "success": i < 2,
+                    "power": 10.0, "length": 50} for i in range(5)]
+            assert w.finish(job, "succeeded", result={
+                "terrains": {"1.0": {"episodes": 5}}, "episodes": eps}).status_code == 200
+        payload = c.get("/api/compare", params={"task": 1, "condition": "payload"}).json()
+        nominal = c.get("/api/compare", params={"task": 1}).json()
+        bad = c.get("/api/compare", params={"task": 1, "condition": "windy"})
+        for body in ({"conditions": ["payload", "payload"]}, {"conditions": ["windy"]},
+                     {"conditions": []}, {"leg": "XX"}, {"payload_factor": 0}):
+            r = c.post(f"/api/runs/{cd}/evaluations",
+                       json={"episodes": 2, "smoothness": [1.0], **body})
+            assert r.status_code == 422, (body, r.text)
+    rows = {(x["arch"], x["variant"]): x for x in payload["rows"]}
+    assert payload["condition"] == "payload" and rows[("cd", "scratch")]["runs"] == [cd]
+    assert rows[("cd", "scratch")]["terrains"]["1.0"]["success_ratio"] == 0.4
+    assert rows[("cen", "scratch")]["runs"] == []
+    assert nominal["rows"] == before["rows"]  # nominal evaluations unchanged
+    assert nominal["conditions"] == ["nominal", "leg_weak", "payload"]
+    assert bad.status_code == 422
+
+
+def test_condition_names_are_the_engines() -> None:
+    import typing
+
+    from backend.schemas import ConditionName
+    from worker.config import CONDITIONS
+
+    assert typing.get_args(ConditionName) == CONDITIONS

@@ -14,7 +14,7 @@ import torch as th
 
 from worker.agents.agent import reward_matrix
 from worker.agents.architectures import ARCH_CODES, HIERARCHICAL, architecture
-from worker.config import EvalConfig, TrainConfig
+from worker.config import ConfigError, EvalConfig, TrainConfig
 from worker.evaluate import Policy, episode_seed, evaluate, load_replay, run_evaluation_seed
 from worker.inspect_run import describe
 from worker.rundir import load_run_config
@@ -312,3 +312,37 @@ def test_evaluation_without_a_seed_draws_per_run(task1_runs: dict[str, Path]) ->
         assert result["episodes"][0]["seed"] == episode_seed(result["seed"], 1.0, 0)
         seeds[name] = result["seed"]
     assert seeds["cd"] != seeds["dec"]
+
+
+def test_robustness_conditions_act_where_they_say(task1_runs: dict[str, Path],
+                                                  tmp_path: Path) -> None:
+    """A disabled leg sends no control, a weak one half; payload and noise change the
+    episodes on the same draws; the condition is recorded in the result and the replays."""
+    base = dict(episodes=2, smoothness=(1.0,), n_envs=2, seed=11, deterministic=True)
+    nominal = evaluate(task1_runs["dec"], EvalConfig(**base), replay_dir=tmp_path / "nominal")
+    assert nominal["condition"] == {"name": "nominal"}
+    k = C.ACTUATOR_LEG_ORDER.index("HR")
+    out = {}
+    for cond in ("leg_disabled", "leg_weak", "payload", "obs_noise"):
+        cfg = EvalConfig(**base, condition=cond, leg="HR")
+        out[cond] = evaluate(task1_runs["dec"], cfg, replay_dir=tmp_path / cond)
+        assert out[cond]["condition"]["name"] == cond
+        assert [e["seed"] for e in out[cond]["episodes"]] == [
+            e["seed"] for e in nominal["episodes"]]  # the same draws
+        ep = out[cond]["episodes"][0]
+        rep = load_replay(tmp_path / cond / ep["replay"])
+        assert ep["replay"].startswith(f"{cond}_") and rep["meta"]["condition"]["name"] == cond
+        acts = rep["actions"]
+        if cond == "leg_disabled":
+            assert not acts[:, 2 * k:2 * k + 2].any() and acts[:, :2 * k].any()
+        if cond == "leg_weak":
+            assert np.abs(acts[:, 2 * k:2 * k + 2]).max() <= 0.5 + 1e-9
+        assert out[cond]["episodes"][0]["return"] != nominal["episodes"][0]["return"]
+    assert out["leg_weak"]["condition"] == {"name": "leg_weak", "leg": "HR", "weak_factor": 0.5}
+    assert out["payload"]["condition"] == {"name": "payload", "payload_factor": 1.5}
+    with pytest.raises(ConfigError, match="condition must be one of"):
+        EvalConfig(condition="windy").resolve()
+    with pytest.raises(ConfigError, match="leg must be one of"):
+        EvalConfig(condition="leg_weak", leg="XX").resolve()
+    with pytest.raises(ConfigError, match="weak_factor"):
+        EvalConfig(weak_factor=2.0).resolve()

@@ -8,7 +8,7 @@ from fastapi import APIRouter, Query
 
 from backend.api.deps import CanRead, ServicesDep
 from backend.errors import InvalidInputError
-from backend.schemas import MAX_ID, MAX_STUDY_RUNS, CompareResponse
+from backend.schemas import MAX_ID, MAX_STUDY_RUNS, CompareResponse, ConditionName
 from backend.services import compare as compare_service
 from backend.services import reference
 
@@ -25,6 +25,8 @@ def compare(
     grid_points: Annotated[int, Query(
         description="points per curve: " + ", ".join(map(str, compare_service.GRID_POINTS)),
         json_schema_extra={"enum": list(compare_service.GRID_POINTS)})] = 100,
+    condition: Annotated[ConditionName, Query(
+        description="robustness condition of the evaluations compared")] = "nominal",
 ) -> CompareResponse:
     """The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
     or for the selected ``runs`` of one task (``task`` if they have runs of it)."""
@@ -41,7 +43,7 @@ def compare(
     elif task is None:
         raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
-                                   keys, grid_points, run_ids=run_ids)
+                                   keys, grid_points, run_ids=run_ids, condition=condition)
 
 
 @router.get("/reference", dependencies=[CanRead])

@@ -581,6 +581,13 @@ export interface components {
             aggregate_method: string;
             /** Ci Method */
             ci_method: string;
+            /**
+             * Condition
+             * @enum {string}
+             */
+            condition: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
+            /** Conditions */
+            conditions: string[];
             /** Curves */
             curves: {
                 [key: string]: components["schemas"]["Curve"][];
@@ -714,6 +721,8 @@ export interface components {
         };
         /** EvaluationCreate */
         EvaluationCreate: {
+            /** Conditions */
+            conditions?: ("nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise")[];
             /**
              * Deterministic
              * @default false
@@ -721,13 +730,36 @@ export interface components {
             deterministic?: boolean;
             /** Episodes */
             episodes: number;
+            /**
+             * Leg
+             * @default FL
+             * @enum {string}
+             */
+            leg?: "FL" | "HL" | "HR" | "FR";
+            /**
+             * Obs Noise Std
+             * @default 0.1
+             */
+            obs_noise_std?: number;
+            /**
+             * Payload Factor
+             * @default 1.5
+             */
+            payload_factor?: number;
             /** Seed */
             seed?: number | null;
             /** Smoothness */
             smoothness: number[];
+            /**
+             * Weak Factor
+             * @default 0.5
+             */
+            weak_factor?: number;
         };
         /** EvaluationPublic */
         EvaluationPublic: {
+            /** Batch */
+            batch?: number[] | null;
             /** Config */
             config: {
                 [key: string]: unknown;
@@ -1517,6 +1549,8 @@ export interface operations {
     compare_api_compare_get: {
         parameters: {
             query?: {
+                /** @description robustness condition of the evaluations compared */
+                condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
                 curve_keys?: string[] | null;
                 /** @description points per curve: 10, 25, 50, 100, 250, 500 */
                 grid_points?: 10 | 25 | 50 | 100 | 250 | 500;

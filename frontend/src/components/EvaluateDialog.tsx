@@ -8,6 +8,16 @@ import { TERRAIN_NAME } from "../lib/archs";
 import { Field, Modal } from "./ui";
 
 const TERRAIN_CHOICES = [1.0, 0.8, 0.6];
+/** Robustness conditions (the engine's EvalConfig.condition); parameters default as the engine's. */
+export const CONDITION_CHOICES = [
+  { key: "nominal", label: "Nominal" },
+  { key: "leg_disabled", label: "One leg disabled" },
+  { key: "leg_weak", label: "One leg weak" },
+  { key: "payload", label: "Torso payload" },
+  { key: "obs_noise", label: "Observation noise" },
+] as const;
+type ConditionKey = (typeof CONDITION_CHOICES)[number]["key"];
+const LEGS = ["FL", "HL", "HR", "FR"] as const;
 /** The seed every evaluation used before draws were derived per run. */
 const PAIRED_SEED = 12345;
 
@@ -23,6 +33,12 @@ export function EvaluateDialog({ runs, onClose }: {
   // Independent: each run its own draws (derived by the service). Paired: one seed for all.
   const [paired, setPaired] = useState(false);
   const [seed, setSeed] = useState(String(PAIRED_SEED));
+  const [conditions, setConditions] = useState<ConditionKey[]>(["nominal"]);
+  const [leg, setLeg] = useState<(typeof LEGS)[number]>("FL");
+  const [weak, setWeak] = useState(String(defaults.weak_factor));
+  const [payload, setPayload] = useState(String(defaults.payload_factor));
+  const [noise, setNoise] = useState(String(defaults.obs_noise_std));
+  const uses = (k: ConditionKey) => conditions.includes(k);
   const [busy, setBusy] = useState(false);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");
@@ -39,6 +55,9 @@ export function EvaluateDialog({ runs, onClose }: {
           body: {
             episodes: Number(episodes.trim() || NaN) as number, smoothness: terrains, deterministic,
             ...(paired ? { seed: Number(seed.trim() || NaN) as number } : {}),
+            conditions, leg,
+            weak_factor: Number(weak.trim() || NaN), payload_factor: Number(payload.trim() || NaN),
+            obs_noise_std: Number(noise.trim() || NaN),
           },
         })));
         ok++;
@@ -101,10 +120,46 @@ export function EvaluateDialog({ runs, onClose }: {
             </label>
           </div>
         </Field>
+        <Field label="Conditions" error={errors.conditions ?? errors.leg ?? errors.weak_factor ?? errors.payload_factor ?? errors.obs_noise_std}
+          hint="One evaluation per condition, on the same draws; Compare shows each condition's table.">
+          <div className="stack">
+            <div className="row gap">
+              {CONDITION_CHOICES.map((c) => (
+                <label key={c.key} className="check-label">
+                  <input type="checkbox" checked={uses(c.key)} data-testid={`condition-${c.key}`}
+                    onChange={(e) => setConditions((l) => (e.target.checked ? CONDITION_CHOICES.map((x) => x.key).filter((k) => k === c.key || l.includes(k)) : l.filter((k) => k !== c.key)))} />
+                  {c.label}
+                </label>
+              ))}
+            </div>
+            {(uses("leg_disabled") || uses("leg_weak")) && (
+              <label className="check-label">Leg
+                <select aria-label="Leg" value={leg} onChange={(e) => setLeg(e.target.value as (typeof LEGS)[number])}>
+                  {LEGS.map((l) => <option key={l} value={l}>{l}</option>)}
+                </select>
+              </label>
+            )}
+            {uses("leg_weak") && (
+              <label className="check-label">Weak leg strength
+                <input aria-label="Weak leg strength" inputMode="decimal" value={weak} onChange={(e) => setWeak(e.target.value)} style={{ width: "6em" }} />
+              </label>
+            )}
+            {uses("payload") && (
+              <label className="check-label">Torso mass ×
+                <input aria-label="Torso mass factor" inputMode="decimal" value={payload} onChange={(e) => setPayload(e.target.value)} style={{ width: "6em" }} />
+              </label>
+            )}
+            {uses("obs_noise") && (
+              <label className="check-label">Noise std
+                <input aria-label="Observation noise std" inputMode="decimal" value={noise} onChange={(e) => setNoise(e.target.value)} style={{ width: "6em" }} />
+              </label>
+            )}
+          </div>
+        </Field>
         {errors.form && <div className="banner banner-error">{errors.form}</div>}
         <div className="row gap">
           <button type="submit" className="primary" disabled={busy || usable.length === 0}>
-            {busy ? "Queueing…" : `Queue ${usable.length} evaluation${usable.length === 1 ? "" : "s"}`}
+            {busy ? "Queueing…" : `Queue ${usable.length * Math.max(1, conditions.length)} evaluation${usable.length * conditions.length === 1 ? "" : "s"}`}
           </button>
           <button type="button" onClick={() => onClose()}>Cancel</button>
         </div>

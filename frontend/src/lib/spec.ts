@@ -50,7 +50,11 @@ export function defaultSteps(arch: string): number {
 }
 
 /** The paper's evaluation protocol (spec 9), as the engine's EvalConfig defaults it. */
-export function evalDefaults(): { episodes: number; smoothness: number[]; deterministic: boolean } {
+export function evalDefaults(): {
+  episodes: number; smoothness: number[]; deterministic: boolean;
+  weak_factor: number; payload_factor: number; obs_noise_std: number;
+} {
   const d = Object.fromEntries(catalog().evaluation.map((f) => [f.key, f.default]));
-  return { episodes: Number(d.episodes), smoothness: (d.smoothness as number[]) ?? [], deterministic: Boolean(d.deterministic) };
+  return { episodes: Number(d.episodes), smoothness: (d.smoothness as number[]) ?? [], deterministic: Boolean(d.deterministic),
+    weak_factor: Number(d.weak_factor ?? 0.5), payload_factor: Number(d.payload_factor ?? 1.5), obs_noise_std: Number(d.obs_noise_std ?? 0.1) };
 }

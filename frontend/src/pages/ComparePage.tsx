@@ -6,7 +6,7 @@ import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import type { CompareResponse, Curve, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
-import { EvaluateDialog } from "../components/EvaluateDialog";
+import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
@@ -181,7 +181,8 @@ function caption(data: CompareResponse): string {
   const t = TASK_NAME[data.task as 1 | 2 | 3] ?? "";
   return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
     + "mean (std), pooled over every evaluation episode of every seed; in brackets: seeds, physics steps trained; "
-    + "best of ours in bold; paper values in grey.";
+    + "best of ours in bold; paper values in grey"
+    + (data.condition !== "nominal" ? `; our evaluations under the ${data.condition.replace("_", " ")} condition.` : ".");
 }
 
 export function ComparePage() {
@@ -194,6 +195,8 @@ export function ComparePage() {
     const k = (query.get("curves") ?? "").split(",").filter((x) => CURVE_CHOICES.some((c) => c.key === x));
     return k.length ? k : DEFAULT_CURVES;
   }, [query]);
+  const conditionParam = query.get("condition");
+  const condition = CONDITION_CHOICES.find((c) => c.key === conditionParam)?.key ?? "nominal";
   const gridParam = Number(query.get("grid"));
   const grid = GRID_CHOICES.find((g) => g === gridParam) ?? 250;
   const [smoothing, setSmoothing] = useState(0);
@@ -203,13 +206,14 @@ export function ComparePage() {
   const [notice, setNotice] = useState<string | null>(null);
   const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
 
-  const key = JSON.stringify({ selection, task, keys, grid });
+  const key = JSON.stringify({ selection, task, keys, grid, condition });
   // Every number on this page comes from the service, for a task or a selection alike.
   const data = useApi(key, () => unwrap(api.GET("/api/compare", {
     params: { query: {
       task: (task ?? undefined) as 1 | 2 | 3 | undefined,
       runs: selection.length ? selection.join(",") : undefined,
       curve_keys: keys, grid_points: grid as (typeof GRID_CHOICES)[number],
+      condition: condition === "nominal" ? undefined : condition,
     } },
   })), 15000);
   const d = data.data;
@@ -233,7 +237,7 @@ export function ComparePage() {
   }, [d, key]);
 
   const activeTask = d?.task ?? task ?? 1;
-  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}`;
+  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}${condition === "nominal" ? "" : `-${condition}`}`;
   // The exports carry the aggregates below the table (CSV: a second, tidy block).
   const exportCsv = () => table && d && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true }) + "\n" + aggregatesCsv(d)], { type: "text/csv" }), `${stem}.csv`);
   const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) }) + "\n" + aggregatesLatex(d, d.task)], { type: "text/x-tex" }), `${stem}.tex`);
@@ -286,6 +290,10 @@ export function ComparePage() {
             <div className="card-head">
               <h2>Evaluation <span className="muted small">mean (std) over pooled episodes · {d.source === "task" ? "all runs of the task" : "selected runs"}</span></h2>
               <div className="grow" />
+              {(d.conditions.length > 1 || condition !== "nominal") && (
+                <Segmented label="Condition" value={condition} onChange={(c) => set({ condition: c === "nominal" ? null : c })}
+                  options={CONDITION_CHOICES.filter((c) => c.key === condition || d.conditions.includes(c.key)).map((c) => ({ value: c.key, label: c.label }))} />
+              )}
               <label className="check-label"><input type="checkbox" checked={showPaper} onChange={(e) => setShowPaper(e.target.checked)} /> Paper values</label>
               <label className="check-label"><input type="checkbox" checked={showCi} onChange={(e) => setShowCi(e.target.checked)} /> 95% CI</label>
               <button type="button" onClick={exportCsv} data-testid="export-csv">CSV</button>
