@@ -101,3 +101,17 @@ def test_evaluation_seeds_are_derived_stably_and_apart() -> None:
     assert EvalConfig().resolve().seed is None
     with pytest.raises(ConfigError, match="seed must be in"):
         EvalConfig(seed=-1).resolve()
+
+
+def test_evaluation_records_load_old_and_new() -> None:
+    """What the service recorded, before seeds were derived and conditions existed, and now."""
+    old = EvalConfig.from_record({"episodes": 3, "smoothness": [1.0, 0.6]}).resolve()
+    assert (old.seed, old.condition, old.smoothness) == (12345, "nominal", (1.0, 0.6))
+    new = EvalConfig.from_record({"episodes": 3, "smoothness": [0.8], "seed": 7, "draws": "run",
+                                  "condition": {"name": "leg_weak", "leg": "HR",
+                                                "weak_factor": 0.25}}).resolve()
+    assert (new.seed, new.condition, new.leg, new.weak_factor) == (7, "leg_weak", "HR", 0.25)
+    assert new.condition_params() == {"name": "leg_weak", "leg": "HR", "weak_factor": 0.25}
+    with pytest.raises(ConfigError, match="unknown parameter 'wind'"):
+        EvalConfig.from_record({"episodes": 1, "smoothness": [1.0],
+                                "condition": {"name": "payload", "wind": 3}})

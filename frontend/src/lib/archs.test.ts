@@ -23,7 +23,8 @@ describe("the catalogue from /api/meta", () => {
     expect(hp.lr?.defaultFor(2)).toBe(3e-5);
     expect(hp.n_envs?.integer).toBe(true);
     expect(bounds(hp.n_envs!.field)).toBe("1 to 64");
-    expect(evalDefaults()).toEqual({ episodes: 100, smoothness: [1.0, 0.8, 0.6], deterministic: false });
+    expect(evalDefaults()).toEqual({ episodes: 100, smoothness: [1.0, 0.8, 0.6], deterministic: false,
+      weak_factor: 0.5, payload_factor: 1.5, obs_noise_std: 0.1 });
   });
 
   it("reads a run's latest values from the list, not from a request per row", () => {
