@@ -136,7 +136,7 @@ class Page(BaseModel, Generic[T]):
 class StudyCreate(Input):
     name: Text = ""
     tasks: list[TaskId] = Field(min_length=1, max_length=3)
-    archs: list[ArchCode] = Field(min_length=1, max_length=6)
+    archs: list[ArchCode] = Field(min_length=1, max_length=len(ARCH_CODES))
     seeds: list[Annotated[StrictInt, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1,
                                                                          max_length=100)
     total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)

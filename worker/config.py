@@ -168,7 +168,8 @@ class TrainConfig:
     task: int = 1
     """1 navigate (dense), 2 seek (sparse), 3 maze."""
     arch: str = "cen"
-    """cen, dec, cc, cd, dd or dc."""
+    """One of ``worker.agents.architectures.ARCH_CODES``: cen, dec, cc, cd, dd, dc (the
+    paper's), joint or cj (per-joint)."""
     seed: int = 0
     """Seeds environments, network initialisation, action noise and minibatch order."""
     total_steps: int | None = None

@@ -167,7 +167,7 @@ async function main() {
     await page.getByRole("button", { name: /Queue 2 evaluations/ }).click();
     await page.getByRole("tab", { name: /Evaluations/ }).waitFor();
     await page.locator("[data-testid^=evaluation-] .status-succeeded").nth(1).waitFor({ timeout: TRAIN_TIMEOUT_MS });
-    check(await page.getByText("0.8 uneven").isVisible(), "the evaluation shows per-terrain results");
+    check(await page.getByText("0.8 uneven").first().isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
     // 6. Compare: the table with our row and the paper's, and the curves.

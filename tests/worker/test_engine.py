@@ -273,7 +273,7 @@ def test_cli_train_evaluate_inspect(tmp_path: Path) -> None:
     assert th.__version__.startswith("2.13")
 
 
-@pytest.mark.parametrize("arch", ["cen", "dec"])
+@pytest.mark.parametrize("arch", ["cen", "dec", "joint"])
 def test_flat_task3_init_from_task1(task1_runs: dict[str, Path], tmp_path: Path,
                                     arch: str) -> None:
     from worker.train import Trainer, load_checkpoint
@@ -346,3 +346,31 @@ def test_robustness_conditions_act_where_they_say(task1_runs: dict[str, Path],
         EvalConfig(condition="leg_weak", leg="XX").resolve()
     with pytest.raises(ConfigError, match="weak_factor"):
         EvalConfig(weak_factor=2.0).resolve()
+
+
+@pytest.mark.parametrize("arch", ["joint", "cj"])
+def test_per_joint_controllers_see_their_neighbours(arch: str) -> None:
+    """One controller per joint: each writes its own actuator, reads its own block, its
+    leg partner's and the same joint of both neighbouring legs (and its leg's latent)."""
+    spec = architecture(arch, 1)
+    level = spec.levels[-1]
+    assert level.n_groups == 8 and level.act_dim == 1
+    outs = sorted(c.out.start for c in level.controllers)
+    assert outs == list(range(8))  # every actuator driven exactly once
+    ctrl = {c.name: c for c in level.controllers}
+    prefix = "policy_" if arch == "joint" else "low_level_"
+    suffix = "" if arch == "joint" else "_policy"
+    fl_hip = ctrl[f"{prefix}FL_hip{suffix}"]
+    own = fl_hip.obs[-16:]
+    j, a = C.LEGS.index("FL"), C.ACTUATOR_LEG_ORDER.index("FL")
+    assert own[:4] == (C.OBS_JOINT_POS.start + 2 * j, C.OBS_JOINT_VEL.start + 2 * j,
+                       C.OBS_JOINT_FORCE.start + 2 * j, C.OBS_LAST_CTRL.start + 2 * a)
+    assert own[4] == C.OBS_JOINT_POS.start + 2 * j + 1  # the FL ankle
+    neighbours = {own[8], own[12]}  # the hips of HL and FR, FL's neighbours in the ring
+    assert neighbours == {C.OBS_JOINT_POS.start + 2 * C.LEGS.index(x) for x in ("HL", "FR")}
+    assert fl_hip.out == slice(2 * a, 2 * a + 1) and fl_hip.legs == ("FL",)
+    if arch == "cj":
+        assert spec.hierarchical and spec.level("high").n_groups == 1
+        assert fl_hip.latent == (0, 1) and len(fl_hip.obs) == 16
+    else:
+        assert not spec.hierarchical and len(fl_hip.obs) == 1 + 16  # angle to target in Task 1

@@ -1,4 +1,6 @@
-"""The six architectures as small declarative descriptions (spec sections 5.3 and 6.1).
+"""The architectures as small declarative descriptions (spec sections 5.3 and 6.1): the
+paper's six, and the per-joint decentralisation it mentions but never ran (``joint``: one
+flat controller per joint; ``cj``: a central high level over per-joint low levels).
 
 An architecture is one or two levels; a level is G controllers of identical shape
 (so one grouped learner trains them all). Each controller says which entries of the
@@ -104,7 +106,8 @@ class ArchInfo:
     high: str | None
     """``central`` or ``leg`` (one controller per leg) high level; None: a flat architecture."""
     low: str
-    """``central`` or ``leg`` controllers of the flat or low level."""
+    """``central``, ``leg`` or ``joint`` (one per joint) controllers of the flat or low
+    level."""
 
     @property
     def hierarchical(self) -> bool:
@@ -118,6 +121,10 @@ ARCHITECTURES: Final[tuple[ArchInfo, ...]] = (
     ArchInfo("cd", "C_D", "central high level, per-leg low level", "#CC79A7", "central", "leg"),
     ArchInfo("dd", "D_D", "per-leg high and low levels", "#D55E00", "leg", "leg"),
     ArchInfo("dc", "D_C", "per-leg high level, central low level", "#6A51A3", "leg", "central"),
+    ArchInfo("joint", "Joint", "one policy per joint (8), each seeing its neighbours",
+             "#56B4E9", None, "joint"),
+    ArchInfo("cj", "C_J", "central high level, per-joint low level", "#882255", "central",
+             "joint"),
 )
 """Every architecture, in the paper's row order: adding one is one entry here."""
 ARCH_BY_CODE: Final[dict[str, ArchInfo]] = {a.code: a for a in ARCHITECTURES}
@@ -216,6 +223,46 @@ def _leg_low() -> LevelSpec:
     )
 
 
+JOINT_KINDS: Final = ("hip", "ankle")
+
+
+def _joint_block(leg: str, k: int) -> tuple[int, ...]:
+    """Angle, velocity, force and last control of joint ``k`` (0 hip, 1 ankle) of ``leg``."""
+    j = C.LEGS.index(leg)  # joint order
+    a = C.ACTUATOR_LEG_ORDER.index(leg)  # actuator order
+    return (C.OBS_JOINT_POS.start + 2 * j + k, C.OBS_JOINT_VEL.start + 2 * j + k,
+            C.OBS_JOINT_FORCE.start + 2 * j + k, C.OBS_LAST_CTRL.start + 2 * a + k)
+
+
+def _joint_inputs(leg: str, k: int) -> tuple[int, ...]:
+    """A joint's own block, then its leg partner's, then the same joint on the two
+    neighbouring legs around the body (FL-HL-HR-FR ring): 16 values."""
+    i = C.LEGS.index(leg)
+    before, after = C.LEGS[(i - 1) % 4], C.LEGS[(i + 1) % 4]
+    return (_joint_block(leg, k) + _joint_block(leg, 1 - k) + _joint_block(before, k)
+            + _joint_block(after, k))
+
+
+def _joint_out(leg: str, k: int) -> slice:
+    start = C.LEG_ACTION_SLICE[leg].start + k
+    return slice(start, start + 1)
+
+
+def _joint_flat(task: int) -> LevelSpec:
+    # A joint's controller pays its whole leg's control cost (the cost terms are per leg).
+    return LevelSpec(R.FLAT, tuple(
+        ControllerSpec(f"policy_{leg}_{kind}", _global(task) + _joint_inputs(leg, k), (),
+                       _joint_out(leg, k), (leg,))
+        for leg in C.LEGS for k, kind in enumerate(JOINT_KINDS)))
+
+
+def _joint_low() -> LevelSpec:
+    return LevelSpec(R.LOW, tuple(
+        ControllerSpec(f"low_level_{leg}_{kind}_policy", _joint_inputs(leg, k),
+                       _leg_latent(leg), _joint_out(leg, k), (leg,))
+        for leg in C.LEGS for k, kind in enumerate(JOINT_KINDS)))
+
+
 def validate_arch(code: object) -> str:
     if code not in ARCH_CODES:
         raise ValueError(f"arch must be one of {', '.join(ARCH_CODES)}; got {code!r}")
@@ -229,13 +276,15 @@ def validate_task(task: object) -> int:
 
 
 def architecture(code: str, task: int) -> Architecture:
-    """The architecture ``code`` (cen, dec, cc, cd, dd, dc) instantiated for ``task``."""
+    """The architecture ``code`` (one of ``ARCH_CODES``) instantiated for ``task``."""
     code, task = validate_arch(code), validate_task(task)
     info = ARCH_BY_CODE[code]
     levels: tuple[LevelSpec, ...]
+    flat = {"central": _central_flat, "leg": _leg_flat, "joint": _joint_flat}
+    low = {"central": _central_low, "leg": _leg_low, "joint": _joint_low}
     if info.high is None:
-        levels = (_central_flat(task) if info.low == "central" else _leg_flat(task),)
+        levels = (flat[info.low](task),)
     else:
         levels = (_central_high(task) if info.high == "central" else _leg_high(task),
-                  _central_low() if info.low == "central" else _leg_low())
+                  low[info.low]())
     return Architecture(code, info.label, task, levels)

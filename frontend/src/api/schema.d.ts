@@ -1185,7 +1185,7 @@ export interface components {
              * Arch
              * @enum {string}
              */
-            arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc";
+            arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj";
             /** Llc From */
             llc_from?: number | null;
             /** Overrides */
@@ -1276,7 +1276,7 @@ export interface components {
         /** StudyCreate */
         StudyCreate: {
             /** Archs */
-            archs: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc")[];
+            archs: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj")[];
             /** Llc From */
             llc_from?: {
                 [key: string]: number;
@@ -1754,7 +1754,7 @@ export interface operations {
     list_runs_api_runs_get: {
         parameters: {
             query?: {
-                arch?: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc") | null;
+                arch?: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj") | null;
                 limit?: number;
                 offset?: number;
                 status?: components["schemas"]["JobState"] | null;

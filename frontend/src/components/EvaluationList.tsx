@@ -23,7 +23,12 @@ function PaperRow({ paper, digits }: { paper: Cell | undefined; digits: number }
 }
 
 function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPublic; paper: Record<string, Cell> | undefined }) {
-  const cfg = ev.config as { episodes?: number; smoothness?: number[]; deterministic?: boolean; seed?: number };
+  const cfg = ev.config as {
+    episodes?: number; smoothness?: number[]; deterministic?: boolean; seed?: number; draws?: string;
+    condition?: { name?: string } & Record<string, unknown>;
+  };
+  const cond = cfg.condition?.name && cfg.condition.name !== "nominal"
+    ? ` · ${Object.entries(cfg.condition).map(([k, v]) => (k === "name" ? String(v) : `${k} ${String(v)}`)).join(", ")}` : "";
   const terrains = Object.keys(ev.terrains).sort((a, b) => Number(b) - Number(a));
   const retDigits = digitsFor(run.task).return;
   return (
@@ -32,7 +37,7 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
         <h3>Evaluation #{ev.id}</h3>
         <StatusBadge status={ev.status} />
         <span className="muted small">
-          {cfg.episodes ?? "?"} episodes × {cfg.smoothness?.length ?? "?"} terrain(s) · {cfg.deterministic ? "deterministic" : "stochastic"} · seed {cfg.seed ?? "–"}
+          {cfg.episodes ?? "?"} episodes × {cfg.smoothness?.length ?? "?"} terrain(s) · {cfg.deterministic ? "deterministic" : "stochastic"} · seed {cfg.seed ?? "–"}{cfg.draws === "paired" ? " (paired)" : cfg.draws === "run" ? " (own draws)" : ""}{cond}
           {ev.finished_at ? <> · finished <Time iso={ev.finished_at} /></> : <> · queued <Time iso={ev.created_at} /></>}
         </span>
         <div className="grow" />
