@@ -342,6 +342,38 @@ class CompareResponse(BaseModel):
     """Conditions these runs have succeeded evaluations of."""
 
 
+class FindingGroup(BaseModel):
+    label: str
+    runs: list[int]
+    """The runs on this side of the statistic."""
+    steps_min: int | None
+    steps_max: int | None
+    """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
+
+
+class Finding(BaseModel):
+    """One of the paper's findings (F1-F5) and what our runs say about it."""
+
+    id: Literal["F1", "F2", "F3", "F4", "F5"]
+    task: int
+    claim: str
+    statistic: str
+    value: float | None
+    low: float | None
+    high: float | None
+    """95% bootstrap interval."""
+    null: float
+    """The value of "no difference" (0.5 for a probability of improvement)."""
+    verdict: Literal["supported", "contradicted", "not enough runs yet"]
+    groups: list[FindingGroup]
+
+
+class ReproductionResponse(BaseModel):
+    findings: list[Finding]
+    min_runs: int
+    """Runs per side before a verdict is given."""
+
+
 class Health(BaseModel):
     status: Literal["ok"]
     database: str

@@ -310,8 +310,9 @@ def _latest(s: Session, task: int, run_ids: list[int] | None, condition: str
     return out, [c for c in CONDITIONS if c in seen]
 
 
-Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float]]]]
-"""(arch, variant) -> terrain -> (run id, success ratio, mean return) of each run."""
+Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float, float]]]]
+"""(arch, variant) -> terrain -> (run id, success ratio, mean return, mean power of
+successful episodes or NaN) of each run."""
 
 
 def _tables(
@@ -343,7 +344,8 @@ def _tables(
             eps = _episodes(s, seeds[0].evaluation_id, k) if len(seeds) == 1 else None
             # One generator per cell: a cell's interval does not move when another changes.
             out[group][k] = pooled_cell(seeds, np.random.default_rng(0), eps)
-            scores[group][k] = [(run_id, c.successes / c.episodes, c.return_sum / c.episodes)
+            scores[group][k] = [(run_id, c.successes / c.episodes, c.return_sum / c.episodes,
+                                 c.power_sum / c.power_n if c.power_n else float("nan"))
                                 for run_id, c in ordered if c.episodes]
     return out, scores
 

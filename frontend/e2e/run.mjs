@@ -199,6 +199,11 @@ async function main() {
     const iqmCell = (await iqm.locator("tr[data-row=Cen] td").first().textContent())?.trim() ?? "";
     check(/^\d\.\d{3} \[\d\.\d{3}, \d\.\d{3}\]$/.test(iqmCell), `the IQM cell reads value [low, high] (got "${iqmCell}")`);
     await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
+    // The reproduction view: Task 1's findings, one run is not enough for a verdict.
+    const repro = page.getByTestId("reproduction-table");
+    await repro.waitFor();
+    check((await repro.locator("tr[data-finding]").count()) === 3, "Task 1 lists F1, F2 and F5");
+    check((await repro.locator("tr[data-finding=F5] .verdict-not-enough-runs-yet").count()) === 1, "one run gives no verdict yet");
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
     // The payload condition's table: the same row, its own evaluation.

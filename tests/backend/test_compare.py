@@ -367,3 +367,30 @@ def test_condition_names_are_the_engines() -> None:
     from worker.config import CONDITIONS
 
     assert typing.get_args(ConditionName) == CONDITIONS
+
+
+def test_reproduction_findings_from_the_runs(study: tuple[ServerProcess, Any]) -> None:
+    """F1-F5 with their evidence; verdicts wait for enough runs."""
+    server, runs = study
+    with server.client(auth=False) as c:
+        res = c.get("/api/reproduction").json()
+    by = {(f["id"], f["task"]): f for f in res["findings"]}
+    assert set(by) == {("F1", 1), ("F2", 1), ("F5", 1), ("F3", 2), ("F4", 2), ("F5", 2),
+                       ("F3", 3), ("F4", 3), ("F5", 3)}
+    assert res["min_runs"] == 3
+
+    def success(r: dict[str, Any], s: float) -> float:
+        return float(np.mean([e["success"] for e in r["episodes"] if e["smoothness"] == s]))
+
+    evaluated = [r for r in runs.values() if "episodes" in r]
+    f5 = by[("F5", 1)]
+    diffs = [success(r, 1.0) - success(r, 0.6) for r in evaluated]
+    assert f5["value"] == pytest.approx(np.mean(diffs)) and f5["null"] == 0.0
+    assert sorted(f5["groups"][0]["runs"]) == sorted(r["id"] for r in evaluated)
+    assert f5["low"] <= f5["value"] <= f5["high"]
+    assert f5["verdict"] in ("supported", "contradicted", "not enough runs yet")
+    f2 = by[("F2", 1)]  # C_D's two runs against Cen's one: too few for a verdict
+    assert f2["verdict"] == "not enough runs yet" and f2["value"] is not None
+    assert [len(g["runs"]) for g in f2["groups"]] == [2, 1]
+    assert by[("F1", 1)]["verdict"] == "not enough runs yet"  # no Dec run
+    assert by[("F3", 2)]["value"] is None and by[("F3", 2)]["verdict"] == "not enough runs yet"

@@ -8,9 +8,16 @@ from fastapi import APIRouter, Query
 
 from backend.api.deps import CanRead, ServicesDep
 from backend.errors import InvalidInputError
-from backend.schemas import MAX_ID, MAX_STUDY_RUNS, CompareResponse, ConditionName
+from backend.schemas import (
+    MAX_ID,
+    MAX_STUDY_RUNS,
+    CompareResponse,
+    ConditionName,
+    ReproductionResponse,
+)
 from backend.services import compare as compare_service
 from backend.services import reference
+from backend.services import reproduction as reproduction_service
 
 router = APIRouter(prefix="/api", tags=["compare"])
 
@@ -44,6 +51,12 @@ def compare(
         raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
                                    keys, grid_points, run_ids=run_ids, condition=condition)
+
+
+@router.get("/reproduction", dependencies=[CanRead])
+def reproduction(services: ServicesDep) -> ReproductionResponse:
+    """The paper's findings F1-F5 per task, with our runs' evidence and a verdict."""
+    return reproduction_service.reproduction(services.db, services.keys)
 
 
 @router.get("/reference", dependencies=[CanRead])

@@ -172,6 +172,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/reproduction": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reproduction
+         * @description The paper's findings F1-F5 per task, with our runs' evidence and a verdict.
+         */
+        get: operations["reproduction_api_reproduction_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/runs": {
         parameters: {
             query?: never;
@@ -836,6 +856,49 @@ export interface components {
              */
             type: "integer" | "number" | "boolean" | "string" | "integer[]" | "number[]" | "string[]" | "boolean[]";
         };
+        /**
+         * Finding
+         * @description One of the paper's findings (F1-F5) and what our runs say about it.
+         */
+        Finding: {
+            /** Claim */
+            claim: string;
+            /** Groups */
+            groups: components["schemas"]["FindingGroup"][];
+            /** High */
+            high: number | null;
+            /**
+             * Id
+             * @enum {string}
+             */
+            id: "F1" | "F2" | "F3" | "F4" | "F5";
+            /** Low */
+            low: number | null;
+            /** Null */
+            null: number;
+            /** Statistic */
+            statistic: string;
+            /** Task */
+            task: number;
+            /** Value */
+            value: number | null;
+            /**
+             * Verdict
+             * @enum {string}
+             */
+            verdict: "supported" | "contradicted" | "not enough runs yet";
+        };
+        /** FindingGroup */
+        FindingGroup: {
+            /** Label */
+            label: string;
+            /** Runs */
+            runs: number[];
+            /** Steps Max */
+            steps_max: number | null;
+            /** Steps Min */
+            steps_min: number | null;
+        };
         /** Finish */
         Finish: {
             /** Error */
@@ -1183,6 +1246,13 @@ export interface components {
             /** Viewer Url */
             viewer_url: string;
         };
+        /** ReproductionResponse */
+        ReproductionResponse: {
+            /** Findings */
+            findings: components["schemas"]["Finding"][];
+            /** Min Runs */
+            min_runs: number;
+        };
         /** RunCreate */
         RunCreate: {
             /**
@@ -1461,6 +1531,8 @@ export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
+export type SchemaFinding = components['schemas']['Finding'];
+export type SchemaFindingGroup = components['schemas']['FindingGroup'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -1484,6 +1556,7 @@ export type SchemaProfileCurve = components['schemas']['ProfileCurve'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
 export type SchemaReplaySummary = components['schemas']['ReplaySummary'];
+export type SchemaReproductionResponse = components['schemas']['ReproductionResponse'];
 export type SchemaRunCreate = components['schemas']['RunCreate'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaSeedSpread = components['schemas']['SeedSpread'];
@@ -1751,6 +1824,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reproduction_api_reproduction_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReproductionResponse"];
                 };
             };
         };

@@ -4,12 +4,12 @@
 import { useEffect, useMemo, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
-import type { CompareResponse, Curve, RunPublic } from "../api/types";
+import type { CompareResponse, Curve, Finding, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
 import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
-import { fixed } from "../lib/format";
+import { compactSteps, fixed } from "../lib/format";
 import {
   METRICS, bestCells, buildTable, cellId, formatCell, formatCi, formatSteps, toCsv, toLatex, type CompareTable,
 } from "../lib/table";
@@ -150,6 +150,35 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
   );
 }
 
+/** The paper's findings for one task, with our evidence (computed by the service). */
+function ReproductionView({ findings, task, minRuns }: { findings: Finding[]; task: number; minRuns: number }) {
+  const mine = findings.filter((f) => f.task === task);
+  if (!mine.length) return null;
+  const steps = (lo: number | null | undefined, hi: number | null | undefined) =>
+    lo == null || hi == null ? "–" : lo === hi ? compactSteps(lo) : `${compactSteps(lo)}–${compactSteps(hi)}`;
+  return (
+    <div className="table-wrap">
+      <table className="compare-table" data-testid="reproduction-table">
+        <thead>
+          <tr><th className="left">Finding</th><th className="left">Evidence</th><th className="num">Statistic [95% CI]</th><th className="left">Runs (budget)</th><th className="left">Verdict</th></tr>
+        </thead>
+        <tbody>
+          {mine.map((f) => (
+            <tr key={`${f.id}${f.task}`} data-finding={f.id}>
+              <th className="left">{f.id}: {f.claim}</th>
+              <td className="left small">{f.statistic}</td>
+              <td className="num">{formatEst(f)}<div className="ci">no difference: {f.null}</div></td>
+              <td className="left small">{f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}</td>
+              <td className={`left verdict-${f.verdict.replace(/ /g, "-")}`}>{f.verdict}</td>
+            </tr>
+          ))}
+        </tbody>
+      </table>
+      <p className="footnote muted small">A verdict needs {minRuns} runs per side and an interval clear of “no difference”.</p>
+    </div>
+  );
+}
+
 function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
   const smoothed = curves.map((c) => smoothAggregate(c, "ema", smoothing));
   const series = smoothed.flatMap((c) => {
@@ -213,6 +242,7 @@ export function ComparePage() {
     } },
   })), 15000);
   const d = data.data;
+  const repro = useApi("reproduction", () => unwrap(api.GET("/api/reproduction")), 30000);
   const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
   const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
   const anyCurves = d ? Object.values(d.curves).some((l) => l.length > 0) : false;
@@ -309,6 +339,15 @@ export function ComparePage() {
             <AggregatesView agg={d} stem={stem} archOf={new Map(d.rows.map((r) => [r.label, r.arch]))} />
             <p className="footnote muted small">{d.aggregate_method}.</p>
           </div>
+
+          {repro.data && (
+            <div className="card">
+              <div className="card-head">
+                <h2>Reproduction <span className="muted small">the paper's findings, our runs' evidence (all runs, nominal evaluations)</span></h2>
+              </div>
+              <ReproductionView findings={repro.data.findings} task={d.task} minRuns={repro.data.min_runs} />
+            </div>
+          )}
 
           <div className="card">
             <div className="card-head">
