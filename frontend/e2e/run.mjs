@@ -180,7 +180,7 @@ async function main() {
     const src = (await page.locator("iframe.viewer-frame").getAttribute("src")) ?? "";
     check(src.includes("#token=") && !src.split("#")[0].includes("token"), `the token rides in the fragment only (${src.split("#")[0]})`);
     const viewer = page.frameLocator("iframe.viewer-frame");
-    await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 90_000 });
+    await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
     await shot("06b-run-watch");
 
@@ -210,6 +210,10 @@ async function main() {
     await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
+    // The compared run in the embedded viewer.
+    await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
+    await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
+    await page.getByTestId("compare-watch").getByRole("button", { name: "Hide" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));

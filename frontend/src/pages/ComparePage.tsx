@@ -6,6 +6,7 @@ import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import type { CompareResponse, Curve, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
+import { CompareWatch } from "../components/CompareWatch";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
@@ -293,6 +294,8 @@ export function ComparePage() {
               CI: {d.ci_method}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
             </p>
           </div>
+
+          <CompareWatch rows={ours} />
 
           <div className="card">
             <div className="card-head">
