@@ -18,6 +18,7 @@ Written against numpy alone; ``tests/backend/test_rl_stats.py`` checks them by h
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Final
@@ -26,6 +27,7 @@ import numpy as np
 import numpy.typing as npt
 
 FArray = npt.NDArray[np.float64]
+IArray = npt.NDArray[np.int64]
 Strata = Sequence[FArray]
 """Scores of one group, one 1-D array of runs per stratum."""
 
@@ -41,8 +43,6 @@ METHOD: Final = (
     "terrains; 95% percentile intervals of 2000 stratified bootstrap resamples (runs "
     "resampled within each terrain), fixed RNG seed; 'all' stratifies over the terrains"
 )
-_CHUNK_CELLS: Final = 4_000_000
-"""Bound on one broadcast of the improvement bootstrap (reps x n x m booleans)."""
 
 
 @dataclass(frozen=True)
@@ -66,9 +66,34 @@ def _iqm_rows(x: FArray) -> FArray:
     return np.asarray(np.sort(x, axis=1)[:, cut:n - cut].mean(axis=1), dtype=np.float64)
 
 
-def _resample(strata: Strata, rng: np.random.Generator, reps: int) -> list[FArray]:
+@functools.lru_cache(maxsize=32)
+def _draws(sizes: tuple[int, ...], seed: int, reps: int) -> tuple[IArray, ...]:
+    """Per stratum of ``sizes`` runs, ``reps`` resamples of its run indices (reps, n_s),
+    all from one generator seeded ``seed``. They depend on the sizes alone, so one draw
+    serves every row and pair of a comparison with the same run counts (read-only)."""
+    rng = np.random.default_rng(seed)
+    out = tuple(rng.integers(0, n, size=(reps, n)) for n in sizes)
+    for a in out:
+        a.flags.writeable = False
+    return out
+
+
+@functools.lru_cache(maxsize=32)
+def _counts(sizes: tuple[int, ...], seed: int, reps: int) -> tuple[FArray, ...]:
+    """:func:`_draws` as counts: how often each run was drawn per resample (reps, n_s)."""
+    out = []
+    for idx, n in zip(_draws(sizes, seed, reps), sizes, strict=True):
+        flat = (idx + n * np.arange(reps)[:, None]).ravel()
+        c = np.bincount(flat, minlength=reps * n).reshape(reps, n).astype(np.float64)
+        c.flags.writeable = False
+        out.append(c)
+    return tuple(out)
+
+
+def _resample(strata: Strata, seed: int, reps: int) -> list[FArray]:
     """Per stratum, ``reps`` resamples of its runs (reps, n_s)."""
-    return [s[rng.integers(0, s.size, size=(reps, s.size))] for s in strata]
+    draws = _draws(tuple(s.size for s in strata), seed, reps)
+    return [s[i] for s, i in zip(strata, draws, strict=True)]
 
 
 def _interval(samples: FArray) -> tuple[float | None, float | None]:
@@ -82,7 +107,7 @@ def _interval(samples: FArray) -> tuple[float | None, float | None]:
 
 def _estimate(point: float, strata: Strata, stat: Callable[[list[FArray]], FArray],
               seed: int, reps: int) -> Estimate:
-    boot = stat(_resample(strata, np.random.default_rng(seed), reps))
+    boot = stat(_resample(strata, seed, reps))
     lo, hi = _interval(boot)
     return Estimate(point, lo, hi)
 
@@ -101,14 +126,10 @@ def iqm_estimate(strata: Strata, seed: int = 0, reps: int = BOOTSTRAP_REPS) -> E
                      lambda rs: _iqm_rows(np.concatenate(rs, axis=1)), seed, reps)
 
 
-def _improvement(x: FArray, y: FArray) -> FArray:
-    """P(X > Y) + P(X = Y)/2 for each row pair of (reps, n) and (reps, m)."""
-    out = np.empty(x.shape[0])
-    step = max(1, _CHUNK_CELLS // max(1, x.shape[1] * y.shape[1]))
-    for i in range(0, x.shape[0], step):
-        a, b = x[i:i + step, :, None], y[i:i + step, None, :]
-        out[i:i + step] = ((a > b).mean(axis=(1, 2)) + 0.5 * (a == b).mean(axis=(1, 2)))
-    return out
+def _wins(x: FArray, y: FArray) -> FArray:
+    """(n, m): 1 where run x_i beats y_j, 1/2 where they tie, else 0."""
+    return np.asarray((x[:, None] > y[None, :]) + 0.5 * (x[:, None] == y[None, :]),
+                      dtype=np.float64)
 
 
 def probability_of_improvement(a: Strata, b: Strata, seed: int = 0,
@@ -121,20 +142,26 @@ def probability_of_improvement(a: Strata, b: Strata, seed: int = 0,
     pairs = [(x, y) for x, y in pairs if x.size and y.size]
     if not pairs:
         return Estimate(None, None, None)
-    point = float(np.mean([_improvement(x[None], y[None])[0] for x, y in pairs]))
-    rng = np.random.default_rng(seed)
+    point = float(np.mean([_wins(x, y).mean() for x, y in pairs]))
+    counts = _counts(tuple(n for x, y in pairs for n in (x.size, y.size)), seed, reps)
     boot = np.zeros(reps)
-    for x, y in pairs:
-        xs, ys = _resample([x, y], rng, reps)
-        boot += _improvement(xs, ys)
+    for k, (x, y) in enumerate(pairs):
+        # A resample's P(X > Y) is cx^T W cy / (n m) with cx, cy the draw counts: one
+        # product per stratum instead of reps x n x m comparisons. einsum, not BLAS: a
+        # threaded BLAS on these small matrices is 50x slower on a busy machine.
+        cx, cy = counts[2 * k], counts[2 * k + 1]
+        boot += (np.einsum("rn,nm->rm", cx, _wins(x, y)) * cy).sum(axis=1) / (x.size * y.size)
     lo, hi = _interval(boot / len(pairs))
     return Estimate(point, lo, hi)
 
 
-def _profile_rows(rs: list[FArray], taus: FArray) -> FArray:
-    """(reps, taus): per resample, the mean over strata of the fraction of runs above tau."""
-    return np.asarray(np.mean([(r[:, :, None] > taus).mean(axis=1) for r in rs], axis=0),
-                      dtype=np.float64)
+def _profile_rows(strata: list[FArray], counts: Sequence[FArray], taus: FArray) -> FArray:
+    """(reps, taus): per resample, the mean over strata of the fraction of runs above tau
+    (draw counts times the runs' above-tau indicators)."""
+    return np.asarray(np.mean(
+        [np.einsum("rn,nt->rt", c, (s[:, None] > taus).astype(np.float64)) / s.size
+         for s, c in zip(strata, counts, strict=True)],
+        axis=0), dtype=np.float64)
 
 
 @dataclass(frozen=True)
@@ -152,8 +179,8 @@ def performance_profile(strata: Strata, taus: Sequence[float] = PROFILE_TAUS, se
     if not st:
         return None
     t = np.asarray(taus, dtype=np.float64)
-    point = _profile_rows([s[None] for s in st], t)[0]
-    boot = _profile_rows(_resample(st, np.random.default_rng(seed), reps), t)
+    point = np.mean([(s[:, None] > t).mean(axis=0) for s in st], axis=0)
+    boot = _profile_rows(st, _counts(tuple(s.size for s in st), seed, reps), t)
     a = (1.0 - CONFIDENCE) / 2 * 100
     lo, hi = np.percentile(boot, [a, 100 - a], axis=0)
     return Profile([float(v) for v in t], [float(v) for v in point],

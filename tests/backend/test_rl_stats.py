@@ -95,3 +95,25 @@ def test_improvement_interval_covers_and_narrows_with_more_runs() -> None:
         assert 0.0 <= e.low <= e.value <= e.high <= 1.0
         widths.append(e.high - e.low)
     assert widths[1] < widths[0]
+
+
+def test_improvement_and_profile_bootstraps_match_direct_comparisons() -> None:
+    """The draw-count matmuls give exactly what comparing every resampled pair gives."""
+    x, y = np.array([0.2, 0.9, 1.0, 0.9, 0.4]), np.array([0.1, 0.9, 0.3, 1.0])
+    reps = 300
+    rng = np.random.default_rng(5)
+    xs = x[rng.integers(0, x.size, size=(reps, x.size))]
+    ys = y[rng.integers(0, y.size, size=(reps, y.size))]
+    a, b = xs[:, :, None], ys[:, None, :]
+    direct = (a > b).mean(axis=(1, 2)) + 0.5 * (a == b).mean(axis=(1, 2))
+    e = probability_of_improvement([x], [y], seed=5, reps=reps)
+    assert (e.low, e.high) == pytest.approx(tuple(np.percentile(direct, [2.5, 97.5])))
+
+    taus = np.array([0.0, 0.5, 0.95])
+    rng = np.random.default_rng(7)
+    draws = [s[rng.integers(0, s.size, size=(reps, s.size))] for s in (x, y)]
+    frac = np.mean([(d[:, :, None] > taus).mean(axis=1) for d in draws], axis=0)
+    prof = performance_profile([x, y], taus=tuple(taus), seed=7, reps=reps)
+    assert prof is not None
+    assert prof.low == pytest.approx(list(np.percentile(frac, 2.5, axis=0)))
+    assert prof.high == pytest.approx(list(np.percentile(frac, 97.5, axis=0)))
