@@ -142,7 +142,7 @@ class Page(BaseModel, Generic[T]):
 class StudyCreate(Input):
     name: Text = ""
     tasks: list[TaskId] = Field(min_length=1, max_length=3)
-    archs: list[ArchCode] = Field(min_length=1, max_length=6)
+    archs: list[ArchCode] = Field(min_length=1, max_length=len(ARCH_CODES))
     seeds: list[Annotated[StrictInt, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1,
                                                                          max_length=100)
     total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)
@@ -173,6 +173,14 @@ class Series(BaseModel):
 # ---------------------------------------------------------------------------- evaluations
 
 
+ConditionName = Literal["nominal", "leg_disabled", "leg_weak", "payload", "obs_noise"]
+"""``worker.config.CONDITIONS`` (a test keeps the two equal)."""
+
+
+def _nominal() -> list[ConditionName]:
+    return ["nominal"]
+
+
 class EvaluationCreate(Input):
     episodes: StrictInt = Field(ge=1, le=MAX_EPISODES)
     smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
@@ -181,6 +189,14 @@ class EvaluationCreate(Input):
     """None (the default): derived from the run, so every run faces its own draws
     (independent episodes). A value: those draws, the same for every run given it (paired,
     for head-to-head comparisons)."""
+    conditions: list[ConditionName] = Field(default_factory=_nominal, min_length=1,
+                                            max_length=5)
+    """Robustness conditions (``worker.config.EvalConfig.condition``); one evaluation each,
+    on the same draws."""
+    leg: Literal["FL", "HL", "HR", "FR"] = "FL"
+    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)
+    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False)
+    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False)
 
 
 class EvaluationPublic(BaseModel):
@@ -192,6 +208,9 @@ class EvaluationPublic(BaseModel):
     error: str | None
     created_at: datetime
     finished_at: datetime | None
+    batch: list[int] | None = None
+    """On creation: the evaluations this request queued (one per condition), this one
+    first."""
 
 
 class EpisodePublic(BaseModel):
@@ -323,6 +342,42 @@ class CompareResponse(BaseModel):
     """Every ordered pair of rows with runs, per terrain and ``all``."""
     performance_profile: PerformanceProfile
     aggregate_method: str
+    condition: ConditionName
+    """The robustness condition of the evaluations in the table (``nominal`` by default)."""
+    conditions: list[str]
+    """Conditions these runs have succeeded evaluations of."""
+
+
+class FindingGroup(BaseModel):
+    label: str
+    runs: list[int]
+    """The runs on this side of the statistic."""
+    steps_min: int | None
+    steps_max: int | None
+    """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
+
+
+class Finding(BaseModel):
+    """One of the paper's findings (F1-F5) and what our runs say about it."""
+
+    id: Literal["F1", "F2", "F3", "F4", "F5"]
+    task: int
+    claim: str
+    statistic: str
+    value: float | None
+    low: float | None
+    high: float | None
+    """95% bootstrap interval."""
+    null: float
+    """The value of "no difference" (0.5 for a probability of improvement)."""
+    verdict: Literal["supported", "contradicted", "not enough runs yet"]
+    groups: list[FindingGroup]
+
+
+class ReproductionResponse(BaseModel):
+    findings: list[Finding]
+    min_runs: int
+    """Runs per side before a verdict is given."""
 
 
 class Health(BaseModel):

@@ -35,9 +35,11 @@ class EpisodeName(NamedTuple):
     episode: int
 
 
-def episode_file(smoothness: float, index: int) -> str:
-    """An evaluation episode's file name, e.g. ``s0.60_ep0007.npz``."""
-    return f"s{smoothness:.2f}_ep{index:04d}.npz"
+def episode_file(smoothness: float, index: int, condition: str = "nominal") -> str:
+    """An evaluation episode's file name, e.g. ``s0.60_ep0007.npz`` (nominal conditions) or
+    ``<condition>_s0.60_ep0007.npz``."""
+    prefix = "" if condition == "nominal" else f"{condition}_"
+    return f"{prefix}s{smoothness:.2f}_ep{index:04d}.npz"
 
 
 def evaluation_name(evaluation_id: int, file: str) -> str:

@@ -168,10 +168,11 @@ async function main() {
     // 5. Evaluate it from the run page.
     await page.getByRole("button", { name: "Evaluate…" }).click();
     await page.locator("#eval-episodes").fill("2");
-    await page.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    await page.getByTestId("condition-payload").check(); // a robustness condition beside nominal
+    await page.getByRole("button", { name: /Queue 2 evaluations/ }).click();
     await page.getByRole("tab", { name: /Evaluations/ }).waitFor();
-    await page.locator("[data-testid^=evaluation-] .status-succeeded").waitFor({ timeout: TRAIN_TIMEOUT_MS });
-    check(await page.getByText("0.8 uneven").isVisible(), "the evaluation shows per-terrain results");
+    await page.locator("[data-testid^=evaluation-] .status-succeeded").nth(1).waitFor({ timeout: TRAIN_TIMEOUT_MS });
+    check(await page.getByText("0.8 uneven").first().isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
     // 5b. Watch it inside the dashboard: the viewer in an iframe, unlocked by the token in the fragment.
@@ -180,7 +181,7 @@ async function main() {
     const src = (await page.locator("iframe.viewer-frame").getAttribute("src")) ?? "";
     check(src.includes("#token=") && !src.split("#")[0].includes("token"), `the token rides in the fragment only (${src.split("#")[0]})`);
     const viewer = page.frameLocator("iframe.viewer-frame");
-    await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 90_000 });
+    await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
     await shot("06b-run-watch");
 
@@ -208,8 +209,24 @@ async function main() {
     const iqmCell = (await iqm.locator("tr[data-row=Cen] td").first().textContent())?.trim() ?? "";
     check(/^\d\.\d{3} \[\d\.\d{3}, \d\.\d{3}\]$/.test(iqmCell), `the IQM cell reads value [low, high] (got "${iqmCell}")`);
     await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
+    // The reproduction view: Task 1's findings, one run is not enough for a verdict.
+    const repro = page.getByTestId("reproduction-table");
+    await repro.waitFor();
+    check((await repro.locator("tr[data-finding]").count()) === 3, "Task 1 lists F1, F2 and F5");
+    check((await repro.locator("tr[data-finding=F5] .verdict-not-enough-runs-yet").count()) === 1, "one run gives no verdict yet");
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
+    // The payload condition's table: the same row, its own evaluation.
+    await page.getByRole("radio", { name: "Torso payload" }).click();
+    await page.waitForURL(/condition=payload/);
+    await table.locator("tr.ours-row[data-arch=cen] td").first().filter({ hasText: "1" }).waitFor();
+    await shot("07b-compare-payload");
+    await page.getByRole("radio", { name: "Nominal" }).click();
+    await page.waitForURL((u) => !u.search.includes("condition="));
+    // The compared run in the embedded viewer.
+    await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
+    await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
+    await page.getByTestId("compare-watch").getByRole("button", { name: "Hide" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));

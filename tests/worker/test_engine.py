@@ -14,7 +14,7 @@ import torch as th
 
 from worker.agents.agent import reward_matrix
 from worker.agents.architectures import ARCH_CODES, HIERARCHICAL, architecture
-from worker.config import EvalConfig, TrainConfig
+from worker.config import ConfigError, EvalConfig, TrainConfig
 from worker.evaluate import Policy, episode_seed, evaluate, run_evaluation_seed
 from worker.inspect_run import describe
 from worker.replay import load_replay
@@ -274,7 +274,7 @@ def test_cli_train_evaluate_inspect(tmp_path: Path) -> None:
     assert th.__version__.startswith("2.13")
 
 
-@pytest.mark.parametrize("arch", ["cen", "dec"])
+@pytest.mark.parametrize("arch", ["cen", "dec", "joint"])
 def test_flat_task3_init_from_task1(task1_runs: dict[str, Path], tmp_path: Path,
                                     arch: str) -> None:
     from worker.train import Trainer, load_checkpoint
@@ -313,3 +313,65 @@ def test_evaluation_without_a_seed_draws_per_run(task1_runs: dict[str, Path]) ->
         assert result["episodes"][0]["seed"] == episode_seed(result["seed"], 1.0, 0)
         seeds[name] = result["seed"]
     assert seeds["cd"] != seeds["dec"]
+
+
+def test_robustness_conditions_act_where_they_say(task1_runs: dict[str, Path],
+                                                  tmp_path: Path) -> None:
+    """A disabled leg sends no control, a weak one half; payload and noise change the
+    episodes on the same draws; the condition is recorded in the result and the replays."""
+    base = dict(episodes=2, smoothness=(1.0,), n_envs=2, seed=11, deterministic=True)
+    nominal = evaluate(task1_runs["dec"], EvalConfig(**base), replay_dir=tmp_path / "nominal")
+    assert nominal["condition"] == {"name": "nominal"}
+    k = C.ACTUATOR_LEG_ORDER.index("HR")
+    out = {}
+    for cond in ("leg_disabled", "leg_weak", "payload", "obs_noise"):
+        cfg = EvalConfig(**base, condition=cond, leg="HR")
+        out[cond] = evaluate(task1_runs["dec"], cfg, replay_dir=tmp_path / cond)
+        assert out[cond]["condition"]["name"] == cond
+        assert [e["seed"] for e in out[cond]["episodes"]] == [
+            e["seed"] for e in nominal["episodes"]]  # the same draws
+        ep = out[cond]["episodes"][0]
+        rep = load_replay(tmp_path / cond / ep["replay"])
+        assert ep["replay"].startswith(f"{cond}_") and rep["meta"]["condition"]["name"] == cond
+        acts = rep["actions"]
+        if cond == "leg_disabled":
+            assert not acts[:, 2 * k:2 * k + 2].any() and acts[:, :2 * k].any()
+        if cond == "leg_weak":
+            assert np.abs(acts[:, 2 * k:2 * k + 2]).max() <= 0.5 + 1e-9
+        assert out[cond]["episodes"][0]["return"] != nominal["episodes"][0]["return"]
+    assert out["leg_weak"]["condition"] == {"name": "leg_weak", "leg": "HR", "weak_factor": 0.5}
+    assert out["payload"]["condition"] == {"name": "payload", "payload_factor": 1.5}
+    with pytest.raises(ConfigError, match="condition must be one of"):
+        EvalConfig(condition="windy").resolve()
+    with pytest.raises(ConfigError, match="leg must be one of"):
+        EvalConfig(condition="leg_weak", leg="XX").resolve()
+    with pytest.raises(ConfigError, match="weak_factor"):
+        EvalConfig(weak_factor=2.0).resolve()
+
+
+@pytest.mark.parametrize("arch", ["joint", "cj"])
+def test_per_joint_controllers_see_their_neighbours(arch: str) -> None:
+    """One controller per joint: each writes its own actuator, reads its own block, its
+    leg partner's and the same joint of both neighbouring legs (and its leg's latent)."""
+    spec = architecture(arch, 1)
+    level = spec.levels[-1]
+    assert level.n_groups == 8 and level.act_dim == 1
+    outs = sorted(c.out.start for c in level.controllers)
+    assert outs == list(range(8))  # every actuator driven exactly once
+    ctrl = {c.name: c for c in level.controllers}
+    prefix = "policy_" if arch == "joint" else "low_level_"
+    suffix = "" if arch == "joint" else "_policy"
+    fl_hip = ctrl[f"{prefix}FL_hip{suffix}"]
+    own = fl_hip.obs[-16:]
+    j, a = C.LEGS.index("FL"), C.ACTUATOR_LEG_ORDER.index("FL")
+    assert own[:4] == (C.OBS_JOINT_POS.start + 2 * j, C.OBS_JOINT_VEL.start + 2 * j,
+                       C.OBS_JOINT_FORCE.start + 2 * j, C.OBS_LAST_CTRL.start + 2 * a)
+    assert own[4] == C.OBS_JOINT_POS.start + 2 * j + 1  # the FL ankle
+    neighbours = {own[8], own[12]}  # the hips of HL and FR, FL's neighbours in the ring
+    assert neighbours == {C.OBS_JOINT_POS.start + 2 * C.LEGS.index(x) for x in ("HL", "FR")}
+    assert fl_hip.out == slice(2 * a, 2 * a + 1) and fl_hip.legs == ("FL",)
+    if arch == "cj":
+        assert spec.hierarchical and spec.level("high").n_groups == 1
+        assert fl_hip.latent == (0, 1) and len(fl_hip.obs) == 16
+    else:
+        assert not spec.hierarchical and len(fl_hip.obs) == 1 + 16  # angle to target in Task 1

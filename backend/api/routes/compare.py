@@ -8,9 +8,16 @@ from fastapi import APIRouter, Query
 
 from backend.api.deps import CanRead, ServicesDep
 from backend.errors import InvalidInputError
-from backend.schemas import MAX_ID, MAX_STUDY_RUNS, CompareResponse
+from backend.schemas import (
+    MAX_ID,
+    MAX_STUDY_RUNS,
+    CompareResponse,
+    ConditionName,
+    ReproductionResponse,
+)
 from backend.services import compare as compare_service
 from backend.services import reference
+from backend.services import reproduction as reproduction_service
 
 router = APIRouter(prefix="/api", tags=["compare"])
 
@@ -25,6 +32,8 @@ def compare(
     grid_points: Annotated[int, Query(
         description="points per curve: " + ", ".join(map(str, compare_service.GRID_POINTS)),
         json_schema_extra={"enum": list(compare_service.GRID_POINTS)})] = 100,
+    condition: Annotated[ConditionName, Query(
+        description="robustness condition of the evaluations compared")] = "nominal",
 ) -> CompareResponse:
     """The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
     or for the selected ``runs`` of one task (``task`` if they have runs of it)."""
@@ -41,7 +50,13 @@ def compare(
     elif task is None:
         raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
-                                   keys, grid_points, run_ids=run_ids)
+                                   keys, grid_points, run_ids=run_ids, condition=condition)
+
+
+@router.get("/reproduction", dependencies=[CanRead])
+def reproduction(services: ServicesDep) -> ReproductionResponse:
+    """The paper's findings F1-F5 per task, with our runs' evidence and a verdict."""
+    return reproduction_service.reproduction(services.db, services.keys)
 
 
 @router.get("/reference", dependencies=[CanRead])

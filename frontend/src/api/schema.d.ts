@@ -172,6 +172,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/reproduction": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reproduction
+         * @description The paper's findings F1-F5 per task, with our runs' evidence and a verdict.
+         */
+        get: operations["reproduction_api_reproduction_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/runs": {
         parameters: {
             query?: never;
@@ -621,6 +641,13 @@ export interface components {
             aggregate_method: string;
             /** Ci Method */
             ci_method: string;
+            /**
+             * Condition
+             * @enum {string}
+             */
+            condition: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
+            /** Conditions */
+            conditions: string[];
             /** Curves */
             curves: {
                 [key: string]: components["schemas"]["Curve"][];
@@ -754,6 +781,8 @@ export interface components {
         };
         /** EvaluationCreate */
         EvaluationCreate: {
+            /** Conditions */
+            conditions?: ("nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise")[];
             /**
              * Deterministic
              * @default false
@@ -761,13 +790,36 @@ export interface components {
             deterministic?: boolean;
             /** Episodes */
             episodes: number;
+            /**
+             * Leg
+             * @default FL
+             * @enum {string}
+             */
+            leg?: "FL" | "HL" | "HR" | "FR";
+            /**
+             * Obs Noise Std
+             * @default 0.1
+             */
+            obs_noise_std?: number;
+            /**
+             * Payload Factor
+             * @default 1.5
+             */
+            payload_factor?: number;
             /** Seed */
             seed?: number | null;
             /** Smoothness */
             smoothness: number[];
+            /**
+             * Weak Factor
+             * @default 0.5
+             */
+            weak_factor?: number;
         };
         /** EvaluationPublic */
         EvaluationPublic: {
+            /** Batch */
+            batch?: number[] | null;
             /** Config */
             config: {
                 [key: string]: unknown;
@@ -839,6 +891,49 @@ export interface components {
              * @enum {string}
              */
             type: "integer" | "number" | "boolean" | "string" | "integer[]" | "number[]" | "string[]" | "boolean[]";
+        };
+        /**
+         * Finding
+         * @description One of the paper's findings (F1-F5) and what our runs say about it.
+         */
+        Finding: {
+            /** Claim */
+            claim: string;
+            /** Groups */
+            groups: components["schemas"]["FindingGroup"][];
+            /** High */
+            high: number | null;
+            /**
+             * Id
+             * @enum {string}
+             */
+            id: "F1" | "F2" | "F3" | "F4" | "F5";
+            /** Low */
+            low: number | null;
+            /** Null */
+            null: number;
+            /** Statistic */
+            statistic: string;
+            /** Task */
+            task: number;
+            /** Value */
+            value: number | null;
+            /**
+             * Verdict
+             * @enum {string}
+             */
+            verdict: "supported" | "contradicted" | "not enough runs yet";
+        };
+        /** FindingGroup */
+        FindingGroup: {
+            /** Label */
+            label: string;
+            /** Runs */
+            runs: number[];
+            /** Steps Max */
+            steps_max: number | null;
+            /** Steps Min */
+            steps_min: number | null;
         };
         /** Finish */
         Finish: {
@@ -1187,13 +1282,20 @@ export interface components {
             /** Viewer Url */
             viewer_url: string;
         };
+        /** ReproductionResponse */
+        ReproductionResponse: {
+            /** Findings */
+            findings: components["schemas"]["Finding"][];
+            /** Min Runs */
+            min_runs: number;
+        };
         /** RunCreate */
         RunCreate: {
             /**
              * Arch
              * @enum {string}
              */
-            arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc";
+            arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj";
             /** Llc From */
             llc_from?: number | null;
             /** Overrides */
@@ -1286,7 +1388,7 @@ export interface components {
         /** StudyCreate */
         StudyCreate: {
             /** Archs */
-            archs: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc")[];
+            archs: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj")[];
             /** Llc From */
             llc_from?: {
                 [key: string]: number;
@@ -1469,6 +1571,8 @@ export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
+export type SchemaFinding = components['schemas']['Finding'];
+export type SchemaFindingGroup = components['schemas']['FindingGroup'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -1492,6 +1596,7 @@ export type SchemaProfileCurve = components['schemas']['ProfileCurve'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
 export type SchemaReplaySummary = components['schemas']['ReplaySummary'];
+export type SchemaReproductionResponse = components['schemas']['ReproductionResponse'];
 export type SchemaRunCreate = components['schemas']['RunCreate'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaSeedSpread = components['schemas']['SeedSpread'];
@@ -1561,6 +1666,8 @@ export interface operations {
     compare_api_compare_get: {
         parameters: {
             query?: {
+                /** @description robustness condition of the evaluations compared */
+                condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
                 curve_keys?: string[] | null;
                 /** @description points per curve: 10, 25, 50, 100, 250, 500 */
                 grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
@@ -1761,10 +1868,30 @@ export interface operations {
             };
         };
     };
+    reproduction_api_reproduction_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReproductionResponse"];
+                };
+            };
+        };
+    };
     list_runs_api_runs_get: {
         parameters: {
             query?: {
-                arch?: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc") | null;
+                arch?: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj") | null;
                 limit?: number;
                 offset?: number;
                 status?: components["schemas"]["JobState"] | null;

@@ -4,12 +4,13 @@
 import { useEffect, useMemo, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
-import type { CompareResponse, Curve, RunPublic } from "../api/types";
+import type { CompareResponse, Curve, Finding, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
-import { EvaluateDialog } from "../components/EvaluateDialog";
+import { CompareWatch } from "../components/CompareWatch";
+import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
-import { fixed } from "../lib/format";
+import { compactSteps, fixed } from "../lib/format";
 import {
   METRICS, bestCells, buildTable, cellId, formatCell, formatCi, formatSteps, toCsv, toLatex, type CompareTable,
 } from "../lib/table";
@@ -150,6 +151,35 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
   );
 }
 
+/** The paper's findings for one task, with our evidence (computed by the service). */
+function ReproductionView({ findings, task, minRuns }: { findings: Finding[]; task: number; minRuns: number }) {
+  const mine = findings.filter((f) => f.task === task);
+  if (!mine.length) return null;
+  const steps = (lo: number | null | undefined, hi: number | null | undefined) =>
+    lo == null || hi == null ? "–" : lo === hi ? compactSteps(lo) : `${compactSteps(lo)}–${compactSteps(hi)}`;
+  return (
+    <div className="table-wrap">
+      <table className="compare-table" data-testid="reproduction-table">
+        <thead>
+          <tr><th className="left">Finding</th><th className="left">Evidence</th><th className="num">Statistic [95% CI]</th><th className="left">Runs (budget)</th><th className="left">Verdict</th></tr>
+        </thead>
+        <tbody>
+          {mine.map((f) => (
+            <tr key={`${f.id}${f.task}`} data-finding={f.id}>
+              <th className="left">{f.id}: {f.claim}</th>
+              <td className="left small">{f.statistic}</td>
+              <td className="num">{formatEst(f)}<div className="ci">no difference: {f.null}</div></td>
+              <td className="left small">{f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}</td>
+              <td className={`left verdict-${f.verdict.replace(/ /g, "-")}`}>{f.verdict}</td>
+            </tr>
+          ))}
+        </tbody>
+      </table>
+      <p className="footnote muted small">A verdict needs {minRuns} runs per side and an interval clear of “no difference”.</p>
+    </div>
+  );
+}
+
 function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
   const smoothed = curves.map((c) => smoothAggregate(c, "ema", smoothing));
   const series = smoothed.flatMap((c) => {
@@ -175,7 +205,8 @@ function caption(data: CompareResponse): string {
   const t = TASK_NAME[data.task as 1 | 2 | 3] ?? "";
   return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
     + "mean (std), pooled over every evaluation episode of every seed; in brackets: seeds, physics steps trained; "
-    + "best of ours in bold; paper values in grey.";
+    + "best of ours in bold; paper values in grey"
+    + (data.condition !== "nominal" ? `; our evaluations under the ${data.condition.replace("_", " ")} condition.` : ".");
 }
 
 export function ComparePage() {
@@ -190,6 +221,8 @@ export function ComparePage() {
     const k = (query.get("curves") ?? "").split(",").filter((x) => CURVE_CHOICES.some((c) => c.key === x));
     return k.length ? k : DEFAULT_CURVES;
   }, [query]);
+  const conditionParam = query.get("condition");
+  const condition = CONDITION_CHOICES.find((c) => c.key === conditionParam)?.key ?? "nominal";
   const gridParam = Number(query.get("grid"));
   const grid = GRID_CHOICES.find((g) => g === gridParam) ?? 250;
   const [smoothing, setSmoothing] = useState(0);
@@ -199,16 +232,18 @@ export function ComparePage() {
   const [notice, setNotice] = useState<string | null>(null);
   const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
 
-  const key = JSON.stringify({ selection, task, keys, grid });
+  const key = JSON.stringify({ selection, task, keys, grid, condition });
   // Every number on this page comes from the service, for a task or a selection alike.
   const data = useApi(key, () => unwrap(api.GET("/api/compare", {
     params: { query: {
       task: (task ?? undefined) as 1 | 2 | 3 | undefined,
       runs: selection.length ? selection.join(",") : undefined,
       curve_keys: keys, grid_points: grid as (typeof GRID_CHOICES)[number],
+      condition: condition === "nominal" ? undefined : condition,
     } },
   })), 15000);
   const d = data.data;
+  const repro = useApi("reproduction", () => unwrap(api.GET("/api/reproduction")), 30000);
   const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
   const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
   const anyCurves = d ? Object.values(d.curves).some((l) => l.length > 0) : false;
@@ -229,7 +264,7 @@ export function ComparePage() {
   }, [d, key]);
 
   const activeTask = d?.task ?? task ?? 1;
-  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}`;
+  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}${condition === "nominal" ? "" : `-${condition}`}`;
   // The exports carry the aggregates below the table (CSV: a second, tidy block).
   const exportCsv = () => table && d && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true }) + "\n" + aggregatesCsv(d)], { type: "text/csv" }), `${stem}.csv`);
   const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) }) + "\n" + aggregatesLatex(d, d.task)], { type: "text/x-tex" }), `${stem}.tex`);
@@ -282,6 +317,10 @@ export function ComparePage() {
             <div className="card-head">
               <h2>Evaluation <span className="muted small">mean (std) over pooled episodes · {d.source === "task" ? "all runs of the task" : "selected runs"}</span></h2>
               <div className="grow" />
+              {(d.conditions.length > 1 || condition !== "nominal") && (
+                <Segmented label="Condition" value={condition} onChange={(c) => set({ condition: c === "nominal" ? null : c })}
+                  options={CONDITION_CHOICES.filter((c) => c.key === condition || d.conditions.includes(c.key)).map((c) => ({ value: c.key, label: c.label }))} />
+              )}
               <label className="check-label"><input type="checkbox" checked={showPaper} onChange={(e) => setShowPaper(e.target.checked)} /> Paper values</label>
               <label className="check-label"><input type="checkbox" checked={showCi} onChange={(e) => setShowCi(e.target.checked)} /> 95% CI</label>
               <button type="button" onClick={exportCsv} data-testid="export-csv">CSV</button>
@@ -294,6 +333,8 @@ export function ComparePage() {
             </p>
           </div>
 
+          <CompareWatch rows={ours} />
+
           <div className="card">
             <div className="card-head">
               <h2>Aggregates over runs <span className="muted small">rliable: IQM, probability of improvement, performance profile</span></h2>
@@ -301,6 +342,15 @@ export function ComparePage() {
             <AggregatesView agg={d} stem={stem} archOf={new Map(d.rows.map((r) => [r.label, r.arch]))} />
             <p className="footnote muted small">{d.aggregate_method}.</p>
           </div>
+
+          {repro.data && (
+            <div className="card">
+              <div className="card-head">
+                <h2>Reproduction <span className="muted small">the paper's findings, our runs' evidence (all runs, nominal evaluations)</span></h2>
+              </div>
+              <ReproductionView findings={repro.data.findings} task={d.task} minRuns={repro.data.min_runs} />
+            </div>
+          )}
 
           <div className="card">
             <div className="card-head">
