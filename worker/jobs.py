@@ -911,8 +911,12 @@ def thread_limits(config: Mapping[str, Any], cpus: int) -> dict[str, int]:
     from worker.train import resolve_env_workers
 
     env_workers = resolve_env_workers(config.get("env_workers"), int(config["n_envs"]))
+    # Physics threads default to every CPU the process may use: on a shared machine
+    # (several local workers, Ray actors) that is more than this worker's share.
+    env_threads = config.get("env_threads")
     return {"torch_threads": min(int(config.get("torch_threads", 1)), cpus),
-            "env_workers": min(env_workers, cpus)}
+            "env_workers": min(env_workers, cpus),
+            "env_threads": cpus if env_threads is None else min(int(env_threads), cpus)}
 
 
 def _checkpoint_step(out_dir: Path) -> int | None:

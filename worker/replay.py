@@ -26,13 +26,15 @@ LIVE_PREFIX: Final = "live/"
 """Live rollouts are stored as ``live/<slot>.npz``."""
 EVALUATION_PREFIX: Final = "evaluations/"
 _EVALUATION_NAME: Final = re.compile(
-    r"^evaluations/(\d+)/s(\d+(?:\.\d+)?)_ep(\d+)\.npz$")
+    r"^evaluations/(\d+)/(?:([a-z][a-z0-9_]*)_)?s(\d+(?:\.\d+)?)_ep(\d+)\.npz$")
 
 
 class EpisodeName(NamedTuple):
     evaluation_id: int
     smoothness: float
     episode: int
+    condition: str = "nominal"
+    """The robustness condition the file name carries (no prefix: nominal)."""
 
 
 def episode_file(smoothness: float, index: int, condition: str = "nominal") -> str:
@@ -52,7 +54,7 @@ def parse_evaluation_name(name: str) -> EpisodeName | None:
     m = _EVALUATION_NAME.match(name)
     if m is None:
         return None
-    return EpisodeName(int(m.group(1)), float(m.group(2)), int(m.group(3)))
+    return EpisodeName(int(m.group(1)), float(m.group(3)), int(m.group(4)), m.group(2) or "nominal")
 
 
 def live_name(slot: int) -> str:

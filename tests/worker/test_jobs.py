@@ -352,3 +352,13 @@ def test_a_worker_trains_a_pack_of_seeds_together(service: ServerProcess, worker
         assert wait_status(c, other, "succeeded", 120)["pack"] == []
         assert steps_of(c, other) == [200, 400]
         assert f"runs {same}" in pool.log("packer")  # one claim, one process
+
+
+def test_thread_limits_keep_a_run_within_the_workers_cpus() -> None:
+    from worker.jobs import thread_limits
+
+    cfg = {"n_envs": 8, "torch_threads": 4, "env_workers": 1, "env_threads": None}
+    # Physics threads default to all CPUs of the machine: a worker bounds them to its share.
+    assert thread_limits(cfg, 2) == {"torch_threads": 2, "env_workers": 1, "env_threads": 2}
+    assert thread_limits({**cfg, "env_threads": 1}, 2)["env_threads"] == 1
+    assert thread_limits({**cfg, "env_threads": 16}, 3)["env_threads"] == 3

@@ -21,6 +21,9 @@ def test_names_written_are_the_names_parsed(tmp_path: Path) -> None:
     name = evaluation_name(12, episode_file(0.6, 7))
     assert name == "evaluations/12/s0.60_ep0007.npz"
     assert parse_evaluation_name(name) == EpisodeName(12, 0.6, 7)
+    weak = evaluation_name(12, episode_file(0.8, 3, "leg_weak"))
+    assert weak == "evaluations/12/leg_weak_s0.80_ep0003.npz"
+    assert parse_evaluation_name(weak) == EpisodeName(12, 0.8, 3, "leg_weak")
     for other in (live_name(3), "evaluations/x/s1.00_ep0001.npz", "evaluations/1/a.npz"):
         assert parse_evaluation_name(other) is None
     assert live_name(3) == "live/03.npz"
