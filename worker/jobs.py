@@ -666,23 +666,8 @@ class Worker:
         beat = Heartbeat(self.opts, job)
         beat.start()
         try:
-            if job.claim.kind == JobKind.TRAIN:
-                self._train(job)
-            else:
-                self._evaluate(job)
-        except LeaseLostError as exc:
-            log.warning("job %d: lease lost (%s); dropping it", job.id, exc)
-        except StoppedError as exc:
-            log.warning("job %d: %s; handing it back", job.id, exc)
-            self._finish_quietly(job, Outcome.RELEASED, None)
-        except RefusedError as exc:
-            # The service will not take what this job produces: trying again cannot help.
-            log.error("job %d: %s", job.id, exc)
-            self._finish_quietly(job, Outcome.FAILED, f"the service refused a report: {exc}")
-        except Exception as exc:  # a fault of this worker, not of the job: let it retry
-            log.exception("job %d: worker error", job.id)
-            self._finish_quietly(job, Outcome.RETRY, f"worker {self.opts.name}: "
-                                                     f"{type(exc).__name__}: {exc}")
+            self._guard(job, lambda: self._train(job) if job.claim.kind == JobKind.TRAIN
+                        else self._evaluate(job))
         finally:
             beat.done.set()
             beat.join(5)
@@ -796,7 +781,7 @@ class Worker:
                 b.join(5)
 
     def _guard(self, job: Job, fn: Callable[[], _T]) -> _T | None:
-        """``fn`` for one job of a pack, its failure ending that job only (as ``run_job``)."""
+        """``fn`` for one job (alone or of a pack), its failure ending that job only."""
         try:
             return fn()
         except LeaseLostError as exc:
@@ -805,9 +790,10 @@ class Worker:
             log.warning("job %d: %s; handing it back", job.id, exc)
             self._finish_quietly(job, Outcome.RELEASED, None)
         except RefusedError as exc:
+            # The service will not take what this job produces: trying again cannot help.
             log.error("job %d: %s", job.id, exc)
             self._finish_quietly(job, Outcome.FAILED, f"the service refused a report: {exc}")
-        except Exception as exc:
+        except Exception as exc:  # a fault of this worker, not of the job: let it retry
             log.exception("job %d: worker error", job.id)
             self._finish_quietly(job, Outcome.RETRY, f"worker {self.opts.name}: "
                                                      f"{type(exc).__name__}: {exc}")
