@@ -26,6 +26,7 @@ from backend.errors import (
     UnauthorizedError,
     UnavailableError,
 )
+from backend.hosts import LOOPBACK_NAMES, host_name
 from worker.jsonsafe import finite
 
 log = logging.getLogger(__name__)
@@ -147,17 +148,6 @@ def install_error_handlers(app: FastAPI) -> None:
 
 
 READ_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
-LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
-
-
-def host_name(value: str) -> str:
-    """The name part of a Host header: ``[::1]:8000`` -> ``::1``, ``Example:80`` -> ``example``."""
-    value = value.strip().lower()
-    if value.startswith("["):
-        return value[1:value.find("]")] if "]" in value else value
-    return value.rsplit(":", 1)[0] if value.count(":") == 1 else value
-
-
 class Gate:
     """What every request passes before anything reads its body.
 

@@ -31,6 +31,7 @@ from websockets.asyncio.server import Server as WebsocketServer
 from websockets.asyncio.server import ServerConnection
 from websockets.http11 import Request, Response
 
+from backend.hosts import LOOPBACK_NAMES, host_name
 from backend.viewer.client import ApiClient, ViewerError
 from backend.viewer.config import ViewerSettings, load_viewer_settings
 from backend.viewer.episode import Episode, EpisodeCache, build_episode
@@ -43,7 +44,6 @@ STORAGE_PREFIX: Final = "hddrl-query-"
 TOKEN_KEY: Final = "hddrl.viewer-token"
 """Where the page keeps a handed-over token (its own origin's local storage)."""
 TOKEN_TTL_S: Final = 300.0
-LOOPBACK_NAMES: Final = frozenset({"localhost", "127.0.0.1", "::1"})
 POLICY_VIOLATION: Final = 1008
 # Runs in the page: take a handed-over token (keeping it for reloads), then put the query
 # string and the token where the server can read them. viser's page rewrites its address
@@ -62,13 +62,6 @@ _QUERY_JS: Final = """try {{
 }} catch (e) {{}}"""
 
 
-def _host_name(value: str) -> str:
-    value = value.strip().lower()
-    if value.startswith("["):
-        return value[1:value.find("]")] if "]" in value else value
-    return value.rsplit(":", 1)[0] if value.count(":") == 1 else value
-
-
 class Viewer:
     """Serves the viewer until :meth:`stop`."""
 
@@ -76,8 +69,8 @@ class Viewer:
                  hosts: frozenset[str] = frozenset()) -> None:
         self.api = api
         self.settings = settings
-        self.hosts = frozenset(_host_name(h) for h in hosts) | LOOPBACK_NAMES | (
-            {_host_name(host)} if host not in ("", "0.0.0.0", "::") else set())
+        self.hosts = frozenset(host_name(h) for h in hosts) | LOOPBACK_NAMES | (
+            {host_name(host)} if host not in ("", "0.0.0.0", "::") else set())
         """Names the viewer answers to: the API's allowed hosts."""
         self._tokens: dict[str, float] = {}
         self.cache = EpisodeCache()
@@ -183,7 +176,7 @@ class Viewer:
 
     def origin_allowed(self, origin: str | None, host: str | None) -> bool:
         """A browser page of the viewer itself (or a client that is no browser page)."""
-        if host is not None and _host_name(host) not in self.hosts:
+        if host is not None and host_name(host) not in self.hosts:
             return False
         if origin is None:  # not a browser: no other site's page can be behind it
             return True
