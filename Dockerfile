@@ -16,6 +16,10 @@ ENV PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
     RAY_USAGE_STATS_ENABLED=0
+# Offscreen OpenGL (Mesa's software EGL) for video export by workers (worker.video).
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri \
+    && rm -rf /var/lib/apt/lists/*
 RUN useradd --create-home --uid 1000 hddrl \
     && mkdir -p /data /secrets /ray-auth \
     && chown hddrl:hddrl /data /secrets /ray-auth

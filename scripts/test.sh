@@ -20,6 +20,16 @@ if ! ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 && ! command -v initdb 
     echo "postgresql is missing: sudo apt-get install postgresql (needed by the queue tests)" >&2
   fi
 fi
+# Offscreen OpenGL for the video tests (MuJoCo's renderer): Mesa's EGL, which renders in
+# software without a GPU or display (worker.video falls back to OSMesa if EGL is missing).
+gl_libs=$(ldconfig -p 2>/dev/null || true)
+if ! grep -q 'libEGL\.so\.1' <<<"$gl_libs" || ! grep -q 'libEGL_mesa' <<<"$gl_libs"; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri >/dev/null
+  else
+    echo "libEGL is missing: sudo apt-get install libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri (needed by the video tests)" >&2
+  fi
+fi
 (cd frontend && npm ci --no-audit --no-fund --loglevel=error && npm run build)
 .venv/bin/ruff check .
 .venv/bin/mypy

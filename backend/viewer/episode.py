@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
+from worker.shading import height_colors
 from worker.sim import constants as C
 from worker.sim import terrain as T
 from worker.sim.envs import TASKS, AntTaskEnv
@@ -36,12 +37,6 @@ GRID_MAX_LINES: Final = 120
 """Most grid lines along one axis; the spacing doubles until the patch fits."""
 GRID_LIFT_M: Final = 0.008
 """Grid lines float this far above the surface so they are not hidden in it."""
-SHADE_MIN_SPAN_M: Final = 0.05
-"""Height span that uses the whole colour ramp at least: flatter patches stay one colour,
-bumps of 0.1 m on a rougher patch still cover a good part of it."""
-SHADE_STOPS: Final = np.array([[58, 92, 64], [122, 156, 92], [206, 196, 132], [246, 238, 214]],
-                              dtype=np.float64)
-"""Colour ramp from the lowest to the highest point of the drawn terrain (green to sand)."""
 SINKING_MARKERS: Final = C.MAZE_MARKER_BODIES[1:]
 """Task-3 subgoal markers (firs, second) that the env sinks once their cell is entered."""
 
@@ -57,21 +52,6 @@ class TerrainPatch:
     """(vertices, 3) RGB by height (:func:`height_colors`), so bumps read without lighting."""
     grid: npt.NDArray[np.float32]
     """(segments, 2, 3) grid lines draped over the surface, every :data:`GRID_STEP_M` or more."""
-
-
-def height_colors(z: npt.ArrayLike) -> npt.NDArray[np.uint8]:
-    """RGB per height on :data:`SHADE_STOPS`, stretched over the heights' own span."""
-    h = np.asarray(z, dtype=np.float64)
-    if h.size == 0:
-        return np.zeros((0, 3), dtype=np.uint8)
-    mid = 0.5 * (h.min() + h.max())
-    span = max(float(np.ptp(h)), SHADE_MIN_SPAN_M)
-    t = np.clip(0.5 + (h - mid) / span, 0.0, 1.0) * (len(SHADE_STOPS) - 1)
-    k = np.minimum(t.astype(np.int64), len(SHADE_STOPS) - 2)
-    w = (t - k)[..., None]
-    rgb: F64 = SHADE_STOPS[k] * (1 - w) + SHADE_STOPS[k + 1] * w
-    out: npt.NDArray[np.uint8] = np.round(rgb).astype(np.uint8).reshape(*h.shape, 3)
-    return out
 
 
 def draped_grid(x: F64, y: F64, z: F64) -> npt.NDArray[np.float32]:
