@@ -113,6 +113,8 @@ class Job(Base):
     train together in one pack (one claim). None: claimed alone (and jobs stored before)."""
     pack_id: Mapped[int | None]
     """While in a pack: the id of the pack's first job (the same on every member)."""
+    video_id: Mapped[int | None] = mapped_column(sa.ForeignKey("videos.id"))
+    """A video job's video."""
     error: Mapped[str | None] = mapped_column(sa.Text)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     started_at: Mapped[datetime | None]
@@ -220,6 +222,32 @@ class CurveRollup(Base):
     """float64 little-endian, one per bin."""
     counts: Mapped[bytes] = mapped_column(sa.LargeBinary)
     """uint32 little-endian, one per bin."""
+
+
+class Video(Base):
+    """A video of one or more replays of one draw (MP4 and GIF preview), rendered by a
+    video job; its files are artifacts of ``run_id`` (the first replay's run)."""
+
+    __tablename__ = "videos"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), index=True)
+    key: Mapped[str] = mapped_column(sa.String(64), unique=True)
+    """Hash of what the video shows (replay ids and contents, colours, settings): a second
+    request for the same video finds this one."""
+    replays_key: Mapped[str] = mapped_column(sa.String(1000), index=True)
+    """``id:sha256`` of each replay, comma-separated: the videos of a replay's content."""
+    replay_ids: Mapped[list[int]] = mapped_column(sa.JSON)
+    settings: Mapped[dict[str, Any]]
+    """``colors`` and ``config`` (``worker.video.VideoConfig`` fields)."""
+    status: Mapped[JobState] = mapped_column(_enum(JobState), default=JobState.QUEUED)
+    frames_done: Mapped[int] = mapped_column(default=0)
+    frames_total: Mapped[int | None]
+    mp4_id: Mapped[int | None] = mapped_column(sa.ForeignKey("artifacts.id"))
+    gif_id: Mapped[int | None] = mapped_column(sa.ForeignKey("artifacts.id"))
+    error: Mapped[str | None] = mapped_column(sa.Text)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    finished_at: Mapped[datetime | None]
 
 
 class Artifact(Base):

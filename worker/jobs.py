@@ -61,8 +61,10 @@ from worker.protocol import (
     JobKind,
     Outcome,
     TokenFileError,
+    VideoProgress,
     read_token_file,
     safe_name,
+    video_artifact_names,
 )
 from worker.protocol import Heartbeat as HeartbeatBody
 from worker.replay import evaluation_name
@@ -666,8 +668,9 @@ class Worker:
         beat = Heartbeat(self.opts, job)
         beat.start()
         try:
-            self._guard(job, lambda: self._train(job) if job.claim.kind == JobKind.TRAIN
-                        else self._evaluate(job))
+            run = {JobKind.TRAIN: self._train, JobKind.VIDEO: self._video}.get(
+                job.claim.kind, self._evaluate)
+            self._guard(job, partial(run, job))
         finally:
             beat.done.set()
             beat.join(5)
@@ -856,6 +859,58 @@ class Worker:
         shutil.rmtree(replay_dir, ignore_errors=True)
         log.info("job %d: evaluation %d stored", job.id, ev_id)
 
+    # -- videos ------------------------------------------------------------------------------
+    def _video(self, job: Job) -> None:
+        """Render the job's replays (``worker.video``, in a child process with offscreen
+        GL), reporting frames as they are done; upload the MP4 and the GIF preview."""
+        from worker.video import (
+            RendererUnavailableError,
+            RenderRequest,
+            VideoError,
+            render_in_subprocess,
+        )
+
+        task = job.claim.video
+        if task is None or not task.replays:
+            self._finish(job, Outcome.FAILED, error="a video job without replays to draw")
+            return
+        root = self.work_dir / "videos"
+        paths = []
+        for art in task.replays:
+            path = root / "replays" / f"{art.sha256}.npz"  # content-addressed: a cache
+            if not path.exists() or sha256_file(path) != art.sha256:
+                self.api.download(art, path)
+            paths.append(str(path))
+        out_dir = root / f"video-{task.video_id}"
+        shutil.rmtree(out_dir, ignore_errors=True)
+        reporter = _VideoProgress(self.api, job)
+        try:
+            files = render_in_subprocess(
+                RenderRequest(replays=paths, out_dir=str(out_dir), config=task.config,
+                              colors=task.colors,
+                              names=[f"replay {a.id}" for a in task.replays]),
+                progress=reporter, should_stop=job.should_stop)
+        except RendererUnavailableError as exc:
+            self._finish(job, Outcome.FAILED, error=f"worker {self.opts.name}: {exc}")
+            return
+        except VideoError as exc:
+            if job.lost.is_set():
+                raise LeaseLostError("lease lost while rendering") from None
+            if job.should_stop():
+                outcome = Outcome.CANCELLED if job.cancelled.is_set() else Outcome.RELEASED
+                self._finish(job, outcome)
+                return
+            self._finish(job, Outcome.FAILED, error=str(exc))
+            return
+        reporter(files.frames, files.frames, force=True)
+        mp4_name, gif_name = video_artifact_names(task.video_id)
+        self._upload(job, files.mp4, mp4_name, "video", None, None)
+        self._upload(job, files.gif, gif_name, "video", None, None)
+        self._finish(job, Outcome.SUCCEEDED)
+        shutil.rmtree(out_dir, ignore_errors=True)
+        log.info("job %d: video %d stored (%d frames, %.1f s)", job.id, task.video_id,
+                 files.frames, files.seconds)
+
     # -- reports -----------------------------------------------------------------------------
     def _upload(self, job: Job, path: Path, name: str, kind: str, step: int | None,
                 deadline: float | None) -> None:
@@ -886,6 +941,29 @@ class Worker:
                         json=body.model_dump(mode="json", by_alias=True))
         finally:
             api.close()
+
+
+class _VideoProgress:
+    """Sends a video job's rendered frames to the service, at most once a second; a report
+    that fails is dropped (the next one says more)."""
+
+    def __init__(self, api: Api, job: Job, every_s: float = 1.0) -> None:
+        self.api, self.job, self.every_s = api, job, every_s
+        self.last = -math.inf
+
+    def __call__(self, done: int, total: int, *, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self.last < self.every_s:
+            return
+        self.last = now
+        body = VideoProgress(lease=self.job.lease, frames_done=done, frames_total=total)
+        try:
+            self.api.request("POST", f"/api/worker/jobs/{self.job.id}/progress",
+                             retry=False, json=body.model_dump(mode="json"))
+        except LeaseLostError:
+            self.job.lost.set()  # stops the render
+        except (httpx.TransportError, WorkerError) as exc:
+            log.info("job %d: progress not delivered (%s)", self.job.id, exc)
 
 
 def thread_limits(config: Mapping[str, Any], cpus: int) -> dict[str, int]:

@@ -49,12 +49,16 @@ TERMINAL_STATES: Final = frozenset({JobState.SUCCEEDED, JobState.FAILED, JobStat
 class JobKind(enum.StrEnum):
     TRAIN = "train"
     EVALUATE = "evaluate"
+    VIDEO = "video"
+    """Render replays as an MP4 and a GIF preview (``worker.video``)."""
 
 
 class ArtifactKind(enum.StrEnum):
     CHECKPOINT = "checkpoint"
     REPLAY = "replay"
     FILE = "file"
+    VIDEO = "video"
+    """A rendered video or its GIF preview (``videos/<id>.mp4``, ``videos/<id>.gif``)."""
 
 
 class Outcome(enum.StrEnum):
@@ -132,6 +136,23 @@ class ClaimedRun(BaseModel):
     llc_from: int | None
 
 
+class VideoTask(BaseModel):
+    """What a video job renders: replays of one draw, in one scene."""
+
+    video_id: int
+    replays: list[ArtifactPublic]
+    """The replay artifacts, in drawing order (download them by id)."""
+    colors: list[str] | None = None
+    """One ``#rrggbb`` per replay; None: the model's colour (one replay) or a palette."""
+    config: dict[str, Any] = Field(default_factory=dict)
+    """``worker.video.VideoConfig`` fields (resolution, ...)."""
+
+
+def video_artifact_names(video_id: int) -> tuple[str, str]:
+    """The names a video job uploads its MP4 and its GIF preview under (run artifacts)."""
+    return f"videos/{video_id}.mp4", f"videos/{video_id}.gif"
+
+
 class ClaimedJob(BaseModel):
     job_id: int
     kind: JobKind
@@ -144,6 +165,8 @@ class ClaimedJob(BaseModel):
     evaluation_config: dict[str, Any] | None
     checkpoint: ArtifactPublic | None
     """The run's latest checkpoint on the server: where a requeued job resumes."""
+    video: VideoTask | None = None
+    """A video job's replays and settings."""
 
 
 class ClaimedPack(BaseModel):
@@ -163,6 +186,14 @@ class Heartbeat(Input):
 class HeartbeatReply(BaseModel):
     cancel: bool
     """True once the job was cancelled: checkpoint, then finish with outcome 'cancelled'."""
+
+
+class VideoProgress(Input):
+    """How far a video job's rendering got."""
+
+    lease: Lease
+    frames_done: int = Field(ge=0, le=10**6)
+    frames_total: int = Field(ge=1, le=10**6)
 
 
 class MetricRecord(Input):

@@ -36,9 +36,10 @@ from backend.models import (
     utcnow,
 )
 from backend.schemas import ClaimedJob, ClaimedRun, Finish, JobPublic, Outcome, RunPublic
-from backend.services import artifacts, evaluations, runs
+from backend.services import artifacts, evaluations, runs, videos
 from backend.services.runs import get_run
 from backend.settings import Settings
+from worker.protocol import VideoProgress
 
 CHECKPOINT_NAME = "checkpoints/latest.pt"
 
@@ -54,11 +55,13 @@ def public(job: Job) -> JobPublic:
 
 
 def _candidates() -> sa.Select[int, JobKind, str | None]:
-    # Evaluations wait in the queue until their run has succeeded.
+    # Evaluations wait in the queue until their run has succeeded; videos draw replays that
+    # are stored already (live ones too, while the run trains).
     run_done = sa.exists().where(Run.id == Job.run_id, Run.status == JobState.SUCCEEDED)
     return (
         sa.select(Job.id, Job.kind, Job.pack_key)
-        .where(Job.state == JobState.QUEUED, sa.or_(Job.kind == JobKind.TRAIN, run_done))
+        .where(Job.state == JobState.QUEUED,
+               sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), run_done))
         .order_by(Job.id)
         .limit(1)
         .with_for_update(skip_locked=True, of=Job)
@@ -123,6 +126,7 @@ def _claimed(s: Session, settings: Settings, job: Job, lease: str) -> ClaimedJob
                        llc_from=run.llc_from_run_id),
         evaluation_id=ev.id if ev else None, evaluation_config=ev.config if ev else None,
         checkpoint=artifacts.public(ckpt) if ckpt else None,
+        video=videos.task(s, job) if job.kind == JobKind.VIDEO else None,
     )
 
 
@@ -172,6 +176,8 @@ def transition(
         job.lease, job.finished_at, job.error = None, now, error
     if job.kind == JobKind.TRAIN:
         _mirror_run(session, job, to, error, now)
+    elif job.kind == JobKind.VIDEO:
+        videos.mirror(session, job, to, error, now)
     else:
         _mirror_evaluation(session, job, to, error, now)
     session.flush()
@@ -245,6 +251,16 @@ def heartbeat(db: Database, job_id: int, lease: str, steps: int | None) -> bool:
         return bool(cancel.cancel_requested)
 
 
+def video_progress(db: Database, job_id: int, body: VideoProgress) -> None:
+    """A video job's worker says how many frames it has rendered."""
+    with db.write() as s:
+        job = held_job(s, job_id, body.lease)
+        if job.kind != JobKind.VIDEO:
+            raise InvalidInputError(f"job {job_id} is a {job.kind.value} job, not a video job",
+                                    field="job_id")
+        videos.progress(s, job, body.frames_done, body.frames_total)
+
+
 def finish(db: Database, job_id: int, body: Finish) -> JobPublic:
     with db.write() as s:
         job = held_job(s, job_id, body.lease, lock=True)
@@ -278,6 +294,8 @@ def finish(db: Database, job_id: int, body: Finish) -> JobPublic:
                     raise InvalidInputError("result: an evaluation must send its result",
                                             field="result")
                 evaluations.store_result(s, _evaluation(s, job), body.result)
+            if job.kind == JobKind.VIDEO:
+                videos.store_result(s, job)
         transition(s, job, state, expect=running, error=error)
         return public(job)
 

@@ -29,6 +29,7 @@ from backend.errors import ConflictError, NotFoundError
 from backend.models import Artifact, ArtifactKind
 from backend.services.artifacts import ArtifactStore
 from backend.services.runs import get_run
+from backend.services.videos import VideoPublic, latest_for
 from backend.viewer.config import viewer_link
 from worker.replay import LIVE_PREFIX, META_KEY, decode_meta, parse_evaluation_name
 from worker.sim import constants as C
@@ -71,6 +72,12 @@ class ReplaySummary(BaseModel):
     sha256: str
     created_at: datetime
     viewer_url: str
+    video: VideoPublic | None = None
+    """The newest video of this replay alone (``POST /api/replays/{id}/video``), if any."""
+    video_url: str | None = None
+    """Its MP4, once rendered."""
+    gif_url: str | None = None
+    """Its GIF preview, once rendered."""
 
 
 class TerrainPublic(BaseModel):
@@ -165,6 +172,11 @@ def _meta_of(path: Path | None, sha256: str) -> Mapping[str, Any] | None:
     return None if path is None else _cached_meta(str(path), sha256)
 
 
+def meta_of(store: ArtifactStore, art: Artifact) -> Mapping[str, Any] | None:
+    """A stored replay's meta (None if its file is missing or unreadable)."""
+    return _meta_of(store.file_of(art), art.sha256)
+
+
 def _arrays(raw: Mapping[str, Any], name: str) -> dict[str, np.ndarray]:
     """The arrays of a replay, checked against each other."""
 
@@ -219,7 +231,8 @@ def _flag(meta: Mapping[str, Any], key: str) -> bool | None:
     return value if isinstance(value, bool) else None
 
 
-def _summary(art: Artifact, meta: Mapping[str, Any] | None, viewer_base: str) -> ReplaySummary:
+def _summary(art: Artifact, meta: Mapping[str, Any] | None, viewer_base: str,
+             video: VideoPublic | None = None) -> ReplaySummary:
     m = meta or {}
     named = parse_evaluation_name(art.name)
     smoothness = _num(m, "smoothness", float)
@@ -235,6 +248,8 @@ def _summary(art: Artifact, meta: Mapping[str, Any] | None, viewer_base: str) ->
         length=_num(m, "length", int), size=art.size, sha256=art.sha256,
         created_at=art.created_at,
         viewer_url=viewer_link(viewer_base, replay=art.id, run=art.run_id),
+        video=video, video_url=video.video_url if video else None,
+        gif_url=video.gif_url if video else None,
     )
 
 
@@ -260,8 +275,10 @@ def list_for_run(db: Database, store: ArtifactStore, run_id: int, viewer_base: s
         get_run(s, run_id)
         rows = [a for a in s.scalars(sa.select(Artifact).where(*conds)).all()
                 if source is None or source_of(a.name) == source]
+        videos = latest_for(s, rows)
         s.expunge_all()
-    items = [_summary(a, _meta_of(store.file_of(a), a.sha256), viewer_base) for a in rows]
+    items = [_summary(a, _meta_of(store.file_of(a), a.sha256), viewer_base, videos.get(a.id))
+             for a in rows]
     items.sort(key=_order)
     return items[:limit]
 
@@ -273,6 +290,7 @@ def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
         art = s.get(Artifact, replay_id)
         if art is None or art.kind != ArtifactKind.REPLAY:
             raise NotFoundError(f"replay {replay_id} does not exist", field="replay_id")
+        video = latest_for(s, [art]).get(art.id)
         s.expunge(art)
     path = store.file_of(art)
     if path is None:
@@ -280,7 +298,7 @@ def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
     raw = _load(path, meta_only=False, max_bytes=max_bytes)
     meta: dict[str, Any] = raw["meta"]
     arrays = _arrays(raw, art.name)
-    summary = _summary(art, meta, viewer_base)
+    summary = _summary(art, meta, viewer_base, video)
     if summary.task not in (1, 2, 3):
         raise ReplayUnreadableError(f"{art.name}: meta.task must be 1, 2 or 3")
     target = meta.get("target_xy")

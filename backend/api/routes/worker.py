@@ -30,6 +30,7 @@ from backend.schemas import (
     MetricBatch,
 )
 from backend.services import artifacts, jobs, metrics
+from worker.protocol import VideoProgress
 
 router = APIRouter(prefix="/api/worker", tags=["worker"], dependencies=[Authorized])
 
@@ -107,6 +108,12 @@ def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str
         art = services.store.commit(s, tmp, job.run_id, name, kind, size, sha, step,
                                     job.evaluation_id)
         return artifacts.public(art)
+
+
+@router.post("/jobs/{job_id}/progress", status_code=204)
+def video_progress(job_id: JobId, body: VideoProgress, services: ServicesDep) -> None:
+    """How many frames of a video job are rendered (shown while it renders)."""
+    jobs.video_progress(services.db, job_id, body)
 
 
 @router.post("/jobs/{job_id}/finish")
