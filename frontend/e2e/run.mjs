@@ -185,6 +185,20 @@ async function main() {
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
     await shot("06b-run-watch");
 
+    // 5c. Export one of its episodes as a video: the worker renders it, the panel shows the
+    // progress, then the GIF preview and the MP4 link.
+    const videos = page.getByTestId("replay-videos");
+    await videos.getByRole("button", { name: "Export video" }).first().click();
+    const preview = videos.locator("img.video-preview").first();
+    await preview.waitFor({ timeout: 180_000 });
+    await page.waitForFunction((img) => img.complete && img.naturalWidth > 0, await preview.elementHandle());
+    const mp4 = await videos.getByRole("link", { name: "Download MP4" }).first().getAttribute("href");
+    const got = await page.request.get(new URL(mp4 ?? "", base).toString());
+    check(got.ok() && got.headers()["content-type"] === "video/mp4" && (await got.body()).length > 1000,
+      `the exported MP4 downloads (${got.status()} ${got.headers()["content-type"]})`);
+    await preview.scrollIntoViewIfNeeded();
+    await shot("06c-run-video");
+
     // 6. Compare: the table with our row and the paper's, and the curves.
     await page.getByRole("link", { name: "Compare", exact: true }).first().click();
     const table = page.getByTestId("compare-table");

@@ -172,6 +172,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/replays/{replay_id}/video": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Replay Video
+         * @description Render the replay as an MP4 and a GIF preview (idempotent: the same request gets
+         *     the same video, queued, rendering or done).
+         */
+        post: operations["replay_video_api_replays__replay_id__video_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/reproduction": {
         parameters: {
             query?: never;
@@ -388,6 +409,78 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/videos": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Video
+         * @description A video of one to four replays of one draw in one scene (side by side), each robot
+         *     in its colour (idempotent, as above).
+         */
+        post: operations["create_video_api_videos_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Read Video */
+        get: operations["read_video_api_videos__video_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}/preview.gif": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Video Gif */
+        get: operations["video_gif_api_videos__video_id__preview_gif_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}/video.mp4": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Video Mp4 */
+        get: operations["video_mp4_api_videos__video_id__video_mp4_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/viewer": {
         parameters: {
             query?: never;
@@ -519,6 +612,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/worker/jobs/{job_id}/progress": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Video Progress
+         * @description How many frames of a video job are rendered (shown while it renders).
+         */
+        post: operations["video_progress_api_worker_jobs__job_id__progress_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -550,7 +663,7 @@ export interface components {
          * ArtifactKind
          * @enum {string}
          */
-        ArtifactKind: "checkpoint" | "replay" | "file";
+        ArtifactKind: "checkpoint" | "replay" | "file" | "video";
         /** ArtifactPublic */
         ArtifactPublic: {
             /**
@@ -595,6 +708,7 @@ export interface components {
             /** Max Attempts */
             max_attempts: number;
             run: components["schemas"]["ClaimedRun"];
+            video?: components["schemas"]["VideoTask"] | null;
         };
         /**
          * ClaimedPack
@@ -1018,7 +1132,7 @@ export interface components {
          * JobKind
          * @enum {string}
          */
-        JobKind: "train" | "evaluate";
+        JobKind: "train" | "evaluate" | "video";
         /** JobPublic */
         JobPublic: {
             /** Attempts */
@@ -1188,6 +1302,8 @@ export interface components {
             evaluation_id: number | null;
             /** Fell */
             fell: boolean | null;
+            /** Gif Url */
+            gif_url?: string | null;
             /** Hl Period */
             hl_period: number | null;
             /** Id */
@@ -1230,6 +1346,9 @@ export interface components {
             /** Task */
             task: number | null;
             terrain: components["schemas"]["TerrainPublic"];
+            video?: components["schemas"]["VideoPublic"] | null;
+            /** Video Url */
+            video_url?: string | null;
             /** Viewer Url */
             viewer_url: string;
         };
@@ -1254,6 +1373,8 @@ export interface components {
             evaluation_id: number | null;
             /** Fell */
             fell: boolean | null;
+            /** Gif Url */
+            gif_url?: string | null;
             /** Id */
             id: number;
             /** Length */
@@ -1279,6 +1400,9 @@ export interface components {
             success: boolean | null;
             /** Task */
             task: number | null;
+            video?: components["schemas"]["VideoPublic"] | null;
+            /** Video Url */
+            video_url?: string | null;
             /** Viewer Url */
             viewer_url: string;
         };
@@ -1545,6 +1669,101 @@ export interface components {
          * @enum {string}
          */
         Variant: "scratch" | "transfer";
+        /**
+         * VideoOptions
+         * @description How a video looks; every field may be left out.
+         */
+        VideoOptions: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Height */
+            height?: number | null;
+            /** Width */
+            width?: number | null;
+        };
+        /**
+         * VideoProgress
+         * @description How far a video job's rendering got.
+         */
+        VideoProgress: {
+            /** Frames Done */
+            frames_done: number;
+            /** Frames Total */
+            frames_total: number;
+            /** Lease */
+            lease: string;
+        };
+        /**
+         * VideoPublic
+         * @description A video and how far its rendering got.
+         */
+        VideoPublic: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Error */
+            error: string | null;
+            /** Finished At */
+            finished_at: string | null;
+            /** Frames Done */
+            frames_done: number;
+            /** Frames Total */
+            frames_total: number | null;
+            /** Gif Artifact Id */
+            gif_artifact_id: number | null;
+            /** Gif Url */
+            gif_url: string | null;
+            /** Id */
+            id: number;
+            /** Mp4 Artifact Id */
+            mp4_artifact_id: number | null;
+            /** Progress */
+            progress: number | null;
+            /** Replay Ids */
+            replay_ids: number[];
+            /** Run Id */
+            run_id: number;
+            /** Settings */
+            settings: {
+                [key: string]: unknown;
+            };
+            status: components["schemas"]["JobState"];
+            /** Video Url */
+            video_url: string | null;
+        };
+        /**
+         * VideoRequest
+         * @description A video of one to four replays of the same draw (task, terrain, episode seed), drawn
+         *     together in one scene: a side-by-side view.
+         */
+        VideoRequest: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Height */
+            height?: number | null;
+            /** Replay Ids */
+            replay_ids: number[];
+            /** Width */
+            width?: number | null;
+        };
+        /**
+         * VideoTask
+         * @description What a video job renders: replays of one draw, in one scene.
+         */
+        VideoTask: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Config */
+            config?: {
+                [key: string]: unknown;
+            };
+            /** Replays */
+            replays: components["schemas"]["ArtifactPublic"][];
+            /** Video Id */
+            video_id: number;
+        };
     };
     responses: never;
     parameters: never;
@@ -1610,6 +1829,11 @@ export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaTokenCheck = components['schemas']['TokenCheck'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
+export type SchemaVideoOptions = components['schemas']['VideoOptions'];
+export type SchemaVideoProgress = components['schemas']['VideoProgress'];
+export type SchemaVideoPublic = components['schemas']['VideoPublic'];
+export type SchemaVideoRequest = components['schemas']['VideoRequest'];
+export type SchemaVideoTask = components['schemas']['VideoTask'];
 export type $defs = Record<string, never>;
 export interface operations {
     download_artifact_api_artifacts__artifact_id__get: {
@@ -1855,6 +2079,50 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ReplayPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    replay_video_api_replays__replay_id__video_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                replay_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: {
+            content: {
+                "application/json": components["schemas"]["VideoOptions"] | null;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description queued or rendering */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
                 };
             };
             /** @description Validation Error */
@@ -2349,6 +2617,141 @@ export interface operations {
             };
         };
     };
+    create_video_api_videos_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VideoRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description queued or rendering */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_video_api_videos__video_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_gif_api_videos__video_id__preview_gif_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/gif": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_mp4_api_videos__video_id__video_mp4_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "video/mp4": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     open_viewer_api_viewer_get: {
         parameters: {
             query?: {
@@ -2597,6 +3000,39 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["MetricAppendResult"];
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_progress_api_worker_jobs__job_id__progress_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VideoProgress"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {

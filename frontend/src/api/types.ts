@@ -22,6 +22,8 @@ export type Interval = S["Interval"];
 export type Health = S["Health"];
 export type Variant = S["Variant"];
 export type EpisodePublic = S["EpisodePublic"];
+export type ReplaySummary = S["ReplaySummary"];
+export type VideoPublic = S["VideoPublic"];
 export type Meta = S["Meta"];
 /** Architecture codes and task ids as the schema enumerates them (from the catalogue). */
 export type ArchCode = S["RunCreate"]["arch"];

@@ -8,6 +8,7 @@ import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
+import { ReplayVideos } from "../components/VideoExport";
 import { ViewerEmbed } from "../components/ViewerEmbed";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
@@ -202,6 +203,7 @@ export function RunPage({ id }: { id: number }) {
       ]} />
       {tab === "curves" && <RunCurves run={run} />}
       {tab === "watch" && <ViewerEmbed runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
+      {tab === "watch" && <ReplayVideos runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
       {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
       {tab === "checkpoints" && <Checkpoints run={run} />}
       {tab === "config" && <ConfigTable run={run} />}

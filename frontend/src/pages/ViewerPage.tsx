@@ -3,6 +3,7 @@
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import { EmptyState, ErrorBanner, Spinner } from "../components/ui";
+import { ReplayVideos } from "../components/VideoExport";
 import { terrainLabel } from "../lib/archs";
 import { bytes, fixed } from "../lib/format";
 import { Link, useLocation } from "../router";
@@ -34,6 +35,7 @@ export function ViewerPage() {
           </ul>
         </div>
       )}
+      {runId > 0 && <ReplayVideos runId={runId} evaluationId={evalId || undefined} />}
       {!evalId ? <EmptyState title="No evaluation chosen">Open Watch from an evaluation of a run.</EmptyState>
         : episodes.loading ? <Spinner label="Loading episodes" />
           : episodes.error ? <ErrorBanner error={episodes.error} onRetry={episodes.reload} />
