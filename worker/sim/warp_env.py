@@ -4,9 +4,11 @@
 ``step`` -> :class:`~worker.sim.vector.StepBatch`, ``close``). The 5 substeps of every
 world run as one batched ``mujoco_warp.step`` (captured as a CUDA graph on NVIDIA GPUs);
 observations, reward terms, power, terminations, the high-level window and the Task-3
-subgoals are computed for all worlds at once (:mod:`worker.sim.task_batch`). Episode
-starts draw from per-world RNG streams with the C env's own functions, so a seed gives
-the same terrain, start state and target as the C backend.
+subgoals are computed for all worlds at once, as torch ops on the simulation's device over
+the Warp arrays shared zero-copy (:mod:`worker.sim.task_batch`): :meth:`step_tensors` keeps
+everything there, :meth:`step` brings the batch to the host in one copy. Episode starts
+draw from per-world RNG streams with the C env's own functions, so a seed gives the same
+terrain, start state and target as the C backend.
 
 Known differences from C MuJoCo (docs/warp.md):
 
@@ -36,7 +38,7 @@ import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Final
+from typing import Any, ClassVar, Final
 
 import mujoco
 import numpy as np
@@ -52,6 +54,7 @@ from worker.sim.envs import AntTaskEnv, TaskConfig, initial_state
 from worker.sim.vector import StepBatch
 
 F64 = npt.NDArray[np.float64]
+Tensor = th.Tensor
 
 CACHE_ENV: Final = "HDDRL_WARP_CACHE"
 """Environment variable naming the Warp kernel cache folder."""
@@ -83,6 +86,11 @@ class HfieldMarginFixed(WarpError):  # noqa: N818
     """mujoco-warp no longer shows the height-field margin offset: remove the workaround."""
 
 
+class CudaGraphError(WarpError):
+    """Capturing (or checking) the CUDA graph of the substeps failed; the message says how
+    to run without it (``WarpSettings(cuda_graph=False)``, ``--no-cuda-graph``)."""
+
+
 @dataclass(frozen=True)
 class WarpSettings:
     """How the Warp backend runs."""
@@ -94,7 +102,8 @@ class WarpSettings:
     njmax: int = 288
     """Constraint rows per world (4 per pyramidal contact, plus joint limits)."""
     cuda_graph: bool = True
-    """Capture the 5 substeps as one CUDA graph (CUDA devices only)."""
+    """Capture the 5 substeps as one CUDA graph and replay it (CUDA devices only; False:
+    launch the kernels one by one). A failed capture is an error, never a silent fallback."""
     kernel_cache: str | None = None
     """Kernel cache folder; default ``$HDDRL_WARP_CACHE`` or ~/.cache/hddrl/warp."""
 
@@ -108,6 +117,8 @@ class WarpSettings:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        if not isinstance(self.cuda_graph, bool):
+            raise ValueError(f"cuda_graph must be true or false, got {self.cuda_graph!r}")
 
     def cache_dir(self) -> Path:
         return Path(self.kernel_cache or os.environ.get(CACHE_ENV) or DEFAULT_CACHE)
@@ -332,6 +343,7 @@ class WarpVectorEnv:
         model, self.floor_raise = without_floor_margin(mc)
         self._floor = mujoco.mj_name2id(mc, mujoco.mjtObj.mjOBJ_GEOM, C.FLOOR_GEOM)
         self._qpos0 = mc.qpos0.copy()
+        self._timestep = float(mc.opt.timestep)
         self._hfield_adr = [int(a) for a in mc.hfield_adr]
         wp, mjw = self.wp, self.mjw
         with wp.ScopedDevice(self.device):
@@ -346,17 +358,19 @@ class WarpVectorEnv:
             self.d = mjw.make_data(model, nworld=n, nconmax=s.nconmax, njmax=s.njmax,
                                    naconmax=n * s.nconmax)
         del mc, model  # the host copies of the terrain slots (6.4 MB each) are not needed
-        self._t = {name: wp.to_torch(getattr(self.d, name)) for name in (
+        self._t: dict[str, Tensor] = {name: wp.to_torch(getattr(self.d, name)) for name in (
             "qpos", "qvel", "qacc_warmstart", "ctrl", "act", "time", "qfrc_smooth",
             "qfrc_constraint", "geom_xpos", "overflow")}
         self._hfield = wp.to_torch(self.m.hfield_data)
         self._tdev = self._t["qpos"].device
         self._graph: Any = None
+        self._graph_checked = False
+        self._all = th.arange(n, device=self._tdev)
         self._rng: list[np.random.Generator | None] = [None] * n
         self._drawn = np.zeros(n, dtype=bool)
         self.terrain_offset = np.zeros(n)
         self._sampler = terrain.TerrainSampler()
-        self.task = TB.TaskState(self.cfg, n, hl_period, bool(bootstrap_timeouts))
+        self.task = TB.TaskState(self.cfg, n, hl_period, bool(bootstrap_timeouts), self._tdev)
         self._set_floor(np.arange(n), np.zeros(n))
 
     @classmethod
@@ -378,14 +392,20 @@ class WarpVectorEnv:
         if self._tdev.type == "cuda":
             self.wp.synchronize_device(self.device)
 
-    def _rows(self, name: str, ids: Sequence[int] | npt.NDArray[np.int64]) -> F64:
-        idx = th.as_tensor(np.asarray(ids, dtype=np.int64), device=self._tdev)
-        out: F64 = self._t[name][idx].double().cpu().numpy()
-        return out
+    def _ids(self, ids: Sequence[int] | npt.NDArray[np.int64] | Tensor | None) -> Tensor:
+        """World indices as an int64 tensor on the simulation's device (None: all)."""
+        if ids is None:
+            return self._all
+        if isinstance(ids, Tensor):
+            return ids.to(device=self._tdev, dtype=th.int64)
+        return th.as_tensor(np.asarray(list(ids), dtype=np.int64), device=self._tdev)
 
-    def _put(self, name: str, ids: npt.NDArray[np.int64], values: F64 | float) -> None:
+    def _trows(self, name: str, idx: Tensor) -> Tensor:
+        """Rows ``idx`` of a Warp array as float64 on the device."""
+        return self._t[name][idx].to(th.float64)
+
+    def _put(self, name: str, idx: Tensor, values: Tensor | F64 | float) -> None:
         t = self._t[name]
-        idx = th.as_tensor(ids, device=self._tdev)
         t[idx] = th.as_tensor(values, dtype=t.dtype, device=self._tdev)
 
     def _set_floor(self, ids: npt.NDArray[np.int64], offsets: F64) -> None:
@@ -401,27 +421,56 @@ class WarpVectorEnv:
             if self._tdev.type == "cuda" and self.settings.cuda_graph:
                 if self._graph is None:
                     self._graph = self._capture()
+                t0 = None if self._graph_checked else self._t["time"].clone()
                 wp.capture_launch(self._graph)
+                if t0 is not None:
+                    self._check_graph(t0)
             else:
                 for _ in range(C.FRAME_SKIP):
                     mjw.step(self.m, self.d)
         self._sync_warp()
 
     def _capture(self) -> Any:
-        """A CUDA graph of the 5 substeps. Kernels must be loaded before a capture, so one
-        step runs first on a saved state, which is then put back."""
+        """A CUDA graph of the 5 substeps; :class:`CudaGraphError` if it cannot be made.
+
+        Kernels must be loaded before a capture, so one eager step runs first on a saved
+        state, which is then put back (everything a step reads that is not recomputed)."""
         wp, mjw = self.wp, self.mjw
         names = ("qpos", "qvel", "qacc_warmstart", "time", "act")
         saved = {k: self._t[k].clone() for k in names}
-        mjw.step(self.m, self.d)
-        wp.synchronize_device(self.device)
-        for k in names:
-            self._t[k].copy_(saved[k])
         th.cuda.synchronize(self._tdev)
-        with wp.ScopedCapture() as cap:
-            for _ in range(C.FRAME_SKIP):
-                mjw.step(self.m, self.d)
+        try:
+            mjw.step(self.m, self.d)
+            wp.synchronize_device(self.device)
+            for k in names:
+                self._t[k].copy_(saved[k])
+            th.cuda.synchronize(self._tdev)
+            with wp.ScopedCapture(device=self.device) as cap:
+                for _ in range(C.FRAME_SKIP):
+                    mjw.step(self.m, self.d)
+            wp.synchronize_device(self.device)
+        except Exception as exc:
+            raise CudaGraphError(
+                f"CUDA graph capture of the substeps failed on {self.device} ({exc}); run "
+                "without it: WarpSettings(cuda_graph=False) / hddrl train --no-cuda-graph"
+            ) from exc
+        if cap.graph is None:
+            raise CudaGraphError(f"CUDA graph capture on {self.device} gave no graph; run "
+                                 "with --no-cuda-graph")
         return cap.graph
+
+    def _check_graph(self, t0: Tensor) -> None:
+        """The first replay must advance every world's clock by 5 substeps (a graph that
+        captured nothing, or the wrong arrays, would leave the state where it was)."""
+        wp = self.wp
+        wp.synchronize_device(self.device)
+        dt = (self._t["time"] - t0).double()
+        want = C.FRAME_SKIP * self._timestep
+        if not bool(th.allclose(dt, th.full_like(dt, want), rtol=1e-3, atol=1e-6)):
+            raise CudaGraphError(
+                f"the CUDA graph replay advanced time by {dt.min().item():.4g}.."
+                f"{dt.max().item():.4g} s, not {want:.4g} s; run with --no-cuda-graph")
+        self._graph_checked = True
 
     def _check_overflow(self) -> None:
         ov = self._t["overflow"].cpu().numpy()
@@ -439,7 +488,17 @@ class WarpVectorEnv:
     # ------------------------------------------------------------------ the interface
     def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
         """Reset worlds ``ids`` (all by default) with ``seeds``; their first observations."""
-        idx = np.arange(self.n) if ids is None else np.asarray(list(ids), dtype=np.int64)
+        out: F64 = self.reset_tensors(seeds, ids).cpu().numpy()
+        return out
+
+    def reset_tensors(self, seeds: Sequence[int | None],
+                      ids: Sequence[int] | Tensor | None = None) -> Tensor:
+        """As :meth:`reset`, the observations (k, D) float64 on the simulation's device.
+
+        Episode starts are drawn on the host (the C env's functions and per-world RNG
+        streams, so seeds give the C backend's episodes) and written in one batch."""
+        idx_t = self._ids(ids)
+        idx = idx_t.cpu().numpy()
         if len(seeds) != len(idx):
             raise ValueError(f"{len(seeds)} seeds for {len(idx)} envs")
         qpos = np.empty((len(idx), C.NQ))
@@ -462,18 +521,19 @@ class WarpVectorEnv:
         if redrawn:
             r = np.asarray(redrawn, dtype=np.int64)
             self._set_floor(r, self.terrain_offset[r])
-        self._put("qpos", idx, qpos)
-        self._put("qvel", idx, qvel)
-        self._put("qacc_warmstart", idx, 0.0)
-        self._put("ctrl", idx, 0.0)
-        self._put("time", idx, 0.0)
+        self._put("qpos", idx_t, qpos)
+        self._put("qvel", idx_t, qvel)
+        self._put("qacc_warmstart", idx_t, 0.0)
+        self._put("ctrl", idx_t, 0.0)
+        self._put("time", idx_t, 0.0)
         self._sync_torch()
         with self.wp.ScopedDevice(self.device):
             self.mjw.forward(self.m, self.d)  # the other worlds' state is left untouched
         self._sync_warp()
-        q = self._rows("qpos", idx)
-        self.task.start(idx, q[:, :2], target)
-        return self._observe(idx, q, np.zeros((len(idx), C.NU)))
+        q = self._trows("qpos", idx_t)
+        self.task.start(idx_t, q[:, :2], th.as_tensor(target, device=self._tdev))
+        zero = th.zeros((len(idx), C.NU), dtype=th.float64, device=self._tdev)
+        return self._observe(idx_t, q, zero)
 
     def _draw_terrain(self, i: int, rng: np.random.Generator) -> None:
         data, offset = self._sampler.sample(rng, self.smoothness)
@@ -482,45 +542,97 @@ class WarpVectorEnv:
         self.terrain_offset[i] = offset
         self._drawn[i] = True
 
-    def _observe(self, idx: npt.NDArray[np.int64], qpos: F64, ctrl: F64) -> F64:
-        qvel = self._rows("qvel", idx)
-        force = self._rows("qfrc_smooth", idx)[:, 6:14] + self._rows("qfrc_constraint", idx)[:,
-                                                                                           6:14]
+    def _observe(self, idx: Tensor, qpos: Tensor, ctrl: Tensor) -> Tensor:
+        qvel = self._trows("qvel", idx)
+        force = (self._trows("qfrc_smooth", idx)[:, 6:14]
+                 + self._trows("qfrc_constraint", idx)[:, 6:14])
         return TB.observe(self.cfg, qpos, qvel, force, ctrl, self.task.target[idx])
 
     def qpos(self, ids: Sequence[int]) -> F64:
-        return self._rows("qpos", list(ids))
+        out: F64 = self._trows("qpos", self._ids(ids)).cpu().numpy()
+        return out
 
     def step(self, actions: F64, ids: Sequence[int] | None = None) -> StepBatch:
         """Step worlds ``ids`` (all by default) with ``actions`` (len(ids), 8).
 
         All worlds share one simulation step; worlds not in ``ids`` get their state put
-        back afterwards, so they do not move.
+        back afterwards, so they do not move. The batch comes to the host in one copy.
         """
-        idx = np.arange(self.n) if ids is None else np.asarray(list(ids), dtype=np.int64)
-        a = TB.check_actions(actions, len(idx))
-        frozen = np.setdiff1d(np.arange(self.n), idx)
-        saved = {name: self._t[name][th.as_tensor(frozen, device=self._tdev)].clone()
-                 for name in ("qpos", "qvel", "qacc_warmstart", "time", "act")
-                 } if frozen.size else {}
+        return self.step_tensors(actions, ids).to_host()
+
+    def step_tensors(self, actions: F64 | Tensor,
+                     ids: Sequence[int] | Tensor | None = None) -> DeviceStepBatch:
+        """As :meth:`step`, everything left on the simulation's device (actions may be a
+        tensor there too). The host reads one flag vector per step (overflow, ended)."""
+        idx = self._ids(ids)
+        a = TB.check_actions(actions, len(idx), self._tdev)
+        frozen: Tensor | None = None
+        saved: dict[str, Tensor] = {}
+        if len(idx) < self.n:
+            keep = th.ones(self.n, dtype=th.bool, device=self._tdev)
+            keep[idx] = False
+            frozen = th.nonzero(keep).flatten()
+            saved = {name: self._t[name][frozen].clone()
+                     for name in ("qpos", "qvel", "qacc_warmstart", "time", "act")}
         self._put("ctrl", idx, a)
         self._substeps()
-        for name, value in saved.items():
-            self._t[name][th.as_tensor(frozen, device=self._tdev)] = value
+        if frozen is not None:
+            for name, value in saved.items():
+                self._t[name][frozen] = value
         self._check_overflow()
-        qpos = self._rows("qpos", idx)
-        qvel = self._rows("qvel", idx)
+        qpos = self._trows("qpos", idx)
+        qvel = self._trows("qvel", idx)
         out = self.task.advance(idx, a, qpos, qvel)
         obs = self._observe(idx, qpos, a)
-        final = obs.copy()
-        ended = np.flatnonzero(out.terminated | out.truncated)
-        if ended.size:
-            obs[ended] = self.reset([None] * ended.size, idx[ended].tolist())
-        return StepBatch(obs=obs, terms=out.terms, power=out.power, terminated=out.terminated,
-                         truncated=out.truncated, success=out.success, fell=out.fell,
-                         hl_decision=out.hl_decision, length=out.length, final_obs=final,
-                         qpos=qpos)
+        final = obs.clone()
+        ended = th.nonzero(out.terminated | out.truncated).flatten()
+        if len(ended):
+            obs[ended] = self.reset_tensors([None] * len(ended), idx[ended])
+        return DeviceStepBatch(obs=obs, terms=out.terms, power=out.power,
+                               terminated=out.terminated, truncated=out.truncated,
+                               success=out.success, fell=out.fell,
+                               hl_decision=out.hl_decision, length=out.length,
+                               final_obs=final, qpos=qpos)
 
     def close(self) -> None:
         self._graph = None
         self._t = {}
+
+
+@dataclass
+class DeviceStepBatch:
+    """:class:`~worker.sim.vector.StepBatch` as tensors on the simulation's device."""
+
+    obs: Tensor
+    terms: Tensor
+    power: Tensor
+    terminated: Tensor
+    truncated: Tensor
+    success: Tensor
+    fell: Tensor
+    hl_decision: Tensor
+    length: Tensor
+    final_obs: Tensor
+    qpos: Tensor
+
+    _FLOATS: ClassVar[tuple[str, ...]] = ("obs", "final_obs", "terms", "qpos")
+    _COLUMNS: ClassVar[tuple[str, ...]] = ("power", "terminated", "truncated", "success", "fell",
+                                           "hl_decision", "length")
+
+    def to_host(self) -> StepBatch:
+        """The numpy batch, in one device-to-host copy (flags and step counters travel as
+        float64 columns: exact for counters below 2**53)."""
+        parts = [getattr(self, k) for k in self._FLOATS]
+        cols = th.stack([getattr(self, k).to(th.float64) for k in self._COLUMNS], dim=1)
+        host = th.cat([*parts, cols], dim=1).cpu().numpy()
+        widths = [p.shape[1] for p in parts]
+        out: dict[str, Any] = {}
+        start = 0
+        for k, w in zip(self._FLOATS, widths, strict=True):
+            out[k] = host[:, start:start + w]
+            start += w
+        for j, k in enumerate(self._COLUMNS):
+            col = host[:, start + j]
+            out[k] = (col if k == "power" else col.astype(np.int64) if k == "length"
+                      else col.astype(bool))
+        return StepBatch(**out)
