@@ -9,25 +9,27 @@ population std, power of successful episodes only, as the reference computed the
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 import mujoco
 import numpy as np
 import numpy.typing as npt
 import torch as th
 
-from worker.agents.agent import LATENT_WIDTH, LevelRuntime, assemble, build_levels
+from worker.agents.agent import LevelRuntime, assemble, build_levels
 from worker.agents.architectures import ARCH_CODES, architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
 from worker.replay import REPLAY_VERSION, Recording, episode_file
+from worker.rollout import F64, Deployment, Ints, PackRollout, RunRollout
 from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
 from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
-from worker.sim.vector import obs_dim
+from worker.sim.vector import SerialVectorEnv, StepBatch, make_vector_env, obs_dim
 from worker.train import make_env, make_learners, restore_learners
 
 
@@ -52,19 +54,10 @@ class Policy:
         for lv in self.levels.values():
             lv.reset_states(n_envs)
 
-    def decide_high(self, obs: npt.NDArray[np.float64], ids: npt.NDArray[np.int64],
-                    starts: npt.NDArray[np.bool_], deterministic: bool) -> np.ndarray:
-        """Clipped latents (k, 8) for envs ``ids``."""
-        assert self.high is not None
-        x = self.high.learner.obs_rms.normalize(self.high.inputs(obs[ids]))
-        a = self.high.act(x, ids, starts[ids], deterministic)[0].numpy()
-        lat = np.zeros((ids.size, LATENT_WIDTH))
-        assemble(self.high.spec, np.clip(a, -1.0, 1.0).astype(np.float64), lat)
-        return lat
-
     def act_low(self, obs: npt.NDArray[np.float64], latent: npt.NDArray[np.float64],
                 starts: npt.NDArray[np.bool_], deterministic: bool) -> np.ndarray:
-        """Clipped env actions (E, 8)."""
+        """Clipped env actions (E, 8) of one low-level call (a probe for tests; episodes
+        are played by :func:`_run_cell`)."""
         full = np.concatenate([obs, latent], axis=1) if self.high is not None else obs
         x = self.low.learner.obs_rms.normalize(self.low.inputs(full))
         ids = np.arange(obs.shape[0])
@@ -109,9 +102,10 @@ def _cell(eps: list[dict[str, Any]]) -> dict[str, Any]:
 class Condition:
     """A robustness condition (``EvalConfig.condition``) applied around the environment:
     on the model (payload), on the controls sent (a disabled or weak leg) or on what the
-    policy observes (noise); the environment itself, its rewards and power are unchanged."""
+    policy observes (noise, drawn per episode); the environment itself, its rewards and
+    power are unchanged."""
 
-    def __init__(self, cfg: EvalConfig, seed: int, smoothness: float) -> None:
+    def __init__(self, cfg: EvalConfig) -> None:
         self.name = cfg.condition
         self.scale = np.ones(C.NU)
         if self.name in ("leg_disabled", "leg_weak"):
@@ -119,7 +113,6 @@ class Condition:
             self.scale[2 * k:2 * k + 2] = 0.0 if self.name == "leg_disabled" else cfg.weak_factor
         self.payload = cfg.payload_factor if self.name == "payload" else 1.0
         self.noise = cfg.obs_noise_std if self.name == "obs_noise" else 0.0
-        self.rng = np.random.default_rng([seed, round(smoothness * 1000), 0x4E4F49])
 
     def prepare(self, env: AntTaskEnv) -> None:
         if self.payload != 1.0:
@@ -127,114 +120,143 @@ class Condition:
             env.model.body_mass[torso] *= self.payload
             env.model.body_inertia[torso] *= self.payload  # the same body, denser
 
-    def controls(self, actions: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    def controls(self, actions: F64) -> F64:
         return actions * self.scale if self.name in ("leg_disabled", "leg_weak") else actions
 
-    def observe(self, obs: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-        if self.noise == 0.0:
+    @staticmethod
+    def noise_rng(episode_seed: int) -> np.random.Generator:
+        """The observation noise of one episode (its own stream: independent of the
+        episodes played beside it)."""
+        return np.random.default_rng([episode_seed, 0x4E4F49])
+
+
+EVAL_ROWS: Final = 8
+"""The policy acts on a multiple of this many rows per call: torch's kernels give a row
+bits that depend on the batch's size (its tail in SIMD blocks, single-row paths), and
+padding to full blocks keeps each episode's actions independent of how many envs run
+beside it."""
+
+
+class _Cell(Deployment):
+    """One smoothness value's episodes, played by the shared rollout loop: env ``i`` plays
+    episode indices in turn (the next one free when its episode ends), each seeded by
+    :func:`episode_seed`, with its own action and observation noise."""
+
+    def __init__(self, policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float,
+                 replay_dir: Path | None, tick: Callable[[], None], vec: SerialVectorEnv,
+                 rows: int) -> None:
+        self.policy, self.cfg, self.seed_base, self.smoothness = policy, cfg, seed_base, smoothness
+        self.replay_dir, self.tick, self.vec = replay_dir, tick, vec
+        self.deterministic = cfg.deterministic
+        self.cond = Condition(cfg)
+        self.episodes: list[dict[str, Any]] = []
+        self.next_index = 0
+        self.index = [-1] * rows
+        self.seeds = [0] * rows
+        self.targets = np.zeros((rows, 2))
+        self.gens = [th.Generator() for _ in range(rows)]
+        self.obs_rng = [np.random.default_rng(0) for _ in range(rows)]
+        self.rec = [Recording() for _ in range(rows)]
+
+    def next_seed(self, row: int) -> int | None:
+        """Assign the next episode to env ``row``: its seed, or None when all are taken."""
+        if self.next_index >= self.cfg.episodes:
+            return None
+        index = self.next_index
+        self.next_index += 1
+        seed = episode_seed(self.seed_base, self.smoothness, index)
+        self.index[row], self.seeds[row] = index, seed
+        self.gens[row].manual_seed(seed)
+        self.obs_rng[row] = self.cond.noise_rng(seed)
+        return seed
+
+    def started(self, rows: Sequence[int]) -> None:
+        for i in rows:
+            env = self.vec.envs[i]
+            self.targets[i] = env.target_xy
+            self.rec[i] = Recording(qpos=[env.data.qpos.copy()])
+
+    def noise(self, row: int) -> th.Generator:
+        return self.gens[row]
+
+    def observe(self, rows: Ints, obs: F64) -> F64:
+        if self.cond.noise == 0.0:
             return obs
-        return obs + self.rng.normal(0.0, self.noise, size=obs.shape)
+        return np.stack([obs[j] + self.obs_rng[i].normal(0.0, self.cond.noise, obs.shape[1])
+                         for j, i in enumerate(rows.tolist())])
+
+    def controls(self, rows: Ints, actions: F64) -> F64:
+        return self.cond.controls(actions)
+
+    def decided(self, rows: Ints, latents: F64) -> None:
+        for j, i in enumerate(rows.tolist()):
+            self.rec[i].latent_t.append(len(self.rec[i].actions))
+            self.rec[i].latents.append(latents[j].copy())
+
+    def stepped(self, rows: Ints, batch: StepBatch, controls: F64) -> None:
+        if not self.cfg.record:
+            return
+        for j, i in enumerate(rows.tolist()):
+            rec = self.rec[i]
+            rec.qpos.append(batch.qpos[j].copy())
+            rec.actions.append(controls[j].copy())
+            rec.power.append(float(batch.power[j]))
+
+    def ended(self, row: int, episode: dict[str, float], batch: StepBatch, j: int) -> int | None:
+        target = self.targets[row]
+        x, y = batch.qpos[j, :2].tolist()
+        ep: dict[str, Any] = {
+            "smoothness": self.smoothness,
+            "index": self.index[row],
+            "seed": self.seeds[row],
+            "return": episode["return"],
+            "return_low": episode["return_low"],
+            "return_high": episode["return_high"],
+            "power": episode["power"],
+            "length": int(batch.length[j]),
+            "success": bool(batch.success[j]),
+            "fell": bool(batch.fell[j]),
+            "target_xy": [float(v) for v in target],
+            "final_distance": math.hypot(float(target[0]) - x, float(target[1]) - y),
+        }
+        if self.cfg.record and self.replay_dir is not None:
+            name = episode_file(self.smoothness, self.index[row], self.cfg.condition)
+            self.rec[row].save(self.replay_dir / name, {
+                **ep, "version": REPLAY_VERSION, "task": self.policy.cfg.task,
+                "arch": self.policy.cfg.arch, "deterministic": self.cfg.deterministic,
+                "hl_period": self.policy.cfg.hl_period,
+                "condition": self.cfg.condition_params(),
+            })
+            ep["replay"] = name
+        self.episodes.append(ep)
+        self.tick()
+        return self.next_seed(row)
 
 
 def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float,
               replay_dir: Path | None, tick: Callable[[], None]) -> list[dict[str, Any]]:
+    """The episodes of one smoothness value, ``cfg.n_envs`` at a time through the shared
+    rollout loop (:class:`worker.rollout.PackRollout`), physics in threads."""
     n = min(cfg.n_envs, cfg.episodes)
-    envs = [make_env(policy.cfg, smoothness=smoothness) for _ in range(n)]
-    cond = Condition(cfg, seed_base, smoothness)
-    for e in envs:
-        cond.prepare(e)
-    episodes: list[dict[str, Any]] = []
-    next_index = 0
-    slot_index: list[int] = [-1] * n
-    obs = np.zeros((n, policy.obs_dim))
-    latent = np.zeros((n, LATENT_WIDTH))
-    need_hl = np.zeros(n, dtype=bool)
-    starts = np.zeros(n, dtype=bool)
-    active = np.zeros(n, dtype=bool)
-    rec = [Recording() for _ in range(n)]
-    acc = [dict.fromkeys(("return", "return_low", "return_high", "power"), 0.0)
-           for _ in range(n)]
-
-    def start(i: int) -> None:
-        nonlocal next_index
-        if next_index >= cfg.episodes:
-            active[i] = False
-            return
-        slot_index[i] = next_index
-        seed = episode_seed(seed_base, smoothness, next_index)
-        next_index += 1
-        o, _ = envs[i].reset(seed=seed)
-        obs[i] = o
-        latent[i] = 0.0
-        need_hl[i] = policy.high is not None
-        starts[i] = True
-        active[i] = True
-        rec[i] = Recording(qpos=[envs[i].data.qpos.copy()])
-        acc[i] = dict.fromkeys(("return", "return_low", "return_high", "power"), 0.0)
-        acc[i]["seed"] = seed
-
-    for i in range(n):
-        start(i)
-    while active.any():
-        if policy.high is not None:
-            ids = np.flatnonzero(need_hl & active)
-            if ids.size:
-                latent[ids] = policy.decide_high(cond.observe(obs), ids, starts,
-                                                 cfg.deterministic)
-                need_hl[ids] = False
-                for j in ids.tolist():
-                    rec[j].latent_t.append(len(rec[j].actions))
-                    rec[j].latents.append(latent[j].copy())
-        actions = cond.controls(policy.act_low(cond.observe(obs), latent, starts,
-                                               cfg.deterministic))
-        starts[:] = False
-        for i in np.flatnonzero(active).tolist():
-            env: AntTaskEnv = envs[i]
-            o, _, term, trunc, info = env.step(actions[i])
-            terms = np.array([info["reward_terms"][k] for k in R.TERM_NAMES])
-            r_low = float((terms @ policy.low.rewards.T).sum())
-            r_high = float((terms @ policy.high.rewards.T).sum()) if policy.high else 0.0
-            a = acc[i]
-            a["return_low"] += r_low
-            a["return_high"] += r_high
-            a["return"] += r_low + r_high
-            a["power"] += info["power"]
-            if cfg.record:
-                rec[i].qpos.append(env.data.qpos.copy())
-                rec[i].actions.append(actions[i].copy())
-                rec[i].power.append(info["power"])
-            obs[i] = o
-            if policy.high is not None and info["hl_decision"]:
-                need_hl[i] = True
-            if term or trunc:
-                ep = {
-                    "smoothness": smoothness,
-                    "index": slot_index[i],
-                    "seed": int(a["seed"]),
-                    "return": a["return"],
-                    "return_low": a["return_low"],
-                    "return_high": a["return_high"],
-                    "power": a["power"],
-                    "length": int(info["t"]),
-                    "success": bool(info["success"]),
-                    "fell": bool(info["fell"]),
-                    "target_xy": [float(v) for v in info["target_xy"]],
-                    "final_distance": float(info["distance"]),
-                }
-                if cfg.record and replay_dir is not None:
-                    name = episode_file(smoothness, slot_index[i], cfg.condition)
-                    rec[i].save(replay_dir / name, {
-                        **ep, "version": REPLAY_VERSION, "task": policy.cfg.task,
-                        "arch": policy.cfg.arch, "deterministic": cfg.deterministic,
-                        "hl_period": policy.cfg.hl_period,
-                        "condition": cfg.condition_params(),
-                    })
-                    ep["replay"] = name
-                episodes.append(ep)
-                tick()
-                start(i)
-    episodes.sort(key=lambda e: int(e["index"]))
-    return episodes
+    rows = -(-n // EVAL_ROWS) * EVAL_ROWS  # envs n.. are padding, never stepped
+    factory = partial(make_env, policy.cfg, smoothness=smoothness)
+    vec = make_vector_env([factory] * n, 1, None)
+    assert isinstance(vec, SerialVectorEnv)  # in this process (ThreadedVectorEnv is one)
+    try:
+        cell = _Cell(policy, cfg, seed_base, smoothness, replay_dir, tick, vec, rows)
+        for env in vec.envs:
+            cell.cond.prepare(env)
+        run = RunRollout(policy.levels, rows, seed=0, deployment=cell)
+        loop = PackRollout([run], vec, rows, 0)
+        run.reset_episodes(np.zeros((rows, policy.obs_dim)))
+        run.live[:] = False
+        seeds = [cell.next_seed(i) for i in range(n)]
+        loop.restart(0, range(n), [s for s in seeds if s is not None])
+        while run.live.any():
+            loop.step()
+    finally:
+        vec.close()
+    return sorted(cell.episodes, key=lambda e: int(e["index"]))
 
 
 def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
@@ -248,7 +270,6 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
     policy = Policy(run_dir, min(cfg.n_envs, cfg.episodes))
     seed = run_evaluation_seed(policy.cfg) if cfg.seed is None else cfg.seed
     run = read_json(run_dir / RUN_FILE)
-    th.manual_seed(seed)
     bar: Any = None
     if progress:
         from tqdm import tqdm

@@ -9,6 +9,11 @@ each level, and resets. Each level acts with one batched forward for the whole p
 A run never depends on its pack-mates: its normalisers, buffers, episode bookkeeping and
 action noise (its own ``torch.Generator``) are its own, the forward pass of a group does not
 depend on the other groups of the batch, and its environments are seeded from its seed.
+
+The same loop deploys a frozen policy (evaluation and the live viewer feed): a run given a
+:class:`Deployment` acts without learning, the deployment chooses each env's episodes
+(seeded resets), sees what is decided and stepped, and may act on what the policy observes
+and the controls it sends (robustness conditions).
 """
 
 from __future__ import annotations
@@ -53,7 +58,17 @@ class EpisodeTracker:
         self.terms = np.zeros((e, len(R.TERM_NAMES)))
         self.finished: list[dict[str, float]] = []
 
-    def step(self, low: F64, high: F64 | None, terms: F64, power: F64) -> None:
+    def step(self, low: F64, high: F64 | None, terms: F64, power: F64,
+             rows: Ints | None = None) -> None:
+        """Add one step of every env (or of envs ``rows``, the arrays' rows)."""
+        if rows is not None:
+            self.ret_low[rows] += low.sum(axis=1)
+            if high is not None:
+                self.ret_high[rows] += high.sum(axis=1)
+            self.length[rows] += 1
+            self.power[rows] += power
+            self.terms[rows] += terms
+            return
         self.ret_low += low.sum(axis=1)
         if high is not None:
             self.ret_high += high.sum(axis=1)
@@ -96,6 +111,45 @@ class EpisodeTracker:
         return out
 
 
+class Deployment:
+    """Acting without learning (evaluation, the live feed): what the caller adds to the loop.
+
+    Rows are the run's env indices. The base class acts on the policy's view and controls
+    unchanged; subclasses override the hooks. Every env's episode is the deployment's: it
+    says which seed starts the next one (:meth:`ended`), and action noise comes from
+    :meth:`noise` per env, so an episode's course never depends on the envs beside it.
+    """
+
+    deterministic: bool = False
+    """Mean actions instead of samples."""
+
+    def noise(self, row: int) -> th.Generator:
+        """The generator of env ``row``'s action noise (its current episode's)."""
+        raise NotImplementedError
+
+    def observe(self, rows: Ints, obs: F64) -> F64:
+        """What the policy sees of envs ``rows``' observations (k, D)."""
+        return obs
+
+    def controls(self, rows: Ints, actions: F64) -> F64:
+        """The controls sent to envs ``rows`` for the policy's actions (k, 8)."""
+        return actions
+
+    def started(self, rows: Sequence[int]) -> None:
+        """Envs ``rows`` were reset onto the seeds this deployment gave them."""
+
+    def decided(self, rows: Ints, latents: F64) -> None:
+        """The high level issued ``latents`` (k, 8) to envs ``rows``."""
+
+    def stepped(self, rows: Ints, batch: StepBatch, controls: F64) -> None:
+        """Envs ``rows`` (the batch's rows) were stepped with ``controls``."""
+
+    def ended(self, row: int, episode: dict[str, float], batch: StepBatch, j: int) -> int | None:
+        """Env ``row``'s episode ended (its tracker record; batch row ``j``): the seed of
+        its next episode, or None to stop the env."""
+        return None
+
+
 @dataclass
 class RunRollout:
     """One run's side of the rollout: its levels, episodes in flight and action noise."""
@@ -103,6 +157,9 @@ class RunRollout:
     levels: dict[str, LevelRuntime]
     n_envs: int
     seed: int
+    deployment: Deployment | None = None
+    """None: training (buffers filled, normalisers updated). Else the policy is deployed:
+    acting only, every env's episodes chosen by the deployment."""
     noise: th.Generator = field(init=False)
     """Draws this run's action noise (never the global generator, so pack-mates cannot
     shift it)."""
@@ -121,6 +178,21 @@ class RunRollout:
         self.hl_starts = np.ones(e, dtype=bool)
         self.hl_open = np.zeros(e, dtype=bool)
         self.hl_reward = np.zeros((e, self.high.spec.n_groups if self.high else 0))
+        self.live = np.ones(e, dtype=bool)
+        """Envs stepped; a deployment stops envs (training steps all of them)."""
+
+    @property
+    def learn(self) -> bool:
+        return self.deployment is None
+
+    def view(self, rows: Ints) -> F64:
+        """Observations as the policy sees them, rows ``rows`` through the deployment."""
+        if self.deployment is None:
+            return self.obs
+        out = self.obs.copy()
+        if rows.size:
+            out[rows] = self.deployment.observe(rows, self.obs[rows])
+        return out
 
     def reset_episodes(self, obs: F64) -> None:
         """Fresh episodes everywhere, starting at ``obs`` (E, D)."""
@@ -230,6 +302,19 @@ class StackedLevel:
         return (actions.transpose(0, 1).numpy(), values[r][:, ids].T.numpy(),
                 logp.T.numpy())
 
+    @staticmethod
+    def deploy(r: int, mean: th.Tensor, log_std: th.Tensor, ids: Ints,
+               dep: Deployment) -> F32:
+        """Run ``r``'s actions (k, G, A) unclipped for envs ``ids`` of a deployed policy: the
+        mean, or a sample with each env's own noise, drawn and computed env by env so that
+        an env's action does not depend on how many act beside it."""
+        m, s = mean[r], log_std[r]
+        if dep.deterministic or not ids.size:
+            return np.ascontiguousarray(m[:, ids].transpose(0, 1).numpy())
+        rows = [m[:, i] + th.exp(s[:, i]) * th.randn(m[:, i].shape, generator=dep.noise(i))
+                for i in ids.tolist()]
+        return th.stack(rows).numpy()
+
     def store_states(self, r: int, ids: Ints, nxt: GroupedLSTMStates | None) -> None:
         """Keep run ``r``'s next recurrent states of envs ``ids``."""
         if nxt is None:
@@ -295,56 +380,84 @@ class PackRollout:
     # ------------------------------------------------------------------ one batch
     def collect(self) -> None:
         """Fill every trainable level's buffer of every active run with T steps per env."""
-        runs, e = self.runs, self.n_envs
-        low_name = R.LOW if R.LOW in self.stacked else R.FLAT
-        low = self.stacked[low_name]
-        high = self.stacked.get(R.HIGH)
-        low_train = [bool(run.low.learner.trainable.any()) for run in runs]
-        every = np.arange(e)
-        env_actions = np.zeros((len(runs), e, 8))
         self.physics_s = 0.0
-        for run in runs:
+        for run in self.runs:
             for lv in run.levels.values():
                 # A high-level decision still open at the cut stays pending into this batch.
                 lv.learner.rollout_buffer.reset(carry_pending=True)
             if run.high is not None:
                 run.hl_open &= run.high.learner.rollout_buffer.pending
         for _ in range(self.T):
-            if high is not None:
-                self._high_decisions(high)
-            x = np.stack([run.low.inputs(run.full_obs()) for run in runs])
-            for k, run in enumerate(runs):
-                rms = run.low.learner.obs_rms
-                if low_train[k] or not rms.frozen:
-                    rms.update(x[k])
-            xn = low.normalize(x)
-            starts = np.stack([run.starts for run in runs])
-            mean, log_std, values, before, nxt = low.forward(xn, starts)
-            for k, run in enumerate(runs):
-                a, v, lp = low.sample(k, mean, log_std, values, every, run.noise)
-                low.store_states(k, every, nxt)
-                assemble(run.low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), env_actions[k])
-                if low_train[k]:
-                    _add(run.low, every, xn[k], a, v, lp, run.starts,
-                         _slice(before, k, low.g, every))
-                run.starts[:] = False
-            t0 = time.perf_counter()
-            batch = self.vec.step(env_actions.reshape(-1, 8), self.env_ids.tolist())
-            self.physics_s += time.perf_counter() - t0
-            for k, run in enumerate(runs):
-                self._after_step(run, _rows(batch, slice(k * e, (k + 1) * e)), low_train[k],
-                                 k)
+            self.step()
         self._finish_buffers()
+
+    def step(self) -> None:
+        """One physics step of every live env of the active runs: high-level decisions where
+        needed, the low level, the envs, reward routing, episode ends and restarts."""
+        runs, e = self.runs, self.n_envs
+        low_name = R.LOW if R.LOW in self.stacked else R.FLAT
+        low = self.stacked[low_name]
+        high = self.stacked.get(R.HIGH)
+        low_train = [run.learn and bool(run.low.learner.trainable.any()) for run in runs]
+        every = np.arange(e)
+        live = [every if run.live.all() else np.flatnonzero(run.live) for run in runs]
+        env_actions = np.zeros((len(runs), e, 8))
+        if high is not None:
+            self._high_decisions(high)
+        x = np.stack([run.low.inputs(run.full_obs(run.view(live[k])))
+                      for k, run in enumerate(runs)])
+        for k, run in enumerate(runs):
+            rms = run.low.learner.obs_rms
+            if low_train[k] or (run.learn and not rms.frozen):
+                rms.update(x[k])
+        xn = low.normalize(x)
+        starts = np.stack([run.starts for run in runs])
+        mean, log_std, values, before, nxt = low.forward(xn, starts)
+        for k, run in enumerate(runs):
+            low.store_states(k, every, nxt)
+            dep = run.deployment
+            if dep is not None:
+                a = low.deploy(k, mean, log_std, live[k], dep)
+                sent = np.zeros((live[k].size, 8))
+                assemble(run.low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), sent)
+                env_actions[k][live[k]] = dep.controls(live[k], sent)
+                run.starts[:] = False
+                continue
+            a, v, lp = low.sample(k, mean, log_std, values, every, run.noise)
+            assemble(run.low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), env_actions[k])
+            if low_train[k]:
+                _add(run.low, every, xn[k], a, v, lp, run.starts,
+                     _slice(before, k, low.g, every))
+            run.starts[:] = False
+        if all(ids is every for ids in live):
+            gids, acts = self.env_ids.tolist(), env_actions.reshape(-1, 8)
+        else:
+            gids = [int(self.env_ids[k * e + i]) for k, ids in enumerate(live) for i in ids]
+            acts = np.concatenate([env_actions[k][ids] for k, ids in enumerate(live)])
+        t0 = time.perf_counter()
+        batch = self.vec.step(acts, gids) if gids else None
+        self.physics_s += time.perf_counter() - t0
+        at = 0
+        for k, run in enumerate(runs):
+            n = live[k].size
+            if batch is not None and n:
+                rows = None if live[k] is every else live[k]
+                part = _rows(batch, slice(at, at + n))
+                if run.deployment is not None:
+                    run.deployment.stepped(live[k], part, env_actions[k][live[k]])
+                self._after_step(run, part, low_train[k], k, rows)
+            at += n
 
     def _high_decisions(self, high: StackedLevel) -> None:
         runs = self.runs
-        ids = [np.flatnonzero(run.need_hl) for run in runs]
+        ids = [np.flatnonzero(run.need_hl & run.live) for run in runs]
         if not any(i.size for i in ids):
             return
-        x = np.stack([run.high.inputs(run.obs) for run in runs if run.high is not None])
+        x = np.stack([run.high.inputs(run.view(ids[k])) for k, run in enumerate(runs)
+                      if run.high is not None])
         for k, run in enumerate(runs):
             assert run.high is not None
-            if ids[k].size and run.high.learner.trainable.any():
+            if ids[k].size and run.learn and run.high.learner.trainable.any():
                 run.high.learner.obs_rms.update(x[k][ids[k]])
         xn = high.normalize(x)
         starts = np.stack([run.hl_starts for run in runs])
@@ -354,10 +467,14 @@ class PackRollout:
             if not sel.size:
                 continue
             assert run.high is not None
-            a, v, lp = high.sample(k, mean, log_std, values, sel, run.noise)
+            dep = run.deployment
+            if dep is None:
+                a, v, lp = high.sample(k, mean, log_std, values, sel, run.noise)
+            else:
+                a = high.deploy(k, mean, log_std, sel, dep)
             high.store_states(k, sel, nxt)
             learner = run.high.learner
-            if learner.trainable.any():
+            if dep is None and learner.trainable.any():
                 _add(run.high, sel, xn[k][sel], a, v, lp, run.hl_starts[sel],
                      _slice(before, k, high.g, sel))
                 run.hl_open[sel] = True
@@ -367,37 +484,65 @@ class PackRollout:
             run.hl_reward[sel] = 0.0
             run.need_hl[sel] = False
             run.hl_starts[sel] = False
+            if dep is not None:
+                dep.decided(sel, lat)
 
-    def _after_step(self, run: RunRollout, batch: StepBatch, low_train: bool, k: int) -> None:
-        """Reward routing, outcomes, episode ends and resets of one run's envs."""
+    def _after_step(self, run: RunRollout, batch: StepBatch, low_train: bool, k: int,
+                    rows: Ints | None = None) -> None:
+        """Reward routing, outcomes, episode ends and resets of one run's envs (of its envs
+        ``rows``, the batch's rows, where not all were stepped)."""
         terms, power, truncated = batch.terms, batch.power, batch.truncated
         dones = batch.terminated | batch.truncated
         low, high = run.low, run.high
+        ids = np.arange(self.n_envs) if rows is None else rows
         if high is not None:
-            run.need_hl |= batch.hl_decision | dones
-        run.obs = batch.obs
+            run.need_hl[ids] |= batch.hl_decision | dones
+        if rows is None:
+            run.obs = batch.obs
+        else:
+            run.obs[rows] = batch.obs
         r_low = terms @ low.rewards.T
         r_high = terms @ high.rewards.T if high is not None else None
-        run.tracker.step(r_low, r_high, terms, power)
-        if truncated.any():
+        run.tracker.step(r_low, r_high, terms, power, rows)
+        dep = run.deployment
+        if run.learn and truncated.any():
             self._bootstrap(run, k, truncated, batch.final_obs, r_low, r_high)
         if low_train:
             low.learner.rollout_buffer.set_outcome(np.arange(self.n_envs), r_low, dones)
-        if high is not None and r_high is not None:
+        if high is not None and r_high is not None and run.learn:
             run.hl_reward += r_high
             closing = np.flatnonzero(run.need_hl & run.hl_open)
             if closing.size:
                 high.learner.rollout_buffer.set_outcome(
                     closing, run.hl_reward[closing], dones[closing])
                 run.hl_open[closing] = False
-        for i in np.flatnonzero(dones):
-            run.tracker.end(int(i), bool(batch.success[i]))
+        restart: list[tuple[int, int]] = []
+        for j in np.flatnonzero(dones).tolist():
+            i = int(ids[j])
+            rec = run.tracker.end(i, bool(batch.success[j]))
             run.starts[i] = True
             run.hl_starts[i] = True
             run.latent[i] = 0.0
             if high is not None:
                 run.need_hl[i] = True
-        run.physics_steps += self.n_envs
+            if dep is not None:
+                seed = dep.ended(i, rec, batch, j)
+                if seed is None:
+                    run.live[i] = False
+                else:
+                    restart.append((i, seed))
+        if restart:
+            self.restart(k, [i for i, _ in restart], [s for _, s in restart])
+        run.physics_steps += ids.size
+
+    def restart(self, k: int, rows: Sequence[int], seeds: Sequence[int]) -> None:
+        """Seeded fresh episodes in envs ``rows`` of active run ``k`` (a deployment's)."""
+        run = self.runs[k]
+        gids = [int(self.env_ids[k * self.n_envs + i]) for i in rows]
+        run.obs[list(rows)] = self.vec.reset(list(seeds), gids)
+        run.live[list(rows)] = True
+        if run.deployment is not None:
+            run.deployment.started(rows)
 
     def _values(self, name: str, runs_x: list[F64], starts: Bools | None) -> F64:
         """V (R, E, G) of the active runs' raw inputs at level ``name``."""
