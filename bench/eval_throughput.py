@@ -2,7 +2,8 @@
 
 Trains a tiny run (or takes ``--run-dir``), then evaluates ``--episodes`` episodes on one
 terrain with each ``--n-envs`` value in the same invocation, and checks that every setting
-drew the same episodes (seeds). Prints a table and a last-line JSON.
+drew the same episodes (seeds). Wall and process CPU seconds (on a loaded machine the CPU
+time is the steadier figure). Prints a table and a last-line JSON.
 """
 
 from __future__ import annotations
@@ -42,18 +43,18 @@ def main() -> None:
         for n in args.n_envs:
             cfg = EvalConfig(episodes=args.episodes, smoothness=(args.smoothness,), n_envs=n,
                              seed=7, record=False, deterministic=args.deterministic)
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             res = evaluate(run_dir, cfg)
-            dt = time.perf_counter() - t0
+            dt, cpu = time.perf_counter() - t0, time.process_time() - c0
             steps = sum(int(e["length"]) for e in res["episodes"])
             seeds.append([int(e["seed"]) for e in res["episodes"]])
-            rows.append({"n_envs": n, "seconds": round(dt, 2),
+            rows.append({"n_envs": n, "seconds": round(dt, 2), "cpu_seconds": round(cpu, 2),
                          "episodes_per_s": round(args.episodes / dt, 2),
                          "env_steps_per_s": round(steps / dt, 1), "env_steps": steps})
-    print(f"{'n_envs':>7} {'seconds':>8} {'episodes/s':>11} {'env steps/s':>12}")
+    print(f"{'n_envs':>7} {'seconds':>8} {'CPU s':>7} {'episodes/s':>11} {'env steps/s':>12}")
     for r in rows:
-        print(f"{r['n_envs']:>7} {r['seconds']:>8} {r['episodes_per_s']:>11} "
-              f"{r['env_steps_per_s']:>12}")
+        print(f"{r['n_envs']:>7} {r['seconds']:>8} {r['cpu_seconds']:>7} "
+              f"{r['episodes_per_s']:>11} {r['env_steps_per_s']:>12}")
     print(json.dumps({"rows": rows, "same_draws": all(s == seeds[0] for s in seeds),
                       "load": os.getloadavg()[0]}))
 

@@ -474,7 +474,8 @@ class EvalConfig:
     runs evaluates them on the same draws (paired). Evaluations stored before seeds were
     derived used 12345."""
     n_envs: int = 10
-    """Episodes run side by side (batched policy calls)."""
+    """Episodes run side by side (batched policy calls, physics in threads); an episode's
+    result does not depend on it."""
     record: bool = True
     """Keep per-step trajectories (qpos, actions, power, latents) for replays."""
     condition: str = "nominal"

@@ -4,6 +4,11 @@ Per smoothness value: N episodes, each on a fresh random terrain (drawn by a see
 reset, so the episode seed alone rebuilds terrain, start pose and target), stochastic
 actions by default, frozen normalisers. Statistics are pooled over episodes with the
 population std, power of successful episodes only, as the reference computed them.
+
+Episodes are played ``n_envs`` at a time by the training's rollout loop
+(:mod:`worker.rollout`, the policy deployed): one batched policy call per step, physics in
+threads. Each episode's draw, action noise and observation noise come from its own seed,
+so its course and result do not depend on ``n_envs``.
 """
 
 from __future__ import annotations

@@ -2,8 +2,9 @@
 
 The worker's job loop calls :meth:`LiveRecorder.record` between iterations (the engine
 has just saved ``checkpoints/latest.pt``) and uploads the replay; the viewer's live mode
-shows the newest. Episodes are drawn like evaluation episodes (fresh terrain of the run's
-smoothness, stochastic actions), seeded by the iteration so each shows a new terrain.
+shows the newest. Episodes are evaluation episodes (one :func:`worker.evaluate.evaluate`
+episode, played by the shared rollout loop: fresh terrain of the run's smoothness,
+stochastic actions), seeded by the iteration so each shows a new terrain.
 """
 
 from __future__ import annotations
@@ -51,7 +52,8 @@ class LiveRecorder:
 
         out = self.scratch / f"it{iteration}"
         shutil.rmtree(out, ignore_errors=True)
-        # evaluate() seeds torch's global generator; training must not notice the rollout.
+        # Loading the policy draws network initialisations from torch's global generator;
+        # training must not notice the rollout.
         rng = th.random.get_rng_state()
         try:
             evaluate(self.run_dir, EvalConfig(episodes=1, smoothness=(self.smoothness,),

@@ -209,6 +209,31 @@ def test_evaluation_statistics_by_hand(task1_runs: dict[str, Path], tmp_path: Pa
     assert again["terrains"] == result["terrains"]
 
 
+@pytest.mark.parametrize(("arch", "task"), [("dec", 1), ("cd", 1), ("cen", 3)])
+def test_evaluation_does_not_depend_on_parallel_envs(task1_runs: dict[str, Path],
+                                                      tmp_path: Path, arch: str,
+                                                      task: int) -> None:
+    """Evaluation steps its episodes side by side; each episode's draw (seed, target) and
+    its outcome are the same with one env and with several (recurrent Task-3 policy too)."""
+    run = task1_runs[arch]
+    if task != 1:
+        run = tmp_path / "t3"
+        assert train(_cfg(task, arch, init_from=str(task1_runs[arch])), run).status == "finished"
+    out = {}
+    for det, cond in ((True, "nominal"), (False, "obs_noise")):
+        for n in (1, 3):
+            cfg = EvalConfig(episodes=4, smoothness=(0.8,), n_envs=n, seed=9, record=False,
+                             deterministic=det, condition=cond)
+            out[det, n] = evaluate(run, cfg)
+        one, several = out[det, 1], out[det, 3]
+        assert [e["index"] for e in one["episodes"]] == [0, 1, 2, 3]
+        assert [(e["seed"], e["target_xy"]) for e in several["episodes"]] == [
+            (e["seed"], e["target_xy"]) for e in one["episodes"]]
+        assert several["episodes"] == one["episodes"]  # lengths, returns, power, outcomes
+        assert several["terrains"] == one["terrains"]
+    assert out[True, 1]["episodes"] != out[False, 1]["episodes"]
+
+
 def test_evaluation_replays_power_by_hand(task1_runs: dict[str, Path], tmp_path: Path) -> None:
     """Replaying recorded actions on the recorded seed reproduces the trajectory and power."""
     import gymnasium
