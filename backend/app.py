@@ -23,6 +23,7 @@ from backend.api.routes import (
     replays,
     runs,
     studies,
+    watch,
     worker,
 )
 from backend.auth import ensure_token
@@ -112,7 +113,8 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, meta, runs, studies, evaluations, compare, worker, replays):
+    for module in (health, meta, runs, studies, evaluations, compare, worker, replays,
+                   watch):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

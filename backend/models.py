@@ -237,3 +237,21 @@ class Artifact(Base):
     sha256: Mapped[str] = mapped_column(sa.String(64))
     step: Mapped[int | None] = mapped_column(sa.BigInteger)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class Watch(Base):
+    """Runs side by side on one episode draw (``backend.services.watch``); one row per
+    distinct request, so asking again returns the same watch. Its state is not stored:
+    it is read from the runs' evaluations and replays each time."""
+
+    __tablename__ = "watches"
+    __table_args__ = (sa.UniqueConstraint("key", name="uq_watches_key"),)
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    key: Mapped[str] = mapped_column(sa.String(64))
+    """sha256 of the canonical request (runs in order, draw, condition, mode)."""
+    task: Mapped[int]
+    spec: Mapped[dict[str, Any]]
+    """The request as resolved: ``runs``, ``smoothness``, ``seed``, ``episode``,
+    ``condition`` (name and parameters), ``deterministic``."""
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)

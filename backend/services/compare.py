@@ -50,6 +50,7 @@ from backend.services.aggregates import (
 )
 from backend.services.evaluations import condition_of
 from backend.services.metrics import KeyCache
+from backend.services.watch import is_watch_rollout
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
 from worker.config import CONDITIONS, default_steps
 
@@ -303,6 +304,8 @@ def _latest(s: Session, task: int, run_ids: list[int] | None, condition: str
     out: dict[int, int] = {}
     seen: set[str] = set()
     for run_id, ev_id, config in rows:
+        if is_watch_rollout(config):  # an episode or a few to watch, not a result
+            continue
         name = condition_of(config)
         seen.add(name)
         if name == condition and ev_id > out.get(int(run_id), -1):

@@ -410,6 +410,50 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/watch": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Watch
+         * @description Two to four runs of one task on one draw (terrain, start, target) and condition.
+         *
+         *     Episodes the runs have recorded on that draw are used as they are; for the others an
+         *     evaluation job rolls the episode out (one per run) and stores it as a replay. The same
+         *     request again returns the same watch (200) and queues again only failed rollouts.
+         */
+        post: operations["create_watch_api_watch_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/watch/{watch_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Watch
+         * @description The watch's state and, per run, its colour and (once ready) replay and outcome.
+         */
+        get: operations["read_watch_api_watch__watch_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/worker/claim": {
         parameters: {
             query?: never;
@@ -1545,6 +1589,127 @@ export interface components {
          * @enum {string}
          */
         Variant: "scratch" | "transfer";
+        /** WatchCreate */
+        WatchCreate: {
+            /**
+             * Condition
+             * @default nominal
+             * @enum {string}
+             */
+            condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
+            /**
+             * Deterministic
+             * @default false
+             */
+            deterministic?: boolean;
+            /**
+             * Episode
+             * @default 0
+             */
+            episode?: number;
+            /**
+             * Leg
+             * @default FL
+             * @enum {string}
+             */
+            leg?: "FL" | "HL" | "HR" | "FR";
+            /**
+             * Obs Noise Std
+             * @default 0.1
+             */
+            obs_noise_std?: number;
+            /**
+             * Payload Factor
+             * @default 1.5
+             */
+            payload_factor?: number;
+            /** Runs */
+            runs: number[];
+            /**
+             * Seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * Smoothness
+             * @default 1
+             */
+            smoothness?: number;
+            /**
+             * Weak Factor
+             * @default 0.5
+             */
+            weak_factor?: number;
+        };
+        /** WatchPublic */
+        WatchPublic: {
+            /** Condition */
+            condition: {
+                [key: string]: unknown;
+            };
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Deterministic */
+            deterministic: boolean;
+            /** Episode */
+            episode: number;
+            /** Id */
+            id: number;
+            /** Ready */
+            ready: number;
+            /** Runs */
+            runs: components["schemas"]["WatchRun"][];
+            /** Seed */
+            seed: number;
+            /** Smoothness */
+            smoothness: number;
+            state: components["schemas"]["WatchState"];
+            /** Task */
+            task: number;
+            /** Viewer Url */
+            viewer_url: string;
+        };
+        /**
+         * WatchRun
+         * @description One robot of a watch: its run, its colour, where its episode stands.
+         */
+        WatchRun: {
+            /** Arch */
+            arch: string;
+            /** Colour */
+            colour: string;
+            /** Detail */
+            detail: string | null;
+            /** Evaluation Id */
+            evaluation_id: number | null;
+            /** Fell */
+            fell?: boolean | null;
+            /** Label */
+            label: string;
+            /** Length */
+            length?: number | null;
+            /** Power */
+            power?: number | null;
+            /** Replay Id */
+            replay_id: number | null;
+            /** Return */
+            return?: number | null;
+            /** Run Id */
+            run_id: number;
+            /** Run Seed */
+            run_seed: number;
+            state: components["schemas"]["WatchState"];
+            /** Success */
+            success?: boolean | null;
+        };
+        /**
+         * WatchState
+         * @enum {string}
+         */
+        WatchState: "queued" | "running" | "ready" | "failed";
     };
     responses: never;
     parameters: never;
@@ -1610,6 +1775,10 @@ export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaTokenCheck = components['schemas']['TokenCheck'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
+export type SchemaWatchCreate = components['schemas']['WatchCreate'];
+export type SchemaWatchPublic = components['schemas']['WatchPublic'];
+export type SchemaWatchRun = components['schemas']['WatchRun'];
+export type SchemaWatchState = components['schemas']['WatchState'];
 export type $defs = Record<string, never>;
 export interface operations {
     download_artifact_api_artifacts__artifact_id__get: {
@@ -2371,6 +2540,79 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    create_watch_api_watch_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["WatchCreate"];
+            };
+        };
+        responses: {
+            /** @description Asked for before */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
+            };
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_watch_api_watch__watch_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                watch_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
             };
             /** @description Validation Error */
             422: {

@@ -1,0 +1,175 @@
+"""Watching runs side by side on one draw (issue 15.1), against a real server (a SQLite
+file of its own) and a real worker process (``python -m worker.cli worker``): episodes not
+recorded are rolled out by evaluation jobs and cached as replays; recorded ones are used
+as they are; bad requests are 422s naming the field."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+import pytest
+
+from tests.backend.server import ServerProcess, create_run, running_server, wait_for
+from worker.evaluate import episode_seed
+
+
+@pytest.fixture(scope="module")
+def svc(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
+    """A server of its own: its worker takes every queued job."""
+    with running_server(tmp_path_factory.mktemp("watch") / "data") as s:
+        yield s
+
+
+@pytest.fixture
+def c(svc: ServerProcess) -> Iterator[httpx.Client]:
+    with svc.client() as client:
+        yield client
+
+
+@pytest.fixture
+def worker(svc: ServerProcess, tmp_path: Path) -> Iterator[subprocess.Popen[bytes]]:
+    """A worker process, as ``hddrl up`` starts one."""
+    log = (tmp_path / "worker.log").open("ab")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "worker.cli", "worker", "--server", svc.url,
+         "--token-file", str(svc.token_file), "--name", "watch-worker"],
+        env={**os.environ, "HDDRL_WORK_DIR": str(tmp_path / "work"),
+             "HDDRL_CHECKPOINT_INTERVAL_S": "0", "HDDRL_POLL_S": "0.3",
+             "HDDRL_LIVE_EVERY": "0"},
+        stdout=log, stderr=log)
+    try:
+        yield proc
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def watch_until_ready(c: httpx.Client, watch_id: int, timeout: float) -> dict[str, Any]:
+    def ready() -> dict[str, Any] | None:
+        w: dict[str, Any] = c.get(f"/api/watch/{watch_id}").json()
+        assert w["state"] != "failed", w
+        return w if w["state"] == "ready" else None
+
+    result: dict[str, Any] = wait_for(ready, timeout, f"watch {watch_id} to be ready", 0.5)
+    return result
+
+
+def evaluations_of(c: httpx.Client, run_id: int) -> list[dict[str, Any]]:
+    evs: list[dict[str, Any]] = c.get(f"/api/runs/{run_id}/evaluations").json()
+    return evs
+
+
+@pytest.mark.timeout(300)
+def test_runs_are_rolled_out_on_one_draw_then_cached(
+        c: httpx.Client, svc: ServerProcess, tmp_path: Path,
+        worker: subprocess.Popen[bytes]) -> None:
+    dec = create_run(c, arch="dec", seed=1)
+    cd = create_run(c, arch="cd", seed=2)
+    body = {"runs": [dec["id"], cd["id"]], "smoothness": 0.8, "seed": 77}
+    r = c.post("/api/watch", json=body)
+    assert r.status_code == 201, r.text
+    w = r.json()
+    # Asked for while the runs still train: each waits for its own rollout.
+    assert w["task"] == 1 and w["smoothness"] == 0.8 and w["seed"] == 77 and w["episode"] == 0
+    assert w["condition"] == {"name": "nominal"} and not w["deterministic"]
+    assert [x["run_id"] for x in w["runs"]] == [dec["id"], cd["id"]]
+    assert [x["colour"] for x in w["runs"]] == ["#E69F00", "#CC79A7"]  # Dec, C_D
+    assert w["viewer_url"] == f"http://127.0.0.1:{svc.port + 1}/?watch={w['id']}"
+    assert w["ready"] == 0 and w["state"] in ("queued", "running")
+    assert all(x["replay_id"] is None and x["evaluation_id"] for x in w["runs"])
+
+    done = watch_until_ready(c, w["id"], 240)
+    assert done["ready"] == 2
+    replays = [c.get(f"/api/replays/{x['replay_id']}").json() for x in done["runs"]]
+    for x, rp in zip(done["runs"], replays, strict=True):
+        assert rp["run_id"] == x["run_id"] and rp["arch"] == x["arch"]
+        assert rp["evaluation_id"] == x["evaluation_id"] and rp["episode"] == 0
+        assert x["length"] == rp["length"] > 0 and x["return"] == pytest.approx(rp["return"])
+        assert x["success"] == rp["success"] and x["fell"] == rp["fell"]
+        assert x["power"] is not None
+    # One draw: the same terrain, start pose and target for both robots.
+    assert replays[0]["seed"] == replays[1]["seed"] == episode_seed(77, 0.8, 0)
+    assert replays[0]["target_xy"] == replays[1]["target_xy"]
+    assert np.allclose(replays[0]["qpos"][0], replays[1]["qpos"][0], atol=1e-5)
+    assert replays[0]["terrain"] == replays[1]["terrain"]
+
+    # The rollouts are evaluations of one episode, marked, and left out of Compare.
+    for x in done["runs"]:
+        (ev,) = evaluations_of(c, x["run_id"])
+        assert ev["config"]["purpose"] == "watch" and ev["config"]["episodes"] == 1
+        assert ev["config"]["smoothness"] == [0.8] and ev["config"]["seed"] == 77
+    table = c.get("/api/compare", params={"runs": f"{dec['id']},{cd['id']}"}).json()
+    assert table["rows"] == [] or all(not row["runs"] for row in table["rows"])
+
+    # Asking again: the same watch at once, nothing queued.
+    again = c.post("/api/watch", json=body)
+    assert again.status_code == 200 and again.json()["id"] == w["id"]
+    assert again.json()["state"] == "ready"
+    # Another watch of the same draw (other order) reuses the cached replays.
+    other = c.post("/api/watch", json={**body, "runs": [cd["id"], dec["id"]]}).json()
+    assert other["id"] != w["id"] and other["state"] == "ready"
+    assert [x["replay_id"] for x in other["runs"]] == [x["replay_id"] for x in
+                                                       reversed(done["runs"])]
+    assert all(len(evaluations_of(c, i)) == 1 for i in (dec["id"], cd["id"]))
+
+    # A paired evaluation the user queued records episodes a watch then uses as they are.
+    ev = c.post(f"/api/runs/{dec['id']}/evaluations",
+                json={"episodes": 2, "smoothness": [0.6], "seed": 5}).json()
+    wait_for(lambda: c.get(f"/api/evaluations/{ev['id']}").json()["status"] == "succeeded",
+             120, "the paired evaluation", 0.5)
+    third = create_run(c, arch="dec", seed=3)
+    second = c.post("/api/watch", json={"runs": [dec["id"], third["id"]], "smoothness": 0.6,
+                                        "seed": 5, "episode": 1}).json()
+    assert second["runs"][0]["state"] == "ready"
+    assert second["runs"][0]["evaluation_id"] == ev["id"]
+    assert second["runs"][1]["state"] != "ready"
+    assert second["runs"][1]["colour"] != second["runs"][0]["colour"]  # two Dec robots
+    ready = watch_until_ready(c, second["id"], 180)
+    rollout = evaluations_of(c, third["id"])[0]["config"]
+    assert rollout["episodes"] == 2 and rollout["purpose"] == "watch"  # episodes 0 and 1
+    seeds = {c.get(f"/api/replays/{x['replay_id']}").json()["seed"] for x in ready["runs"]}
+    assert seeds == {episode_seed(5, 0.6, 1)}
+
+
+@pytest.mark.parametrize(("change", "status", "field", "words"), [
+    ({"runs": ["A", "TASK2"]}, 422, "runs", "one task"),
+    ({"runs": [1, 2, 3, 4, 5]}, 422, "runs", "at most 4"),
+    ({"runs": [1]}, 422, "runs", "at least 2"),
+    ({"runs": ["A", "A"]}, 422, "runs", "at most once"),
+    ({"runs": ["A", 999_999]}, 422, "runs", "run 999999 does not exist"),
+    ({"seed": -1}, 422, "seed", "greater than or equal to 0"),
+    ({"seed": 2**31}, 422, "seed", "less than or equal"),
+    ({"seed": "7"}, 422, "seed", "integer"),
+    ({"smoothness": 1.5}, 422, "smoothness", "less than or equal to 1"),
+    ({"episode": 20}, 422, "episode", "less than or equal to 19"),
+    ({"condition": "windy"}, 422, "condition", "leg_disabled"),
+    ({"colour": "red"}, 422, "colour", "Extra inputs"),
+])
+def test_bad_watches_are_422s_naming_the_field(c: httpx.Client, change: dict[str, Any],
+                                               status: int, field: str, words: str) -> None:
+    a = create_run(c, arch="cen", seed=11)
+    b = create_run(c, arch="dd", seed=12)
+    other_task = create_run(c, task=2, arch="cen", seed=13)
+    named = {"A": a["id"], "TASK2": other_task["id"]}
+    body: dict[str, Any] = {"runs": [a["id"], b["id"]], **change}
+    body["runs"] = [named.get(x, x) if isinstance(x, str) else x for x in body["runs"]]
+    r = c.post("/api/watch", json=body)
+    assert r.status_code == status, r.text
+    err = r.json()
+    assert err["field"] == field and words in err["detail"], err
+
+
+def test_watches_need_the_token_and_exist(svc: ServerProcess, c: httpx.Client) -> None:
+    a, b = create_run(c, seed=21), create_run(c, arch="dec", seed=22)
+    with svc.client(auth=False) as anon:
+        r = anon.post("/api/watch", json={"runs": [a["id"], b["id"]]})
+        assert r.status_code == 401
+    r = c.get("/api/watch/999999")
+    assert r.status_code == 404 and r.json()["field"] == "watch_id"
