@@ -88,3 +88,8 @@ class ApiClient:
     def replay(self, replay_id: int) -> dict[str, Any]:
         replay: dict[str, Any] = self._get(f"/api/replays/{replay_id}")
         return replay
+
+    def watch(self, watch_id: int) -> dict[str, Any]:
+        """Runs side by side on one draw: state, colours and (once ready) replay ids."""
+        watch: dict[str, Any] = self._get(f"/api/watch/{watch_id}")
+        return watch

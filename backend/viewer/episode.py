@@ -150,6 +150,8 @@ class Episode:
     terrain: TerrainPatch
     hidden_from: dict[str, int] = field(default_factory=dict)
     """Marker body -> first frame at which it has sunk (reached subgoals in Task 3)."""
+    robot: frozenset[str] = frozenset()
+    """The robot's bodies (the torso's subtree); the others are the world's markers."""
 
     @property
     def frames(self) -> int:
@@ -205,7 +207,8 @@ def forward_kinematics(model: mujoco.MjModel, qpos: npt.ArrayLike) -> tuple[F64,
 
 
 def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
-    """The height field over the bounding box of ``xy`` (k, 2) plus a margin."""
+    """The height field over the bounding box of ``xy`` (k, 2) plus a margin, shaded over
+    its own span of heights (one patch: one colour range for every robot drawn on it)."""
     model = env.model
     hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
     adr = int(model.hfield_adr[hid])
@@ -248,11 +251,13 @@ def _hidden_from(task: int, torso_xy: F64) -> dict[str, int]:
     return out
 
 
-def build_episode(replay: dict[str, Any]) -> Episode:
-    """From ``GET /api/replays/{id}`` to drawable arrays (about 0.2 s)."""
-    task = int(replay["task"])
+def _terrain_of(replay: dict[str, Any]) -> tuple[int, float, int | None]:
     terrain = replay["terrain"]
-    env = task_env(task, float(terrain["smoothness"]), terrain.get("seed"))
+    return int(replay["task"]), float(terrain["smoothness"]), terrain.get("seed")
+
+
+def _poses(replay: dict[str, Any], env: AntTaskEnv) -> tuple[F64, F64, F64, tuple[str, ...]]:
+    """Body poses per frame and the target, on ``env``'s model (its goal moved there)."""
     model = env.model
     target_xy = np.asarray(replay.get("target_xy") or [0.0, 0.0], dtype=np.float64)
     goal = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.GOAL_BODY)
@@ -261,8 +266,18 @@ def build_episode(replay: dict[str, Any]) -> Episode:
     xpos, xquat = forward_kinematics(model, qpos)
     names = tuple(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}"
                   for b in range(1, model.nbody))
+    return xpos, xquat, target_xy, names
+
+
+def _episode(replay: dict[str, Any], env: AntTaskEnv, poses: tuple[F64, F64, F64,
+             tuple[str, ...]], patch: TerrainPatch) -> Episode:
+    task = int(replay["task"])
+    xpos, xquat, target_xy, names = poses
+    model = env.model
     torso_xy = xpos[:, names.index(C.TORSO_BODY), :2]
-    patch = terrain_patch(env, np.vstack([torso_xy, target_xy[None, :]]))
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
+    robot = frozenset(names[b - 1] for b in range(1, model.nbody)
+                      if int(model.body_rootid[b]) == torso)
     target = np.array([target_xy[0], target_xy[1],
                        env.ground_height(float(target_xy[0]), float(target_xy[1]))])
     arrays = ("qpos", "actions", "power", "latent_t", "latents", "meta")
@@ -276,7 +291,39 @@ def build_episode(replay: dict[str, Any]) -> Episode:
             -1, C.LATENT_DIM),
         target=target, terrain=patch,
         hidden_from=_hidden_from(task, torso_xy) if TASKS[task].maze else {},
+        robot=robot,
     )
+
+
+def build_episode(replay: dict[str, Any]) -> Episode:
+    """From ``GET /api/replays/{id}`` to drawable arrays (about 0.2 s)."""
+    env = task_env(*_terrain_of(replay))
+    poses = _poses(replay, env)
+    torso_xy = poses[0][:, poses[3].index(C.TORSO_BODY), :2]
+    patch = terrain_patch(env, np.vstack([torso_xy, poses[2][None, :]]))
+    return _episode(replay, env, poses, patch)
+
+
+def build_group(replays: list[dict[str, Any]]) -> list[Episode]:
+    """Episodes of one draw, to be drawn together: one terrain patch around every path and
+    target (so one colour range for all), shared by every episode.
+
+    They must share task, terrain and episode seed (a watch's replays do): the robots then
+    start on one ground; otherwise the terrain would be the first one's alone.
+    """
+    if not replays:
+        return []
+    first = _terrain_of(replays[0])
+    for r in replays[1:]:
+        if _terrain_of(r) != first:
+            raise ValueError(f"replay {r.get('id')} is on another draw ({_terrain_of(r)}) "
+                             f"than replay {replays[0].get('id')} ({first})")
+    env = task_env(*first)
+    poses = [_poses(r, env) for r in replays]
+    xy = np.vstack([np.vstack([p[0][:, p[3].index(C.TORSO_BODY), :2], p[2][None, :]])
+                    for p in poses])
+    patch = terrain_patch(env, xy)
+    return [_episode(r, env, p, patch) for r, p in zip(replays, poses, strict=True)]
 
 
 class EpisodeCache:

@@ -1,7 +1,8 @@
 """The viewer server: a viser server, one :class:`Session` per browser, one clock thread.
 
-Browsers open ``http://HOST:PORT/?replay=ID`` (the API's ``viewer_url``) or
-``?run=&evaluation=&terrain=&episode=`` (the dashboard's "Watch", via ``/api/viewer``).
+Browsers open ``http://HOST:PORT/?replay=ID`` (the API's ``viewer_url``),
+``?run=&evaluation=&terrain=&episode=`` (the dashboard's "Watch", via ``/api/viewer``) or
+``?watch=ID`` (runs side by side on one draw).
 
 Who sees what: a websocket whose ``Origin`` or ``Host`` is not the viewer's own (a page of
 another site, DNS rebinding) is closed at once; a browser sees no run until it presents a
@@ -18,6 +19,7 @@ import json
 import logging
 import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -34,7 +36,7 @@ from websockets.http11 import Request, Response
 from backend.hosts import LOOPBACK_NAMES, host_name
 from backend.viewer.client import ApiClient, ViewerError
 from backend.viewer.config import ViewerSettings, load_viewer_settings
-from backend.viewer.episode import Episode, EpisodeCache, build_episode
+from backend.viewer.episode import Episode, EpisodeCache, build_episode, build_group
 from backend.viewer.session import Query, Session
 
 log = logging.getLogger(__name__)
@@ -45,6 +47,8 @@ TOKEN_KEY: Final = "hddrl.viewer-token"
 """Where the page keeps a handed-over token (its own origin's local storage)."""
 TOKEN_TTL_S: Final = 300.0
 POLICY_VIOLATION: Final = 1008
+GROUP_CACHE: Final = 4
+"""Watches whose episodes stay built."""
 # Runs in the page: take a handed-over token (keeping it for reloads), then put the query
 # string and the token where the server can read them. viser's page rewrites its address
 # (dropping the fragment) before this runs; the navigation entry still has it.
@@ -74,6 +78,8 @@ class Viewer:
         """Names the viewer answers to: the API's allowed hosts."""
         self._tokens: dict[str, float] = {}
         self.cache = EpisodeCache()
+        self._groups: OrderedDict[tuple[int, ...], list[Episode]] = OrderedDict()
+        """Watches' episodes by replay ids (an evaluation's replay never changes)."""
         self.sessions: dict[int, Session] = {}
         self._lock = threading.Lock()
         self._build_lock = threading.Lock()
@@ -135,6 +141,20 @@ class Viewer:
             episode = build_episode(self.api.replay(key[0]))
             self.cache.put(episode)
             return episode
+
+    def group(self, replay_ids: list[int]) -> list[Episode]:
+        """The episodes of a watch, built together on one terrain patch (then cached)."""
+        key = tuple(replay_ids)
+        with self._build_lock:
+            cached = self._groups.get(key)
+            if cached is not None:
+                self._groups.move_to_end(key)
+                return cached
+            episodes = build_group([self.api.replay(i) for i in replay_ids])
+            self._groups[key] = episodes
+            while len(self._groups) > GROUP_CACHE:
+                self._groups.popitem(last=False)
+            return episodes
 
     def prepare(self, replay_id: int) -> int:
         """Build and cache a replay known only by id; its run's id."""

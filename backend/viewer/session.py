@@ -46,9 +46,11 @@ H = TypeVar("H")
 @dataclass(frozen=True)
 class Query:
     """What the viewer URL asks for: ``?replay=`` or ``?run=&evaluation=&terrain=&episode=``,
-    ``live=1`` to follow a training run, ``frame=`` and ``play=0`` to start elsewhere."""
+    ``live=1`` to follow a training run, ``?watch=`` for runs side by side on one draw,
+    ``frame=`` and ``play=0`` to start elsewhere."""
 
     replay: int | None = None
+    watch: int | None = None
     run: int | None = None
     evaluation: int | None = None
     terrain: float | None = None
@@ -67,7 +69,7 @@ class Query:
             except ValueError:
                 return None
 
-        return cls(replay=num("replay", int), run=num("run", int),
+        return cls(replay=num("replay", int), watch=num("watch", int), run=num("run", int),
                    evaluation=num("evaluation", int), terrain=num("terrain", float),
                    episode=num("episode", int), live=raw.get("live") in ("1", "true"),
                    frame=max(0, num("frame", int) or 0), play=raw.get("play") not in ("0", "false"))
@@ -103,6 +105,60 @@ def terrain_label(s: float | None) -> str:
     return "unknown" if s is None else f"{s:.1f}" + (" (flat)" if s == 1.0 else "")
 
 
+SWATCHES: Final = {"🔵": (50, 120, 220), "🟠": (240, 150, 20), "🟣": (150, 90, 190),
+                   "🟢": (40, 160, 90), "🔴": (215, 50, 40), "🟤": (140, 80, 50),
+                   "🟡": (250, 210, 60), "⚫": (30, 30, 30), "⚪": (235, 235, 235)}
+"""Markdown cannot colour text: the nearest coloured disc stands for a robot's colour."""
+
+
+def swatch(colour: str) -> str:
+    rgb = np.array([int(colour[i:i + 2], 16) for i in (1, 3, 5)], dtype=np.float64)
+    return min(SWATCHES, key=lambda k: float(((np.array(SWATCHES[k]) - rgb) ** 2).sum()))
+
+
+def robot_label(r: dict[str, Any]) -> str:
+    """How a watch names one of its robots (in the scene, the plot and the table)."""
+    return f"{r['label']} #{r['run_id']}"
+
+
+def _draw(w: dict[str, Any]) -> str:
+    cond = w["condition"]
+    params = ", ".join(f"{k} {v}" for k, v in cond.items() if k != "name")
+    return (f"Task {w['task']} · terrain {terrain_label(w['smoothness'])} · seed {w['seed']}, "
+            f"episode {w['episode']} · {cond['name']}" + (f" ({params})" if params else "")
+            + (" · deterministic" if w["deterministic"] else ""))
+
+
+def watch_progress(w: dict[str, Any]) -> str:
+    """A watch whose episodes are still being rolled out (or whose rollout failed)."""
+    head = ("**Side by side: a rollout failed.** Ask for the watch again on the dashboard."
+            if w["state"] == "failed" else
+            f"**Side by side: rolling out the episodes** ({w['ready']} of {len(w['runs'])} "
+            "ready) ...")
+    rows = "\n".join(f"| {swatch(r['colour'])} {robot_label(r)} | {r['state']} | "
+                     f"{r.get('detail') or ''} |" for r in w["runs"])
+    return f"{head}\n\n{_draw(w)}\n\n| robot | state | |\n|---|---|---|\n{rows}"
+
+
+def _fmt(value: Any, digits: int) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def watch_table(w: dict[str, Any], episodes: list[Episode], frame: int) -> str:
+    """Side by side: the draw, then per robot its outcome, steps, return and power."""
+    rows = []
+    for r, ep in zip(w["runs"], episodes, strict=False):
+        at = min(frame, ep.frames - 1)
+        outcome = ep.outcome() if at == ep.frames - 1 else f"playing (step {at})"
+        rows.append(f"| {swatch(r['colour'])} {robot_label(r)} | {outcome} | {r.get('length')} "
+                    f"| {_fmt(r.get('return'), 2)} | {_fmt(r.get('power'), 1)} |")
+    dt = episodes[0].dt if episodes else 0.05
+    frames = max((e.frames for e in episodes), default=1)
+    return (f"**Side by side** · {_draw(w)}\n\n"
+            "| robot | outcome | steps | return | power |\n|---|---|---|---|---|\n"
+            + "\n".join(rows) + f"\n\nt = {frame * dt:.2f} s · step {frame} / {frames - 1}")
+
+
 class Session:
     """The state and GUI of one connected browser."""
 
@@ -125,6 +181,11 @@ class Session:
         self.live_next: dict[str, Any] | None = None
         self.camera_at: np.ndarray | None = None
         """Where to point the camera once the browser has reported its own."""
+        self.watch: dict[str, Any] | None = None
+        """The watch shown or waited for (``GET /api/watch/{id}``)."""
+        self.watch_start: Query | None = None
+        """Set while the watch's episodes are being rolled out: where to start once ready."""
+        self.power_series = 1
         # Chooser labels -> what they stand for.
         self._runs: dict[str, dict[str, Any]] = {}
         self._sources: dict[str, str] = {}
@@ -175,6 +236,8 @@ class Session:
             self.speed_dd = gui.add_dropdown("Speed", options=tuple(SPEEDS), initial_value="1x")
             self.follow_cb = gui.add_checkbox("Follow camera", initial_value=True)
             self.loop_cb = gui.add_checkbox("Loop", initial_value=False)
+            self.ghost_cb = gui.add_checkbox("Ghosts", initial_value=False,
+                                             hint="Side by side: draw the robots see-through")
         self.info = gui.add_markdown("Loading ...")
         self.power_plot = self._plot("Power per step", ({"label": "power", "stroke": "#d62728",
                                                          "width": 1.5},))
@@ -188,6 +251,7 @@ class Session:
         self.refresh_btn.on_click(self._user(self._on_refresh))
         self.play_btn.on_click(self._user(self._on_play))
         self.slider.on_update(self._user(self._on_scrub))
+        self.ghost_cb.on_update(self._user(self._on_ghosts))
 
     def _plot(self, title: str, series: tuple[dict[str, Any], ...]) -> viser.GuiUplotHandle:
         empty = np.zeros(1)
@@ -231,6 +295,9 @@ class Session:
             self._guarded(lambda: self._open(query))
 
     def _open(self, query: Query) -> None:
+        if query.watch is not None:
+            self._open_watch(query)
+            return
         runs = self.viewer.api.runs()
         self.run_dd.options = tuple(self._run_label(r) for r in runs) or (NONE,)
         self._runs = {self._run_label(r): r for r in runs}
@@ -359,19 +426,67 @@ class Session:
 
     # ------------------------------------------------------------------ playback
     def load(self, replay: dict[str, Any], start: int = 0, play: bool = True) -> None:
-        episode = self.viewer.episode(replay)
+        self.watch = None
+        self.watch_start = None
+        self._load([self.viewer.episode(replay)], start, play)
+
+    def _load(self, episodes: list[Episode], start: int, play: bool,
+              colours: list[str] | None = None, labels: list[str] | None = None) -> None:
         if self.scene is not None:
             self.scene.remove()
-        self.episode = episode
+        self.episode = episodes[0]
         self.live_next = None
         with self.client.atomic():
-            self.scene = EpisodeScene(self.client.scene, episode)
-        self.slider.max = max(1, episode.frames - 1)
-        self.frame = min(start, episode.frames - 1)
+            self.scene = EpisodeScene(self.client.scene, episodes, colours, labels)
+            self.scene.set_ghosts(bool(self.ghost_cb.value) and len(episodes) > 1)
+        self._power_plot(episodes, colours)
+        frames = self.scene.frames
+        self.slider.max = max(1, frames - 1)
+        self.frame = min(start, frames - 1)
         self.clock = float(self.frame)
-        self._set_playing(play and self.frame < episode.frames - 1)
-        self.camera_at = episode.torso[self.frame].copy()
+        self._set_playing(play and self.frame < frames - 1)
+        self.camera_at = self.scene.centre(self.frame).copy()
         self._show(self.frame, force=True)
+
+    @property
+    def frames(self) -> int:
+        """Frames on the clock: the longest episode's."""
+        return self.scene.frames if self.scene is not None else 1
+
+    # ------------------------------------------------------------------ side by side
+    def _open_watch(self, query: Query) -> None:
+        """Runs side by side on one draw: shown once every run's episode is ready; until
+        then the rollouts' progress, polled like live episodes."""
+        assert query.watch is not None
+        self.watch = self.viewer.api.watch(query.watch)
+        self.watch_start = query
+        self._watch_progress()
+
+    def _watch_progress(self) -> None:
+        w, start = self.watch, self.watch_start
+        if w is None or start is None:
+            return
+        if w["state"] == "ready":
+            self.watch_start = None
+            runs = w["runs"]
+            episodes = self.viewer.group([int(r["replay_id"]) for r in runs])
+            self._load(episodes, start.frame, start.play, [r["colour"] for r in runs],
+                       [robot_label(r) for r in runs])
+            self.watch = w
+            return
+        if w["state"] == "failed":
+            self.watch_start = None  # nothing more will come: the dashboard asks again
+        self.next_poll = time.monotonic() + self.viewer.settings.poll_s
+        self.info.content = watch_progress(w)
+
+    def _poll_watch(self) -> None:
+        if self.watch is not None and self.watch_start is not None:
+            self.watch = self.viewer.api.watch(int(self.watch["id"]))
+            self._watch_progress()
+
+    def _on_ghosts(self) -> None:
+        if self.scene is not None:
+            self.scene.set_ghosts(bool(self.ghost_cb.value) and len(self.scene.episodes) > 1)
 
     def _set_playing(self, playing: bool) -> None:
         self.playing = playing
@@ -380,10 +495,9 @@ class Session:
         self.play_btn.icon = viser.Icon.PLAYER_PAUSE if playing else viser.Icon.PLAYER_PLAY
 
     def _on_play(self) -> None:
-        ep = self.episode
-        if ep is None:
+        if self.episode is None:
             return
-        if not self.playing and self.frame >= ep.frames - 1:
+        if not self.playing and self.frame >= self.frames - 1:
             self.clock = 0.0  # play again from the start
         self._set_playing(not self.playing)
 
@@ -399,7 +513,8 @@ class Session:
         try:
             elapsed, self.last_tick = now - self.last_tick, now
             ep = self.episode
-            if self.live_cb.value and now >= self.next_poll and not self.polling:
+            waiting = self.watch_start is not None
+            if (self.live_cb.value or waiting) and now >= self.next_poll and not self.polling:
                 # HTTP off the clock thread: a slow API must not stall every browser.
                 self.polling = True
                 self.viewer.submit(self._poll_in_background)
@@ -408,7 +523,7 @@ class Session:
             if ep is None or not self.playing:
                 return
             self.clock += elapsed * SPEEDS.get(self.speed_dd.value, 1.0) / ep.dt
-            if self.clock >= ep.frames - 1:
+            if self.clock >= self.frames - 1:
                 self._at_end(ep)
             self._show(int(self.clock))
         finally:
@@ -417,18 +532,18 @@ class Session:
     def _at_end(self, ep: Episode) -> None:
         if self.live_cb.value and self.live_next is not None:
             nxt, self.live_next = self.live_next, None
-            self.clock = float(ep.frames - 1)
+            self.clock = float(self.frames - 1)
             self._set_playing(False)
             self.viewer.submit(lambda: self._locked(lambda: self._switch(nxt)))
         elif self.loop_cb.value and not self.live_cb.value:
             self.clock = 0.0
         else:
-            self.clock = float(ep.frames - 1)
+            self.clock = float(self.frames - 1)
             self._set_playing(False)
 
     def _poll_in_background(self) -> None:
         try:
-            self._locked(self._poll_live)
+            self._locked(self._poll_watch if self.watch_start is not None else self._poll_live)
         finally:
             self.polling = False
 
@@ -472,17 +587,17 @@ class Session:
         ep, scene = self.episode, self.scene
         if ep is None or scene is None:
             return
-        frame = max(0, min(frame, ep.frames - 1))
+        frame = max(0, min(frame, scene.frames - 1))
         if frame == scene.shown_frame and not force:
             return
-        before = ep.torso[scene.shown_frame] if scene.shown_frame >= 0 else ep.torso[frame]
+        before = scene.centre(scene.shown_frame if scene.shown_frame >= 0 else frame)
         with self.client.atomic():
             scene.show(frame)
-            self._camera(ep.torso[frame] - before)
+            self._camera(scene.centre(frame) - before)
         self.frame = frame
         _assign(self.slider, frame)
         now = time.monotonic()
-        if force or frame == ep.frames - 1 or now - self.last_plot >= PLOT_EVERY_S:
+        if force or frame == scene.frames - 1 or now - self.last_plot >= PLOT_EVERY_S:
             self.last_plot = now
             self._update_plots(frame)
             self.info.content = self._info(frame)
@@ -501,9 +616,41 @@ class Session:
         elif self.follow_cb.value and np.any(delta):
             cam.position = np.asarray(cam.position) + delta
 
+    def _power_plot(self, episodes: list[Episode], colours: list[str] | None) -> None:
+        """One power series, or one per robot in its colour (a watch)."""
+        if len(episodes) == 1 and self.power_series == 1:
+            return
+        self.power_plot.remove()
+        if len(episodes) == 1:
+            series: tuple[dict[str, Any], ...] = ({"label": "power", "stroke": "#d62728",
+                                                   "width": 1.5},)
+        else:
+            series = tuple({"label": f"{e.summary.get('arch') or '?'} #{e.summary['run_id']}",
+                            "stroke": colours[i] if colours else LATENT_COLORS[i % 8],
+                            "width": 1.5} for i, e in enumerate(episodes))
+        self.power_plot = self._plot("Power per step", series)
+        self.power_series = len(episodes)
+
     def _update_plots(self, frame: int) -> None:
-        ep = self.episode
-        assert ep is not None
+        ep, scene = self.episode, self.scene
+        assert ep is not None and scene is not None
+        if len(scene.episodes) > 1:
+            # One clock: a robot whose episode has ended draws no more power.
+            n = max(1, min(frame, scene.frames - 1))
+            t = (np.arange(1, n + 1) * ep.dt).astype(np.float64)
+            cols = []
+            for e in scene.episodes:
+                col = np.zeros(n)
+                k = min(n, e.power.size)
+                col[:k] = e.power[:k]
+                cols.append(col)
+            self.power_plot.data = (t, *cols)
+            x_span = {"x": {"time": False, "auto": False,
+                            "range": (0.0, max(1, scene.frames - 1) * ep.dt)}}
+            self.power_plot.scales = x_span  # type: ignore[assignment]
+            self.power_plot.visible = any(e.power.size for e in scene.episodes)
+            self.latent_plot.visible = False
+            return
         n = max(1, min(frame, ep.power.size))
         t = (np.arange(1, n + 1) * ep.dt).astype(np.float64)
         x_range = {"x": {"time": False, "auto": False, "range": (0.0, max(1, ep.frames - 1)
@@ -524,6 +671,8 @@ class Session:
     def _info(self, frame: int) -> str:
         ep = self.episode
         assert ep is not None
+        if self.watch is not None and self.scene is not None and len(self.scene.episodes) > 1:
+            return watch_table(self.watch, self.scene.episodes, frame)
         s = ep.summary
         where = (f"live, policy at step {s['step']:,}" if s["source"] == LIVE
                  and s.get("step") is not None else

@@ -28,11 +28,12 @@ class Recorded:
 
 
 def record_episode(out: Path, task: int, smoothness: float, seed: int, steps: int,
-                   index: int = 0) -> Recorded:
-    """Random actions for ``steps`` environment steps; a decision every 5 steps."""
+                   index: int = 0, actions_seed: int | None = None) -> Recorded:
+    """Random actions (seeded by ``actions_seed``, default ``seed``) for ``steps``
+    environment steps; a decision every 5 steps."""
     env = AntTaskEnv(task=task, smoothness=smoothness)
     env.reset(seed=seed)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(seed if actions_seed is None else actions_seed)
     probe = mujoco.MjData(env.model)
 
     def bodies() -> tuple[np.ndarray, np.ndarray]:
@@ -61,7 +62,7 @@ def record_episode(out: Path, task: int, smoothness: float, seed: int, steps: in
             "length": int(info["t"]), "target_xy": [float(v) for v in env.target_xy],
             "version": REPLAY_VERSION, "task": task, "arch": "cen", "deterministic": False,
             "hl_period": 5}
-    path = out / f"task{task}_s{smoothness:.2f}_seed{seed}.npz"
+    path = out / f"task{task}_s{smoothness:.2f}_seed{seed}_{actions_seed}.npz"
     rec.save(path, meta)
     return Recorded(path, env, np.stack([p[0] for p in poses]),
                     np.stack([p[1] for p in poses]), meta)
@@ -90,3 +91,46 @@ def live_run(client: httpx.Client, task: int,
     for k, rec in enumerate(recordings):
         upload_live(client, job, k, rec)
     return run, job
+
+
+def watch_of(client: httpx.Client, out: Path, archs: tuple[str, ...] = ("dec", "cd"),
+             steps: tuple[int, ...] = (60, 40), task: int = 1, smoothness: float = 0.8,
+             seed: int = 7, fulfil: bool = True) -> dict[str, Any]:
+    """A watch of finished runs (one per architecture) whose rollouts a protocol worker
+    plays: random actions on the watch's draw, ``steps`` long each. ``fulfil=False``: the
+    watch as queued; :func:`fulfil_watch` plays it later."""
+    w = ProtocolWorker(client, "watch")
+    runs = []
+    for k, arch in enumerate(archs):
+        run = create_run(client, task=task, arch=arch, seed=7000 + k)
+        w.complete_training(claim_own(client, run))
+        runs.append(run)
+    r = client.post("/api/watch", json={"runs": [x["id"] for x in runs],
+                                        "smoothness": smoothness, "seed": seed})
+    assert r.status_code == 201, r.text
+    watch: dict[str, Any] = r.json()
+    return fulfil_watch(client, out, watch, steps) if fulfil else watch
+
+
+def fulfil_watch(client: httpx.Client, out: Path, watch: dict[str, Any],
+                 steps: tuple[int, ...]) -> dict[str, Any]:
+    """Play a queued watch's rollouts as its evaluation jobs, through the worker protocol."""
+    from worker.evaluate import episode_seed
+
+    w = ProtocolWorker(client, "watch")
+    s = watch["smoothness"]
+    seed = episode_seed(watch["seed"], s, watch["episode"])
+    for k, entry in enumerate(watch["runs"]):
+        job = claim_own(client, {"id": entry["run_id"]}, kind="evaluate")
+        rec = record_episode(out, watch["task"], s, seed=seed, steps=steps[k],
+                             actions_seed=100 + k)
+        name = f"evaluations/{job['evaluation_id']}/s{s:.2f}_ep0000.npz"
+        assert w.upload(job, name, rec.path.read_bytes(), kind="replay").status_code == 201
+        episode = {key: rec.meta[key] for key in ("smoothness", "index", "return", "success",
+                                                  "length", "fell")}
+        r = w.finish(job, "succeeded", result={"terrains": {str(s): {"episodes": 1}},
+                                               "episodes": [{**episode, "power": 2.0 + k}]})
+        assert r.status_code == 200, r.text
+    ready: dict[str, Any] = client.get(f"/api/watch/{watch['id']}").json()
+    assert ready["state"] == "ready", ready
+    return ready

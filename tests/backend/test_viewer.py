@@ -25,7 +25,14 @@ from backend.viewer.config import ViewerSettings
 from backend.viewer.scene import PATH_CHUNK, EpisodeScene
 from backend.viewer.server import Viewer
 from backend.viewer.session import Session
-from tests.backend.replay_fixtures import Recorded, live_run, record_episode, upload_live
+from tests.backend.replay_fixtures import (
+    Recorded,
+    fulfil_watch,
+    live_run,
+    record_episode,
+    upload_live,
+    watch_of,
+)
 from tests.backend.server import ServerProcess, wait_for
 from worker.sim import constants as C
 from worker.sim.model import ROBOT_GEOMS
@@ -268,3 +275,90 @@ def test_only_the_viewer_and_the_dashboard_may_frame_it(viewer: Viewer,
     assert server.url.rstrip("/") in sources  # the dashboard's origin
     assert f"http://localhost:{server.url.rsplit(':', 1)[1].rstrip('/')}" in sources
     assert "*" not in sources and not any("attacker" in s for s in sources)
+
+
+def test_a_watch_draws_its_robots_on_one_terrain(viewer: Viewer, server: ServerProcess,
+                                                 tmp_path: Path) -> None:
+    """Side by side (issue 15.1): one floor, one target, markers once; each robot in its
+    architecture's colour, posed at the clock's frame or, once its episode ended, at its
+    last one."""
+    import numpy as np
+
+    from backend.viewer.scene import LEG_SHADE, hex_rgb
+
+    with server.client() as c:
+        watch = watch_of(c, tmp_path, steps=(60, 40))
+    episodes = viewer.group([r["replay_id"] for r in watch["runs"]])
+    assert [e.frames for e in episodes] == [61, 41]
+    assert episodes[0].terrain is episodes[1].terrain  # one patch: one colour range
+    colours = [r["colour"] for r in watch["runs"]]
+    scene = EpisodeScene(viewer.server.scene, episodes, colours, ["Dec #1", "C_D #2"])
+    try:
+        names = set(scene.nodes)
+        for i in (0, 1):
+            bodies = {n.split("/")[4] for n in names if n.startswith(f"/episode/r{i}/bodies/")}
+            assert bodies == set(ROBOT_BODIES)
+        assert {n.split("/")[3] for n in names if n.startswith("/episode/bodies/")} == {
+            C.GOAL_BODY}
+        assert sum(n == "/episode/floor" for n in names) == 1
+        torso_mesh = next(h for n, h in scene.nodes.items()
+                          if n.startswith("/episode/r1/bodies/torso/") and hasattr(h, "color"))
+        assert tuple(torso_mesh.color) == hex_rgb(colours[1])  # C_D's colour
+        leg = next(h for n, h in scene.nodes.items() if n.startswith(
+            f"/episode/r0/bodies/{C.LEG_LOWER_BODIES['FL']}/") and hasattr(h, "color"))
+        assert tuple(leg.color) == tuple(round(v * LEG_SHADE) for v in hex_rgb(colours[0]))
+        # Every path and target lies on the one patch.
+        xy = scene.episode.terrain.vertices[:, :2]
+        for e in episodes:
+            assert (e.torso[:, :2].min(0) >= xy.min(0)).all()
+            assert (e.torso[:, :2].max(0) <= xy.max(0)).all()
+
+        scene.show(50)  # past the end of the second episode
+        torso = episodes[0].body_names.index(C.TORSO_BODY)
+        for i, frame in ((0, 50), (1, 40)):
+            pos = scene.robots[i].bodies[C.TORSO_BODY].position
+            assert tuple(pos) == pytest.approx(episodes[i].xpos[frame, torso], abs=1e-6)
+        assert scene.nodes["/episode/r1/outcome"].visible
+        assert not scene.nodes["/episode/r0/outcome"].visible
+        assert scene.frames == 61
+        assert np.allclose(scene.centre(50), (episodes[0].torso[50] + episodes[1].torso[40]) / 2)
+        scene.set_ghosts(True)
+        assert all(m.opacity == pytest.approx(0.4) for r in scene.robots for m in r.meshes)
+    finally:
+        scene.remove()
+
+
+@pytest.mark.timeout(240)
+def test_a_browser_watches_two_runs_side_by_side(viewer: Viewer, server: ServerProcess,
+                                                tmp_path: Path) -> None:
+    """Opened while the rollouts are queued, the page shows their progress, then both
+    robots once they are ready; Play moves both on one clock."""
+    _need_browser()
+    with server.client() as c:
+        queued = watch_of(c, tmp_path, steps=(50, 30), seed=8, fulfil=False)
+        url = f"http://127.0.0.1:{viewer.port}/?watch={queued['id']}&play=0#token={server.token}"
+        browser = Browser([url])
+        try:
+            def waiting() -> Session | None:
+                return next((s for s in list(viewer.sessions.values())
+                             if s.watch is not None and s.watch["id"] == queued["id"]), None)
+
+            session = wait_for(waiting, 60, "the page on the watch")
+            wait_for(lambda: "rolling out" in session.info.content, 30, "the progress")
+            assert session.scene is None
+            fulfil_watch(c, tmp_path, queued, steps=(50, 30))
+            wait_for(lambda: session.scene is not None and len(session.scene.robots) == 2, 60,
+                     "the page to load both robots")
+            scene = session.scene
+            assert scene is not None
+            start = [tuple(r.bodies[C.TORSO_BODY].position) for r in scene.robots]
+            assert "| robot | outcome | steps | return | power |" in session.info.content
+            browser.send(click=[0, "Play"])
+            wait_for(lambda: session.frame > 35, 60, "the clock to pass the shorter episode")
+            moved = [tuple(r.bodies[C.TORSO_BODY].position) for r in scene.robots]
+            assert all(a != b for a, b in zip(start, moved, strict=True))
+            SHOTS.mkdir(parents=True, exist_ok=True)
+            reply = browser.send(shot=[0, str(SHOTS / "side-by-side.png")])
+            assert not reply["errors"], reply["errors"]
+        finally:
+            browser.close()

@@ -58,7 +58,7 @@ def open_viewer(
     viewer: ViewerBase, run: QueryId = None, evaluation: QueryId = None,
     terrain: Smoothness | None = None,
     episode: Annotated[int | None, Query(ge=0, le=10**7)] = None,
-    replay: QueryId = None, live: bool | None = None,
+    replay: QueryId = None, live: bool | None = None, watch: QueryId = None,
 ) -> RedirectResponse:
     """Redirect to the viewer on these episodes (the dashboard's "Watch").
 
@@ -66,5 +66,5 @@ def open_viewer(
     """
     return RedirectResponse(
         viewer_link(viewer, run=run, evaluation=evaluation, terrain=terrain, episode=episode,
-                    replay=replay, live=None if live is None else int(live)),
+                    replay=replay, live=None if live is None else int(live), watch=watch),
         status_code=307)
