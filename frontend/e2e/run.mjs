@@ -175,6 +175,14 @@ async function main() {
     check(await page.getByText("0.8 uneven").first().isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
+    // A second run of Task 1 (through the API), to watch side by side with the first: it
+    // trains while the viewer below loads.
+    const second = await fetch(`${base}/api/runs`, {
+      method: "POST", headers: { Authorization: `Bearer ${token}`, "Content-Type": "application/json" },
+      body: JSON.stringify({ task: 1, arch: "dec", seed: 2, total_steps: 1000, overrides: { batch_size: 500, minibatch_size: 100, epochs: 1, n_envs: 2 } }),
+    }).then((r) => r.json());
+    check(Number.isInteger(second.id), `the second run is queued (${JSON.stringify(second)})`);
+
     // 5b. Watch it inside the dashboard: the viewer in an iframe, unlocked by the token in the fragment.
     await page.locator("[data-testid^=evaluation-]").getByRole("link", { name: /Watch/ }).first().click();
     await page.getByTestId("viewer-embed").waitFor();
@@ -227,6 +235,42 @@ async function main() {
     await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
     await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     await page.getByTestId("compare-watch").getByRole("button", { name: "Hide" }).click();
+    // Side by side on one draw: the second run (never evaluated) is rolled out on demand,
+    // both robots load on one terrain and advance with one clock.
+    const sbs = page.getByTestId("side-by-side");
+    await sbs.getByLabel(`Watch run ${second.id}`).check();
+    check(await sbs.getByLabel(`Watch run ${runId}`).isChecked(), "the evaluated run is ticked");
+    await sbs.getByRole("button", { name: /Watch side by side/ }).click();
+    await page.waitForURL(/watch=\d+/);
+    const watchView = sbs.getByTestId("watch-view");
+    await watchView.waitFor();
+    log(`side by side: watch ${await watchView.getAttribute("data-state")}`);
+    await sbs.locator("[data-testid=watch-view][data-state=ready]").waitFor({ timeout: TRAIN_TIMEOUT_MS });
+    check(await sbs.getByTestId("watch-table").locator("tbody tr").count() === 2, "the watch table lists two robots");
+    const sideViewer = sbs.frameLocator("iframe.viewer-frame");
+    await sideViewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
+    await sideViewer.getByText(`Dec #${second.id}`).first().waitFor();
+    await sideViewer.getByText(`Cen #${runId}`).first().waitFor();
+    await shot("07c-side-by-side");
+    // The info table: per robot "playing (step k)" at the clock's step, or its outcome once over.
+    const clock = async () => {
+      const text = (await sideViewer.getByText(/^t = .* step \d+ \/ \d+/).first().textContent()) ?? "";
+      return Number(/step (\d+) \//.exec(text)?.[1] ?? NaN);
+    };
+    const rows = async () => Promise.all([runId, second.id].map(async (id) => (await sideViewer.locator("tr", { hasText: `#${id}` }).first().textContent()) ?? ""));
+    const before = await clock();
+    await sideViewer.getByRole("button", { name: "Play" }).click();
+    await page.waitForTimeout(4000);
+    const after = await clock();
+    const shown = await rows();
+    check(after > before, `the clock advances (step ${before} -> ${after})`);
+    for (const row of shown) {
+      const m = /playing \(step (\d+)\)/.exec(row);
+      check(m ? Math.abs(Number(m[1]) - after) <= 40 && Number(m[1]) > before : /success|failure/.test(row),
+        `each robot advances with the clock (step ${after}: "${row}")`);
+    }
+    await shot("07d-side-by-side-playing");
+    await sbs.getByRole("button", { name: "Close side by side" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));

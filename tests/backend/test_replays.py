@@ -131,6 +131,9 @@ def test_watch_redirects_to_the_viewer(svc: ServerProcess) -> None:
         assert r.headers["location"] == (f"http://127.0.0.1:{svc.port + 1}/?run=3"
                                          "&evaluation=5&terrain=0.8&episode=2")
         assert anon.get("/api/viewer", params={"terrain": 2}).status_code == 422
+        r = anon.get("/api/viewer", params={"watch": 4, "play": 0, "frame": 9})
+        assert r.headers["location"] == (f"http://127.0.0.1:{svc.port + 1}/?watch=4"
+                                         "&frame=9&play=0")
 
 
 def test_a_training_worker_uploads_live_episodes(c: httpx.Client, svc: ServerProcess,

@@ -59,6 +59,7 @@ def open_viewer(
     terrain: Smoothness | None = None,
     episode: Annotated[int | None, Query(ge=0, le=10**7)] = None,
     replay: QueryId = None, live: bool | None = None, watch: QueryId = None,
+    frame: Annotated[int | None, Query(ge=0, le=10**7)] = None, play: bool | None = None,
 ) -> RedirectResponse:
     """Redirect to the viewer on these episodes (the dashboard's "Watch").
 
@@ -66,5 +67,6 @@ def open_viewer(
     """
     return RedirectResponse(
         viewer_link(viewer, run=run, evaluation=evaluation, terrain=terrain, episode=episode,
-                    replay=replay, live=None if live is None else int(live), watch=watch),
+                    replay=replay, live=None if live is None else int(live), watch=watch,
+                    frame=frame, play=None if play is None else int(play)),
         status_code=307)

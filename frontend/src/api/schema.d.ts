@@ -2523,10 +2523,13 @@ export interface operations {
             query?: {
                 episode?: number | null;
                 evaluation?: number | null;
+                frame?: number | null;
                 live?: boolean | null;
+                play?: boolean | null;
                 replay?: number | null;
                 run?: number | null;
                 terrain?: number | null;
+                watch?: number | null;
             };
             header?: never;
             path?: never;

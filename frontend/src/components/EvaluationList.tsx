@@ -24,7 +24,7 @@ function PaperRow({ paper, digits }: { paper: Cell | undefined; digits: number }
 function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPublic; paper: Record<string, Cell> | undefined }) {
   const cfg = ev.config as {
     episodes?: number; smoothness?: number[]; deterministic?: boolean; seed?: number; draws?: string;
-    condition?: { name?: string } & Record<string, unknown>;
+    condition?: { name?: string } & Record<string, unknown>; purpose?: string;
   };
   const cond = cfg.condition?.name && cfg.condition.name !== "nominal"
     ? ` · ${Object.entries(cfg.condition).map(([k, v]) => (k === "name" ? String(v) : `${k} ${String(v)}`)).join(", ")}` : "";
@@ -35,6 +35,7 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
       <header className="row gap">
         <h3>Evaluation #{ev.id}</h3>
         <StatusBadge status={ev.status} />
+        {cfg.purpose === "watch" && <span className="tag" title="Rolled out for a side-by-side watch; not in Compare's tables">side by side</span>}
         <span className="muted small">
           {cfg.episodes ?? "?"} episodes × {cfg.smoothness?.length ?? "?"} terrain(s) · {cfg.deterministic ? "deterministic" : "stochastic"} · seed {cfg.seed ?? "–"}{cfg.draws === "paired" ? " (paired)" : cfg.draws === "run" ? " (own draws)" : ""}{cond}
           {ev.finished_at ? <> · finished <Time iso={ev.finished_at} /></> : <> · queued <Time iso={ev.created_at} /></>}

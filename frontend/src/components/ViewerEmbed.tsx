@@ -7,13 +7,16 @@ import { viewerUrl } from "../lib/viewer";
 export function ViewerEmbed({ runId, evaluationId, episode }: {
   runId: number; evaluationId?: number; episode?: { terrain: string; index: number };
 }) {
-  const src = viewerUrl(runId, evaluationId, episode);
+  return <ViewerFrame src={viewerUrl(runId, evaluationId, episode)}
+    note={evaluationId != null ? `Episodes of evaluation #${evaluationId}` : "Following the run's live episodes"} />;
+}
+
+/** The viewer at `src` (an /api/viewer address with the token in its fragment). */
+export function ViewerFrame({ src, note }: { src: string; note: string }) {
   return (
     <div className="stack" data-testid="viewer-embed">
       <div className="toolbar">
-        <span className="muted small">
-          {evaluationId != null ? `Episodes of evaluation #${evaluationId}` : "Following the run's live episodes"}
-        </span>
+        <span className="muted small">{note}</span>
         <div className="grow" />
         <a className="button" href={src} target="_blank" rel="noreferrer">Open in its own tab ↗</a>
       </div>

@@ -4,6 +4,17 @@ import { getToken } from "../api/client";
 // the API knows), keeping these parameters. Without an evaluation it follows the run live.
 // The token rides in the fragment: no server sees it, the redirect keeps it, and the viewer
 // shows nothing to a browser without it.
+function withToken(url: string): string {
+  const token = getToken();
+  return `${url}${token ? `#token=${encodeURIComponent(token)}` : ""}`;
+}
+
+/** Runs side by side on one draw (a watch of the API), paused at the start: every robot
+ * stands on its start pose until Play. */
+export function watchViewerUrl(watchId: number): string {
+  return withToken(`/api/viewer?watch=${watchId}&play=0`);
+}
+
 export function viewerUrl(runId: number, evaluationId?: number, episode?: { terrain: string; index: number }): string {
   const q = new URLSearchParams({ run: String(runId) });
   if (evaluationId != null) q.set("evaluation", String(evaluationId));
@@ -12,6 +23,5 @@ export function viewerUrl(runId: number, evaluationId?: number, episode?: { terr
     q.set("terrain", episode.terrain);
     q.set("episode", String(episode.index));
   }
-  const token = getToken();
-  return `/api/viewer?${q.toString()}${token ? `#token=${encodeURIComponent(token)}` : ""}`;
+  return withToken(`/api/viewer?${q.toString()}`);
 }

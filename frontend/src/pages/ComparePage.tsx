@@ -7,6 +7,7 @@ import { useApi } from "../api/hooks";
 import type { CompareResponse, Curve, Finding, RunPublic } from "../api/types";
 import { Chart, download, type LineSpec } from "../components/Chart";
 import { CompareWatch } from "../components/CompareWatch";
+import { SideBySide } from "../components/SideBySide";
 import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
@@ -334,6 +335,10 @@ export function ComparePage() {
           </div>
 
           <CompareWatch rows={ours} />
+          {d.run_ids.length > 0 && (
+            <SideBySide task={d.task} title="Watch these side by side" candidates={d.run_ids}
+              initial={d.source === "selection" ? d.run_ids : [...new Set([...ours.map((r) => r.runs[0] as number), ...d.run_ids])].slice(0, Math.max(2, ours.length))} />
+          )}
 
           <div className="card">
             <div className="card-head">

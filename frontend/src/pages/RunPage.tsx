@@ -8,6 +8,7 @@ import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
+import { SideBySide } from "../components/SideBySide";
 import { ViewerEmbed } from "../components/ViewerEmbed";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
@@ -134,7 +135,9 @@ export function RunPage({ id }: { id: number }) {
   const speed = speedOf(run, latest);
   const eta = run.status === "running" ? etaSeconds(run.steps_done, run.total_steps, speed) : null;
   const elapsed = run.started_at ? ((run.finished_at ? Date.parse(run.finished_at) : Date.now()) - Date.parse(run.started_at)) / 1000 : null;
-  const watchable = (evals.data ?? []).filter((e) => e.status === "succeeded").at(-1);
+  // A full evaluation before the few episodes a side-by-side watch rolled out.
+  const done = (evals.data ?? []).filter((e) => e.status === "succeeded");
+  const watchable = done.filter((e) => (e.config as { purpose?: string }).purpose !== "watch").at(-1) ?? done.at(-1);
 
   const cancel = async () => {
     setActionError(null);
@@ -201,7 +204,12 @@ export function RunPage({ id }: { id: number }) {
         { id: "jobs", label: "Jobs" },
       ]} />
       {tab === "curves" && <RunCurves run={run} />}
-      {tab === "watch" && <ViewerEmbed runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
+      {tab === "watch" && (
+        <>
+          {!query.get("watch") && <ViewerEmbed runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
+          <SideBySide task={run.task} title="Side by side with other runs" candidates={null} initial={[]} fixedRun={run.id} />
+        </>
+      )}
       {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
       {tab === "checkpoints" && <Checkpoints run={run} />}
       {tab === "config" && <ConfigTable run={run} />}
