@@ -164,6 +164,26 @@ def request(db: Database, store: ArtifactStore, settings: Settings,
             return public(video), False
 
 
+def for_watch(db: Database, store: ArtifactStore, settings: Settings, watch_id: int,
+              options: VideoOptions) -> tuple[VideoPublic, bool]:
+    """The video of a side-by-side watch (``backend.services.watch``): its runs' replays in
+    one scene, each robot in the watch's colour, once every episode is ready."""
+    from backend.services import watch as watches
+
+    w = watches.read(db, watch_id)
+    for r in w.runs:
+        if r.state != watches.WatchState.READY or r.replay_id is None:
+            why = f": {r.detail}" if r.detail else ""
+            raise ConflictError(
+                f"watch {watch_id} is {w.state.value}: the episode of run {r.run_id} is "
+                f"{r.state.value}{why}; export the video once every episode is ready",
+                field="watch_id")
+    body = VideoRequest(replay_ids=[int(r.replay_id or 0) for r in w.runs],
+                        colors=options.colors or [r.colour for r in w.runs],
+                        width=options.width, height=options.height)
+    return request(db, store, settings, body)
+
+
 def _queue(db: Database, store: ArtifactStore, settings: Settings, key: str,
            replays_key: str, arts: Sequence[Artifact],
            look: dict[str, Any]) -> tuple[VideoPublic, bool]:

@@ -284,6 +284,11 @@ async function main() {
         `each robot advances with the clock (step ${after}: "${row}")`);
     }
     await shot("07d-side-by-side-playing");
+    // The view exports as one video (both robots in their colours): queued for the worker.
+    await sbs.getByRole("button", { name: "Export video of this view" }).click();
+    await sbs.locator(".video-state[data-status]").first().waitFor();
+    const videoState = await sbs.locator(".video-state").first().getAttribute("data-status");
+    check(["queued", "running", "succeeded"].includes(videoState ?? ""), `the side-by-side video is queued (${videoState})`);
     await sbs.getByRole("button", { name: "Close side by side" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);

@@ -16,6 +16,7 @@ from PIL import Image
 from tests.backend.replay_fixtures import claim_own
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 from tests.worker.video_fixtures import record
+from worker.evaluate import episode_seed
 from worker.jobs import Worker, WorkerOptions
 from worker.video import probe_mp4
 
@@ -199,3 +200,43 @@ def test_bad_requests_name_the_problem(c: httpx.Client, svc: ServerProcess,
             json={"lease": train["lease"], "frames_done": 1, "frames_total": 2})
     for j in (job, train):
         assert w.finish(j, "failed", error="test over").status_code == 200
+
+
+def test_a_side_by_side_watch_exports_in_its_colours(c: httpx.Client, svc: ServerProcess,
+                                                     tmp_path: Path) -> None:
+    # Two trained runs watched on one draw; their rollouts are played here by hand (the
+    # episodes recorded in the real env on the draw the watch names), then rendered.
+    runs = [create_run(c, arch="dec", seed=81), create_run(c, arch="cd", seed=82)]
+    w = ProtocolWorker(c, "rollouts")
+    for run in runs:
+        w.complete_training(claim_own(c, run))
+    watch = c.post("/api/watch", json={"runs": [r["id"] for r in runs], "smoothness": 1.0,
+                                       "seed": 77}).json()
+    r = c.post(f"/api/watch/{watch['id']}/video", json=SIZE)
+    assert r.status_code == 409 and "once every episode is ready" in r.json()["detail"], r.text
+    for k, (run, entry) in enumerate(zip(runs, watch["runs"], strict=True)):
+        job = claim_own(c, run, kind="evaluate")
+        meta = record(tmp_path / f"w{k}.npz", 20 + 10 * k, smoothness=1.0,
+                      seed=episode_seed(77, 1.0, 0), action_seed=k)
+        name = f"evaluations/{entry['evaluation_id']}/s1.00_ep0000.npz"
+        assert w.upload(job, name, (tmp_path / f"w{k}.npz").read_bytes(),
+                        kind="replay").status_code == 201
+        episode = {"smoothness": 1.0, "index": 0, "return": 0.0, "success": False,
+                   "length": meta["length"], "power": 1.0}
+        assert w.finish(job, "succeeded", result={"terrains": {"1.0": {"episodes": 1}},
+                                                  "episodes": [episode]}).status_code == 200
+    ready = c.get(f"/api/watch/{watch['id']}").json()
+    assert ready["state"] == "ready", ready
+
+    r = c.post(f"/api/watch/{watch['id']}/video", json=SIZE)
+    assert r.status_code == 202, r.text
+    video = r.json()
+    assert video["replay_ids"] == [x["replay_id"] for x in ready["runs"]]
+    assert video["settings"]["colors"] == [x["colour"] for x in ready["runs"]]
+    same = c.post("/api/videos", json={"replay_ids": video["replay_ids"],
+                                       "colors": video["settings"]["colors"], **SIZE}).json()
+    assert same["id"] == video["id"]  # the same view, however it is asked for
+    done = follow(c, video["id"], work(svc, tmp_path, 1))[-1]
+    assert done["status"] == "succeeded", done
+    (tmp_path / "w.mp4").write_bytes(c.get(done["video_url"]).content)
+    assert probe_mp4(tmp_path / "w.mp4") == (31, 192, 144)

@@ -43,6 +43,16 @@ def create_video(body: VideoRequest, services: ServicesDep, response: Response) 
     return _answer(response, video)
 
 
+@router.post("/api/watch/{watch_id}/video", dependencies=[Authorized], responses=_QUEUED)
+def watch_video(watch_id: PathId, services: ServicesDep, response: Response,
+                body: VideoOptions | None = None) -> VideoPublic:
+    """The video of a side-by-side watch once its episodes are ready (409 before): every
+    robot on the one terrain in the watch's colours (idempotent, as above)."""
+    video, _ = videos.for_watch(services.db, services.store, services.settings, watch_id,
+                                body or VideoOptions())
+    return _answer(response, video)
+
+
 @router.get("/api/videos/{video_id}", dependencies=[CanRead])
 def read_video(video_id: PathId, services: ServicesDep) -> VideoPublic:
     return videos.get(services.db, video_id)

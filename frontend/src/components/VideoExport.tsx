@@ -42,8 +42,12 @@ function VideoState({ video, onRetry }: { video: VideoPublic; onRetry: () => voi
 }
 
 /** The export button of one replay (or of several of one draw), and its video once asked for. */
-export function VideoExport({ replayIds, initial, colors, label = "Export video" }: {
-  replayIds: readonly number[]; initial?: VideoPublic | null; colors?: readonly string[]; label?: string;
+export function VideoExport({ replayIds = [], watchId, initial, colors, label = "Export video" }: {
+  /** The replays to draw (one, or several of one draw)... */
+  replayIds?: readonly number[];
+  /** ...or a side-by-side watch: its robots in its colours. */
+  watchId?: number;
+  initial?: VideoPublic | null; colors?: readonly string[]; label?: string;
 }) {
   const { withToken } = useAuth();
   const [video, setVideo] = useState<VideoPublic | null>(initial ?? null);
@@ -62,7 +66,9 @@ export function VideoExport({ replayIds, initial, colors, label = "Export video"
     setError(null);
     try {
       const body = colors ? { colors: [...colors] } : undefined;
-      const v = await withToken(() => replayIds.length === 1
+      const v = await withToken(() => watchId != null
+        ? unwrap(api.POST("/api/watch/{watch_id}/video", { params: { path: { watch_id: watchId } }, body }))
+        : replayIds.length === 1
         ? unwrap(api.POST("/api/replays/{replay_id}/video", { params: { path: { replay_id: replayIds[0] ?? 0 } }, body }))
         : unwrap(api.POST("/api/videos", { body: { replay_ids: [...replayIds], ...body } })));
       setVideo(v);
