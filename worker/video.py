@@ -56,6 +56,8 @@ PATH_WIDTH_PX: Final = 3.0
 GRID_RGB: Final = np.array([40, 52, 40], dtype=np.float64)
 GRID_LINE_M: Final = 0.03
 """Width of the grid lines baked into the terrain texture."""
+MAZE_ELEVATION_DEG: Final = -70.0
+MAZE_EXTRA_DISTANCE_M: Final = 3.0
 MP4_NAME: Final = "video.mp4"
 GIF_NAME: Final = "preview.gif"
 
@@ -377,7 +379,12 @@ class Stage:
         self.pert = mujoco.MjvPerturb()
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.elevation = cfg.elevation_deg
+        self.maze = TASKS[draw.task].maze
+        # In the maze, walls 2 m high hide a robot seen from behind: look down from above.
+        self.camera.elevation = min(cfg.elevation_deg, MAZE_ELEVATION_DEG) if self.maze \
+            else cfg.elevation_deg
+        if self.maze:
+            self.distance = self.distance + MAZE_EXTRA_DISTANCE_M
         self.camera.azimuth = self.azimuth
         path_geoms = sum(a.qpos.shape[0] for a in actors) // 2 + 8
         self.renderer = mujoco.Renderer(self.model, cfg.height, cfg.width,

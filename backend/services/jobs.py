@@ -62,7 +62,8 @@ def _candidates() -> sa.Select[int, JobKind, str | None]:
         sa.select(Job.id, Job.kind, Job.pack_key)
         .where(Job.state == JobState.QUEUED,
                sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), run_done))
-        .order_by(Job.id)
+        # Someone waits for a video, and it takes seconds: before the older jobs.
+        .order_by(sa.case((Job.kind == JobKind.VIDEO, 0), else_=1), Job.id)
         .limit(1)
         .with_for_update(skip_locked=True, of=Job)
     )

@@ -171,7 +171,9 @@ def test_bad_requests_name_the_problem(c: httpx.Client, svc: ServerProcess,
     with svc.client(auth=False) as anon:
         assert anon.post(f"/api/replays/{a}/video").status_code == 401
 
-    # A video not rendered yet has no file; progress reports go to video jobs only.
+    # A video not rendered yet has no file; it is claimed before older jobs (someone waits
+    # for it); progress reports go to video jobs only.
+    older = create_run(c, seed=78)
     video = c.post(f"/api/replays/{b}/video").json()
     refused("GET", f"/api/videos/{video['id']}/video.mp4", 409, "queued")
     w = ProtocolWorker(c, "manual")
@@ -194,8 +196,8 @@ def test_bad_requests_name_the_problem(c: httpx.Client, svc: ServerProcess,
     again = c.post(f"/api/replays/{b}/video").json()
     assert again["id"] == video["id"] and again["status"] == "queued"
     job = w.claim()
-    assert job is not None
-    train = claim_own(c, create_run(c, seed=78))
+    assert job is not None and job["kind"] == "video"
+    train = claim_own(c, older)
     refused("POST", f"/api/worker/jobs/{train['job_id']}/progress", 422, "not a video job",
             json={"lease": train["lease"], "frames_done": 1, "frames_total": 2})
     for j in (job, train):
