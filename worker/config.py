@@ -214,7 +214,10 @@ class TrainConfig:
     of a pack as worlds of one batched simulation; the ``warp`` extra, docs/warp.md)."""
     device: str = "cpu"
     """Where the ``warp`` backend simulates: ``cpu``, ``cuda`` or ``cuda:N`` (``mujoco``:
-    cpu only)."""
+    cpu only); the policy and PPO run on the same torch device."""
+    cuda_graph: bool = True
+    """On a CUDA device, replay the 5 substeps as one captured CUDA graph (false: launch
+    their kernels one by one); a capture that fails is an error, never a silent fallback."""
     steps_rule: str = ""
     """How total_steps was chosen (recorded in the run)."""
 
@@ -274,7 +277,7 @@ class TrainConfig:
         except ValueError as exc:
             raise ConfigError(str(exc)) from None
         _bools(cfg, ("bootstrap_timeouts", "freeze_llc_normalizer", "legacy_capsule_mass",
-                     "stale_invweight"))
+                     "stale_invweight", "cuda_graph"))
         for name in ("llc_from", "init_from"):
             v = getattr(cfg, name)
             if v is not None and not isinstance(v, str):
@@ -328,7 +331,8 @@ class TrainConfig:
 _TOP_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
 CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 """Every key :meth:`TrainConfig.from_dict` accepts at the top level (nested and flat forms)."""
-RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads", "device"})
+RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads", "device",
+                                   "cuda_graph"})
 """Fields that change how fast a run goes, never what it computes (``device``: the same
 Warp simulation on the CPU or a GPU; ``backend`` does change the physics)."""
 

@@ -154,13 +154,15 @@ class StackedLevel:
         # the batched ones: pad to two so a run acts bit-identically alone and in a pack.
         self.pad = 1 if n == 1 else 0
         n += self.pad
+        self.device = ref.device
+        """The runs' torch device: acting runs there, its results come to the host once."""
         with th.random.fork_rng(devices=[]):  # its initialisation is overwritten: keep the
             # global generator where run construction left it
             self.policy: GroupedPolicyBase = type(ref)(
                 spaces.Box(-np.inf, np.inf, (n, ref.obs_dim), np.float32),
                 spaces.Box(-1.0, 1.0, (n, ref.act_dim), np.float32),
                 lambda _: 0.0, settings=ref.settings,
-            )
+            ).to(self.device)
         self.policy.set_training_mode(False)
         self.sync()
 
@@ -187,7 +189,8 @@ class StackedLevel:
         states = [th.cat([p[k] for p in parts + parts[-1:] * self.pad if p is not None])
                   for k in range(4)]
         if starts is not None and starts.any():
-            keep = th.from_numpy(~starts).to(states[0].dtype).repeat_interleave(self.g, 0)
+            keep = th.from_numpy(~starts).to(states[0].device, states[0].dtype
+                                              ).repeat_interleave(self.g, 0)
             keep = th.cat([keep, keep[-1:]]) if self.pad else keep
             states = [s * keep[:, :, None] for s in states]
         return GroupedLSTMStates(*states)
@@ -195,12 +198,13 @@ class StackedLevel:
     def forward(self, xn: F32, starts: Bools | None
                 ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None,
                            GroupedLSTMStates | None]:
-        """Mean, log-std (R, G, E, A), values (R, G, E), the input states and the next ones.
+        """Mean, log-std (R, G, E, A), values (R, G, E) on the host, the input states and
+        the next ones (on the policy's device).
 
         ``xn`` (R, E, G, in) normalised; ``starts`` (R, E): recurrent states reset there.
         """
         r, e, g, _ = xn.shape
-        obs = th.from_numpy(xn).permute(0, 2, 1, 3).reshape(r * g, e, -1)
+        obs = th.from_numpy(xn).to(self.device).permute(0, 2, 1, 3).reshape(r * g, e, -1)
         if self.pad:
             obs = th.cat([obs, obs])
         states = self._states(starts)
@@ -211,6 +215,8 @@ class StackedLevel:
             states = None if states is None else GroupedLSTMStates(*(x[:1] for x in states))
             nxt = None if nxt is None else GroupedLSTMStates(*(x[:1] for x in nxt))
         a = mean.shape[-1]
+        # Sampling uses each run's own CPU generator (the same noise on every device).
+        mean, log_std, values = (x.cpu() for x in (mean, log_std, values))
         return (mean.reshape(r, g, e, a), log_std.reshape(r, g, e, a), values.reshape(r, g, e),
                 states, nxt)
 
@@ -237,7 +243,7 @@ class StackedLevel:
         lv = self.levels[r]
         assert lv.states is not None
         rows = slice(r * self.g, (r + 1) * self.g)
-        t = th.from_numpy(ids)
+        t = th.from_numpy(ids).to(self.device)
         for store, new in zip(lv.states, nxt, strict=True):
             store[:, t] = new[rows][:, t]
 
@@ -246,7 +252,7 @@ def _slice(states: GroupedLSTMStates | None, r: int, g: int, ids: Ints
            ) -> GroupedLSTMStates | None:
     if states is None:
         return None
-    t = th.from_numpy(ids)
+    t = th.from_numpy(ids).to(states[0].device)
     return GroupedLSTMStates(*(s[r * g:(r + 1) * g][:, t] for s in states))
 
 

@@ -155,13 +155,17 @@ def steps_per_env(cfg: TrainConfig) -> int:
 
 
 def make_learners(cfg: TrainConfig, arch: Architecture, n_envs: int,
-                  capacity: int) -> dict[str, GroupedPPO]:
+                  capacity: int, device: str = "cpu") -> dict[str, GroupedPPO]:
+    """One learner per level; its policy, optimiser and training batches on torch ``device``
+    (a training pack passes ``cfg.device``: the simulation's; evaluation and inspection
+    stay on the cpu)."""
     learners = {}
     for k, spec in enumerate(arch.levels):
         learners[spec.level] = GroupedPPO(
             n_groups=spec.n_groups, obs_dim=spec.obs_dim, act_dim=spec.act_dim,
             n_envs=n_envs, capacity_per_env=capacity + 1,
             settings=level_settings(cfg, spec.level), seed=cfg.seed * 7919 + k,
+            device=device,
         )
     return learners
 
@@ -225,7 +229,7 @@ class Trainer:
         self.n_envs = cfg.n_envs
         self.T = steps_per_env(cfg)
         self.obs_dim_env = obs_dim(make_env(cfg)) if obs_dim_env is None else obs_dim_env
-        self.learners = make_learners(cfg, self.arch, self.n_envs, self.T)
+        self.learners = make_learners(cfg, self.arch, self.n_envs, self.T, cfg.device)
         self.levels = build_levels(self.arch, self.learners, self.obs_dim_env)
         self.rollout = RunRollout(self.levels, self.n_envs, seed=cfg.seed)
         self.iteration = 0
@@ -512,7 +516,8 @@ def _train_pack(
     th.set_num_threads(lead.torch_threads)
     factories = [partial(make_env, c) for c in cfgs for _ in range(c.n_envs)]
     vec = make_env_batch(factories, lead.backend, lead.device,
-                         resolve_env_workers(lead.env_workers, len(factories)), lead.env_threads)
+                         resolve_env_workers(lead.env_workers, len(factories)), lead.env_threads,
+                         lead.cuda_graph)
     members: list[_Member] = []
     try:
         trainers = [Trainer(c, d, vec.obs_dim) for c, d in zip(cfgs, dirs, strict=True)]

@@ -83,7 +83,7 @@ class LevelRuntime:
         assert self.states is not None, "reset_states() first"
         states = [s[:, env_ids] for s in self.states]
         if starts is not None and starts.any():
-            keep = th.from_numpy(~starts).to(states[0].dtype)[None, :, None]
+            keep = th.from_numpy(~starts).to(states[0].device, states[0].dtype)[None, :, None]
             states = [s * keep for s in states]
         return GroupedLSTMStates(*states)
 
@@ -94,9 +94,10 @@ class LevelRuntime:
         starts: npt.NDArray[np.bool_],
         deterministic: bool,
     ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None]:
-        """Actions unclipped (k, G, A), values (k, G), log-prob (k, G) for normalised x, and
-        (recurrent levels) the input states of this step, which a buffer stores."""
-        obs = th.from_numpy(x).transpose(0, 1)
+        """Actions unclipped (k, G, A), values (k, G), log-prob (k, G) for normalised x, on
+        the host, and (recurrent levels) the input states of this step, which a buffer
+        stores (on the policy's device)."""
+        obs = th.from_numpy(x).to(self.learner.device).transpose(0, 1)
         before = self._states(env_ids, None)
         with th.no_grad():
             mean, log_std, values, nxt = self.learner.policy.act_group_major(
@@ -104,18 +105,18 @@ class LevelRuntime:
             actions = mean if deterministic else mean + th.exp(log_std) * th.randn_like(mean)
             logp = gaussian_log_prob(actions, mean, log_std)
         if nxt is not None and self.states is not None:
-            ids = th.from_numpy(env_ids)
+            ids = th.from_numpy(env_ids).to(self.learner.device)
             for store, new in zip(self.states, nxt, strict=True):
                 store[:, ids] = new
-        return actions.transpose(0, 1), values.T, logp.T, before
+        return actions.transpose(0, 1).cpu(), values.T.cpu(), logp.T.cpu(), before
 
     def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64],
                starts: npt.NDArray[np.bool_] | None = None) -> F64:
         """V (k, G) of normalised inputs, without advancing recurrent state."""
-        obs = th.from_numpy(x).transpose(0, 1)
+        obs = th.from_numpy(x).to(self.learner.device).transpose(0, 1)
         with th.no_grad():
             v = self.learner.policy.act_group_major(obs, self._states(env_ids, starts))[2]
-        return np.asarray(v.T.numpy(), dtype=np.float64)
+        return np.asarray(v.T.cpu().numpy(), dtype=np.float64)
 
 
 def build_levels(

@@ -47,9 +47,11 @@ def validate_backend(backend: object, device: object) -> tuple[str, str]:
 
 
 def make_env_batch(factories: Sequence[EnvFactory], backend: str = "mujoco",
-                   device: str = "cpu", workers: int = 1, threads: int | None = 1) -> EnvBatch:
+                   device: str = "cpu", workers: int = 1, threads: int | None = 1,
+                   cuda_graph: bool = True) -> EnvBatch:
     """A vector env over ``factories`` on ``backend``; ``workers`` and ``threads`` are the
-    C MuJoCo backend's processes and threads (:func:`worker.sim.vector.make_vector_env`)."""
+    C MuJoCo backend's processes and threads (:func:`worker.sim.vector.make_vector_env`),
+    ``cuda_graph`` the Warp backend's switch (:class:`~worker.sim.warp_env.WarpSettings`)."""
     backend, device = validate_backend(backend, device)
     if backend == "mujoco":
         from worker.sim.vector import make_vector_env
@@ -57,4 +59,5 @@ def make_env_batch(factories: Sequence[EnvFactory], backend: str = "mujoco",
         return make_vector_env(factories, workers, threads)
     from worker.sim.warp_env import WarpSettings, WarpVectorEnv  # the optional extra
 
-    return WarpVectorEnv.from_factories(factories, WarpSettings(device=device))
+    return WarpVectorEnv.from_factories(factories, WarpSettings(device=device,
+                                                                cuda_graph=cuda_graph))

@@ -59,13 +59,14 @@ class StackedTrainer:
         ref = self.learners[0].policy
         self.g = ref.n_groups
         n = len(self.learners) * self.g
+        self.device = ref.device
         with th.random.fork_rng(devices=[]):  # initialisation is overwritten by load
             self.policy = GroupedActorCriticPolicy(
                 spaces.Box(-np.inf, np.inf, (n, ref.obs_dim), np.float32),
                 spaces.Box(-1.0, 1.0, (n, ref.act_dim), np.float32),
                 lambda _: float(self.learners[0].learning_rate),  # type: ignore[arg-type]
                 settings=ref.settings,
-            )
+            ).to(self.device)
 
     def _load(self) -> None:
         """Parameters and Adam moments of every run into the stacked policy."""
@@ -122,6 +123,7 @@ class StackedTrainer:
         s = first.settings
         weights = th.tensor([[1.0], [0.0], [s.vf_coef], [-s.ent_coef]]).repeat(1, g * len(runs))
         weights[1] = th.as_tensor(np.concatenate(kl_used), dtype=th.float32)
+        weights = weights.to(self.device)
         self._load()
         params = list(self.policy.parameters())
         per_epoch: list[list[th.Tensor]] = []
@@ -130,7 +132,8 @@ class StackedTrainer:
                      for lr in runs]
             epoch_stats = []
             for mbs in zip(*plans, strict=True):
-                idx = th.stack([mb.indices for mb in mbs]).repeat_interleave(g, 0)  # (R G, B)
+                idx = th.stack([mb.indices for mb in mbs]).to(self.device
+                                                              ).repeat_interleave(g, 0)  # (R G, B)
                 rows = data.gather(1, idx[:, :, None].expand(-1, -1, data.shape[-1]))
                 x = _split(template, rows)
                 mean, log_std, values = self.policy.evaluate_group_major(x.observations)
