@@ -181,6 +181,10 @@ def add_commands(sub: Any) -> None:
                         "so every run faces its own draws; give one value to several runs to "
                         "evaluate them on the same draws)")
     e.add_argument("--n-envs", type=_positive_int, default=10)
+    e.add_argument("--step", type=nonneg_int, default=None, metavar="N",
+                   help="evaluate the checkpoint nearest N physics steps (the milestones "
+                        "checkpoints/step-<N>.pt and the latest checkpoint; the one taken is "
+                        "printed and recorded as 'step'); default: the latest checkpoint")
     e.add_argument("--out", type=Path, required=True, help="result JSON file")
     e.add_argument("--replays", type=Path, default=None,
                    help="directory for episode replays (default: next to --out)")
@@ -281,13 +285,22 @@ def _check_same_pack(out: Path, stored: Any, given: Any) -> None:
 
 def _evaluate(args: argparse.Namespace) -> int:
     from worker.evaluate import evaluate
+    from worker.rundir import checkpoint_at, milestones
 
     cfg = EvalConfig(episodes=args.episodes, smoothness=tuple(args.smoothness),
                      deterministic=args.deterministic, seed=args.seed, n_envs=args.n_envs,
-                     record=not args.no_replays).resolve()
+                     record=not args.no_replays, step=args.step).resolve()
     out: Path = args.out
     if out.parent and not out.parent.exists():
         raise CliError(f"--out: directory {out.parent} does not exist")
+    if args.step is not None:
+        path, taken = checkpoint_at(args.run_dir, args.step)
+        kept = milestones(args.run_dir)
+        sys.stderr.write(
+            f"--step {args.step}: evaluating {path.relative_to(args.run_dir).as_posix()} "
+            f"({taken:,} physics steps); milestones here: "
+            f"{', '.join(f'{m:,}' for m in kept) if kept else 'none (an older run directory)'}"
+            "\n")
     replays = args.replays or out.with_name(out.stem + "_replays")
     result = evaluate(args.run_dir, cfg, progress=not args.no_progress,
                       replay_dir=None if args.no_replays else replays)

@@ -200,6 +200,11 @@ class TrainConfig:
     """Model fidelity switch (spec 1.3): the reference's capsule masses."""
     stale_invweight: bool = True
     """Model fidelity switch (spec 1.3): the reference's stale inverse weights."""
+    checkpoint_every: int = 1_000_000
+    """Physics steps between milestone checkpoints (``checkpoints/step-<N>.pt``, N the steps
+    trained; weights and normalisers only, about a third of the resume checkpoint): one at
+    the first iteration at or past each multiple, and one when training ends; evaluations
+    and comparisons at a common budget use them. 0: only the final one."""
     torch_threads: int = 1
     """Intra-op threads for PyTorch."""
     env_workers: int | None = 1
@@ -261,6 +266,7 @@ class TrainConfig:
         _int(cfg, "n_envs", 1, MAX_ENVS)
         _int(cfg, "hl_period", 1, 1000)
         _int(cfg, "torch_threads", 1, 256)
+        _int(cfg, "checkpoint_every", 0, MAX_STEPS)
         for name in ("env_workers", "env_threads"):
             if getattr(cfg, name) is not None:
                 _int(cfg, name, 1, 256)
@@ -331,6 +337,8 @@ CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads", "device"})
 """Fields that change how fast a run goes, never what it computes (``device``: the same
 Warp simulation on the CPU or a GPU; ``backend`` does change the physics)."""
+OUTPUT_FIELDS: Final = frozenset({"checkpoint_every"})
+"""Fields that change what a run keeps on disk, never what it computes."""
 
 
 def flat_items(cfg: TrainConfig) -> dict[str, Any]:
@@ -353,10 +361,11 @@ def pack_key(cfg: TrainConfig) -> str:
 
     Runs with equal keys may train together in one pack: same task, architecture, budget and
     hyperparameters; only the seed differs. The runtime knobs (``torch_threads``,
-    ``env_workers``, ``env_threads``) are left out: they never change a run's results.
+    ``env_workers``, ``env_threads``) and the milestone interval are left out: they never
+    change a run's results.
     """
     data = cfg.resolve().to_dict()
-    for name in ("seed", *RUNTIME_FIELDS):
+    for name in ("seed", *RUNTIME_FIELDS, *OUTPUT_FIELDS):
         data.pop(name)
     return json.dumps(data, sort_keys=True, separators=(",", ":"))
 
@@ -490,9 +499,15 @@ class EvalConfig:
     """Torso mass multiplier (payload; 1.5: +50 %)."""
     obs_noise_std: float = 0.1
     """Std of the observation noise (obs_noise), in observation units."""
+    step: int | None = None
+    """Evaluate the checkpoint nearest this many physics steps (the run's milestones
+    ``checkpoints/step-<N>.pt`` and its latest checkpoint); None: the latest checkpoint
+    (the final one of a finished run)."""
 
     def resolve(self) -> EvalConfig:
         _int(self, "episodes", 1, 100_000)
+        if self.step is not None:
+            _int(self, "step", 0, MAX_STEPS)
         if self.seed is not None:
             _int(self, "seed", 0, 2**31 - 1)
         _int(self, "n_envs", 1, MAX_ENVS)
@@ -519,7 +534,8 @@ class EvalConfig:
     @classmethod
     def from_record(cls, raw: dict[str, Any]) -> EvalConfig:
         """The config an evaluation recorded (the service's ``config``): records from before
-        derived seeds have seed 12345, those from before conditions are nominal."""
+        derived seeds have seed 12345, those from before conditions are nominal, those from
+        before milestones evaluated the latest checkpoint."""
         cond = dict(raw.get("condition") or {"name": "nominal"})
         name = cond.pop("name", "nominal")
         unknown = set(cond) - {"leg", "weak_factor", "payload_factor", "obs_noise_std"}
@@ -528,7 +544,8 @@ class EvalConfig:
         return cls(episodes=int(raw["episodes"]),
                    smoothness=tuple(float(s) for s in raw["smoothness"]),
                    deterministic=bool(raw.get("deterministic", False)),
-                   seed=int(raw.get("seed", PAIRED_SEED)), condition=str(name), **cond)
+                   seed=int(raw.get("seed", PAIRED_SEED)), condition=str(name),
+                   step=None if raw.get("step") is None else int(raw["step"]), **cond)
 
     def condition_params(self) -> dict[str, Any]:
         """The condition and the parameters it uses (what an evaluation records)."""

@@ -23,24 +23,32 @@ from worker.agents.architectures import ARCH_CODES, architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
 from worker.replay import REPLAY_VERSION, Recording, episode_file
-from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
+from worker.rundir import (
+    RUN_FILE,
+    checkpoint_at,
+    load_run_config,
+    read_checkpoint_file,
+    read_json,
+)
 from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import obs_dim
-from worker.train import make_env, make_learners, restore_learners
+from worker.train import make_env, make_learners, restore_weights
 
 
 class Policy:
-    """A trained architecture, frozen, acting on a batch of environments."""
+    """A trained architecture, frozen, acting on a batch of environments: the latest
+    checkpoint of ``run_dir``, or the checkpoint file ``checkpoint`` of it (a milestone)."""
 
-    def __init__(self, run_dir: Path, n_envs: int) -> None:
+    def __init__(self, run_dir: Path, n_envs: int, checkpoint: Path | None = None) -> None:
         self.cfg: TrainConfig = load_run_config(run_dir)
-        ckpt = load_checkpoint(run_dir)
+        path = checkpoint if checkpoint is not None else checkpoint_at(run_dir, None)[0]
+        ckpt = read_checkpoint_file(path)
         self.steps = int(ckpt["physics_steps"])
         self.arch = architecture(self.cfg.arch, self.cfg.task)
         learners = make_learners(self.cfg, self.arch, n_envs, 1)
-        restore_learners(learners, ckpt, run_dir)
+        restore_weights(learners, ckpt, run_dir)
         for learner in learners.values():
             learner.obs_rms.frozen = True
         probe = make_env(self.cfg)
@@ -239,13 +247,15 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
 
 def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
              replay_dir: Path | None = None) -> dict[str, Any]:
-    """Evaluate the latest checkpoint of ``run_dir``; see the module docstring."""
+    """Evaluate the latest checkpoint of ``run_dir``, or the one nearest ``config.step``;
+    see the module docstring."""
     try:
         cfg = config.resolve()
     except ConfigError as exc:
         raise TrainingError(str(exc)) from None
     run_dir = Path(run_dir)
-    policy = Policy(run_dir, min(cfg.n_envs, cfg.episodes))
+    path, _ = checkpoint_at(run_dir, cfg.step)
+    policy = Policy(run_dir, min(cfg.n_envs, cfg.episodes), path)
     seed = run_evaluation_seed(policy.cfg) if cfg.seed is None else cfg.seed
     run = read_json(run_dir / RUN_FILE)
     th.manual_seed(seed)
@@ -274,6 +284,8 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
         "task": policy.cfg.task,
         "arch": policy.cfg.arch,
         "steps": policy.steps,
+        "step": None if cfg.step is None else policy.steps,
+        "checkpoint": path.relative_to(run_dir).as_posix(),
         "finished": bool(run.get("finished")),
         "deterministic": cfg.deterministic,
         "seed": seed,

@@ -6,12 +6,13 @@ from pathlib import Path
 from typing import Any
 
 from worker.agents.architectures import architecture
-from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
+from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, milestones, read_json
 from worker.train import make_learners, params_sha256, restore_learners
 
 
 def describe(run_dir: Path) -> dict[str, Any]:
-    """Task, arch, steps and every controller (level, trainable, parameter hash)."""
+    """Task, arch, steps, the milestone checkpoints' steps and every controller (level,
+    trainable, parameter hash)."""
     cfg = load_run_config(run_dir)
     ckpt = load_checkpoint(run_dir)
     run = read_json(run_dir / RUN_FILE)
@@ -39,5 +40,6 @@ def describe(run_dir: Path) -> dict[str, Any]:
         "finished": bool(run.get("finished")),
         "iteration": int(ckpt["iteration"]),
         "llc_source": ckpt.get("llc_source"),
+        "milestones": milestones(run_dir),
         "controllers": controllers,
     }

@@ -1,7 +1,10 @@
 """The run-directory layout: file names and every read and write of its files.
 
 A run directory holds ``config.json`` (the resolved config, nested form), ``run.json``
-(task, arch, steps, finished, ...), ``checkpoints/latest.pt`` and ``metrics.jsonl``; a pack
+(task, arch, steps, finished, ...), ``checkpoints/latest.pt`` (the resume state),
+milestone checkpoints ``checkpoints/step-<N>.pt`` (weights and normalisers only, one every
+``TrainConfig.checkpoint_every`` physics steps and one at the end; N: the physics steps
+trained; directories from before milestones have none) and ``metrics.jsonl``; a pack
 directory holds ``pack.json`` and one run directory ``seed-<k>/`` per run. The engine, the
 evaluation, the worker and the service go through this module, so the layout lives here once.
 
@@ -19,7 +22,7 @@ import json
 import os
 import pickle
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Final
@@ -38,6 +41,11 @@ CHECKPOINT_NAME: Final = "checkpoints/latest.pt"
 CHECKPOINT: Final = Path(CHECKPOINT_NAME)
 RUN_FILES: Final = (CONFIG_FILE, RUN_FILE, CHECKPOINT_NAME)
 """What a run directory needs to be resumed, evaluated or used as a transfer source."""
+MILESTONE_DIR: Final = "checkpoints"
+_MILESTONE: Final = re.compile(r"step-(\d+)\.pt")
+MILESTONE_TOLERANCE: Final = 0.1
+"""How far (a fraction of the step asked for) a checkpoint may lie from it and still count
+as "at" that budget: the service's evaluation requests and budget comparisons use it."""
 PACK_FILE: Final = "pack.json"
 CHECKPOINT_VERSION: Final = 2
 """2: tensors and plain data only. 1: also numpy arrays (read, never written)."""
@@ -138,6 +146,75 @@ def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
     with tmp.open("rb") as fh:
         os.fsync(fh.fileno())
     os.replace(tmp, path)
+
+
+def milestone_name(step: int) -> str:
+    """The path of the milestone checkpoint of ``step`` in a run directory (also its
+    artifact name in the service)."""
+    return f"{MILESTONE_DIR}/step-{int(step)}.pt"
+
+
+def milestone_step(name: str) -> int | None:
+    """The step a milestone's path (``checkpoints/step-<N>.pt``) names; None for others."""
+    head, _, tail = name.rpartition("/")
+    m = _MILESTONE.fullmatch(tail)
+    return int(m.group(1)) if m and head == MILESTONE_DIR else None
+
+
+def milestones(run_dir: Path) -> list[int]:
+    """Steps of the milestone checkpoints in a run directory, ascending (none: [])."""
+    folder = run_dir / MILESTONE_DIR
+    if not folder.is_dir():
+        return []
+    steps = (milestone_step(f"{MILESTONE_DIR}/{p.name}") for p in folder.iterdir())
+    return sorted(s for s in steps if s is not None)
+
+
+def save_milestone(run_dir: Path, state: Mapping[str, Any]) -> Path:
+    """Write a milestone (``state`` holds ``physics_steps``) atomically; return its path."""
+    path = run_dir / milestone_name(int(state["physics_steps"]))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
+    with tmp.open("rb") as fh:
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+    return path
+
+
+def truncate_milestones(run_dir: Path, max_step: int) -> None:
+    """Drop milestones past the checkpoint a run resumes from (an attempt that died wrote
+    them; the run trains those steps again)."""
+    for step in milestones(run_dir):
+        if step > max_step:
+            (run_dir / milestone_name(step)).unlink(missing_ok=True)
+
+
+def nearest(steps: Sequence[int], step: int) -> int | None:
+    """The step of ``steps`` nearest ``step`` (the lower one of a tie); None if empty."""
+    return min(steps, key=lambda s: (abs(s - step), s), default=None)
+
+
+def near_enough(found: int, wanted: int) -> bool:
+    """``found`` counts as at budget ``wanted`` (:data:`MILESTONE_TOLERANCE`)."""
+    return abs(found - wanted) <= MILESTONE_TOLERANCE * wanted
+
+
+def checkpoint_at(run_dir: Path, step: int | None) -> tuple[Path, int | None]:
+    """The checkpoint file to evaluate: the latest (``step`` None), or the one nearest
+    ``step`` among the milestones and the latest checkpoint (its step from ``run.json``),
+    with the step it holds. Directories from before milestones offer their latest one."""
+    latest = run_dir / CHECKPOINT
+    if step is None:
+        return latest, None
+    found = {s: run_dir / milestone_name(s) for s in milestones(run_dir)}
+    last = run_steps(run_dir) if latest.exists() else None
+    if last is not None and last not in found:
+        found[last] = latest
+    best = nearest(list(found), step)
+    if best is None:
+        raise CheckpointError(f"{run_dir} has no checkpoint ({CHECKPOINT_NAME}) to evaluate")
+    return found[best], best
 
 
 def read_checkpoint_file(path: Path) -> dict[str, Any]:

@@ -1,8 +1,9 @@
 """The training engine: one grouped SB3 PPO learner per level, a multi-level rollout
 collector, atomic checkpoints, resume, transfer and metrics through a sink.
 
-The run directory's layout (``config.json``, ``run.json``, ``checkpoints/latest.pt``,
-``metrics.jsonl``) and its file I/O live in :mod:`worker.rundir`.
+The run directory's layout (``config.json``, ``run.json``, ``checkpoints/latest.pt``, the
+milestones ``checkpoints/step-<N>.pt``, ``metrics.jsonl``) and its file I/O live in
+:mod:`worker.rundir`.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from worker.agents.architectures import Architecture, architecture
 from worker.agents.ppo.learner import GroupedPPO
 from worker.agents.ppo.packed import StackedTrainer, can_stack
 from worker.config import (
+    OUTPUT_FIELDS,
     RUNTIME_FIELDS,
     ConfigError,
     PPOSettings,
@@ -48,7 +50,9 @@ from worker.rundir import (
     load_run_config,
     read_json,
     save_checkpoint,
+    save_milestone,
     truncate_metrics,
+    truncate_milestones,
     write_config,
     write_run,
 )
@@ -65,7 +69,8 @@ __all__ = [
     "restore_learners", "train", "train_pack",
 ]
 
-RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", *RUNTIME_FIELDS})
+RESUMABLE_FIELDS: Final = frozenset({"total_steps", "steps_rule", *RUNTIME_FIELDS,
+                                     *OUTPUT_FIELDS})
 """Config fields that may change when a run is resumed in the same directory."""
 
 
@@ -173,6 +178,23 @@ def restore_learners(learners: Mapping[str, GroupedPPO], ckpt: Mapping[str, Any]
         for name, learner in learners.items():
             state = ckpt["levels"][name]
             learner.load_state_dict(state)
+            learner.obs_rms.frozen = bool(state.get("frozen_rms", False))
+    except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as exc:
+        raise CheckpointError(
+            f"checkpoint of {source} does not fit its config: {_one_line(exc)}"
+        ) from None
+
+
+def restore_weights(learners: Mapping[str, GroupedPPO], ckpt: Mapping[str, Any],
+                    source: Path) -> None:
+    """Load each level's networks and normaliser (what acting needs) from a resume
+    checkpoint or a milestone; a misfit is a CheckpointError."""
+    try:
+        for name, learner in learners.items():
+            state = ckpt["levels"][name]
+            learner.policy.load_state_dict(state["policy"])
+            learner.obs_rms.load_state_dict(state["obs_rms"])
+            learner.trainable = np.asarray(state["trainable"], dtype=bool).copy()
             learner.obs_rms.frozen = bool(state.get("frozen_rms", False))
     except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as exc:
         raise CheckpointError(
@@ -364,9 +386,34 @@ class Trainer:
             "torch_rng": self.rollout.noise.get_state(),
         }
 
+    def milestone_state(self) -> dict[str, Any]:
+        """What evaluating the current policy needs: networks and normalisers, without the
+        optimiser, KL and RNG state of a resume checkpoint."""
+        state = self.checkpoint_state()
+        del state["torch_rng"]
+        state["milestone"] = True
+        state["levels"] = {
+            name: {"policy": lv.learner.policy.state_dict(),
+                   "obs_rms": lv.learner.obs_rms.state_dict(),
+                   "trainable": lv.learner.trainable.copy(),
+                   "frozen_rms": lv.learner.obs_rms.frozen}
+            for name, lv in self.levels.items()
+        }
+        return state
+
+    def milestone_due(self, previous: int) -> bool:
+        """A milestone is kept when training ends and at the first checkpoint at or past
+        each multiple of ``checkpoint_every`` (``previous``: the steps of the one before)."""
+        every, now = self.cfg.checkpoint_every, self.physics_steps
+        return now >= int(self.cfg.total_steps or 0) or (
+            every > 0 and now // every > previous // every)
+
     def save(self) -> None:
+        previous = self.saved_steps
         save_checkpoint(self.out_dir, self.checkpoint_state())
         self.saved_steps = self.physics_steps
+        if self.milestone_due(previous):
+            save_milestone(self.out_dir, self.milestone_state())
 
     def restore(self, ckpt: dict[str, Any]) -> None:
         restore_learners({n: lv.learner for n, lv in self.levels.items()}, ckpt, self.out_dir)
@@ -418,7 +465,8 @@ def check_pack(configs: Sequence[TrainConfig], out_dirs: Sequence[Path]) -> list
     key = pack_key(cfgs[0])
     for i, c in enumerate(cfgs[1:], start=1):
         if pack_key(c) != key:
-            diff = config_diff(cfgs[0], c, ignore=frozenset({"seed"}) | RUNTIME_FIELDS)
+            diff = config_diff(cfgs[0], c,
+                               ignore=frozenset({"seed"}) | RUNTIME_FIELDS | OUTPUT_FIELDS)
             raise TrainingError(
                 f"runs of a pack may differ only in the seed; run {i} (seed {c.seed}) differs "
                 f"in {'; '.join(diff)}"
@@ -523,6 +571,7 @@ def _train_pack(
         for t, r in zip(trainers, resume, strict=True):
             t.out_dir.mkdir(parents=True, exist_ok=True)
             write_config(t.out_dir, t.cfg)
+            truncate_milestones(t.out_dir, t.physics_steps)  # left by an attempt that died
             if r:
                 truncate_metrics(t.out_dir, t.physics_steps)
         for t, sink, stop in zip(trainers, sink_list, stop_list, strict=True):
