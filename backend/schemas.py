@@ -197,6 +197,10 @@ class EvaluationCreate(Input):
     weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)
     payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False)
     obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False)
+    step: StrictInt | None = Field(default=None, ge=1, le=MAX_STEPS)
+    """Evaluate the run's checkpoint nearest this many physics steps (its milestones
+    ``checkpoints/step-<N>.pt``, and the final checkpoint of a finished run); it must lie
+    within 10% of it. None (the default): the run's final checkpoint."""
 
 
 class EvaluationPublic(BaseModel):
@@ -204,6 +208,12 @@ class EvaluationPublic(BaseModel):
     run_id: int
     status: JobState
     config: dict[str, Any]
+    checkpoint: Literal["final", "step"]
+    """What it evaluates: the run's final (latest) checkpoint, or the checkpoint of
+    ``config.step`` (a milestone, asked for with ``step``)."""
+    step: int | None
+    """Physics steps of the checkpoint evaluated: the milestone's, or (final) what the
+    result reports; None until then."""
     terrains: dict[str, dict[str, Any]]
     error: str | None
     created_at: datetime
@@ -262,6 +272,9 @@ class CompareRow(BaseModel):
     steps: list[int]
     """Physics steps each evaluated run had trained (its evaluated checkpoint), in ``runs``
     order."""
+    missing_at_budget: list[int] = Field(default_factory=list)
+    """With a ``budget``: this row's runs without a succeeded evaluation at it (none within
+    ``budget_tolerance``); they are left out of the row and the aggregates."""
     terrains: dict[str, TerrainStats]
     paper: dict[str, dict[str, float | None]] | None
     """The paper's values for this row (Tables 1-3), when it reports one."""
@@ -346,6 +359,14 @@ class CompareResponse(BaseModel):
     """The robustness condition of the evaluations in the table (``nominal`` by default)."""
     conditions: list[str]
     """Conditions these runs have succeeded evaluations of."""
+    budget: int | None = None
+    """The common budget asked for (physics steps): each run's evaluation nearest it, within
+    ``budget_tolerance``. None: each run's final evaluation (its most trained checkpoint)."""
+    budget_tolerance: float
+    """How far from ``budget`` (a fraction of it) an evaluated checkpoint may lie."""
+    missing_at_budget: list[int] = Field(default_factory=list)
+    """With a ``budget``: the compared runs without an evaluation at it (every row's
+    ``missing_at_budget``)."""
 
 
 class FindingGroup(BaseModel):

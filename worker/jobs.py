@@ -9,7 +9,9 @@ What makes it lose nothing:
   unreachable the engine keeps training and the queue grows, and is delivered when the
   service is back. Appends are idempotent on the server (run, key, step).
 * A checkpoint is uploaded only after every metric up to its step was acknowledged, and
-  a new attempt always resumes from the server's checkpoint. So whatever attempt runs
+  a new attempt always resumes from the server's checkpoint. Milestone checkpoints
+  (``checkpoints/step-<N>.pt``) go up as they are written, each before any checkpoint of
+  a later step, so the server holds every milestone up to its checkpoint. So whatever attempt runs
   next, the points before its starting step are stored, and the points after it are
   produced again.
 * A heartbeat thread keeps the lease; its reply carries the cancel flag. A worker that
@@ -380,9 +382,11 @@ class _Snapshot:
 class ServiceSink:
     """The engine's MetricsSink: queues metrics and checkpoints for a sender thread.
 
-    ``log`` never blocks on the network. The engine saves its checkpoint before it logs
-    an iteration, so at ``log(step)`` the checkpoint on disk is the one of ``step``; a
-    hard link freezes it for upload once the metrics up to ``step`` are acknowledged.
+    ``log`` never blocks on the network. The engine saves its checkpoint (and a milestone,
+    when one is due) before it logs an iteration, so at ``log(step)`` the checkpoint on
+    disk is the one of ``step``; a hard link freezes it for upload once the metrics up to
+    ``step`` are acknowledged. Milestones are written once and never change: they are
+    uploaded from where they lie, with their step.
     """
 
     def __init__(self, opts: WorkerOptions, job: Job, out_dir: Path,
@@ -396,6 +400,8 @@ class ServiceSink:
         self.queue: deque[dict[str, Any]] = deque()
         self.delivered_step = -1
         self.pending: _Snapshot | None = None
+        self.milestones: deque[_Snapshot] = deque()
+        """Milestones written by this attempt, not yet uploaded (oldest first)."""
         self.uploading: _Snapshot | None = None
         self.frozen = 0
         self.uploaded_step = -1
@@ -415,6 +421,9 @@ class ServiceSink:
     def log(self, step: int, metrics: Mapping[str, float], wall_time: float) -> None:
         values = {metric_name(k): float(v) for k, v in metrics.items()
                   if isinstance(v, int | float) and math.isfinite(v)}
+        from worker.rundir import milestone_name  # the engine is loaded by now
+
+        milestone = self.out_dir / milestone_name(step)
         now = time.monotonic()
         snap = None
         if now - self.last_snapshot >= self.opts.checkpoint_interval_s:
@@ -423,6 +432,8 @@ class ServiceSink:
         with self.lock:
             self.queue.append({"step": int(step), "wall_time": float(wall_time),
                                "values": values})
+            if milestone.exists():
+                self.milestones.append(_Snapshot(milestone, int(step)))
             if snap is not None:
                 self._replace_pending(snap)
             self.job.steps = max(self.job.steps, int(step))
@@ -476,12 +487,13 @@ class ServiceSink:
             while True:
                 with self.lock:
                     while (not self.queue and self.pending is None and self.live_pending is None
-                           and not self.closing):
+                           and not self.milestones and not self.closing):
                         self.lock.wait(1.0)
                     if (self.closing and not self.queue and self.pending is None
-                            and self.live_pending is None):
+                            and self.live_pending is None and not self.milestones):
                         return
                 self._send_metrics()
+                self._send_milestones()
                 self._send_checkpoint()
                 self._send_live()
         except BaseException as exc:  # handed to the training thread by drain()
@@ -510,11 +522,28 @@ class ServiceSink:
                 self.queue.popleft()
             self.delivered_step = max(self.delivered_step, max(r["step"] for r in batch))
 
+    def _send_milestones(self) -> None:
+        while True:
+            with self.lock:
+                if not self.milestones:
+                    return
+                ms = self.milestones[0]
+                # Like checkpoints: never ahead of the metrics the service acknowledged.
+                if ms.step > self.delivered_step and self.queue:
+                    return
+            from worker.rundir import milestone_name
+
+            upload(self.api, self.job, ms.path, milestone_name(ms.step), "checkpoint", ms.step)
+            with self.lock:
+                self.milestones.popleft()
+
     def _send_checkpoint(self) -> None:
         with self.lock:
             snap = self.pending
-            # Never a checkpoint ahead of the metrics the service has acknowledged.
-            if snap is None or (snap.step > self.delivered_step and self.queue):
+            # Never a checkpoint ahead of the metrics the service has acknowledged, nor of
+            # a milestone not yet uploaded.
+            if snap is None or (snap.step > self.delivered_step and self.queue) or (
+                    self.milestones and self.milestones[0].step <= snap.step):
                 return
             self.uploading = snap
         try:
@@ -813,12 +842,20 @@ class Worker:
         # The engine drops local metric lines past the checkpoint it resumes from.
         self.api.download(ckpt, local)
 
-    def _fetch_run(self, run_id: int) -> Path:
-        """A finished run's files (a transfer source or the run to evaluate), cached."""
+    def _fetch_run(self, run_id: int, step: int | None = None) -> Path:
+        """A finished run's files (a transfer source or the run to evaluate), cached; with
+        ``step``, also its milestone of that step if the service has one (else the latest
+        checkpoint is the one of that step: a run from before milestones)."""
         dest = self.work_dir / "sources" / f"run-{run_id}"
         resp = self.api.request("GET", f"/api/runs/{run_id}/artifacts")
         by_name = {a.name: a for a in map(ArtifactPublic.model_validate, resp.json())}
-        for name in RUN_FILES:
+        names: list[str] = list(RUN_FILES)
+        if step is not None:
+            from worker.rundir import milestone_name
+
+            if milestone_name(step) in by_name:
+                names.append(milestone_name(step))
+        for name in names:
             art = by_name.get(name)
             if art is None:
                 raise WorkerError(f"run {run_id} has no {name} on the service")
@@ -834,9 +871,9 @@ class Worker:
 
         ev_id = int(job.claim.evaluation_id or 0)
         try:
-            run_dir = self._fetch_run(job.run_id)
             raw = dict(job.claim.evaluation_config or {})
             cfg = EvalConfig.from_record(raw)
+            run_dir = self._fetch_run(job.run_id, cfg.step)
             replay_dir = self.work_dir / "evaluations" / f"evaluation-{ev_id}"
             shutil.rmtree(replay_dir, ignore_errors=True)
             result = evaluate(run_dir, cfg, replay_dir=replay_dir)
@@ -854,7 +891,8 @@ class Worker:
                 self._upload(job, path, evaluation_name(ev_id, rel), "replay", None, None)
         self._finish(job, Outcome.SUCCEEDED, result=payload)
         shutil.rmtree(replay_dir, ignore_errors=True)
-        log.info("job %d: evaluation %d stored", job.id, ev_id)
+        log.info("job %d: evaluation %d stored (%s, %s physics steps)", job.id, ev_id,
+                 result.get("checkpoint"), result.get("steps"))
 
     # -- reports -----------------------------------------------------------------------------
     def _upload(self, job: Job, path: Path, name: str, kind: str, step: int | None,

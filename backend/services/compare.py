@@ -1,9 +1,10 @@
 """The comparison of architectures, for a task or a selection of runs: the paper's table
 layout and seed-averaged curves. Every statistic the dashboard shows is computed here.
 
-Table cells pool every episode of every seed's latest evaluation, as the paper did (spec
-section 9: mean and population std over pooled episodes, power over successful episodes
-only). Beside them: each seed's own value summarised across seeds (mean, sample std),
+Table cells pool every episode of every seed's final evaluation (that of its most trained
+checkpoint; with a ``budget``, the evaluation whose checkpoint is nearest it), as the paper
+did (spec section 9: mean and population std over pooled episodes, power over successful
+episodes only). Beside them: each seed's own value summarised across seeds (mean, sample std),
 and 95% percentile bootstrap intervals of the pooled values, resampling whole seeds
 (a seed is the unit that varies most in RL), or episodes when there is a single seed.
 
@@ -48,10 +49,11 @@ from backend.services.aggregates import (
     nice_span,
     stored_rollups,
 )
-from backend.services.evaluations import condition_of
+from backend.services.evaluations import condition_of, evaluated_step
 from backend.services.metrics import KeyCache
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
 from worker.config import CONDITIONS, default_steps
+from worker.rundir import MILESTONE_TOLERANCE, near_enough
 
 BOOTSTRAP_SAMPLES: Final = 2000
 PAPER_TRIALS: Final = 10
@@ -205,9 +207,11 @@ def compare(
     db: Database, keys: KeyCache, cache: CompareCache, task: int | None = None,
     curve_keys: Sequence[str] = DEFAULT_CURVE_KEYS, grid_points: int = 100,
     run_ids: Sequence[int] | None = None, condition: str = "nominal",
+    budget: int | None = None,
 ) -> CompareResponse:
     """All runs of ``task``, or the runs ``run_ids`` of one task (``task`` if the selection
-    has runs of it, else its lowest task)."""
+    has runs of it, else its lowest task); each run's final evaluation, or (``budget``) its
+    evaluation nearest that many physics steps, within ``MILESTONE_TOLERANCE`` of it."""
     if grid_points not in GRID_POINTS:
         raise InvalidInputError(
             f"grid_points: one of {', '.join(map(str, GRID_POINTS))}; got {grid_points}",
@@ -232,17 +236,18 @@ def compare(
             tasks = sorted({int(r.task) for r in chosen})
             task = task if task in tasks else tasks[0]
             runs = [r for r in chosen if r.task == task]
-        latest, conditions = _latest(s, task, [r.id for r in runs] if run_ids is not None
-                                     else None, condition)
+        latest, steps_of, conditions = _latest(
+            s, task, runs, [r.id for r in runs] if run_ids is not None else None, condition,
+            budget)
         table_key = ("table", tuple(sorted(latest.items())))
         hit = cache.get(table_key)
         if hit is None:
             tables, scores = _tables(s, runs, latest)
             stats = _run_statistics(scores)
-            hit = (tables, stats, _steps(s, latest))
+            hit = (tables, stats)
             cache.put(table_key, hit, 4096 * (1 + sum(len(t) for t in tables.values()))
                       + 64 * 2**10 * (1 + len(scores)) ** 2 // 8)
-        tables, stats, steps_of = hit
+        tables, stats = hit
         curves = {k: _curves(s, keys, cache, runs, k, grid_points) for k in curve_keys}
     groups: dict[tuple[str, str], list[Any]] = {}
     for r in runs:
@@ -257,7 +262,9 @@ def compare(
         rows.append(CompareRow(
             arch=arch, variant=Variant(variant), label=_label(arch, variant),
             seeds=sorted({r.seed for r in evaluated}), runs=[r.id for r in evaluated],
-            steps=[steps_of.get(latest[r.id], r.steps_done) for r in evaluated],
+            steps=[steps_of.get(r.id, r.steps_done) for r in evaluated],
+            missing_at_budget=[] if budget is None else sorted(
+                r.id for r in members if r.id not in latest),
             terrains=tables.get((arch, variant), {}),
             paper=paper["terrains"] if paper else None,
             paper_label=paper["label"] if paper else None,
@@ -271,7 +278,9 @@ def compare(
         reference_source=str(reference.reference()["source"]),
         iqm=iqm_, probability_of_improvement=improvement, performance_profile=profile,
         aggregate_method=rl_stats.METHOD, condition=condition,  # type: ignore[arg-type]
-        conditions=conditions)
+        conditions=conditions, budget=budget, budget_tolerance=MILESTONE_TOLERANCE,
+        missing_at_budget=[] if budget is None else sorted(
+            r.id for r in runs if r.id not in latest))
 
 
 _ARCH_ORDER: Final = {a: i for i, a in enumerate(ARCH_CODES)}
@@ -287,11 +296,19 @@ def _label(arch: str, variant: str) -> str:
     return f"{base}_TL" if variant == Variant.TRANSFER.value else base
 
 
-def _latest(s: Session, task: int, run_ids: list[int] | None, condition: str
-            ) -> tuple[dict[int, int], list[str]]:
-    """run id -> its latest succeeded evaluation under ``condition``; and the conditions
-    these runs have succeeded evaluations of (nominal first)."""
-    q = (sa.select(Evaluation.run_id, Evaluation.id, Evaluation.config)
+def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | None,
+            condition: str, budget: int | None
+            ) -> tuple[dict[int, int], dict[int, int], list[str]]:
+    """run id -> the succeeded evaluation under ``condition`` the table uses, and the
+    physics steps of the checkpoint it evaluated; and the conditions these runs have
+    succeeded evaluations of (nominal first).
+
+    Without ``budget``: the evaluation of the most trained checkpoint (the final one),
+    the latest of those. With one: the evaluation whose checkpoint is nearest it, if
+    within ``MILESTONE_TOLERANCE``, the latest of equals. Evaluations stored before
+    milestones that report no steps evaluated the run's final checkpoint.
+    """
+    q = (sa.select(Evaluation.run_id, Evaluation.id, Evaluation.config, Evaluation.result)
          .where(Evaluation.status == JobState.SUCCEEDED))
     rows: list[Any] = []
     if run_ids is None:
@@ -300,14 +317,27 @@ def _latest(s: Session, task: int, run_ids: list[int] | None, condition: str
     else:
         for i in range(0, len(run_ids), 500):
             rows += s.execute(q.where(Evaluation.run_id.in_(run_ids[i:i + 500]))).all()
-    out: dict[int, int] = {}
+    done = {int(r.id): int(r.steps_done) for r in runs}
+    best: dict[int, tuple[tuple[int, int], int, int]] = {}
     seen: set[str] = set()
-    for run_id, ev_id, config in rows:
+    for run_id, ev_id, config, result in rows:
         name = condition_of(config)
         seen.add(name)
-        if name == condition and ev_id > out.get(int(run_id), -1):
-            out[int(run_id)] = int(ev_id)
-    return out, [c for c in CONDITIONS if c in seen]
+        if name != condition:
+            continue
+        step = evaluated_step(config, result)
+        if step is None:
+            step = done.get(int(run_id), 0)
+        if budget is None:
+            rank = (step, int(ev_id))
+        elif near_enough(step, budget):
+            rank = (-abs(step - budget), int(ev_id))
+        else:
+            continue
+        if int(run_id) not in best or rank > best[int(run_id)][0]:
+            best[int(run_id)] = (rank, int(ev_id), step)
+    return ({r: b[1] for r, b in best.items()}, {r: b[2] for r, b in best.items()},
+            [c for c in CONDITIONS if c in seen])
 
 
 Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float, float]]]]
@@ -348,19 +378,6 @@ def _tables(
                                  c.power_sum / c.power_n if c.power_n else float("nan"))
                                 for run_id, c in ordered if c.episodes]
     return out, scores
-
-
-def _steps(s: Session, latest: dict[int, int]) -> dict[int, int]:
-    """evaluation id -> the physics steps of the checkpoint it evaluated."""
-    out: dict[int, int] = {}
-    evals = sorted(latest.values())
-    for i in range(0, len(evals), 500):
-        for ev_id, result in s.execute(sa.select(Evaluation.id, Evaluation.result)
-                                       .where(Evaluation.id.in_(evals[i:i + 500]))).all():
-            steps = (result or {}).get("steps")
-            if isinstance(steps, int) and not isinstance(steps, bool):
-                out[int(ev_id)] = steps
-    return out
 
 
 ALL_TERRAINS: Final = "all"

@@ -10,6 +10,8 @@ from sqlalchemy.orm import Session
 from backend.db import Database
 from backend.errors import ConflictError, InvalidInputError, NotFoundError
 from backend.models import (
+    Artifact,
+    ArtifactKind,
     Evaluation,
     EvaluationCell,
     EvaluationEpisode,
@@ -29,6 +31,13 @@ from backend.services.runs import get_run
 from backend.settings import Settings
 from worker.config import ConfigError, EvalConfig, evaluation_seed
 from worker.jsonsafe import finite
+from worker.rundir import (
+    CHECKPOINT_NAME,
+    MILESTONE_TOLERANCE,
+    milestone_step,
+    near_enough,
+    nearest,
+)
 
 
 def smoothness_key(value: float | str) -> str:
@@ -42,12 +51,53 @@ def condition_of(config: dict[str, Any] | None) -> str:
     return str(cond.get("name", "nominal")) if isinstance(cond, dict) else "nominal"
 
 
+def evaluated_step(config: dict[str, Any] | None, result: dict[str, Any] | None) -> int | None:
+    """Physics steps of the checkpoint an evaluation evaluated: what its result reports,
+    else the milestone it asked for (None: a final one not yet run)."""
+    for value in ((result or {}).get("steps"), (config or {}).get("step")):
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+    return None
+
+
 def public(ev: Evaluation, cells: list[EvaluationCell]) -> EvaluationPublic:
     return EvaluationPublic(
         id=ev.id, run_id=ev.run_id, status=ev.status, config=ev.config,
+        checkpoint="final" if ev.config.get("step") is None else "step",
+        step=evaluated_step(ev.config, ev.result),
         terrains={c.smoothness: c.stats for c in cells}, error=ev.error,
         created_at=ev.created_at, finished_at=ev.finished_at,
     )
+
+
+def checkpoint_steps(session: Session, run: Any) -> dict[int, str]:
+    """step -> artifact name of the checkpoints an evaluation may take: the run's
+    milestones, and its final checkpoint once it has succeeded (its step no longer moves;
+    a run from before milestones has only that one)."""
+    out: dict[int, str] = {}
+    for name, step in session.execute(sa.select(Artifact.name, Artifact.step).where(
+            Artifact.run_id == run.id, Artifact.kind == ArtifactKind.CHECKPOINT,
+            Artifact.step.is_not(None))).all():
+        if step is None:
+            continue
+        if milestone_step(name) is not None:
+            out[int(step)] = name
+        elif name == CHECKPOINT_NAME and run.status == JobState.SUCCEEDED:
+            out.setdefault(int(step), name)
+    return out
+
+
+def milestone_for(session: Session, run: Any, step: int) -> int:
+    """The step of ``run``'s checkpoint nearest ``step``; 422 (field ``step``) if none lies
+    within :data:`MILESTONE_TOLERANCE` of it."""
+    have = checkpoint_steps(session, run)
+    best = nearest(list(have), step)
+    if best is None or not near_enough(best, step):
+        listed = ", ".join(f"{s:,}" for s in sorted(have)[:20]) or "none yet"
+        raise InvalidInputError(
+            f"step: run {run.id} has no checkpoint within {MILESTONE_TOLERANCE:.0%} of "
+            f"{step:,} physics steps (its checkpoints: {listed})", field="step")
+    return best
 
 
 def create(
@@ -67,6 +117,7 @@ def create(
         if run.status in (JobState.FAILED, JobState.CANCELLED):
             raise ConflictError(f"run {run_id} {run.status.value}; there is nothing to evaluate",
                            field="run_id")
+        step = None if body.step is None else milestone_for(s, run, body.step)
         paired = body.seed is not None
         seed = body.seed if body.seed is not None else evaluation_seed(run.id, run.seed)
         created: list[Evaluation] = []
@@ -77,7 +128,7 @@ def create(
                                  condition=condition, leg=body.leg,
                                  weak_factor=body.weak_factor,
                                  payload_factor=body.payload_factor,
-                                 obs_noise_std=body.obs_noise_std).resolve()
+                                 obs_noise_std=body.obs_noise_std, step=step).resolve()
             except ConfigError as exc:
                 raise InvalidInputError(str(exc), field=str(exc).split(" ", 1)[0]) from None
             # The seed is always recorded, so the worker (and a replay) needs no derivation.
@@ -86,6 +137,8 @@ def create(
                 "deterministic": cfg.deterministic, "seed": cfg.seed,
                 "draws": "paired" if paired else "run", "condition": cfg.condition_params(),
             }
+            if step is not None:  # absent: the final checkpoint (as every older evaluation)
+                config["step"] = step
             ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
             s.add(ev)
             s.flush()

@@ -22,7 +22,7 @@ from backend.models import Run, Variant
 from backend.schemas import Finding, FindingGroup, ReproductionResponse
 from backend.services import rl_stats
 from backend.services.aggregates import nice_span, stored_rollups
-from backend.services.compare import Scores, _label, _latest, _steps, _tables
+from backend.services.compare import Scores, _label, _latest, _tables
 from backend.services.metrics import KeyCache
 
 MIN_RUNS: Final = 3
@@ -146,10 +146,8 @@ def reproduction(db: Database, keys: KeyCache) -> ReproductionResponse:
         for task in (1, 2, 3):
             runs = list(s.query(Run.id, Run.task, Run.arch, Run.variant, Run.seed,
                                 Run.steps_done).filter(Run.task == task).all())
-            latest, _ = _latest(s, task, None, "nominal")
+            latest, steps, _ = _latest(s, task, runs, None, "nominal", None)
             _, scores = _tables(s, runs, latest)
-            by_eval = _steps(s, latest)
-            steps = {run: by_eval.get(ev, 0) for run, ev in latest.items()}
             if task == 1:
                 findings.append(_learning_speed(s, keys, task, runs))
                 findings.append(_improvement(

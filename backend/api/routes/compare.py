@@ -10,6 +10,7 @@ from backend.api.deps import CanRead, ServicesDep
 from backend.errors import InvalidInputError
 from backend.schemas import (
     MAX_ID,
+    MAX_STEPS,
     MAX_STUDY_RUNS,
     CompareResponse,
     ConditionName,
@@ -34,6 +35,11 @@ def compare(
         json_schema_extra={"enum": list(compare_service.GRID_POINTS)})] = 100,
     condition: Annotated[ConditionName, Query(
         description="robustness condition of the evaluations compared")] = "nominal",
+    budget: Annotated[int | None, Query(
+        ge=1, le=MAX_STEPS,
+        description="compare at this many physics steps: each run's evaluation whose "
+                    "checkpoint is nearest it (within budget_tolerance); absent: each run's "
+                    "final evaluation")] = None,
 ) -> CompareResponse:
     """The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
     or for the selected ``runs`` of one task (``task`` if they have runs of it)."""
@@ -50,7 +56,8 @@ def compare(
     elif task is None:
         raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
-                                   keys, grid_points, run_ids=run_ids, condition=condition)
+                                   keys, grid_points, run_ids=run_ids, condition=condition,
+                                   budget=budget)
 
 
 @router.get("/reproduction", dependencies=[CanRead])
