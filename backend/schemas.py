@@ -272,7 +272,7 @@ class CompareRow(BaseModel):
     steps: list[int]
     """Physics steps each evaluated run had trained (its evaluated checkpoint), in ``runs``
     order."""
-    missing_at_budget: list[int] = Field(default_factory=list)
+    missing_at_budget: list[int]
     """With a ``budget``: this row's runs without a succeeded evaluation at it (none within
     ``budget_tolerance``); they are left out of the row and the aggregates."""
     terrains: dict[str, TerrainStats]
@@ -359,12 +359,12 @@ class CompareResponse(BaseModel):
     """The robustness condition of the evaluations in the table (``nominal`` by default)."""
     conditions: list[str]
     """Conditions these runs have succeeded evaluations of."""
-    budget: int | None = None
+    budget: int | None
     """The common budget asked for (physics steps): each run's evaluation nearest it, within
     ``budget_tolerance``. None: each run's final evaluation (its most trained checkpoint)."""
     budget_tolerance: float
     """How far from ``budget`` (a fraction of it) an evaluated checkpoint may lie."""
-    missing_at_budget: list[int] = Field(default_factory=list)
+    missing_at_budget: list[int]
     """With a ``budget``: the compared runs without an evaluation at it (every row's
     ``missing_at_budget``)."""
 

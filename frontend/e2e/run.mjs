@@ -223,6 +223,20 @@ async function main() {
     await shot("07b-compare-payload");
     await page.getByRole("radio", { name: "Nominal" }).click();
     await page.waitForURL((u) => !u.search.includes("condition="));
+    // A common budget: the run's evaluation at its own final step counts; at 1B it has none.
+    const trained = (await fetch(`${base}/api/runs/${runId}`).then((r) => r.json())).steps_done;
+    await page.getByTestId("budget-input").fill(String(trained));
+    await page.getByTestId("budget-input").press("Enter");
+    await page.waitForURL(new RegExp(`budget=${trained}`));
+    await page.getByTestId("budget-banner").waitFor();
+    await table.locator("tr.ours-row[data-arch=cen] td").first().filter({ hasText: "1" }).waitFor();
+    await page.getByTestId("budget-input").fill("1B");
+    await page.getByTestId("budget-input").press("Enter");
+    await page.getByTestId("budget-missing").filter({ hasText: `#${runId}` }).waitFor();
+    check((await table.locator("tr.ours-row[data-arch=cen] td").first().textContent())?.trim() === "0", "at 1B steps the run has no evaluation");
+    await shot("07c-compare-budget");
+    await page.getByTestId("budget-control").getByRole("radio", { name: "Final" }).click();
+    await page.waitForURL((u) => !u.search.includes("budget="));
     // The compared run in the embedded viewer.
     await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
     await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });

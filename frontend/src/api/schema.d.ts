@@ -639,6 +639,10 @@ export interface components {
         CompareResponse: {
             /** Aggregate Method */
             aggregate_method: string;
+            /** Budget */
+            budget: number | null;
+            /** Budget Tolerance */
+            budget_tolerance: number;
             /** Ci Method */
             ci_method: string;
             /**
@@ -658,6 +662,8 @@ export interface components {
                     [key: string]: components["schemas"]["IqmCell"];
                 };
             };
+            /** Missing At Budget */
+            missing_at_budget: number[];
             performance_profile: components["schemas"]["PerformanceProfile"];
             /** Probability Of Improvement */
             probability_of_improvement: components["schemas"]["Improvement"][];
@@ -683,6 +689,8 @@ export interface components {
             arch: string;
             /** Label */
             label: string;
+            /** Missing At Budget */
+            missing_at_budget: number[];
             /** Paper */
             paper: {
                 [key: string]: {
@@ -810,6 +818,8 @@ export interface components {
             seed?: number | null;
             /** Smoothness */
             smoothness: number[];
+            /** Step */
+            step?: number | null;
             /**
              * Weak Factor
              * @default 0.5
@@ -820,6 +830,11 @@ export interface components {
         EvaluationPublic: {
             /** Batch */
             batch?: number[] | null;
+            /**
+             * Checkpoint
+             * @enum {string}
+             */
+            checkpoint: "final" | "step";
             /** Config */
             config: {
                 [key: string]: unknown;
@@ -838,6 +853,8 @@ export interface components {
             /** Run Id */
             run_id: number;
             status: components["schemas"]["JobState"];
+            /** Step */
+            step: number | null;
             /** Terrains */
             terrains: {
                 [key: string]: {
@@ -1666,6 +1683,8 @@ export interface operations {
     compare_api_compare_get: {
         parameters: {
             query?: {
+                /** @description compare at this many physics steps: each run's evaluation whose checkpoint is nearest it (within budget_tolerance); absent: each run's final evaluation */
+                budget?: number | null;
                 /** @description robustness condition of the evaluations compared */
                 condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
                 curve_keys?: string[] | null;

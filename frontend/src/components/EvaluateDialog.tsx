@@ -1,10 +1,12 @@
 // Queue evaluations (spec 9: episodes per terrain, stochastic by default) for one or more runs.
 import { useState } from "react";
 import { api, unwrap, type ApiError } from "../api/client";
+import { useApi } from "../api/hooks";
 import type { RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { evalDefaults } from "../lib/spec";
 import { TERRAIN_NAME } from "../lib/archs";
+import { compactSteps, parseSteps } from "../lib/format";
 import { Field, Modal } from "./ui";
 
 const TERRAIN_CHOICES = [1.0, 0.8, 0.6];
@@ -21,9 +23,14 @@ const LEGS = ["FL", "HL", "HR", "FR"] as const;
 /** The seed every evaluation used before draws were derived per run. */
 const PAIRED_SEED = 12345;
 
-export function EvaluateDialog({ runs, onClose }: {
+/** Milestone checkpoints of a run (the engine keeps one every `checkpoint_every` steps). */
+const MILESTONE = /^checkpoints\/step-\d+\.pt$/;
+
+export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
   runs: readonly RunPublic[];
   onClose: (notice?: { kind: "ok" | "error"; text: string }) => void;
+  /** Preselect the checkpoint nearest this many physics steps (e.g. Compare's budget). */
+  step?: number | null;
 }) {
   const { withToken } = useAuth();
   const [defaults] = useState(evalDefaults);
@@ -39,11 +46,26 @@ export function EvaluateDialog({ runs, onClose }: {
   const [payload, setPayload] = useState(String(defaults.payload_factor));
   const [noise, setNoise] = useState(String(defaults.obs_noise_std));
   const uses = (k: ConditionKey) => conditions.includes(k);
+  // Which checkpoint: the final one, or the one nearest a step (a milestone; the service
+  // refuses a step with no checkpoint within 10% of it).
+  const [atStep, setAtStep] = useState(initialStep != null);
+  const [stepText, setStepText] = useState(initialStep != null ? String(initialStep) : "");
+  const single = runs.length === 1 ? runs[0] : undefined;
+  const ckpts = useApi(single ? `ckpts:${single.id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/artifacts", {
+    params: { path: { run_id: (single as RunPublic).id }, query: { kind: "checkpoint" } },
+  })));
+  const steps = [...new Set((ckpts.data ?? []).filter((a) => a.step != null && (MILESTONE.test(a.name)
+    || (a.name === "checkpoints/latest.pt" && single?.status === "succeeded"))).map((a) => a.step as number))].sort((a, b) => a - b);
   const [busy, setBusy] = useState(false);
   const [errors, setErrors] = useState<Record<string, string>>({});
   const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");
 
   const submit = async () => {
+    const step = atStep ? parseSteps(stepText) : null;
+    if (atStep && (step == null || step < 1)) {
+      setErrors({ step: `step: a number of physics steps such as 1000000 or 1M, got ${JSON.stringify(stepText)}` });
+      return;
+    }
     setBusy(true);
     setErrors({});
     let ok = 0;
@@ -58,12 +80,15 @@ export function EvaluateDialog({ runs, onClose }: {
             conditions, leg,
             weak_factor: Number(weak.trim() || NaN), payload_factor: Number(payload.trim() || NaN),
             obs_noise_std: Number(noise.trim() || NaN),
+            ...(step != null ? { step } : {}),
           },
         })));
         ok++;
       } catch (exc) {
         const e = exc as ApiError;
-        if (e.status === 422 && ok === 0) {
+        // A step with no checkpoint near it is about that run: the others may have one.
+        const perRun = usable.length > 1 && e.errors.some((fe) => fe.field === "step");
+        if (e.status === 422 && ok === 0 && !perRun) {
           // A value is wrong for every run: show it at the field and keep the dialog open.
           const byField: Record<string, string> = {};
           for (const fe of e.errors) byField[fe.field.split(".")[0] ?? "form"] = fe.message;
@@ -105,6 +130,33 @@ export function EvaluateDialog({ runs, onClose }: {
           <input type="checkbox" checked={deterministic} onChange={(e) => setDeterministic(e.target.checked)} />
           Deterministic actions (the paper sampled them)
         </label>
+        <Field label="Checkpoint" error={errors.step}
+          hint="Milestones are kept every 1M physics steps by default (the run's checkpoint_every) and at the end; Compare's budget control compares runs at one of them.">
+          <div className="stack">
+            <label className="check-label">
+              <input type="radio" name="eval-checkpoint" checked={!atStep} onChange={() => setAtStep(false)} />
+              Final (the run's latest checkpoint)
+            </label>
+            <label className="check-label">
+              <input type="radio" name="eval-checkpoint" checked={atStep} onChange={() => setAtStep(true)} data-testid="eval-at-step" />
+              The checkpoint nearest step
+              <input id="eval-step" aria-label="Checkpoint step" inputMode="numeric" value={stepText} disabled={!atStep}
+                list={steps.length ? "eval-steps" : undefined} placeholder="e.g. 1M"
+                onChange={(e) => setStepText(e.target.value)} style={{ width: "9em" }} />
+              {stepText && parseSteps(stepText) != null && <span className="muted small">{compactSteps(parseSteps(stepText))}</span>}
+            </label>
+            {steps.length > 0 && (
+              <datalist id="eval-steps">
+                {steps.map((x) => <option key={x} value={x}>{compactSteps(x)}</option>)}
+              </datalist>
+            )}
+            {single && ckpts.data && (
+              <span className="muted small" data-testid="eval-checkpoints">
+                {steps.length ? `This run's checkpoints: ${steps.map((x) => compactSteps(x)).join(", ")}` : "This run has no checkpoint to choose yet."}
+              </span>
+            )}
+          </div>
+        </Field>
         <Field label="Draws" error={errors.seed}
           hint="Terrains, start poses and targets. Own draws per run make episodes of different runs independent; paired draws suit head-to-head comparisons.">
           <div className="stack">

@@ -3,7 +3,7 @@ import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import { TERMINAL, type EvaluationPublic, type RunPublic } from "../api/types";
 import { terrainLabel } from "../lib/archs";
-import { fixed } from "../lib/format";
+import { compactSteps, fixed } from "../lib/format";
 import { digitsFor, formatCell } from "../lib/table";
 import { Link } from "../router";
 import { EmptyState, ErrorBanner, SkeletonRows, StatusBadge, Time } from "./ui";
@@ -29,6 +29,8 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
   const cond = cfg.condition?.name && cfg.condition.name !== "nominal"
     ? ` · ${Object.entries(cfg.condition).map(([k, v]) => (k === "name" ? String(v) : `${k} ${String(v)}`)).join(", ")}` : "";
   const terrains = Object.keys(ev.terrains).sort((a, b) => Number(b) - Number(a));
+  const checkpoint = ev.checkpoint === "step" ? `checkpoint at ${compactSteps(ev.step)} steps`
+    : `final checkpoint${ev.step != null ? ` (${compactSteps(ev.step)} steps)` : ""}`;
   const retDigits = digitsFor(run.task).return;
   return (
     <article className="card evaluation" data-testid={`evaluation-${ev.id}`}>
@@ -36,7 +38,7 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
         <h3>Evaluation #{ev.id}</h3>
         <StatusBadge status={ev.status} />
         <span className="muted small">
-          {cfg.episodes ?? "?"} episodes × {cfg.smoothness?.length ?? "?"} terrain(s) · {cfg.deterministic ? "deterministic" : "stochastic"} · seed {cfg.seed ?? "–"}{cfg.draws === "paired" ? " (paired)" : cfg.draws === "run" ? " (own draws)" : ""}{cond}
+          <span data-testid="evaluation-checkpoint" title={ev.step != null ? `${ev.step.toLocaleString("en-US")} physics steps` : undefined}>{checkpoint}</span> · {cfg.episodes ?? "?"} episodes × {cfg.smoothness?.length ?? "?"} terrain(s) · {cfg.deterministic ? "deterministic" : "stochastic"} · seed {cfg.seed ?? "–"}{cfg.draws === "paired" ? " (paired)" : cfg.draws === "run" ? " (own draws)" : ""}{cond}
           {ev.finished_at ? <> · finished <Time iso={ev.finished_at} /></> : <> · queued <Time iso={ev.created_at} /></>}
         </span>
         <div className="grow" />

@@ -86,13 +86,20 @@ describe("toCsv", () => {
     const csv = toCsv(buildTable(1, rows), { includePaper: true, includeCi: false });
     const lines = csv.trim().split("\n");
     expect(lines[0]?.split(",").slice(0, 12)).toEqual([
-      "architecture", "variant", "source", "seeds", "runs", "steps",
-      "1.0 episodes", "1.0 Return mean", "1.0 Return std", "1.0 Ratio mean", "1.0 P_suc mean", "1.0 P_suc std",
+      "architecture", "variant", "source", "seeds", "runs", "steps", "budget",
+      "1.0 episodes", "1.0 Return mean", "1.0 Return std", "1.0 Ratio mean", "1.0 P_suc mean",
     ]);
-    expect(lines[1]?.startsWith("Cen,scratch,ours,2,1 2,1000000 500000,100,99.081,1.234,0.971,879.47,10,")).toBe(true);
-    expect(lines[2]?.startsWith("Cen,scratch,paper,10,,40000000,,99.08,22.48,0.971,879.47,364.65")).toBe(true);
-    expect(lines[3]?.startsWith("Dec,scratch,ours,1,3,,100,")).toBe(true); // no steps known
+    expect(lines[1]?.startsWith("Cen,scratch,ours,2,1 2,1000000 500000,final,100,99.081,1.234,0.971,879.47,10,")).toBe(true);
+    expect(lines[2]?.startsWith("Cen,scratch,paper,10,,40000000,,,99.08,22.48,0.971,879.47,364.65")).toBe(true);
+    expect(lines[3]?.startsWith("Dec,scratch,ours,1,3,,final,100,")).toBe(true); // no steps known
     expect(lines).toHaveLength(5);
+  });
+
+  it("names the common budget of our rows", () => {
+    const csv = toCsv(buildTable(1, rows), { includePaper: true, includeCi: false, budget: 1_000_000 });
+    const lines = csv.trim().split("\n");
+    expect(lines[1]?.startsWith("Cen,scratch,ours,2,1 2,1000000 500000,1000000,100,")).toBe(true);
+    expect(lines[2]?.startsWith("Cen,scratch,paper,10,,40000000,,,")).toBe(true);
   });
 
   it("leaves paper rows out on request, adds intervals and quotes awkward text", () => {

@@ -180,6 +180,8 @@ export function bestCells(table: CompareTable): Set<string> {
 export interface ExportOptions {
   includePaper: boolean;
   includeCi: boolean;
+  /** The common budget our rows were compared at (physics steps); null or absent: final. */
+  budget?: number | null;
 }
 
 function csvField(v: string | number | null | undefined): string {
@@ -190,7 +192,7 @@ function csvField(v: string | number | null | undefined): string {
 
 /** Full-precision numbers, one column per value; empty where there is none. */
 export function toCsv(table: CompareTable, opts: ExportOptions): string {
-  const head = ["architecture", "variant", "source", "seeds", "runs", "steps"];
+  const head = ["architecture", "variant", "source", "seeds", "runs", "steps", "budget"];
   for (const t of table.terrains) {
     head.push(`${t} episodes`);
     for (const m of METRICS) {
@@ -204,7 +206,7 @@ export function toCsv(table: CompareTable, opts: ExportOptions): string {
     if (r.source === "paper" && !opts.includePaper) continue;
     const row: (string | number | null)[] = [
       r.label, r.variant, r.source, r.source === "ours" ? r.seeds.length : r.steps.length ? 10 : null,
-      r.runs.join(" "), r.steps.join(" "),
+      r.runs.join(" "), r.steps.join(" "), r.source === "ours" ? (opts.budget ?? "final") : null,
     ];
     for (const t of table.terrains) {
       row.push(r.source === "ours" ? (r.episodes[t] ?? 0) : null);

@@ -10,7 +10,7 @@ import { CompareWatch } from "../components/CompareWatch";
 import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
 import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
-import { compactSteps, fixed } from "../lib/format";
+import { compactSteps, fixed, parseSteps } from "../lib/format";
 import {
   METRICS, bestCells, buildTable, cellId, formatCell, formatCi, formatSteps, toCsv, toLatex, type CompareTable,
 } from "../lib/table";
@@ -206,7 +206,36 @@ function caption(data: CompareResponse): string {
   return `Task ${data.task} (${t.toLowerCase()}): return mean (std), success ratio, and power of successful episodes `
     + "mean (std), pooled over every evaluation episode of every seed; in brackets: seeds, physics steps trained; "
     + "best of ours in bold; paper values in grey"
+    + (data.budget != null ? `; ours at a common budget of ${compactSteps(data.budget)} physics steps (each run's evaluated checkpoint nearest it, within ${Math.round(data.budget_tolerance * 100)}%)` : "")
     + (data.condition !== "nominal" ? `; our evaluations under the ${data.condition.replace("_", " ")} condition.` : ".");
+}
+
+/** Compare at each run's final checkpoint, or at a common budget (the checkpoint nearest a step). */
+function BudgetControl({ budget, suggestions, onChange }: {
+  budget: number | null; suggestions: readonly number[]; onChange: (b: number | null) => void;
+}) {
+  const [text, setText] = useState(budget != null ? compactSteps(budget) : "");
+  const [bad, setBad] = useState(false);
+  useEffect(() => setText(budget != null ? compactSteps(budget) : ""), [budget]);
+  const apply = () => {
+    const v = parseSteps(text);
+    setBad(text.trim() !== "" && (v == null || v < 1));
+    if (text.trim() === "") onChange(null);
+    else if (v != null && v >= 1) onChange(v);
+  };
+  return (
+    <form className="row gap budget-control" data-testid="budget-control" onSubmit={(e) => { e.preventDefault(); apply(); }}>
+      <Segmented label="Budget" value={budget == null ? "final" : "step"}
+        onChange={(m) => (m === "final" ? onChange(null) : apply())}
+        options={[{ value: "final", label: "Final", title: "each run's final evaluation" },
+          { value: "step", label: "At step", title: "each run's evaluation nearest a common budget" }]} />
+      <input aria-label="Budget in physics steps" data-testid="budget-input" value={text} placeholder="e.g. 1M"
+        list="budget-steps" onChange={(e) => setText(e.target.value)} onBlur={() => text.trim() && apply()}
+        aria-invalid={bad} style={{ width: "6em" }} />
+      <datalist id="budget-steps">{suggestions.map((x) => <option key={x} value={compactSteps(x)} />)}</datalist>
+      {bad && <span className="field-error small" role="alert">steps such as 1M or 500000</span>}
+    </form>
+  );
 }
 
 export function ComparePage() {
@@ -223,16 +252,20 @@ export function ComparePage() {
   }, [query]);
   const conditionParam = query.get("condition");
   const condition = CONDITION_CHOICES.find((c) => c.key === conditionParam)?.key ?? "nominal";
+  const budgetParam = parseSteps(query.get("budget") ?? "");
+  const budget = budgetParam != null && budgetParam >= 1 ? budgetParam : null;
   const gridParam = Number(query.get("grid"));
   const grid = GRID_CHOICES.find((g) => g === gridParam) ?? 250;
   const [smoothing, setSmoothing] = useState(0);
   const [showPaper, setShowPaper] = useState(true);
   const [showCi, setShowCi] = useState(false);
   const [evaluate, setEvaluate] = useState<RunPublic[] | null>(null);
+  // The budget the dialog preselects (the page's, when evaluating runs missing at it).
+  const [evaluateStep, setEvaluateStep] = useState<number | null>(null);
   const [notice, setNotice] = useState<string | null>(null);
   const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
 
-  const key = JSON.stringify({ selection, task, keys, grid, condition });
+  const key = JSON.stringify({ selection, task, keys, grid, condition, budget });
   // Every number on this page comes from the service, for a task or a selection alike.
   const data = useApi(key, () => unwrap(api.GET("/api/compare", {
     params: { query: {
@@ -240,6 +273,7 @@ export function ComparePage() {
       runs: selection.length ? selection.join(",") : undefined,
       curve_keys: keys, grid_points: grid as (typeof GRID_CHOICES)[number],
       condition: condition === "nominal" ? undefined : condition,
+      budget: budget ?? undefined,
     } },
   })), 15000);
   const d = data.data;
@@ -264,19 +298,30 @@ export function ComparePage() {
   }, [d, key]);
 
   const activeTask = d?.task ?? task ?? 1;
-  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}${condition === "nominal" ? "" : `-${condition}`}`;
+  const stem = `hddrl-task${activeTask}${d?.source === "selection" ? "-selection" : ""}${condition === "nominal" ? "" : `-${condition}`}${d?.budget != null ? `-at${compactSteps(d.budget)}` : ""}`;
   // The exports carry the aggregates below the table (CSV: a second, tidy block).
-  const exportCsv = () => table && d && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true }) + "\n" + aggregatesCsv(d)], { type: "text/csv" }), `${stem}.csv`);
+  const exportCsv = () => table && d && download(new Blob([toCsv(table, { includePaper: showPaper, includeCi: true, budget: d.budget }) + "\n" + aggregatesCsv(d)], { type: "text/csv" }), `${stem}.csv`);
   const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) }) + "\n" + aggregatesLatex(d, d.task)], { type: "text/x-tex" }), `${stem}.tex`);
 
   const findUnevaluated = async () => {
     const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, status: "succeeded", limit: 500 } } }));
     const evaluated = new Set(d?.rows.flatMap((r) => r.runs) ?? []);
     const todo = page.items.filter((r) => !evaluated.has(r.id));
+    setEvaluateStep(d?.budget ?? null);
     if (todo.length) setEvaluate(todo);
     else if (page.items.length === 0) setNotice(`No run of Task ${activeTask} has finished training yet.`);
     else setNotice("Every finished run of this task has an evaluation (or one is queued).");
   };
+
+  // Runs compared without an evaluation at the budget: evaluate them at it.
+  const evaluateMissing = async () => {
+    const missing = new Set(d?.missing_at_budget ?? []);
+    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, limit: 500 } } }));
+    const todo = page.items.filter((r) => missing.has(r.id));
+    setEvaluateStep(d?.budget ?? null);
+    if (todo.length) setEvaluate(todo);
+  };
+  const budgetSteps = useMemo(() => [...new Set((d?.rows ?? []).flatMap((r) => r.steps))].sort((a, b) => a - b), [d]);
 
   return (
     <section className="stack">
@@ -321,11 +366,24 @@ export function ComparePage() {
                 <Segmented label="Condition" value={condition} onChange={(c) => set({ condition: c === "nominal" ? null : c })}
                   options={CONDITION_CHOICES.filter((c) => c.key === condition || d.conditions.includes(c.key)).map((c) => ({ value: c.key, label: c.label }))} />
               )}
+              <BudgetControl budget={budget} suggestions={budgetSteps} onChange={(b) => set({ budget: b == null ? null : String(b) })} />
               <label className="check-label"><input type="checkbox" checked={showPaper} onChange={(e) => setShowPaper(e.target.checked)} /> Paper values</label>
               <label className="check-label"><input type="checkbox" checked={showCi} onChange={(e) => setShowCi(e.target.checked)} /> 95% CI</label>
               <button type="button" onClick={exportCsv} data-testid="export-csv">CSV</button>
               <button type="button" onClick={exportTex} data-testid="export-latex">LaTeX</button>
             </div>
+            {d.budget != null && (
+              <div className="banner banner-info" data-testid="budget-banner">
+                At a common budget of <strong>{compactSteps(d.budget)}</strong> physics steps: each run's evaluation whose checkpoint is nearest it, within {Math.round(d.budget_tolerance * 100)}% (the Steps column says which).
+                {d.missing_at_budget.length > 0 && (
+                  <>
+                    {" "}{d.missing_at_budget.length} run{d.missing_at_budget.length === 1 ? " has" : "s have"} no evaluation at it and {d.missing_at_budget.length === 1 ? "is" : "are"} left out
+                    {" "}(<span data-testid="budget-missing">{d.missing_at_budget.map((x) => `#${x}`).join(", ")}</span>).{" "}
+                    <button type="button" className="link-button" onClick={() => void evaluateMissing()}>Evaluate them at {compactSteps(d.budget)}…</button>
+                  </>
+                )}
+              </div>
+            )}
             <TableView table={table} showPaper={showPaper} showCi={showCi} />
             <p className="footnote muted small">
               Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>){d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
@@ -390,7 +448,7 @@ export function ComparePage() {
       )}
       {!d && !data.loading && !data.error && <EmptyState title="Nothing to compare" />}
       {evaluate && (
-        <EvaluateDialog runs={evaluate} onClose={(n) => {
+        <EvaluateDialog runs={evaluate} step={evaluateStep} onClose={(n) => {
           setEvaluate(null);
           if (n) setNotice(n.text);
         }} />
