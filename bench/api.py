@@ -31,7 +31,10 @@ from typing import Any
 import httpx
 import numpy as np
 
-ARCHS = ("cen", "dec", "cc", "cd", "dd", "dc")
+from worker.catalog import architectures
+
+ARCHS = tuple(a["code"] for a in architectures())
+"""Every architecture of the catalogue (the paper's six and the per-joint ones)."""
 KEYS = [f"bench/metric_{i:02d}" for i in range(20)]
 LIVE_KEYS = [f"live/metric_{i:02d}" for i in range(50)]
 
@@ -77,7 +80,8 @@ def claim_runs(c: httpx.Client, n: int, seed0: int) -> list[dict[str, Any]]:
     """Queue ``n`` Task-1 runs (archs x seeds) and claim their jobs as a worker would."""
     wanted = set()
     for i in range(n):
-        r = c.post("/api/runs", json={"task": 1, "arch": ARCHS[i % 6], "seed": seed0 + i // 6,
+        r = c.post("/api/runs", json={"task": 1, "arch": ARCHS[i % len(ARCHS)],
+                                      "seed": seed0 + i // len(ARCHS),
                                       "total_steps": 2_500_000})
         r.raise_for_status()
         wanted.add(r.json()["id"])

@@ -1,9 +1,10 @@
 """Compare page render time with 150 runs of 2,500 points per curve (issue 5).
 
 Starts ``hddrl serve`` (API and built dashboard) on a free port with a fresh data
-directory, seeds it through the HTTP API the way workers do (a study of 6 architectures x
-25 seeds; per run 2,500 iterations of the episode curves, a checkpoint, an evaluation of
-100 episodes on each of the three terrains), then drives Debian's Chromium with
+directory, seeds it through the HTTP API the way workers do (a study of every architecture
+of the catalogue x runs / architectures seeds: 8 x 18 by default; per run 2,500 iterations
+of the episode curves, a checkpoint, an evaluation of 100 episodes on each of the three
+terrains), then drives Debian's Chromium with
 ``frontend/bench/compare-timing.mjs``: navigation to ``/compare?task=1`` until the table
 and the mean/std charts are drawn, cold and warm. Prints a table; the last line is one
 JSON object.
@@ -33,9 +34,12 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Final
 
+from worker.catalog import architectures
+
 ROOT: Final = Path(__file__).resolve().parent.parent
 FRONTEND: Final = ROOT / "frontend"
-ARCHS: Final = ("cen", "dec", "cc", "cd", "dd", "dc")
+ARCHS: Final = tuple(a["code"] for a in architectures())
+"""Every architecture of the catalogue (the paper's six and the per-joint ones)."""
 TERRAINS: Final = (1.0, 0.8, 0.6)
 BATCH: Final = 16_000
 """Physics steps per iteration: 2,500 iterations make the paper's 40M steps."""
@@ -92,7 +96,7 @@ def wait_healthy(base: str, proc: subprocess.Popen[bytes], timeout: float = 120)
 
 def curve(arch: str, seed: int, frac: float) -> dict[str, float]:
     """Plausible episode statistics at a fraction of training (deterministic per seed)."""
-    rise, top = SHAPE[arch]
+    rise, top = SHAPE.get(arch, (0.35, 0.9))  # architectures the paper did not run
     wobble = math.sin(frac * 40 + seed * 1.7) * 0.02 + math.sin(frac * 333 + seed) * 0.015
     spread = 1 + 0.08 * math.sin(seed * 2.3)
     ratio = max(0.0, min(1.0, top / (1 + math.exp(-(frac - rise * spread) * 18)) + wobble))

@@ -394,3 +394,27 @@ def test_reproduction_findings_from_the_runs(study: tuple[ServerProcess, Any]) -
     assert [len(g["runs"]) for g in f2["groups"]] == [2, 1]
     assert by[("F1", 1)]["verdict"] == "not enough runs yet"  # no Dec run
     assert by[("F3", 2)]["value"] is None and by[("F3", 2)]["verdict"] == "not enough runs yet"
+
+
+def test_a_budget_takes_each_runs_evaluation_near_it(study: tuple[ServerProcess, Any]) -> None:
+    """Evaluations that report no checkpoint steps (stored before milestones) count at the
+    run's trained steps: at that budget the table is the final one; far from it, every run
+    is listed as missing and left out of the rows and the aggregates."""
+    server, runs = study
+    with server.client(auth=False) as c:
+        final = c.get("/api/compare", params={"task": 1}).json()
+        done = {i: c.get(f"/api/runs/{i}").json()["steps_done"] for i in runs}
+        near = c.get("/api/compare", params={"task": 1, "budget": max(done.values()) + 30})
+        far = c.get("/api/compare", params={"task": 1, "budget": 10 * max(done.values())})
+        bad = [c.get("/api/compare", params={"task": 1, "budget": b}).status_code
+               for b in (0, -1, "1M", 10**13)]
+    assert near.status_code == far.status_code == 200, (near.text, far.text)
+    assert final["budget"] is None and final["missing_at_budget"] == []
+    assert near.json()["rows"] == final["rows"] and near.json()["iqm"] == final["iqm"]
+    assert near.json()["budget"] == max(done.values()) + 30
+    f = far.json()
+    assert f["missing_at_budget"] == sorted(runs)
+    assert all(r["runs"] == [] and r["terrains"] == {} for r in f["rows"])
+    assert sorted(i for r in f["rows"] for i in r["missing_at_budget"]) == sorted(runs)
+    assert f["iqm"] == {} and f["probability_of_improvement"] == []
+    assert bad == [422] * 4

@@ -1,7 +1,7 @@
 // Compare: the paper's table for one task (ours beside the paper's, best highlighted,
 // seeds counted, confidence intervals) and learning curves per architecture as the mean
 // across seeds with a shaded std band. Exports: CSV and LaTeX of the table, PNG of plots.
-import { useEffect, useMemo, useState } from "react";
+import { useEffect, useMemo, useRef, useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
 import type { CompareResponse, Curve, Finding, RunPublic } from "../api/types";
@@ -210,13 +210,17 @@ function caption(data: CompareResponse): string {
     + (data.condition !== "nominal" ? `; our evaluations under the ${data.condition.replace("_", " ")} condition.` : ".");
 }
 
+/** "1M" where that is exact, else the number itself (the input must not round a budget). */
+const budgetText = (b: number | null) => (b == null ? "" : parseSteps(compactSteps(b)) === b ? compactSteps(b) : String(b));
+
 /** Compare at each run's final checkpoint, or at a common budget (the checkpoint nearest a step). */
 function BudgetControl({ budget, suggestions, onChange }: {
   budget: number | null; suggestions: readonly number[]; onChange: (b: number | null) => void;
 }) {
-  const [text, setText] = useState(budget != null ? compactSteps(budget) : "");
+  const [text, setText] = useState(budgetText(budget));
   const [bad, setBad] = useState(false);
-  useEffect(() => setText(budget != null ? compactSteps(budget) : ""), [budget]);
+  const input = useRef<HTMLInputElement>(null);
+  useEffect(() => setText(budgetText(budget)), [budget]);
   const apply = () => {
     const v = parseSteps(text);
     setBad(text.trim() !== "" && (v == null || v < 1));
@@ -226,11 +230,11 @@ function BudgetControl({ budget, suggestions, onChange }: {
   return (
     <form className="row gap budget-control" data-testid="budget-control" onSubmit={(e) => { e.preventDefault(); apply(); }}>
       <Segmented label="Budget" value={budget == null ? "final" : "step"}
-        onChange={(m) => (m === "final" ? onChange(null) : apply())}
+        onChange={(m) => (m === "final" ? onChange(null) : text.trim() ? apply() : input.current?.focus())}
         options={[{ value: "final", label: "Final", title: "each run's final evaluation" },
           { value: "step", label: "At step", title: "each run's evaluation nearest a common budget" }]} />
-      <input aria-label="Budget in physics steps" data-testid="budget-input" value={text} placeholder="e.g. 1M"
-        list="budget-steps" onChange={(e) => setText(e.target.value)} onBlur={() => text.trim() && apply()}
+      <input ref={input} aria-label="Budget in physics steps" data-testid="budget-input" value={text} placeholder="e.g. 1M"
+        list="budget-steps" onChange={(e) => setText(e.target.value)} onBlur={() => text.trim() && text !== budgetText(budget) && apply()}
         aria-invalid={bad} style={{ width: "6em" }} />
       <datalist id="budget-steps">{suggestions.map((x) => <option key={x} value={compactSteps(x)} />)}</datalist>
       {bad && <span className="field-error small" role="alert">steps such as 1M or 500000</span>}
