@@ -51,6 +51,7 @@ from backend.services.aggregates import (
 )
 from backend.services.evaluations import condition_of, evaluated_step
 from backend.services.metrics import KeyCache
+from backend.services.watch import is_watch_rollout
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
 from worker.config import CONDITIONS, default_steps
 from worker.rundir import MILESTONE_TOLERANCE, near_enough
@@ -321,6 +322,8 @@ def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | Non
     best: dict[int, tuple[tuple[int, int], int, int]] = {}
     seen: set[str] = set()
     for run_id, ev_id, config, result in rows:
+        if is_watch_rollout(config):  # an episode or a few to watch, not a result
+            continue
         name = condition_of(config)
         seen.add(name)
         if name != condition:
