@@ -9,6 +9,7 @@ import { EvaluateDialog } from "../components/EvaluateDialog";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
 import { SideBySide } from "../components/SideBySide";
+import { ReplayVideos } from "../components/VideoExport";
 import { ViewerEmbed } from "../components/ViewerEmbed";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, Spinner, StatusBadge, Tabs, Time } from "../components/ui";
 import { bytes, compactSteps, duration, etaSeconds, fixed, num } from "../lib/format";
@@ -208,6 +209,7 @@ export function RunPage({ id }: { id: number }) {
         <>
           {!query.get("watch") && <ViewerEmbed runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />}
           <SideBySide task={run.task} title="Side by side with other runs" candidates={null} initial={[]} fixedRun={run.id} />
+          <ReplayVideos runId={run.id} evaluationId={Number(query.get("evaluation")) || watchable?.id} />
         </>
       )}
       {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
