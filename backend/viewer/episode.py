@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
+from worker.shading import height_colors
 from worker.sim import constants as C
 from worker.sim import terrain as T
 from worker.sim.envs import TASKS, AntTaskEnv
@@ -36,12 +37,6 @@ GRID_MAX_LINES: Final = 120
 """Most grid lines along one axis; the spacing doubles until the patch fits."""
 GRID_LIFT_M: Final = 0.008
 """Grid lines float this far above the surface so they are not hidden in it."""
-SHADE_MIN_SPAN_M: Final = 0.05
-"""Height span that uses the whole colour ramp at least: flatter patches stay one colour,
-bumps of 0.1 m on a rougher patch still cover a good part of it."""
-SHADE_STOPS: Final = np.array([[58, 92, 64], [122, 156, 92], [206, 196, 132], [246, 238, 214]],
-                              dtype=np.float64)
-"""Colour ramp from the lowest to the highest point of the drawn terrain (green to sand)."""
 SINKING_MARKERS: Final = C.MAZE_MARKER_BODIES[1:]
 """Task-3 subgoal markers (firs, second) that the env sinks once their cell is entered."""
 
@@ -57,21 +52,6 @@ class TerrainPatch:
     """(vertices, 3) RGB by height (:func:`height_colors`), so bumps read without lighting."""
     grid: npt.NDArray[np.float32]
     """(segments, 2, 3) grid lines draped over the surface, every :data:`GRID_STEP_M` or more."""
-
-
-def height_colors(z: npt.ArrayLike) -> npt.NDArray[np.uint8]:
-    """RGB per height on :data:`SHADE_STOPS`, stretched over the heights' own span."""
-    h = np.asarray(z, dtype=np.float64)
-    if h.size == 0:
-        return np.zeros((0, 3), dtype=np.uint8)
-    mid = 0.5 * (h.min() + h.max())
-    span = max(float(np.ptp(h)), SHADE_MIN_SPAN_M)
-    t = np.clip(0.5 + (h - mid) / span, 0.0, 1.0) * (len(SHADE_STOPS) - 1)
-    k = np.minimum(t.astype(np.int64), len(SHADE_STOPS) - 2)
-    w = (t - k)[..., None]
-    rgb: F64 = SHADE_STOPS[k] * (1 - w) + SHADE_STOPS[k + 1] * w
-    out: npt.NDArray[np.uint8] = np.round(rgb).astype(np.uint8).reshape(*h.shape, 3)
-    return out
 
 
 def draped_grid(x: F64, y: F64, z: F64) -> npt.NDArray[np.float32]:
@@ -150,6 +130,8 @@ class Episode:
     terrain: TerrainPatch
     hidden_from: dict[str, int] = field(default_factory=dict)
     """Marker body -> first frame at which it has sunk (reached subgoals in Task 3)."""
+    robot: frozenset[str] = frozenset()
+    """The robot's bodies (the torso's subtree); the others are the world's markers."""
 
     @property
     def frames(self) -> int:
@@ -205,7 +187,8 @@ def forward_kinematics(model: mujoco.MjModel, qpos: npt.ArrayLike) -> tuple[F64,
 
 
 def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
-    """The height field over the bounding box of ``xy`` (k, 2) plus a margin."""
+    """The height field over the bounding box of ``xy`` (k, 2) plus a margin, shaded over
+    its own span of heights (one patch: one colour range for every robot drawn on it)."""
     model = env.model
     hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
     adr = int(model.hfield_adr[hid])
@@ -248,11 +231,13 @@ def _hidden_from(task: int, torso_xy: F64) -> dict[str, int]:
     return out
 
 
-def build_episode(replay: dict[str, Any]) -> Episode:
-    """From ``GET /api/replays/{id}`` to drawable arrays (about 0.2 s)."""
-    task = int(replay["task"])
+def _terrain_of(replay: dict[str, Any]) -> tuple[int, float, int | None]:
     terrain = replay["terrain"]
-    env = task_env(task, float(terrain["smoothness"]), terrain.get("seed"))
+    return int(replay["task"]), float(terrain["smoothness"]), terrain.get("seed")
+
+
+def _poses(replay: dict[str, Any], env: AntTaskEnv) -> tuple[F64, F64, F64, tuple[str, ...]]:
+    """Body poses per frame and the target, on ``env``'s model (its goal moved there)."""
     model = env.model
     target_xy = np.asarray(replay.get("target_xy") or [0.0, 0.0], dtype=np.float64)
     goal = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.GOAL_BODY)
@@ -261,8 +246,18 @@ def build_episode(replay: dict[str, Any]) -> Episode:
     xpos, xquat = forward_kinematics(model, qpos)
     names = tuple(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body_{b}"
                   for b in range(1, model.nbody))
+    return xpos, xquat, target_xy, names
+
+
+def _episode(replay: dict[str, Any], env: AntTaskEnv, poses: tuple[F64, F64, F64,
+             tuple[str, ...]], patch: TerrainPatch) -> Episode:
+    task = int(replay["task"])
+    xpos, xquat, target_xy, names = poses
+    model = env.model
     torso_xy = xpos[:, names.index(C.TORSO_BODY), :2]
-    patch = terrain_patch(env, np.vstack([torso_xy, target_xy[None, :]]))
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.TORSO_BODY)
+    robot = frozenset(names[b - 1] for b in range(1, model.nbody)
+                      if int(model.body_rootid[b]) == torso)
     target = np.array([target_xy[0], target_xy[1],
                        env.ground_height(float(target_xy[0]), float(target_xy[1]))])
     arrays = ("qpos", "actions", "power", "latent_t", "latents", "meta")
@@ -276,7 +271,39 @@ def build_episode(replay: dict[str, Any]) -> Episode:
             -1, C.LATENT_DIM),
         target=target, terrain=patch,
         hidden_from=_hidden_from(task, torso_xy) if TASKS[task].maze else {},
+        robot=robot,
     )
+
+
+def build_episode(replay: dict[str, Any]) -> Episode:
+    """From ``GET /api/replays/{id}`` to drawable arrays (about 0.2 s)."""
+    env = task_env(*_terrain_of(replay))
+    poses = _poses(replay, env)
+    torso_xy = poses[0][:, poses[3].index(C.TORSO_BODY), :2]
+    patch = terrain_patch(env, np.vstack([torso_xy, poses[2][None, :]]))
+    return _episode(replay, env, poses, patch)
+
+
+def build_group(replays: list[dict[str, Any]]) -> list[Episode]:
+    """Episodes of one draw, to be drawn together: one terrain patch around every path and
+    target (so one colour range for all), shared by every episode.
+
+    They must share task, terrain and episode seed (a watch's replays do): the robots then
+    start on one ground; otherwise the terrain would be the first one's alone.
+    """
+    if not replays:
+        return []
+    first = _terrain_of(replays[0])
+    for r in replays[1:]:
+        if _terrain_of(r) != first:
+            raise ValueError(f"replay {r.get('id')} is on another draw ({_terrain_of(r)}) "
+                             f"than replay {replays[0].get('id')} ({first})")
+    env = task_env(*first)
+    poses = [_poses(r, env) for r in replays]
+    xy = np.vstack([np.vstack([p[0][:, p[3].index(C.TORSO_BODY), :2], p[2][None, :]])
+                    for p in poses])
+    patch = terrain_patch(env, xy)
+    return [_episode(r, env, p, patch) for r, p in zip(replays, poses, strict=True)]
 
 
 class EpisodeCache:

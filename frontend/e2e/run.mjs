@@ -175,6 +175,14 @@ async function main() {
     check(await page.getByText("0.8 uneven").first().isVisible(), "the evaluation shows per-terrain results");
     await shot("06-run-evaluation");
 
+    // A second run of Task 1 (through the API), to watch side by side with the first: it
+    // trains while the viewer below loads.
+    const second = await fetch(`${base}/api/runs`, {
+      method: "POST", headers: { Authorization: `Bearer ${token}`, "Content-Type": "application/json" },
+      body: JSON.stringify({ task: 1, arch: "dec", seed: 2, total_steps: 1000, overrides: { batch_size: 500, minibatch_size: 100, epochs: 1, n_envs: 2 } }),
+    }).then((r) => r.json());
+    check(Number.isInteger(second.id), `the second run is queued (${JSON.stringify(second)})`);
+
     // 5b. Watch it inside the dashboard: the viewer in an iframe, unlocked by the token in the fragment.
     await page.locator("[data-testid^=evaluation-]").getByRole("link", { name: /Watch/ }).first().click();
     await page.getByTestId("viewer-embed").waitFor();
@@ -184,6 +192,20 @@ async function main() {
     await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
     await shot("06b-run-watch");
+
+    // 5c. Export one of its episodes as a video: the worker renders it, the panel shows the
+    // progress, then the GIF preview and the MP4 link.
+    const videos = page.getByTestId("replay-videos");
+    await videos.getByRole("button", { name: "Export video" }).first().click();
+    const preview = videos.locator("img.video-preview").first();
+    await preview.waitFor({ timeout: 180_000 });
+    await page.waitForFunction((img) => img.complete && img.naturalWidth > 0, await preview.elementHandle());
+    const mp4 = await videos.getByRole("link", { name: "Download MP4" }).first().getAttribute("href");
+    const got = await page.request.get(new URL(mp4 ?? "", base).toString());
+    check(got.ok() && got.headers()["content-type"] === "video/mp4" && (await got.body()).length > 1000,
+      `the exported MP4 downloads (${got.status()} ${got.headers()["content-type"]})`);
+    await preview.scrollIntoViewIfNeeded();
+    await shot("06c-run-video");
 
     // 6. Compare: the table with our row and the paper's, and the curves.
     await page.getByRole("link", { name: "Compare", exact: true }).first().click();
@@ -223,10 +245,60 @@ async function main() {
     await shot("07b-compare-payload");
     await page.getByRole("radio", { name: "Nominal" }).click();
     await page.waitForURL((u) => !u.search.includes("condition="));
+    // A common budget: the run's evaluation at its own final step counts; at 1B it has none.
+    const trained = (await fetch(`${base}/api/runs/${runId}`).then((r) => r.json())).steps_done;
+    await page.getByTestId("budget-input").fill(String(trained));
+    await page.getByTestId("budget-input").press("Enter");
+    await page.waitForURL(new RegExp(`budget=${trained}`));
+    await page.getByTestId("budget-banner").waitFor();
+    await table.locator("tr.ours-row[data-arch=cen] td").first().filter({ hasText: "1" }).waitFor();
+    await page.getByTestId("budget-input").fill("1B");
+    await page.getByTestId("budget-input").press("Enter");
+    await page.getByTestId("budget-missing").filter({ hasText: `#${runId}` }).waitFor();
+    check((await table.locator("tr.ours-row[data-arch=cen] td").first().textContent())?.trim() === "0", "at 1B steps the run has no evaluation");
+    await shot("07c-compare-budget");
+    await page.getByTestId("budget-control").getByRole("radio", { name: "Final" }).click();
+    await page.waitForURL((u) => !u.search.includes("budget="));
     // The compared run in the embedded viewer.
     await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
     await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     await page.getByTestId("compare-watch").getByRole("button", { name: "Hide" }).click();
+    // Side by side on one draw: the second run (never evaluated) is rolled out on demand,
+    // both robots load on one terrain and advance with one clock.
+    const sbs = page.getByTestId("side-by-side");
+    await sbs.getByLabel(`Watch run ${second.id}`).check();
+    check(await sbs.getByLabel(`Watch run ${runId}`).isChecked(), "the evaluated run is ticked");
+    await sbs.getByRole("button", { name: /Watch side by side/ }).click();
+    await page.waitForURL(/watch=\d+/);
+    const watchView = sbs.getByTestId("watch-view");
+    await watchView.waitFor();
+    log(`side by side: watch ${await watchView.getAttribute("data-state")}`);
+    await sbs.locator("[data-testid=watch-view][data-state=ready]").waitFor({ timeout: TRAIN_TIMEOUT_MS });
+    check(await sbs.getByTestId("watch-table").locator("tbody tr").count() === 2, "the watch table lists two robots");
+    const sideViewer = sbs.frameLocator("iframe.viewer-frame");
+    await sideViewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
+    await sideViewer.getByText(`Dec #${second.id}`).first().waitFor();
+    await sideViewer.getByText(`Cen #${runId}`).first().waitFor();
+    await shot("07c-side-by-side");
+    // The info table: per robot "playing (step k)" at the clock's step, or its outcome once over.
+    const clock = async () => {
+      const text = (await sideViewer.getByText(/^t = .* step \d+ \/ \d+/).first().textContent()) ?? "";
+      return Number(/step (\d+) \//.exec(text)?.[1] ?? NaN);
+    };
+    const rows = async () => Promise.all([runId, second.id].map(async (id) => (await sideViewer.locator("tr", { hasText: `#${id}` }).first().textContent()) ?? ""));
+    const before = await clock();
+    await sideViewer.getByRole("button", { name: "Play" }).click();
+    await page.waitForTimeout(4000);
+    const after = await clock();
+    const shown = await rows();
+    check(after > before, `the clock advances (step ${before} -> ${after})`);
+    for (const row of shown) {
+      const m = /playing \(step (\d+)\)/.exec(row);
+      check(m ? Math.abs(Number(m[1]) - after) <= 40 && Number(m[1]) > before : /success|failure/.test(row),
+        `each robot advances with the clock (step ${after}: "${row}")`);
+    }
+    await shot("07d-side-by-side-playing");
+    await sbs.getByRole("button", { name: "Close side by side" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));

@@ -172,6 +172,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/replays/{replay_id}/video": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Replay Video
+         * @description Render the replay as an MP4 and a GIF preview (idempotent: the same request gets
+         *     the same video, queued, rendering or done).
+         */
+        post: operations["replay_video_api_replays__replay_id__video_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/reproduction": {
         parameters: {
             query?: never;
@@ -388,6 +409,78 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/videos": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Video
+         * @description A video of one to four replays of one draw in one scene (side by side), each robot
+         *     in its colour (idempotent, as above).
+         */
+        post: operations["create_video_api_videos_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Read Video */
+        get: operations["read_video_api_videos__video_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}/preview.gif": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Video Gif */
+        get: operations["video_gif_api_videos__video_id__preview_gif_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/videos/{video_id}/video.mp4": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Video Mp4 */
+        get: operations["video_mp4_api_videos__video_id__video_mp4_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/viewer": {
         parameters: {
             query?: never;
@@ -402,6 +495,50 @@ export interface paths {
          *     Open to everyone: it reads nothing, and a browser navigating here sends no token.
          */
         get: operations["open_viewer_api_viewer_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/watch": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Watch
+         * @description Two to four runs of one task on one draw (terrain, start, target) and condition.
+         *
+         *     Episodes the runs have recorded on that draw are used as they are; for the others an
+         *     evaluation job rolls the episode out (one per run) and stores it as a replay. The same
+         *     request again returns the same watch (200) and queues again only failed rollouts.
+         */
+        post: operations["create_watch_api_watch_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/watch/{watch_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Watch
+         * @description The watch's state and, per run, its colour and (once ready) replay and outcome.
+         */
+        get: operations["read_watch_api_watch__watch_id__get"];
         put?: never;
         post?: never;
         delete?: never;
@@ -519,6 +656,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/worker/jobs/{job_id}/progress": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Video Progress
+         * @description How many frames of a video job are rendered (shown while it renders).
+         */
+        post: operations["video_progress_api_worker_jobs__job_id__progress_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -550,7 +707,7 @@ export interface components {
          * ArtifactKind
          * @enum {string}
          */
-        ArtifactKind: "checkpoint" | "replay" | "file";
+        ArtifactKind: "checkpoint" | "replay" | "file" | "video";
         /** ArtifactPublic */
         ArtifactPublic: {
             /**
@@ -595,6 +752,7 @@ export interface components {
             /** Max Attempts */
             max_attempts: number;
             run: components["schemas"]["ClaimedRun"];
+            video?: components["schemas"]["VideoTask"] | null;
         };
         /**
          * ClaimedPack
@@ -639,6 +797,10 @@ export interface components {
         CompareResponse: {
             /** Aggregate Method */
             aggregate_method: string;
+            /** Budget */
+            budget: number | null;
+            /** Budget Tolerance */
+            budget_tolerance: number;
             /** Ci Method */
             ci_method: string;
             /**
@@ -658,6 +820,8 @@ export interface components {
                     [key: string]: components["schemas"]["IqmCell"];
                 };
             };
+            /** Missing At Budget */
+            missing_at_budget: number[];
             performance_profile: components["schemas"]["PerformanceProfile"];
             /** Probability Of Improvement */
             probability_of_improvement: components["schemas"]["Improvement"][];
@@ -683,6 +847,8 @@ export interface components {
             arch: string;
             /** Label */
             label: string;
+            /** Missing At Budget */
+            missing_at_budget: number[];
             /** Paper */
             paper: {
                 [key: string]: {
@@ -810,6 +976,8 @@ export interface components {
             seed?: number | null;
             /** Smoothness */
             smoothness: number[];
+            /** Step */
+            step?: number | null;
             /**
              * Weak Factor
              * @default 0.5
@@ -820,6 +988,11 @@ export interface components {
         EvaluationPublic: {
             /** Batch */
             batch?: number[] | null;
+            /**
+             * Checkpoint
+             * @enum {string}
+             */
+            checkpoint: "final" | "step";
             /** Config */
             config: {
                 [key: string]: unknown;
@@ -838,6 +1011,8 @@ export interface components {
             /** Run Id */
             run_id: number;
             status: components["schemas"]["JobState"];
+            /** Step */
+            step: number | null;
             /** Terrains */
             terrains: {
                 [key: string]: {
@@ -1018,7 +1193,7 @@ export interface components {
          * JobKind
          * @enum {string}
          */
-        JobKind: "train" | "evaluate";
+        JobKind: "train" | "evaluate" | "video";
         /** JobPublic */
         JobPublic: {
             /** Attempts */
@@ -1188,6 +1363,8 @@ export interface components {
             evaluation_id: number | null;
             /** Fell */
             fell: boolean | null;
+            /** Gif Url */
+            gif_url?: string | null;
             /** Hl Period */
             hl_period: number | null;
             /** Id */
@@ -1230,6 +1407,9 @@ export interface components {
             /** Task */
             task: number | null;
             terrain: components["schemas"]["TerrainPublic"];
+            video?: components["schemas"]["VideoPublic"] | null;
+            /** Video Url */
+            video_url?: string | null;
             /** Viewer Url */
             viewer_url: string;
         };
@@ -1254,6 +1434,8 @@ export interface components {
             evaluation_id: number | null;
             /** Fell */
             fell: boolean | null;
+            /** Gif Url */
+            gif_url?: string | null;
             /** Id */
             id: number;
             /** Length */
@@ -1279,6 +1461,9 @@ export interface components {
             success: boolean | null;
             /** Task */
             task: number | null;
+            video?: components["schemas"]["VideoPublic"] | null;
+            /** Video Url */
+            video_url?: string | null;
             /** Viewer Url */
             viewer_url: string;
         };
@@ -1545,6 +1730,222 @@ export interface components {
          * @enum {string}
          */
         Variant: "scratch" | "transfer";
+        /**
+         * VideoOptions
+         * @description How a video looks; every field may be left out.
+         */
+        VideoOptions: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Height */
+            height?: number | null;
+            /** Width */
+            width?: number | null;
+        };
+        /**
+         * VideoProgress
+         * @description How far a video job's rendering got.
+         */
+        VideoProgress: {
+            /** Frames Done */
+            frames_done: number;
+            /** Frames Total */
+            frames_total: number;
+            /** Lease */
+            lease: string;
+        };
+        /**
+         * VideoPublic
+         * @description A video and how far its rendering got.
+         */
+        VideoPublic: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Error */
+            error: string | null;
+            /** Finished At */
+            finished_at: string | null;
+            /** Frames Done */
+            frames_done: number;
+            /** Frames Total */
+            frames_total: number | null;
+            /** Gif Artifact Id */
+            gif_artifact_id: number | null;
+            /** Gif Url */
+            gif_url: string | null;
+            /** Id */
+            id: number;
+            /** Mp4 Artifact Id */
+            mp4_artifact_id: number | null;
+            /** Progress */
+            progress: number | null;
+            /** Replay Ids */
+            replay_ids: number[];
+            /** Run Id */
+            run_id: number;
+            /** Settings */
+            settings: {
+                [key: string]: unknown;
+            };
+            status: components["schemas"]["JobState"];
+            /** Video Url */
+            video_url: string | null;
+        };
+        /**
+         * VideoRequest
+         * @description A video of one to four replays of the same draw (task, terrain, episode seed), drawn
+         *     together in one scene: a side-by-side view.
+         */
+        VideoRequest: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Height */
+            height?: number | null;
+            /** Replay Ids */
+            replay_ids: number[];
+            /** Width */
+            width?: number | null;
+        };
+        /**
+         * VideoTask
+         * @description What a video job renders: replays of one draw, in one scene.
+         */
+        VideoTask: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Config */
+            config?: {
+                [key: string]: unknown;
+            };
+            /** Replays */
+            replays: components["schemas"]["ArtifactPublic"][];
+            /** Video Id */
+            video_id: number;
+        };
+        /** WatchCreate */
+        WatchCreate: {
+            /**
+             * Condition
+             * @default nominal
+             * @enum {string}
+             */
+            condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
+            /**
+             * Deterministic
+             * @default false
+             */
+            deterministic?: boolean;
+            /**
+             * Episode
+             * @default 0
+             */
+            episode?: number;
+            /**
+             * Leg
+             * @default FL
+             * @enum {string}
+             */
+            leg?: "FL" | "HL" | "HR" | "FR";
+            /**
+             * Obs Noise Std
+             * @default 0.1
+             */
+            obs_noise_std?: number;
+            /**
+             * Payload Factor
+             * @default 1.5
+             */
+            payload_factor?: number;
+            /** Runs */
+            runs: number[];
+            /**
+             * Seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * Smoothness
+             * @default 1
+             */
+            smoothness?: number;
+            /**
+             * Weak Factor
+             * @default 0.5
+             */
+            weak_factor?: number;
+        };
+        /** WatchPublic */
+        WatchPublic: {
+            /** Condition */
+            condition: {
+                [key: string]: unknown;
+            };
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Deterministic */
+            deterministic: boolean;
+            /** Episode */
+            episode: number;
+            /** Id */
+            id: number;
+            /** Ready */
+            ready: number;
+            /** Runs */
+            runs: components["schemas"]["WatchRun"][];
+            /** Seed */
+            seed: number;
+            /** Smoothness */
+            smoothness: number;
+            state: components["schemas"]["WatchState"];
+            /** Task */
+            task: number;
+            /** Viewer Url */
+            viewer_url: string;
+        };
+        /**
+         * WatchRun
+         * @description One robot of a watch: its run, its colour, where its episode stands.
+         */
+        WatchRun: {
+            /** Arch */
+            arch: string;
+            /** Colour */
+            colour: string;
+            /** Detail */
+            detail: string | null;
+            /** Evaluation Id */
+            evaluation_id: number | null;
+            /** Fell */
+            fell?: boolean | null;
+            /** Label */
+            label: string;
+            /** Length */
+            length?: number | null;
+            /** Power */
+            power?: number | null;
+            /** Replay Id */
+            replay_id: number | null;
+            /** Return */
+            return?: number | null;
+            /** Run Id */
+            run_id: number;
+            /** Run Seed */
+            run_seed: number;
+            state: components["schemas"]["WatchState"];
+            /** Success */
+            success?: boolean | null;
+        };
+        /**
+         * WatchState
+         * @enum {string}
+         */
+        WatchState: "queued" | "running" | "ready" | "failed";
     };
     responses: never;
     parameters: never;
@@ -1610,6 +2011,15 @@ export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaTokenCheck = components['schemas']['TokenCheck'];
 export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
+export type SchemaVideoOptions = components['schemas']['VideoOptions'];
+export type SchemaVideoProgress = components['schemas']['VideoProgress'];
+export type SchemaVideoPublic = components['schemas']['VideoPublic'];
+export type SchemaVideoRequest = components['schemas']['VideoRequest'];
+export type SchemaVideoTask = components['schemas']['VideoTask'];
+export type SchemaWatchCreate = components['schemas']['WatchCreate'];
+export type SchemaWatchPublic = components['schemas']['WatchPublic'];
+export type SchemaWatchRun = components['schemas']['WatchRun'];
+export type SchemaWatchState = components['schemas']['WatchState'];
 export type $defs = Record<string, never>;
 export interface operations {
     download_artifact_api_artifacts__artifact_id__get: {
@@ -1666,6 +2076,8 @@ export interface operations {
     compare_api_compare_get: {
         parameters: {
             query?: {
+                /** @description compare at this many physics steps: each run's evaluation whose checkpoint is nearest it (within budget_tolerance); absent: each run's final evaluation */
+                budget?: number | null;
                 /** @description robustness condition of the evaluations compared */
                 condition?: "nominal" | "leg_disabled" | "leg_weak" | "payload" | "obs_noise";
                 curve_keys?: string[] | null;
@@ -1855,6 +2267,50 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ReplayPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    replay_video_api_replays__replay_id__video_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                replay_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: {
+            content: {
+                "application/json": components["schemas"]["VideoOptions"] | null;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description queued or rendering */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
                 };
             };
             /** @description Validation Error */
@@ -2349,15 +2805,153 @@ export interface operations {
             };
         };
     };
+    create_video_api_videos_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VideoRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description queued or rendering */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_video_api_videos__video_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VideoPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_gif_api_videos__video_id__preview_gif_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/gif": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_mp4_api_videos__video_id__video_mp4_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                video_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "video/mp4": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     open_viewer_api_viewer_get: {
         parameters: {
             query?: {
                 episode?: number | null;
                 evaluation?: number | null;
+                frame?: number | null;
                 live?: boolean | null;
+                play?: boolean | null;
                 replay?: number | null;
                 run?: number | null;
                 terrain?: number | null;
+                watch?: number | null;
             };
             header?: never;
             path?: never;
@@ -2371,6 +2965,79 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    create_watch_api_watch_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["WatchCreate"];
+            };
+        };
+        responses: {
+            /** @description Asked for before */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
+            };
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_watch_api_watch__watch_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                watch_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchPublic"];
+                };
             };
             /** @description Validation Error */
             422: {
@@ -2597,6 +3264,39 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["MetricAppendResult"];
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    video_progress_api_worker_jobs__job_id__progress_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VideoProgress"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {
