@@ -374,7 +374,7 @@ class Stage:
         self.sinks = self._sinks(draw, TASKS) if len(actors) == 1 else {}
         self.marker_z = {b: float(self.model.body_pos[b, 2]) for b in self.sinks}
         self.path_z = [self.patch.ground(a.qpos[:, 0], a.qpos[:, 1]) + 0.02 for a in actors]
-        self._camera_track()
+        self.lookat, self.distance, self.azimuth = self._camera_track()
         self.option = mujoco.MjvOption()
         self.pert = mujoco.MjvPerturb()
         self.camera = mujoco.MjvCamera()
@@ -433,8 +433,9 @@ class Stage:
                 out[body] = inside[0]
         return out
 
-    def _camera_track(self) -> None:
-        """Where the camera looks at each frame: the robots' centre, smoothed over 1 s."""
+    def _camera_track(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], float]:
+        """Where the camera looks at each frame (the robots' centre, smoothed over 1 s), its
+        distance at each frame and its azimuth."""
         n = self.frames
         xy = np.stack([self._pose_xy(a, n) for a in self.actors])  # (actors, frames, 2)
         centre = xy.mean(axis=0)
@@ -444,14 +445,14 @@ class Stage:
         smooth = np.stack([np.convolve(pad[:, j], kernel, mode="valid") for j in range(2)],
                           axis=1)
         spread = np.linalg.norm(xy - centre[None], axis=2).max(axis=0)
-        self.lookat = np.column_stack([smooth, self.patch.ground(smooth[:, 0], smooth[:, 1])
-                                       + 0.3])
-        self.distance = self.cfg.distance_m + 1.5 * np.maximum.accumulate(spread)
+        lookat = np.column_stack([smooth, self.patch.ground(smooth[:, 0], smooth[:, 1]) + 0.3])
+        distance = self.cfg.distance_m + 1.5 * np.maximum.accumulate(spread)
         start = centre[0]
         target = np.asarray(self.actors[0].target_xy)
         d = target - start
         # Behind the start, looking toward the target (which then stays in view).
-        self.azimuth = math.degrees(math.atan2(d[1], d[0])) if np.hypot(*d) > 0.1 else 90.0
+        azimuth = math.degrees(math.atan2(d[1], d[0])) if np.hypot(*d) > 0.1 else 90.0
+        return lookat, distance, azimuth
 
     @staticmethod
     def _pose_xy(actor: Actor, n: int) -> npt.NDArray[np.float64]:
