@@ -30,6 +30,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields
@@ -698,33 +699,51 @@ def _child(request: RenderRequest, backend: str, progress: Progress | None,
         spec_path = fh.name
     env = {**os.environ, "MUJOCO_GL": backend}
     env.pop("PYOPENGL_PLATFORM", None)  # each backend sets its own
-    deadline = time.monotonic() + timeout_s
-    proc = subprocess.Popen([sys.executable, "-m", "worker.video", spec_path], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            cwd=str(Path(__file__).resolve().parent.parent))
-    last: dict[str, Any] = {}
-    try:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            msg = json.loads(line) if line.startswith("{") else {}
-            if "done" in msg and progress is not None:
-                progress(int(msg["done"]), int(msg["total"]))
-            elif "result" in msg or "error" in msg:
-                last = msg
-            if (should_stop is not None and should_stop()) or time.monotonic() > deadline:
+    # stderr to a file: a pipe nobody reads while the child runs could fill and block it.
+    with tempfile.TemporaryFile("w+") as err_file:
+        proc = subprocess.Popen([sys.executable, "-m", "worker.video", spec_path], env=env,
+                                stdout=subprocess.PIPE, stderr=err_file, text=True,
+                                cwd=str(Path(__file__).resolve().parent.parent))
+        why: list[str] = []
+        finished = threading.Event()
+
+        def watch() -> None:  # ends a child that hangs (no line to read) or is no longer wanted
+            deadline = time.monotonic() + timeout_s
+            while not finished.wait(0.5):
+                if should_stop is not None and should_stop():
+                    why.append("stopped")
+                elif time.monotonic() > deadline:
+                    why.append(f"rendering took longer than {timeout_s:g} s")
+                else:
+                    continue
                 proc.kill()
-                raise VideoError("stopped" if time.monotonic() <= deadline
-                                 else f"rendering took longer than {timeout_s:g} s")
-        err = proc.stderr.read() if proc.stderr is not None else ""
-        code = proc.wait()
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        proc.wait()
-        for stream in (proc.stdout, proc.stderr):
-            if stream is not None:
-                stream.close()
-        Path(spec_path).unlink(missing_ok=True)
+                return
+
+        watchdog = threading.Thread(target=watch, name="video-watchdog", daemon=True)
+        watchdog.start()
+        last: dict[str, Any] = {}
+        try:
+            assert proc.stdout is not None
+            for line in proc.stdout:
+                msg = json.loads(line) if line.startswith("{") else {}
+                if "done" in msg and progress is not None:
+                    progress(int(msg["done"]), int(msg["total"]))
+                elif "result" in msg or "error" in msg:
+                    last = msg
+            code = proc.wait()
+        finally:
+            finished.set()
+            if proc.poll() is None:
+                proc.kill()
+            proc.wait()
+            watchdog.join()
+            if proc.stdout is not None:
+                proc.stdout.close()
+            err_file.seek(0)
+            err = err_file.read()[-4000:]
+            Path(spec_path).unlink(missing_ok=True)
+    if why:
+        raise VideoError(why[0])
     if code == 0 and "result" in last:
         r = last["result"]
         return "", "", VideoFiles(

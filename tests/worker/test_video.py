@@ -102,3 +102,15 @@ def test_the_terrain_texture_shows_a_bump_of_ten_centimetres() -> None:
     assert np.abs(top - base).max() > 60, (top, base)
     gridded = terrain_texture(patch, texels_per_m=8, grid_m=1.0).astype(int)
     assert (gridded != tex).any(axis=2).mean() > 0.1  # grid lines every metre
+
+
+def test_a_render_stops_when_asked(tmp_path: Path) -> None:
+    # The worker's cancel / shutdown / lost lease: the child process is ended at once.
+    record(tmp_path / "ep.npz", 300)
+    seen: list[int] = []
+    with pytest.raises(VideoError, match="stopped"):
+        render_in_subprocess(RenderRequest(replays=[str(tmp_path / "ep.npz")],
+                                           out_dir=str(tmp_path / "out"), config=SMALL),
+                             progress=lambda done, total: seen.append(done),
+                             should_stop=lambda: bool(seen))
+    assert seen and seen[-1] < 301
