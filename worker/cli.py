@@ -322,6 +322,8 @@ def _inspect(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(f"task {info['task']}  arch {info['arch']}  steps {info['steps']}"
                          f"  finished {info['finished']}\n")
+        kept = info["milestones"]
+        sys.stdout.write(f"  milestones: {' '.join(map(str, kept)) if kept else 'none'}\n")
         for c in info["controllers"]:
             flag = "trainable" if c["trainable"] else "frozen"
             sys.stdout.write(f"  {c['name']:<24} {c['level']:<5} {flag:<9} "

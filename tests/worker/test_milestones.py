@@ -108,6 +108,11 @@ def test_cli_step_says_which_checkpoint(run: Path, tmp_path: Path,
     err = capsys.readouterr().err
     assert "checkpoints/latest.pt" in err and "none (an older run directory)" in err, err
     assert json.loads(out.read_text())["steps"] == 600
+    assert main(["inspect", str(run)]) == 0
+    assert "milestones: 240 480 600" in capsys.readouterr().out
+    assert main([*argv[:1], str(tmp_path / "missing"), *argv[2:], "--step", "10"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
 
 
 def test_checkpoint_every_is_validated_and_optional() -> None:
