@@ -131,7 +131,7 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
           Deterministic actions (the paper sampled them)
         </label>
         <Field label="Checkpoint" error={errors.step}
-          hint="Milestones are kept every 1M physics steps by default (the run's checkpoint_every) and at the end; Compare's budget control compares runs at one of them.">
+          hint="Milestones: every checkpoint_every steps (1M by default) and at the end.">
           <div className="stack">
             <label className="check-label">
               <input type="radio" name="eval-checkpoint" checked={!atStep} onChange={() => setAtStep(false)} />
