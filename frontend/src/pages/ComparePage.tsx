@@ -349,7 +349,7 @@ export function ComparePage() {
 
       {d && table && (
         <>
-          {d.source === "task" && ours.length === 0 && (
+          {d.source === "task" && ours.length === 0 && d.budget == null && (
             d.run_ids.length === 0 && !anyCurves ? (
               <div className="banner banner-info" data-testid="compare-empty">
                 <strong>No runs of Task {d.task} yet.</strong> The paper's numbers are below; launch a study to put yours beside them.{" "}
