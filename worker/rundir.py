@@ -28,7 +28,6 @@ from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
-import torch as th
 
 from worker.config import ConfigError, TrainConfig
 from worker.errors import CheckpointError, TrainingError
@@ -126,6 +125,10 @@ def run_steps(run_dir: Path) -> int | None:
 
 def to_plain(value: Any) -> Any:
     """``value`` with numpy arrays and scalars turned into tensors and Python numbers."""
+    # torch is imported where it is used: the service reads this module's layout (names,
+    # milestone steps) and must not load the learner (tests/test_imports.py).
+    import torch as th
+
     if isinstance(value, np.ndarray):
         return th.from_numpy(np.ascontiguousarray(value).copy())
     if isinstance(value, np.generic):
@@ -142,6 +145,8 @@ def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
     path = run_dir / CHECKPOINT
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
+    import torch as th
+
     th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
     with tmp.open("rb") as fh:
         os.fsync(fh.fileno())
@@ -175,6 +180,8 @@ def save_milestone(run_dir: Path, state: Mapping[str, Any]) -> Path:
     path = run_dir / milestone_name(int(state["physics_steps"]))
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
+    import torch as th
+
     th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
     with tmp.open("rb") as fh:
         os.fsync(fh.fileno())
@@ -221,6 +228,8 @@ def read_checkpoint_file(path: Path) -> dict[str, Any]:
     """Load a checkpoint file without running any code from it; refuse anything else."""
     if not path.exists():
         raise CheckpointError(f"{path} does not exist")
+    import torch as th
+
     try:
         with th.serialization.safe_globals(_NUMPY_ARRAY_GLOBALS):
             ckpt = th.load(path, map_location="cpu", weights_only=True)
