@@ -29,7 +29,7 @@ from worker.agents.architectures import ARCH_CODES, architecture
 from worker.config import ConfigError, EvalConfig, TrainConfig, evaluation_seed
 from worker.errors import TrainingError
 from worker.replay import REPLAY_VERSION, Recording, episode_file
-from worker.rollout import F64, Deployment, Ints, PackRollout, RunRollout
+from worker.rollout import F64, Deployment, Ints, PackRollout, RunRollout, StackedLevel
 from worker.rundir import RUN_FILE, load_checkpoint, load_run_config, read_json
 from worker.sim import constants as C
 from worker.sim import rewards as R
@@ -60,15 +60,16 @@ class Policy:
             lv.reset_states(n_envs)
 
     def act_low(self, obs: npt.NDArray[np.float64], latent: npt.NDArray[np.float64],
-                starts: npt.NDArray[np.bool_], deterministic: bool) -> np.ndarray:
-        """Clipped env actions (E, 8) of one low-level call (a probe for tests; episodes
-        are played by :func:`_run_cell`)."""
+                starts: npt.NDArray[np.bool_]) -> np.ndarray:
+        """Clipped mean env actions (E, 8) of one low-level call, through the rollout loop's
+        acting path (a probe for tests; episodes are played by :func:`_run_cell`)."""
         full = np.concatenate([obs, latent], axis=1) if self.high is not None else obs
-        x = self.low.learner.obs_rms.normalize(self.low.inputs(full))
-        ids = np.arange(obs.shape[0])
-        a = self.low.act(x, ids, starts, deterministic)[0].numpy()
+        stacked = StackedLevel([self.low])
+        xn = stacked.normalize(self.low.inputs(full)[None])
+        mean = stacked.forward(xn, starts[None])[0][0]
         out = np.zeros((obs.shape[0], 8))
-        assemble(self.low.spec, np.clip(a, -1.0, 1.0).astype(np.float64), out)
+        assemble(self.low.spec, np.clip(mean.transpose(0, 1).numpy(), -1.0, 1.0)
+                 .astype(np.float64), out)
         return out
 
 

@@ -145,19 +145,19 @@ def test_leg_controller_ignores_other_legs(task1_runs: dict[str, Path]) -> None:
         rng = np.random.default_rng(0)
         obs = rng.normal(size=(1, C.OBS_DIM))
         latent = rng.uniform(-1, 1, size=(1, 8))
-        base = policy.act_low(obs, latent, np.zeros(1, bool), deterministic=True)
+        base = policy.act_low(obs, latent, np.zeros(1, bool))
         fl = C.LEG_ACTION_SLICE["FL"]
         for other in ("HL", "HR", "FR"):
             changed = obs.copy()
             changed[0, list(C.LEG_OBS[other])] += 5.0
-            out = policy.act_low(changed, latent, np.zeros(1, bool), deterministic=True)
+            out = policy.act_low(changed, latent, np.zeros(1, bool))
             np.testing.assert_array_equal(out[0, fl], base[0, fl])
             assert not np.array_equal(out[0, C.LEG_ACTION_SLICE[other]],
                                       base[0, C.LEG_ACTION_SLICE[other]])
         if arch != "dec":  # other legs' latent slices do not matter either
             lat2 = latent.copy()
             lat2[0, 2:8] += 0.5
-            out = policy.act_low(obs, lat2, np.zeros(1, bool), deterministic=True)
+            out = policy.act_low(obs, lat2, np.zeros(1, bool))
             np.testing.assert_array_equal(out[0, fl], base[0, fl])
         del task
 

@@ -1,8 +1,9 @@
 """Running an architecture on a batch of environments: observation routing, the
 hierarchical step protocol, action assembly and reward routing.
 
-Evaluation acts through :class:`LevelRuntime`; training acts for a whole pack of runs
-through :mod:`worker.rollout`, which holds the per-run :class:`LevelRuntime` objects.
+Training, evaluation and the live feed all act through :mod:`worker.rollout` (one batched
+forward per level for a whole pack of runs), which holds the per-run :class:`LevelRuntime`
+objects.
 Hierarchical protocol (spec 6.3 with recommendation 7): when an env needs a high-level
 decision (episode start, end of a tau-window, a maze subgoal entered), the
 high level acts first and the low level then acts on the new latent *in the same
@@ -15,10 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
-import torch as th
 
 from worker.agents.architectures import Architecture, LevelSpec
-from worker.agents.ppo.core import gaussian_log_prob
 from worker.agents.ppo.learner import GroupedPPO
 from worker.agents.ppo.recurrent import GroupedLSTMStates, GroupedRecurrentActorCriticPolicy
 from worker.sim import constants as C
@@ -74,48 +73,6 @@ class LevelRuntime:
     def inputs(self, obs_latent: F64) -> F64:
         """Raw controller inputs (E, G, k) from (E, D + latent)."""
         return obs_latent[:, self.gather]
-
-    def _states(self, env_ids: npt.NDArray[np.int64],
-                starts: npt.NDArray[np.bool_] | None) -> GroupedLSTMStates | None:
-        """The recurrent states of envs ``env_ids``, zeroed where ``starts`` (None: ff)."""
-        if not self.recurrent:
-            return None
-        assert self.states is not None, "reset_states() first"
-        states = [s[:, env_ids] for s in self.states]
-        if starts is not None and starts.any():
-            keep = th.from_numpy(~starts).to(states[0].dtype)[None, :, None]
-            states = [s * keep for s in states]
-        return GroupedLSTMStates(*states)
-
-    def act(
-        self,
-        x: FloatArray,
-        env_ids: npt.NDArray[np.int64],
-        starts: npt.NDArray[np.bool_],
-        deterministic: bool,
-    ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None]:
-        """Actions unclipped (k, G, A), values (k, G), log-prob (k, G) for normalised x, and
-        (recurrent levels) the input states of this step, which a buffer stores."""
-        obs = th.from_numpy(x).transpose(0, 1)
-        before = self._states(env_ids, None)
-        with th.no_grad():
-            mean, log_std, values, nxt = self.learner.policy.act_group_major(
-                obs, self._states(env_ids, starts))
-            actions = mean if deterministic else mean + th.exp(log_std) * th.randn_like(mean)
-            logp = gaussian_log_prob(actions, mean, log_std)
-        if nxt is not None and self.states is not None:
-            ids = th.from_numpy(env_ids)
-            for store, new in zip(self.states, nxt, strict=True):
-                store[:, ids] = new
-        return actions.transpose(0, 1), values.T, logp.T, before
-
-    def values(self, x: FloatArray, env_ids: npt.NDArray[np.int64],
-               starts: npt.NDArray[np.bool_] | None = None) -> F64:
-        """V (k, G) of normalised inputs, without advancing recurrent state."""
-        obs = th.from_numpy(x).transpose(0, 1)
-        with th.no_grad():
-            v = self.learner.policy.act_group_major(obs, self._states(env_ids, starts))[2]
-        return np.asarray(v.T.numpy(), dtype=np.float64)
 
 
 def build_levels(
