@@ -30,6 +30,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields
@@ -56,6 +57,8 @@ PATH_WIDTH_PX: Final = 3.0
 GRID_RGB: Final = np.array([40, 52, 40], dtype=np.float64)
 GRID_LINE_M: Final = 0.03
 """Width of the grid lines baked into the terrain texture."""
+MAZE_ELEVATION_DEG: Final = -70.0
+MAZE_EXTRA_DISTANCE_M: Final = 3.0
 MP4_NAME: Final = "video.mp4"
 GIF_NAME: Final = "preview.gif"
 
@@ -372,12 +375,17 @@ class Stage:
         self.sinks = self._sinks(draw, TASKS) if len(actors) == 1 else {}
         self.marker_z = {b: float(self.model.body_pos[b, 2]) for b in self.sinks}
         self.path_z = [self.patch.ground(a.qpos[:, 0], a.qpos[:, 1]) + 0.02 for a in actors]
-        self._camera_track()
+        self.lookat, self.distance, self.azimuth = self._camera_track()
         self.option = mujoco.MjvOption()
         self.pert = mujoco.MjvPerturb()
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.elevation = cfg.elevation_deg
+        self.maze = TASKS[draw.task].maze
+        # In the maze, walls 2 m high hide a robot seen from behind: look down from above.
+        self.camera.elevation = min(cfg.elevation_deg, MAZE_ELEVATION_DEG) if self.maze \
+            else cfg.elevation_deg
+        if self.maze:
+            self.distance = self.distance + MAZE_EXTRA_DISTANCE_M
         self.camera.azimuth = self.azimuth
         path_geoms = sum(a.qpos.shape[0] for a in actors) // 2 + 8
         self.renderer = mujoco.Renderer(self.model, cfg.height, cfg.width,
@@ -426,8 +434,9 @@ class Stage:
                 out[body] = inside[0]
         return out
 
-    def _camera_track(self) -> None:
-        """Where the camera looks at each frame: the robots' centre, smoothed over 1 s."""
+    def _camera_track(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], float]:
+        """Where the camera looks at each frame (the robots' centre, smoothed over 1 s), its
+        distance at each frame and its azimuth."""
         n = self.frames
         xy = np.stack([self._pose_xy(a, n) for a in self.actors])  # (actors, frames, 2)
         centre = xy.mean(axis=0)
@@ -437,14 +446,14 @@ class Stage:
         smooth = np.stack([np.convolve(pad[:, j], kernel, mode="valid") for j in range(2)],
                           axis=1)
         spread = np.linalg.norm(xy - centre[None], axis=2).max(axis=0)
-        self.lookat = np.column_stack([smooth, self.patch.ground(smooth[:, 0], smooth[:, 1])
-                                       + 0.3])
-        self.distance = self.cfg.distance_m + 1.5 * np.maximum.accumulate(spread)
+        lookat = np.column_stack([smooth, self.patch.ground(smooth[:, 0], smooth[:, 1]) + 0.3])
+        distance = self.cfg.distance_m + 1.5 * np.maximum.accumulate(spread)
         start = centre[0]
         target = np.asarray(self.actors[0].target_xy)
         d = target - start
         # Behind the start, looking toward the target (which then stays in view).
-        self.azimuth = math.degrees(math.atan2(d[1], d[0])) if np.hypot(*d) > 0.1 else 90.0
+        azimuth = math.degrees(math.atan2(d[1], d[0])) if np.hypot(*d) > 0.1 else 90.0
+        return lookat, distance, azimuth
 
     @staticmethod
     def _pose_xy(actor: Actor, n: int) -> npt.NDArray[np.float64]:
@@ -690,33 +699,51 @@ def _child(request: RenderRequest, backend: str, progress: Progress | None,
         spec_path = fh.name
     env = {**os.environ, "MUJOCO_GL": backend}
     env.pop("PYOPENGL_PLATFORM", None)  # each backend sets its own
-    deadline = time.monotonic() + timeout_s
-    proc = subprocess.Popen([sys.executable, "-m", "worker.video", spec_path], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            cwd=str(Path(__file__).resolve().parent.parent))
-    last: dict[str, Any] = {}
-    try:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            msg = json.loads(line) if line.startswith("{") else {}
-            if "done" in msg and progress is not None:
-                progress(int(msg["done"]), int(msg["total"]))
-            elif "result" in msg or "error" in msg:
-                last = msg
-            if (should_stop is not None and should_stop()) or time.monotonic() > deadline:
+    # stderr to a file: a pipe nobody reads while the child runs could fill and block it.
+    with tempfile.TemporaryFile("w+") as err_file:
+        proc = subprocess.Popen([sys.executable, "-m", "worker.video", spec_path], env=env,
+                                stdout=subprocess.PIPE, stderr=err_file, text=True,
+                                cwd=str(Path(__file__).resolve().parent.parent))
+        why: list[str] = []
+        finished = threading.Event()
+
+        def watch() -> None:  # ends a child that hangs (no line to read) or is no longer wanted
+            deadline = time.monotonic() + timeout_s
+            while not finished.wait(0.5):
+                if should_stop is not None and should_stop():
+                    why.append("stopped")
+                elif time.monotonic() > deadline:
+                    why.append(f"rendering took longer than {timeout_s:g} s")
+                else:
+                    continue
                 proc.kill()
-                raise VideoError("stopped" if time.monotonic() <= deadline
-                                 else f"rendering took longer than {timeout_s:g} s")
-        err = proc.stderr.read() if proc.stderr is not None else ""
-        code = proc.wait()
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        proc.wait()
-        for stream in (proc.stdout, proc.stderr):
-            if stream is not None:
-                stream.close()
-        Path(spec_path).unlink(missing_ok=True)
+                return
+
+        watchdog = threading.Thread(target=watch, name="video-watchdog", daemon=True)
+        watchdog.start()
+        last: dict[str, Any] = {}
+        try:
+            assert proc.stdout is not None
+            for line in proc.stdout:
+                msg = json.loads(line) if line.startswith("{") else {}
+                if "done" in msg and progress is not None:
+                    progress(int(msg["done"]), int(msg["total"]))
+                elif "result" in msg or "error" in msg:
+                    last = msg
+            code = proc.wait()
+        finally:
+            finished.set()
+            if proc.poll() is None:
+                proc.kill()
+            proc.wait()
+            watchdog.join()
+            if proc.stdout is not None:
+                proc.stdout.close()
+            err_file.seek(0)
+            err = err_file.read()[-4000:]
+            Path(spec_path).unlink(missing_ok=True)
+    if why:
+        raise VideoError(why[0])
     if code == 0 and "result" in last:
         r = last["result"]
         return "", "", VideoFiles(
