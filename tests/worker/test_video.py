@@ -14,10 +14,12 @@ from worker.replay import load_replay
 from worker.sim import terrain as T
 from worker.video import (
     Patch,
+    RendererUnavailableError,
     RenderRequest,
     VideoConfig,
     VideoError,
     actors_of,
+    gl_backends,
     iter_frames_mp4,
     probe_mp4,
     render_in_subprocess,
@@ -114,3 +116,27 @@ def test_a_render_stops_when_asked(tmp_path: Path) -> None:
                              progress=lambda done, total: seen.append(done),
                              should_stop=lambda: bool(seen))
     assert seen and seen[-1] < 301
+
+
+def test_a_missing_renderer_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # Without EGL or OSMesa libraries: a clear error naming both and their packages.
+    monkeypatch.delenv("MUJOCO_GL", raising=False)
+    monkeypatch.setattr("ctypes.util.find_library", lambda name: None)
+    with pytest.raises(RendererUnavailableError, match=r"libEGL is missing.*libOSMesa"):
+        gl_backends()
+    monkeypatch.undo()
+    # A backend that cannot start (OSMesa is not installed here, or forced to fail): the
+    # child says why, and the error names the backend.
+    record(tmp_path / "ep.npz", 2)
+    monkeypatch.setenv("MUJOCO_GL", "osmesa")
+    if _has_osmesa():
+        pytest.skip("OSMesa is installed: the failing-backend case needs a missing one")
+    with pytest.raises(RendererUnavailableError, match="MUJOCO_GL=osmesa"):
+        render_in_subprocess(RenderRequest(replays=[str(tmp_path / "ep.npz")],
+                                           out_dir=str(tmp_path / "out"), config=SMALL))
+
+
+def _has_osmesa() -> bool:
+    import ctypes.util
+
+    return ctypes.util.find_library("OSMesa") is not None
