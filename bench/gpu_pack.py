@@ -32,7 +32,7 @@ import torch as th
 from worker.sim import constants as C
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import SerialVectorEnv
-from worker.sim.warp_env import WarpSettings, WarpVectorEnv, warp_modules
+from worker.sim.warp_env import CudaGraphError, WarpSettings, WarpVectorEnv, warp_modules
 
 ENVS_PER_RUN = 8
 TASK1_STEPS = 2 * 10 * 40_000_000 + 4 * 10 * 40_000_000 * 5 // 6
@@ -90,6 +90,8 @@ def main() -> None:
                         help="runs per pack (default 1 10 60 190; CPU: 1 2)")
     parser.add_argument("--steps", type=int, default=None, help="timed env steps per pack")
     parser.add_argument("--warmup", type=int, default=None)
+    parser.add_argument("--budget-s", type=float, default=float("inf"),
+                        help="start no further pack after this many seconds")
     parser.add_argument("--no-cuda-graph", action="store_true",
                         help="launch the substeps' kernels one by one (no CUDA graph)")
     args = parser.parse_args()
@@ -120,13 +122,26 @@ def main() -> None:
           "everything left on the device")
     print(f"{'runs':>6}{'worlds':>8}{'build s':>9}{'median ms':>11}{'p90 ms':>9}"
           f"{'steps/s':>12}{'x C run':>9}{'device ms':>11}{'device st/s':>13}")
+    graph = device != "cpu" and not args.no_cuda_graph
+    started = time.perf_counter()
     for runs in packs:
+        if time.perf_counter() - started > args.budget_s:
+            print(f"(time budget of {args.budget_s:.0f} s spent: packs from {runs} runs on "
+                  "are not measured)")
+            break
         n = runs * ENVS_PER_RUN
         t0 = time.perf_counter()
-        vec = WarpVectorEnv(n, task=1, settings=WarpSettings(device=device,
-                                                             cuda_graph=not args.no_cuda_graph))
+        vec = WarpVectorEnv(n, task=1, settings=WarpSettings(device=device, cuda_graph=graph))
         build = time.perf_counter() - t0
-        ts = time_steps(vec, n, steps, warmup)
+        try:
+            ts = time_steps(vec, n, steps, warmup)
+        except CudaGraphError as exc:  # said, and measured without it from here on
+            print(f"CUDA graph failed, measuring without it from now on: {exc}")
+            graph = False
+            vec.close()
+            vec = WarpVectorEnv(n, task=1, settings=WarpSettings(device=device,
+                                                                 cuda_graph=False))
+            ts = time_steps(vec, n, steps, warmup)
         td = time_device_steps(vec, n, steps, warmup)
         vec.close()
         med, p90, dmed = (float(np.median(ts)), float(np.percentile(ts, 90)),
@@ -137,7 +152,7 @@ def main() -> None:
                      "latency_ms_p90": round(1e3 * p90, 2), "steps_per_s": round(rate, 1),
                      "ratio_vs_c_run": round(rate / c_rate, 3),
                      "device_latency_ms_median": round(1e3 * dmed, 2),
-                     "device_steps_per_s": round(drate, 1)})
+                     "device_steps_per_s": round(drate, 1), "cuda_graph": graph})
         print(f"{runs:>6}{n:>8}{build:>9.1f}{1e3 * med:>11.1f}{1e3 * p90:>9.1f}"
               f"{rate:>12,.0f}{rate / c_rate:>9.2f}{1e3 * dmed:>11.1f}{drate:>13,.0f}",
               flush=True)
@@ -164,7 +179,7 @@ def main() -> None:
     if tiny:
         print("(tiny CPU version: projections from CPU figures, for the pipeline only)")
     print(json.dumps({"device": name, "backend": "warp", "cpu_tiny_version": tiny,
-                      "cuda_graph": device != "cpu" and not args.no_cuda_graph,
+                      "cuda_graph": graph,
                       "c_run_steps_per_s": round(c_rate, 1), "packs": rows, **proj}))
 
 

@@ -20,7 +20,7 @@ work=${GPU_WORK:-/tmp/hddrl-gpu}
 out=${OUT:-$work/out}
 py=${PYTHON:-python3}
 dev=${GPU_DEVICE:-cuda}  # cpu: a local rehearsal of the pipeline (with the two below)
-pack_args=${GPU_PACK_ARGS:---steps 100 --warmup 10}
+pack_args=${GPU_PACK_ARGS:---steps 100 --warmup 10 --budget-s 200}
 learn_args=${GPU_LEARN_ARGS:-}
 mkdir -p "$out"
 
@@ -71,6 +71,7 @@ install() {
   "$py" -m pip install -q --no-index --no-deps --no-compile --no-cache-dir --upgrade \
     --target "$work/site" "$work"/wheels/*.whl
   export PYTHONPATH="$work/site:$root${PYTHONPATH:+:$PYTHONPATH}"
+  export MUJOCO_GL=${MUJOCO_GL:-disable}  # no rendering here: never load an OpenGL backend
   "$py" - <<'PY' 2>&1 | tee "$out/env.txt"
 import importlib, platform
 for name in ("numpy", "torch", "mujoco", "warp", "mujoco_warp", "gymnasium", "stable_baselines3"):
@@ -96,7 +97,7 @@ run() {
   echo "== bench/gpu_pack.py ($(elapsed) s)"
   status_pack=ok
   # shellcheck disable=SC2086  # word splitting of the argument strings is wanted
-  timeout 240 "$py" bench/gpu_pack.py --device "$dev" $pack_args 2>&1 \
+  timeout 270 "$py" bench/gpu_pack.py --device "$dev" $pack_args 2>&1 \
     | grep -v '^Module .* load on device' | tee "$out/gpu_pack.txt" || status_pack=failed
 
   left=$((budget - $(elapsed)))

@@ -18,7 +18,10 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from worker.config import TrainConfig
+from worker.sim.warp_env import CudaGraphError, WarpSettings, WarpVectorEnv
 from worker.train import train_pack
 
 C_CURVE = {300_000: 0.05, 400_000: 0.23, 500_000: 0.70, 690_000: 0.98, 1_000_000: 0.99}
@@ -41,6 +44,23 @@ def curves(dirs: list[Path]) -> tuple[list[dict[str, Any]], float]:
     return out, float(sum(rates))
 
 
+def graph_works(device: str) -> bool:
+    """Whether the substeps' CUDA graph captures and replays here (said if not: the check
+    then trains without it rather than not at all)."""
+    if not device.startswith("cuda"):
+        return True
+    vec = WarpVectorEnv(8, task=1, settings=WarpSettings(device=device))
+    try:
+        vec.reset(list(range(8)))
+        vec.step(np.zeros((8, 8)))
+    except CudaGraphError as exc:
+        print(f"CUDA graph failed; this check trains without it (--no-cuda-graph): {exc}")
+        return False
+    finally:
+        vec.close()
+    return True
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--device", default="cuda")
@@ -60,7 +80,7 @@ def main() -> None:
         return
     extra: dict[str, Any] = {} if a.batch_size is None else {
         "batch_size": a.batch_size, "minibatch_size": max(1, a.batch_size // 4)}
-    if a.no_cuda_graph:
+    if a.no_cuda_graph or not graph_works(a.device):
         extra["cuda_graph"] = False
     cfgs = [TrainConfig.from_dict({"task": 1, "arch": "dec", "seed": s, "total_steps": a.steps,
                                    "backend": "warp", "device": a.device, **extra})
@@ -100,7 +120,12 @@ def report(dirs: list[Path], device: str, wall: float | None, statuses: list[str
             name = th.cuda.get_device_name(th.device(device))
     except Exception:  # the name is a label only
         pass
+    graph = None
+    configs = sorted(Path(d) / "config.json" for d in dirs)
+    if configs and configs[0].exists():
+        graph = json.loads(configs[0].read_text()).get("cuda_graph")
     print(json.dumps({"device": name, "backend": "warp", "arch": "dec", "runs": len(dirs),
+                      "cuda_graph": graph,
                       "wall_s": None if wall is None else round(wall, 1),
                       "steps_per_run": last_steps, "final_mean_success": last_mean,
                       "goal_success_0_9_by_1M": (None if last_steps < 1_000_000

@@ -170,7 +170,36 @@ def test_settings_are_validated() -> None:
         W.WarpSettings(device="tpu")
     with pytest.raises(ValueError, match="nconmax"):
         W.WarpSettings(nconmax=0)
+    with pytest.raises(ValueError, match="cuda_graph"):
+        W.WarpSettings(cuda_graph="yes")  # type: ignore[arg-type]
     wp, _ = W.warp_modules(W.WarpSettings())
     if not wp.is_cuda_available():
         with pytest.raises(W.WarpUnavailable, match="CUDA"):
             W.WarpVectorEnv(1, settings=W.WarpSettings(device="cuda"))
+
+
+def test_step_tensors_stay_on_the_device_and_match_step() -> None:
+    import torch as th
+
+    short = replace(TASKS[1], max_steps=2)  # an auto-reset on the second step
+    a, b = (W.WarpVectorEnv(2, task=1, task_config=short) for _ in range(2))
+    try:
+        a.reset([5, 6])
+        b.reset([5, 6])
+        dev = a.task.device
+        rng = np.random.default_rng(0)
+        for _ in range(2):
+            act = rng.uniform(-1, 1, size=(2, 8))
+            host = a.step(act)
+            on_dev = b.step_tensors(th.as_tensor(act, device=dev))
+            for name, t in vars(on_dev).items():
+                assert t.device == dev, name
+            assert on_dev.obs.dtype == th.float64 and on_dev.length.dtype == th.int64
+            back = on_dev.to_host()
+            for name, v in vars(host).items():
+                np.testing.assert_array_equal(getattr(back, name), v, err_msg=name)
+                assert getattr(back, name).dtype == v.dtype, name
+        assert host.truncated.any() or host.terminated.any()
+    finally:
+        a.close()
+        b.close()
