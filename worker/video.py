@@ -643,12 +643,17 @@ def probe_mp4(path: Path) -> tuple[int, int, int]:
 # ---------------------------------------------------------------------------- child process
 
 
+GL_DISABLED: Final = frozenset({"disable", "disabled", "off", "false", "0"})
+"""``MUJOCO_GL`` values with which MuJoCo loads no GL backend."""
+
+
 def gl_backends() -> list[str]:
-    """The offscreen GL backends to try, in order: ``MUJOCO_GL`` if set, else EGL and then
-    OSMesa where their libraries are installed. Raises :class:`RendererUnavailableError`
-    naming what is missing when there is none."""
+    """The offscreen GL backends to try, in order: ``MUJOCO_GL`` if set (and not
+    ``disable``), else EGL and then OSMesa where their libraries are installed. Raises
+    :class:`RendererUnavailableError` naming what is missing when there is none."""
     chosen = os.environ.get("MUJOCO_GL", "").strip().lower()
-    if chosen:
+    # "disable" keeps a worker's own process free of GL; the render child picks its own.
+    if chosen and chosen not in GL_DISABLED:
         return [chosen]
     found = [name for name, lib in (("egl", "EGL"), ("osmesa", "OSMesa"))
              if ctypes.util.find_library(lib)]

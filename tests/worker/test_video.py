@@ -124,6 +124,10 @@ def test_a_missing_renderer_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyP
     monkeypatch.setattr("ctypes.util.find_library", lambda name: None)
     with pytest.raises(RendererUnavailableError, match=r"libEGL is missing.*libOSMesa"):
         gl_backends()
+    # A worker started with MUJOCO_GL=disable still renders: the child picks a backend.
+    monkeypatch.setenv("MUJOCO_GL", "disable")
+    monkeypatch.setattr("ctypes.util.find_library", lambda name: f"lib{name}.so.1")
+    assert gl_backends() == ["egl", "osmesa"]
     monkeypatch.undo()
     # A backend that cannot start (OSMesa is not installed here, or forced to fail): the
     # child says why, and the error names the backend.
