@@ -14,6 +14,9 @@ None) only. Version 2 (written since packs) holds nothing else; version 1 files 
 also hold numpy arrays, which load through an allow-list of numpy's array reconstruction.
 Anything else (a pickle with a code-running ``__reduce__``, a foreign file) is refused with
 a :class:`CheckpointError`.
+
+torch is imported by the checkpoint I/O only, so the service can use the layout's names
+(milestones, tolerance) without loading the learner's stack.
 """
 
 from __future__ import annotations
@@ -28,7 +31,6 @@ from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
-import torch as th
 
 from worker.config import ConfigError, TrainConfig
 from worker.errors import CheckpointError, TrainingError
@@ -127,6 +129,8 @@ def run_steps(run_dir: Path) -> int | None:
 def to_plain(value: Any) -> Any:
     """``value`` with numpy arrays and scalars turned into tensors and Python numbers."""
     if isinstance(value, np.ndarray):
+        import torch as th
+
         return th.from_numpy(np.ascontiguousarray(value).copy())
     if isinstance(value, np.generic):
         return value.item()
@@ -137,15 +141,21 @@ def to_plain(value: Any) -> Any:
     return value
 
 
-def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
-    """Write ``state`` (tensors and plain data) atomically and durably as the checkpoint."""
-    path = run_dir / CHECKPOINT
+def _save(path: Path, state: Mapping[str, Any]) -> None:
+    """Write ``state`` (tensors and plain data) to ``path`` atomically and durably."""
+    import torch as th
+
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
     with tmp.open("rb") as fh:
         os.fsync(fh.fileno())
     os.replace(tmp, path)
+
+
+def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
+    """Write ``state`` (tensors and plain data) atomically and durably as the checkpoint."""
+    _save(run_dir / CHECKPOINT, state)
 
 
 def milestone_name(step: int) -> str:
@@ -173,12 +183,7 @@ def milestones(run_dir: Path) -> list[int]:
 def save_milestone(run_dir: Path, state: Mapping[str, Any]) -> Path:
     """Write a milestone (``state`` holds ``physics_steps``) atomically; return its path."""
     path = run_dir / milestone_name(int(state["physics_steps"]))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
-    with tmp.open("rb") as fh:
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    _save(path, state)
     return path
 
 
@@ -221,6 +226,8 @@ def read_checkpoint_file(path: Path) -> dict[str, Any]:
     """Load a checkpoint file without running any code from it; refuse anything else."""
     if not path.exists():
         raise CheckpointError(f"{path} does not exist")
+    import torch as th
+
     try:
         with th.serialization.safe_globals(_NUMPY_ARRAY_GLOBALS):
             ckpt = th.load(path, map_location="cpu", weights_only=True)
