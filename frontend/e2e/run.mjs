@@ -252,24 +252,27 @@ async function main() {
     await sideViewer.getByText(`Dec #${second.id}`).first().waitFor();
     await sideViewer.getByText(`Cen #${runId}`).first().waitFor();
     await shot("07c-side-by-side");
-    // The info table: per robot "playing (step k)" at the clock's step, or its outcome once over.
-    const clock = async () => {
-      const text = (await sideViewer.getByText(/^t = .* step \d+ \/ \d+/).first().textContent()) ?? "";
-      return Number(/step (\d+) \//.exec(text)?.[1] ?? NaN);
+    // The info table: per robot "playing (step k)" at the clock's step, or its outcome once
+    // over. Read in one call: software WebGL keeps the viewer's page busy.
+    const read = async () => {
+      const text = await sideViewer.locator("body").evaluate((b) => b.innerText);
+      const step = Number(/step (\d+) \/ \d+/.exec(text)?.[1] ?? NaN);
+      const rows = [runId, second.id].map((id) => text.split("\n").find((l) => l.includes(`#${id}`) && /playing|success|failure/.test(l)) ?? "");
+      return { step, rows };
     };
-    const rows = async () => Promise.all([runId, second.id].map(async (id) => (await sideViewer.locator("tr", { hasText: `#${id}` }).first().textContent()) ?? ""));
-    const before = await clock();
+    const before = await read();
     await sideViewer.getByRole("button", { name: "Play" }).click();
     await page.waitForTimeout(4000);
-    const after = await clock();
-    const shown = await rows();
-    check(after > before, `the clock advances (step ${before} -> ${after})`);
-    for (const row of shown) {
+    const after = await read();
+    log(`side by side: step ${before.step} -> ${after.step}: ${after.rows.join(" | ")}`);
+    check(after.step > before.step, `the clock advances (step ${before.step} -> ${after.step})`);
+    for (const row of after.rows) {
       const m = /playing \(step (\d+)\)/.exec(row);
-      check(m ? Math.abs(Number(m[1]) - after) <= 40 && Number(m[1]) > before : /success|failure/.test(row),
-        `each robot advances with the clock (step ${after}: "${row}")`);
+      check(m ? Math.abs(Number(m[1]) - after.step) <= 40 && Number(m[1]) > before.step : /success|failure/.test(row),
+        `each robot advances with the clock (step ${after.step}: "${row}")`);
     }
-    await shot("07d-side-by-side-playing");
+    await sbs.locator("iframe.viewer-frame").screenshot({ path: join(ARTIFACTS, "07d-side-by-side-playing.png") });
+    steps.push("07d-side-by-side-playing");
     await sbs.getByRole("button", { name: "Close side by side" }).click();
 
     const [csv] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-csv").click()]);

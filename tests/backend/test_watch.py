@@ -16,7 +16,14 @@ import httpx
 import numpy as np
 import pytest
 
-from tests.backend.server import ServerProcess, create_run, running_server, wait_for
+from tests.backend.replay_fixtures import claim_own
+from tests.backend.server import (
+    ProtocolWorker,
+    ServerProcess,
+    create_run,
+    running_server,
+    wait_for,
+)
 from worker.evaluate import episode_seed
 
 
@@ -138,6 +145,15 @@ def test_runs_are_rolled_out_on_one_draw_then_cached(
     assert seeds == {episode_seed(5, 0.6, 1)}
 
 
+@pytest.fixture(scope="module")
+def three(svc: ServerProcess) -> dict[str, int]:
+    """Two queued runs of Task 1 and one of Task 2."""
+    with svc.client() as c:
+        return {"a": create_run(c, arch="cen", seed=11)["id"],
+                "b": create_run(c, arch="dd", seed=12)["id"],
+                "task2": create_run(c, task=2, arch="cen", seed=13)["id"]}
+
+
 @pytest.mark.parametrize(("change", "status", "field", "words"), [
     ({"runs": ["A", "TASK2"]}, 422, "runs", "one task"),
     ({"runs": [1, 2, 3, 4, 5]}, 422, "runs", "at most 4"),
@@ -152,13 +168,11 @@ def test_runs_are_rolled_out_on_one_draw_then_cached(
     ({"condition": "windy"}, 422, "condition", "leg_disabled"),
     ({"colour": "red"}, 422, "colour", "Extra inputs"),
 ])
-def test_bad_watches_are_422s_naming_the_field(c: httpx.Client, change: dict[str, Any],
-                                               status: int, field: str, words: str) -> None:
-    a = create_run(c, arch="cen", seed=11)
-    b = create_run(c, arch="dd", seed=12)
-    other_task = create_run(c, task=2, arch="cen", seed=13)
-    named = {"A": a["id"], "TASK2": other_task["id"]}
-    body: dict[str, Any] = {"runs": [a["id"], b["id"]], **change}
+def test_bad_watches_are_422s_naming_the_field(c: httpx.Client, three: dict[str, int],
+                                               change: dict[str, Any], status: int,
+                                               field: str, words: str) -> None:
+    named = {"A": three["a"], "TASK2": three["task2"]}
+    body: dict[str, Any] = {"runs": [three["a"], three["b"]], **change}
     body["runs"] = [named.get(x, x) if isinstance(x, str) else x for x in body["runs"]]
     r = c.post("/api/watch", json=body)
     assert r.status_code == status, r.text
@@ -173,3 +187,35 @@ def test_watches_need_the_token_and_exist(svc: ServerProcess, c: httpx.Client) -
         assert r.status_code == 401
     r = c.get("/api/watch/999999")
     assert r.status_code == 404 and r.json()["field"] == "watch_id"
+
+
+def test_a_failed_rollout_shows_and_is_queued_again(c: httpx.Client) -> None:
+    """Through the worker protocol: a rollout that fails fails the watch, with its error;
+    asking again queues it again. Runs that can never be rolled out are refused."""
+    w = ProtocolWorker(c, "watch-protocol")
+    runs = [create_run(c, arch="dd", seed=30 + k) for k in range(4)]
+    for run in runs:
+        w.complete_training(claim_own(c, run))
+    body = {"runs": [r["id"] for r in runs], "seed": 4}
+    first = c.post("/api/watch", json=body).json()
+    shades = [x["colour"] for x in first["runs"]]  # four D_D robots: D_D's colour, shaded
+    assert shades[0] == "#D55E00" and len(set(shades)) == 4
+    job = claim_own(c, runs[0], kind="evaluate")
+    assert job["evaluation_config"]["purpose"] == "watch"
+    assert w.finish(job, "failed", error="RuntimeError: boom").status_code == 200
+    failed = c.get(f"/api/watch/{first['id']}").json()
+    assert failed["state"] == "failed" and failed["runs"][0]["state"] == "failed"
+    assert "boom" in failed["runs"][0]["detail"]
+    assert [x["state"] for x in failed["runs"][1:]] == ["queued"] * 3
+    again = c.post("/api/watch", json=body)
+    assert again.status_code == 200 and again.json()["id"] == first["id"]
+    retry = again.json()["runs"][0]
+    assert retry["state"] == "queued"
+    assert retry["evaluation_id"] != first["runs"][0]["evaluation_id"]
+    assert again.json()["runs"][1]["evaluation_id"] == first["runs"][1]["evaluation_id"]
+
+    cancelled = create_run(c, arch="dec", seed=40)
+    assert c.post(f"/api/runs/{cancelled['id']}/cancel").status_code == 200
+    r = c.post("/api/watch", json={"runs": [runs[0]["id"], cancelled["id"]], "seed": 4})
+    assert r.status_code == 409 and r.json()["field"] == "runs"
+    assert "cancelled" in r.json()["detail"]
