@@ -186,7 +186,10 @@ def _key(spec: dict[str, Any]) -> str:
 
 
 def _runs(s: Session, ids: list[int]) -> list[Run]:
-    found = {r.id: r for r in s.scalars(sa.select(Run).where(Run.id.in_(ids)))}
+    """The runs, locked (in id order) on databases that lock rows: two requests for one run
+    wait for each other, so a rollout is queued once (SQLite writes one at a time anyway)."""
+    found = {r.id: r for r in s.scalars(sa.select(Run).where(Run.id.in_(ids))
+                                        .order_by(Run.id).with_for_update())}
     missing = [i for i in ids if i not in found]
     if missing:
         raise InvalidInputError(f"runs: run {missing[0]} does not exist", field="runs")

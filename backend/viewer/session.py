@@ -221,7 +221,8 @@ class Session:
 
     def _build_gui(self) -> None:
         gui = self.client.gui
-        with gui.add_folder("Episode"):
+        self.choosers = gui.add_folder("Episode")
+        with self.choosers:
             self.run_dd = gui.add_dropdown("Run", options=(NONE,))
             self.source_dd = gui.add_dropdown("Source", options=(NONE,))
             self.terrain_dd = gui.add_dropdown("Terrain", options=(NONE,))
@@ -428,6 +429,7 @@ class Session:
     def load(self, replay: dict[str, Any], start: int = 0, play: bool = True) -> None:
         self.watch = None
         self.watch_start = None
+        self.choosers.visible = True
         self._load([self.viewer.episode(replay)], start, play)
 
     def _load(self, episodes: list[Episode], start: int, play: bool,
@@ -458,6 +460,7 @@ class Session:
         """Runs side by side on one draw: shown once every run's episode is ready; until
         then the rollouts' progress, polled like live episodes."""
         assert query.watch is not None
+        self.choosers.visible = False  # a watch is chosen on the dashboard
         self.watch = self.viewer.api.watch(query.watch)
         self.watch_start = query
         self._watch_progress()

@@ -9,6 +9,7 @@ import os
 import subprocess
 import sys
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,7 @@ import httpx
 import numpy as np
 import pytest
 
+from tests.backend.postgres import DATABASES, database_env
 from tests.backend.replay_fixtures import claim_own
 from tests.backend.server import (
     ProtocolWorker,
@@ -219,3 +221,33 @@ def test_a_failed_rollout_shows_and_is_queued_again(c: httpx.Client) -> None:
     r = c.post("/api/watch", json={"runs": [runs[0]["id"], cancelled["id"]], "seed": 4})
     assert r.status_code == 409 and r.json()["field"] == "runs"
     assert "cancelled" in r.json()["detail"]
+
+
+@pytest.fixture(params=DATABASES)
+def each_database(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[ServerProcess]:
+    """A service on SQLite, then one on PostgreSQL."""
+    with running_server(tmp_path / "svc" / "data", **database_env(request)) as server:
+        yield server
+
+
+def test_requests_at_once_make_one_watch_and_one_rollout_per_run(
+        each_database: ServerProcess) -> None:
+    server = each_database
+    with server.client() as c:
+        w = ProtocolWorker(c, "watch-race")
+        runs = [create_run(c, arch=arch, seed=50) for arch in ("cen", "dec")]
+        for run in runs:
+            w.complete_training(claim_own(c, run))
+        body = {"runs": [r["id"] for r in runs], "smoothness": 0.6, "seed": 9}
+
+        def ask(_: int) -> tuple[int, int]:
+            with server.client() as own:
+                r = own.post("/api/watch", json=body)
+                return r.status_code, int(r.json().get("id", 0))
+
+        with ThreadPoolExecutor(8) as pool:
+            answers = list(pool.map(ask, range(8)))
+        assert sorted(code for code, _ in answers) == [200] * 7 + [201], answers
+        assert len({i for _, i in answers}) == 1
+        for run in runs:
+            assert len(evaluations_of(c, run["id"])) == 1
