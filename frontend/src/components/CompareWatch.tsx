@@ -1,5 +1,5 @@
 // Compare's 3D view: one of the compared runs in the embedded viewer (its latest finished
-// evaluation, else its live episodes). Side by side on one terrain is issue 15.1.
+// evaluation, else its live episodes). Several side by side on one draw: SideBySide.
 import { useState } from "react";
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
