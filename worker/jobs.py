@@ -9,7 +9,9 @@ What makes it lose nothing:
   unreachable the engine keeps training and the queue grows, and is delivered when the
   service is back. Appends are idempotent on the server (run, key, step).
 * A checkpoint is uploaded only after every metric up to its step was acknowledged, and
-  a new attempt always resumes from the server's checkpoint. So whatever attempt runs
+  a new attempt always resumes from the server's checkpoint. Milestone checkpoints
+  (``checkpoints/step-<N>.pt``) go up as they are written, each before any checkpoint of
+  a later step, so the server holds every milestone up to its checkpoint. So whatever attempt runs
   next, the points before its starting step are stored, and the points after it are
   produced again.
 * A heartbeat thread keeps the lease; its reply carries the cancel flag. A worker that
@@ -61,8 +63,10 @@ from worker.protocol import (
     JobKind,
     Outcome,
     TokenFileError,
+    VideoProgress,
     read_token_file,
     safe_name,
+    video_artifact_names,
 )
 from worker.protocol import Heartbeat as HeartbeatBody
 from worker.replay import evaluation_name
@@ -380,9 +384,11 @@ class _Snapshot:
 class ServiceSink:
     """The engine's MetricsSink: queues metrics and checkpoints for a sender thread.
 
-    ``log`` never blocks on the network. The engine saves its checkpoint before it logs
-    an iteration, so at ``log(step)`` the checkpoint on disk is the one of ``step``; a
-    hard link freezes it for upload once the metrics up to ``step`` are acknowledged.
+    ``log`` never blocks on the network. The engine saves its checkpoint (and a milestone,
+    when one is due) before it logs an iteration, so at ``log(step)`` the checkpoint on
+    disk is the one of ``step``; a hard link freezes it for upload once the metrics up to
+    ``step`` are acknowledged. Milestones are written once and never change: they are
+    uploaded from where they lie, with their step.
     """
 
     def __init__(self, opts: WorkerOptions, job: Job, out_dir: Path,
@@ -396,6 +402,8 @@ class ServiceSink:
         self.queue: deque[dict[str, Any]] = deque()
         self.delivered_step = -1
         self.pending: _Snapshot | None = None
+        self.milestones: deque[_Snapshot] = deque()
+        """Milestones written by this attempt, not yet uploaded (oldest first)."""
         self.uploading: _Snapshot | None = None
         self.frozen = 0
         self.uploaded_step = -1
@@ -415,6 +423,9 @@ class ServiceSink:
     def log(self, step: int, metrics: Mapping[str, float], wall_time: float) -> None:
         values = {metric_name(k): float(v) for k, v in metrics.items()
                   if isinstance(v, int | float) and math.isfinite(v)}
+        from worker.rundir import milestone_name  # the engine is loaded by now
+
+        milestone = self.out_dir / milestone_name(step)
         now = time.monotonic()
         snap = None
         if now - self.last_snapshot >= self.opts.checkpoint_interval_s:
@@ -423,6 +434,8 @@ class ServiceSink:
         with self.lock:
             self.queue.append({"step": int(step), "wall_time": float(wall_time),
                                "values": values})
+            if milestone.exists():
+                self.milestones.append(_Snapshot(milestone, int(step)))
             if snap is not None:
                 self._replace_pending(snap)
             self.job.steps = max(self.job.steps, int(step))
@@ -476,12 +489,13 @@ class ServiceSink:
             while True:
                 with self.lock:
                     while (not self.queue and self.pending is None and self.live_pending is None
-                           and not self.closing):
+                           and not self.milestones and not self.closing):
                         self.lock.wait(1.0)
                     if (self.closing and not self.queue and self.pending is None
-                            and self.live_pending is None):
+                            and self.live_pending is None and not self.milestones):
                         return
                 self._send_metrics()
+                self._send_milestones()
                 self._send_checkpoint()
                 self._send_live()
         except BaseException as exc:  # handed to the training thread by drain()
@@ -510,11 +524,28 @@ class ServiceSink:
                 self.queue.popleft()
             self.delivered_step = max(self.delivered_step, max(r["step"] for r in batch))
 
+    def _send_milestones(self) -> None:
+        while True:
+            with self.lock:
+                if not self.milestones:
+                    return
+                ms = self.milestones[0]
+                # Like checkpoints: never ahead of the metrics the service acknowledged.
+                if ms.step > self.delivered_step and self.queue:
+                    return
+            from worker.rundir import milestone_name
+
+            upload(self.api, self.job, ms.path, milestone_name(ms.step), "checkpoint", ms.step)
+            with self.lock:
+                self.milestones.popleft()
+
     def _send_checkpoint(self) -> None:
         with self.lock:
             snap = self.pending
-            # Never a checkpoint ahead of the metrics the service has acknowledged.
-            if snap is None or (snap.step > self.delivered_step and self.queue):
+            # Never a checkpoint ahead of the metrics the service has acknowledged, nor of
+            # a milestone not yet uploaded.
+            if snap is None or (snap.step > self.delivered_step and self.queue) or (
+                    self.milestones and self.milestones[0].step <= snap.step):
                 return
             self.uploading = snap
         try:
@@ -666,8 +697,9 @@ class Worker:
         beat = Heartbeat(self.opts, job)
         beat.start()
         try:
-            self._guard(job, lambda: self._train(job) if job.claim.kind == JobKind.TRAIN
-                        else self._evaluate(job))
+            run = {JobKind.TRAIN: self._train, JobKind.VIDEO: self._video}.get(
+                job.claim.kind, self._evaluate)
+            self._guard(job, partial(run, job))
         finally:
             beat.done.set()
             beat.join(5)
@@ -813,12 +845,20 @@ class Worker:
         # The engine drops local metric lines past the checkpoint it resumes from.
         self.api.download(ckpt, local)
 
-    def _fetch_run(self, run_id: int) -> Path:
-        """A finished run's files (a transfer source or the run to evaluate), cached."""
+    def _fetch_run(self, run_id: int, step: int | None = None) -> Path:
+        """A finished run's files (a transfer source or the run to evaluate), cached; with
+        ``step``, also its milestone of that step if the service has one (else the latest
+        checkpoint is the one of that step: a run from before milestones)."""
         dest = self.work_dir / "sources" / f"run-{run_id}"
         resp = self.api.request("GET", f"/api/runs/{run_id}/artifacts")
         by_name = {a.name: a for a in map(ArtifactPublic.model_validate, resp.json())}
-        for name in RUN_FILES:
+        names: list[str] = list(RUN_FILES)
+        if step is not None:
+            from worker.rundir import milestone_name
+
+            if milestone_name(step) in by_name:
+                names.append(milestone_name(step))
+        for name in names:
             art = by_name.get(name)
             if art is None:
                 raise WorkerError(f"run {run_id} has no {name} on the service")
@@ -834,9 +874,9 @@ class Worker:
 
         ev_id = int(job.claim.evaluation_id or 0)
         try:
-            run_dir = self._fetch_run(job.run_id)
             raw = dict(job.claim.evaluation_config or {})
             cfg = EvalConfig.from_record(raw)
+            run_dir = self._fetch_run(job.run_id, cfg.step)
             replay_dir = self.work_dir / "evaluations" / f"evaluation-{ev_id}"
             shutil.rmtree(replay_dir, ignore_errors=True)
             result = evaluate(run_dir, cfg, replay_dir=replay_dir)
@@ -854,7 +894,60 @@ class Worker:
                 self._upload(job, path, evaluation_name(ev_id, rel), "replay", None, None)
         self._finish(job, Outcome.SUCCEEDED, result=payload)
         shutil.rmtree(replay_dir, ignore_errors=True)
-        log.info("job %d: evaluation %d stored", job.id, ev_id)
+        log.info("job %d: evaluation %d stored (%s, %s physics steps)", job.id, ev_id,
+                 result.get("checkpoint"), result.get("steps"))
+
+    # -- videos ------------------------------------------------------------------------------
+    def _video(self, job: Job) -> None:
+        """Render the job's replays (``worker.video``, in a child process with offscreen
+        GL), reporting frames as they are done; upload the MP4 and the GIF preview."""
+        from worker.video import (
+            RendererUnavailableError,
+            RenderRequest,
+            VideoError,
+            render_in_subprocess,
+        )
+
+        task = job.claim.video
+        if task is None or not task.replays:
+            self._finish(job, Outcome.FAILED, error="a video job without replays to draw")
+            return
+        root = self.work_dir / "videos"
+        paths = []
+        for art in task.replays:
+            path = root / "replays" / f"{art.sha256}.npz"  # content-addressed: a cache
+            if not path.exists() or sha256_file(path) != art.sha256:
+                self.api.download(art, path)
+            paths.append(str(path))
+        out_dir = root / f"video-{task.video_id}"
+        shutil.rmtree(out_dir, ignore_errors=True)
+        reporter = _VideoProgress(self.api, job)
+        try:
+            files = render_in_subprocess(
+                RenderRequest(replays=paths, out_dir=str(out_dir), config=task.config,
+                              colors=task.colors,
+                              names=[f"replay {a.id}" for a in task.replays]),
+                progress=reporter, should_stop=job.should_stop)
+        except RendererUnavailableError as exc:
+            self._finish(job, Outcome.FAILED, error=f"worker {self.opts.name}: {exc}")
+            return
+        except VideoError as exc:
+            if job.lost.is_set():
+                raise LeaseLostError("lease lost while rendering") from None
+            if job.should_stop():
+                outcome = Outcome.CANCELLED if job.cancelled.is_set() else Outcome.RELEASED
+                self._finish(job, outcome)
+                return
+            self._finish(job, Outcome.FAILED, error=str(exc))
+            return
+        reporter(files.frames, files.frames, force=True)
+        mp4_name, gif_name = video_artifact_names(task.video_id)
+        self._upload(job, files.mp4, mp4_name, "video", None, None)
+        self._upload(job, files.gif, gif_name, "video", None, None)
+        self._finish(job, Outcome.SUCCEEDED)
+        shutil.rmtree(out_dir, ignore_errors=True)
+        log.info("job %d: video %d stored (%d frames, %.1f s)", job.id, task.video_id,
+                 files.frames, files.seconds)
 
     # -- reports -----------------------------------------------------------------------------
     def _upload(self, job: Job, path: Path, name: str, kind: str, step: int | None,
@@ -886,6 +979,29 @@ class Worker:
                         json=body.model_dump(mode="json", by_alias=True))
         finally:
             api.close()
+
+
+class _VideoProgress:
+    """Sends a video job's rendered frames to the service, at most once a second; a report
+    that fails is dropped (the next one says more)."""
+
+    def __init__(self, api: Api, job: Job, every_s: float = 1.0) -> None:
+        self.api, self.job, self.every_s = api, job, every_s
+        self.last = -math.inf
+
+    def __call__(self, done: int, total: int, *, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self.last < self.every_s:
+            return
+        self.last = now
+        body = VideoProgress(lease=self.job.lease, frames_done=done, frames_total=total)
+        try:
+            self.api.request("POST", f"/api/worker/jobs/{self.job.id}/progress",
+                             retry=False, json=body.model_dump(mode="json"))
+        except LeaseLostError:
+            self.job.lost.set()  # stops the render
+        except (httpx.TransportError, WorkerError) as exc:
+            log.info("job %d: progress not delivered (%s)", self.job.id, exc)
 
 
 def thread_limits(config: Mapping[str, Any], cpus: int) -> dict[str, int]:

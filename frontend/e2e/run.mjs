@@ -193,6 +193,20 @@ async function main() {
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");
     await shot("06b-run-watch");
 
+    // 5c. Export one of its episodes as a video: the worker renders it, the panel shows the
+    // progress, then the GIF preview and the MP4 link.
+    const videos = page.getByTestId("replay-videos");
+    await videos.getByRole("button", { name: "Export video" }).first().click();
+    const preview = videos.locator("img.video-preview").first();
+    await preview.waitFor({ timeout: 180_000 });
+    await page.waitForFunction((img) => img.complete && img.naturalWidth > 0, await preview.elementHandle());
+    const mp4 = await videos.getByRole("link", { name: "Download MP4" }).first().getAttribute("href");
+    const got = await page.request.get(new URL(mp4 ?? "", base).toString());
+    check(got.ok() && got.headers()["content-type"] === "video/mp4" && (await got.body()).length > 1000,
+      `the exported MP4 downloads (${got.status()} ${got.headers()["content-type"]})`);
+    await preview.scrollIntoViewIfNeeded();
+    await shot("06c-run-video");
+
     // 6. Compare: the table with our row and the paper's, and the curves.
     await page.getByRole("link", { name: "Compare", exact: true }).first().click();
     const table = page.getByTestId("compare-table");
@@ -231,6 +245,20 @@ async function main() {
     await shot("07b-compare-payload");
     await page.getByRole("radio", { name: "Nominal" }).click();
     await page.waitForURL((u) => !u.search.includes("condition="));
+    // A common budget: the run's evaluation at its own final step counts; at 1B it has none.
+    const trained = (await fetch(`${base}/api/runs/${runId}`).then((r) => r.json())).steps_done;
+    await page.getByTestId("budget-input").fill(String(trained));
+    await page.getByTestId("budget-input").press("Enter");
+    await page.waitForURL(new RegExp(`budget=${trained}`));
+    await page.getByTestId("budget-banner").waitFor();
+    await table.locator("tr.ours-row[data-arch=cen] td").first().filter({ hasText: "1" }).waitFor();
+    await page.getByTestId("budget-input").fill("1B");
+    await page.getByTestId("budget-input").press("Enter");
+    await page.getByTestId("budget-missing").filter({ hasText: `#${runId}` }).waitFor();
+    check((await table.locator("tr.ours-row[data-arch=cen] td").first().textContent())?.trim() === "0", "at 1B steps the run has no evaluation");
+    await shot("07c-compare-budget");
+    await page.getByTestId("budget-control").getByRole("radio", { name: "Final" }).click();
+    await page.waitForURL((u) => !u.search.includes("budget="));
     // The compared run in the embedded viewer.
     await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
     await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
