@@ -14,6 +14,7 @@ import { watchViewerUrl } from "../lib/viewer";
 import { navigate, useLocation, withQuery } from "../router";
 import { CONDITION_CHOICES } from "./EvaluateDialog";
 import { ErrorBanner, ProgressBar, StatusBadge } from "./ui";
+import { VideoExport } from "./VideoExport";
 import { ViewerFrame } from "./ViewerEmbed";
 
 export const MAX_WATCH_RUNS = 4;
@@ -167,7 +168,13 @@ export function WatchView({ id }: { id: number }) {
           ))}
         </tbody>
       </table>
-      {data.state === "ready" && <ViewerFrame src={watchViewerUrl(data.id)} note={`${data.runs.length} robots on one draw`} />}
+      {data.state === "ready" && (
+        <>
+          <ViewerFrame src={watchViewerUrl(data.id)} note={`${data.runs.length} robots on one draw`} />
+          <VideoExport replayIds={data.runs.map((r) => r.replay_id as number)} colors={data.runs.map((r) => r.colour)}
+            label="Export side-by-side video" />
+        </>
+      )}
     </div>
   );
 }
