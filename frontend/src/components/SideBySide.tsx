@@ -168,13 +168,8 @@ export function WatchView({ id }: { id: number }) {
           ))}
         </tbody>
       </table>
-      {data.state === "ready" && (
-        <>
-          <ViewerFrame src={watchViewerUrl(data.id)} note={`${data.runs.length} robots on one draw`} />
-          <VideoExport replayIds={data.runs.map((r) => r.replay_id as number)} colors={data.runs.map((r) => r.colour)}
-            label="Export side-by-side video" />
-        </>
-      )}
+      {data.state === "ready" && <ViewerFrame src={watchViewerUrl(data.id)} note={`${data.runs.length} robots on one draw`} />}
+      {data.state === "ready" && <VideoExport watchId={data.id} label="Export video of this view" />}
     </div>
   );
 }
