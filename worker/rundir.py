@@ -14,9 +14,6 @@ None) only. Version 2 (written since packs) holds nothing else; version 1 files 
 also hold numpy arrays, which load through an allow-list of numpy's array reconstruction.
 Anything else (a pickle with a code-running ``__reduce__``, a foreign file) is refused with
 a :class:`CheckpointError`.
-
-torch is imported by the checkpoint I/O only, so the service can use the layout's names
-(milestones, tolerance) without loading the learner's stack.
 """
 
 from __future__ import annotations
@@ -128,9 +125,11 @@ def run_steps(run_dir: Path) -> int | None:
 
 def to_plain(value: Any) -> Any:
     """``value`` with numpy arrays and scalars turned into tensors and Python numbers."""
-    if isinstance(value, np.ndarray):
-        import torch as th
+    # torch is imported where it is used: the service reads this module's layout (names,
+    # milestone steps) and must not load the learner (tests/test_imports.py).
+    import torch as th
 
+    if isinstance(value, np.ndarray):
         return th.from_numpy(np.ascontiguousarray(value).copy())
     if isinstance(value, np.generic):
         return value.item()
@@ -141,21 +140,17 @@ def to_plain(value: Any) -> Any:
     return value
 
 
-def _save(path: Path, state: Mapping[str, Any]) -> None:
-    """Write ``state`` (tensors and plain data) to ``path`` atomically and durably."""
-    import torch as th
-
+def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
+    """Write ``state`` (tensors and plain data) atomically and durably as the checkpoint."""
+    path = run_dir / CHECKPOINT
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
+    import torch as th
+
     th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
     with tmp.open("rb") as fh:
         os.fsync(fh.fileno())
     os.replace(tmp, path)
-
-
-def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
-    """Write ``state`` (tensors and plain data) atomically and durably as the checkpoint."""
-    _save(run_dir / CHECKPOINT, state)
 
 
 def milestone_name(step: int) -> str:
@@ -183,7 +178,14 @@ def milestones(run_dir: Path) -> list[int]:
 def save_milestone(run_dir: Path, state: Mapping[str, Any]) -> Path:
     """Write a milestone (``state`` holds ``physics_steps``) atomically; return its path."""
     path = run_dir / milestone_name(int(state["physics_steps"]))
-    _save(path, state)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    import torch as th
+
+    th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
+    with tmp.open("rb") as fh:
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
     return path
 
 
