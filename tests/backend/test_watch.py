@@ -9,6 +9,7 @@ import os
 import subprocess
 import sys
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -16,7 +17,15 @@ import httpx
 import numpy as np
 import pytest
 
-from tests.backend.server import ServerProcess, create_run, running_server, wait_for
+from tests.backend.postgres import DATABASES, database_env
+from tests.backend.replay_fixtures import claim_own
+from tests.backend.server import (
+    ProtocolWorker,
+    ServerProcess,
+    create_run,
+    running_server,
+    wait_for,
+)
 from worker.evaluate import episode_seed
 
 
@@ -138,6 +147,15 @@ def test_runs_are_rolled_out_on_one_draw_then_cached(
     assert seeds == {episode_seed(5, 0.6, 1)}
 
 
+@pytest.fixture(scope="module")
+def three(svc: ServerProcess) -> dict[str, int]:
+    """Two queued runs of Task 1 and one of Task 2."""
+    with svc.client() as c:
+        return {"a": create_run(c, arch="cen", seed=11)["id"],
+                "b": create_run(c, arch="dd", seed=12)["id"],
+                "task2": create_run(c, task=2, arch="cen", seed=13)["id"]}
+
+
 @pytest.mark.parametrize(("change", "status", "field", "words"), [
     ({"runs": ["A", "TASK2"]}, 422, "runs", "one task"),
     ({"runs": [1, 2, 3, 4, 5]}, 422, "runs", "at most 4"),
@@ -152,13 +170,11 @@ def test_runs_are_rolled_out_on_one_draw_then_cached(
     ({"condition": "windy"}, 422, "condition", "leg_disabled"),
     ({"colour": "red"}, 422, "colour", "Extra inputs"),
 ])
-def test_bad_watches_are_422s_naming_the_field(c: httpx.Client, change: dict[str, Any],
-                                               status: int, field: str, words: str) -> None:
-    a = create_run(c, arch="cen", seed=11)
-    b = create_run(c, arch="dd", seed=12)
-    other_task = create_run(c, task=2, arch="cen", seed=13)
-    named = {"A": a["id"], "TASK2": other_task["id"]}
-    body: dict[str, Any] = {"runs": [a["id"], b["id"]], **change}
+def test_bad_watches_are_422s_naming_the_field(c: httpx.Client, three: dict[str, int],
+                                               change: dict[str, Any], status: int,
+                                               field: str, words: str) -> None:
+    named = {"A": three["a"], "TASK2": three["task2"]}
+    body: dict[str, Any] = {"runs": [three["a"], three["b"]], **change}
     body["runs"] = [named.get(x, x) if isinstance(x, str) else x for x in body["runs"]]
     r = c.post("/api/watch", json=body)
     assert r.status_code == status, r.text
@@ -173,3 +189,65 @@ def test_watches_need_the_token_and_exist(svc: ServerProcess, c: httpx.Client) -
         assert r.status_code == 401
     r = c.get("/api/watch/999999")
     assert r.status_code == 404 and r.json()["field"] == "watch_id"
+
+
+def test_a_failed_rollout_shows_and_is_queued_again(c: httpx.Client) -> None:
+    """Through the worker protocol: a rollout that fails fails the watch, with its error;
+    asking again queues it again. Runs that can never be rolled out are refused."""
+    w = ProtocolWorker(c, "watch-protocol")
+    runs = [create_run(c, arch="dd", seed=30 + k) for k in range(4)]
+    for run in runs:
+        w.complete_training(claim_own(c, run))
+    body = {"runs": [r["id"] for r in runs], "seed": 4}
+    first = c.post("/api/watch", json=body).json()
+    shades = [x["colour"] for x in first["runs"]]  # four D_D robots: D_D's colour, shaded
+    assert shades[0] == "#D55E00" and len(set(shades)) == 4
+    job = claim_own(c, runs[0], kind="evaluate")
+    assert job["evaluation_config"]["purpose"] == "watch"
+    assert w.finish(job, "failed", error="RuntimeError: boom").status_code == 200
+    failed = c.get(f"/api/watch/{first['id']}").json()
+    assert failed["state"] == "failed" and failed["runs"][0]["state"] == "failed"
+    assert "boom" in failed["runs"][0]["detail"]
+    assert [x["state"] for x in failed["runs"][1:]] == ["queued"] * 3
+    again = c.post("/api/watch", json=body)
+    assert again.status_code == 200 and again.json()["id"] == first["id"]
+    retry = again.json()["runs"][0]
+    assert retry["state"] == "queued"
+    assert retry["evaluation_id"] != first["runs"][0]["evaluation_id"]
+    assert again.json()["runs"][1]["evaluation_id"] == first["runs"][1]["evaluation_id"]
+
+    cancelled = create_run(c, arch="dec", seed=40)
+    assert c.post(f"/api/runs/{cancelled['id']}/cancel").status_code == 200
+    r = c.post("/api/watch", json={"runs": [runs[0]["id"], cancelled["id"]], "seed": 4})
+    assert r.status_code == 409 and r.json()["field"] == "runs"
+    assert "cancelled" in r.json()["detail"]
+
+
+@pytest.fixture(params=DATABASES)
+def each_database(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[ServerProcess]:
+    """A service on SQLite, then one on PostgreSQL."""
+    with running_server(tmp_path / "svc" / "data", **database_env(request)) as server:
+        yield server
+
+
+def test_requests_at_once_make_one_watch_and_one_rollout_per_run(
+        each_database: ServerProcess) -> None:
+    server = each_database
+    with server.client() as c:
+        w = ProtocolWorker(c, "watch-race")
+        runs = [create_run(c, arch=arch, seed=50) for arch in ("cen", "dec")]
+        for run in runs:
+            w.complete_training(claim_own(c, run))
+        body = {"runs": [r["id"] for r in runs], "smoothness": 0.6, "seed": 9}
+
+        def ask(_: int) -> tuple[int, int]:
+            with server.client() as own:
+                r = own.post("/api/watch", json=body)
+                return r.status_code, int(r.json().get("id", 0))
+
+        with ThreadPoolExecutor(8) as pool:
+            answers = list(pool.map(ask, range(8)))
+        assert sorted(code for code, _ in answers) == [200] * 7 + [201], answers
+        assert len({i for _, i in answers}) == 1
+        for run in runs:
+            assert len(evaluations_of(c, run["id"])) == 1
