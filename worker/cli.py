@@ -21,6 +21,7 @@ from typing import Any, Final, NoReturn
 from worker.agents.architectures import ARCH_CODES
 from worker.config import (
     PPO_ALIASES,
+    ROLLOUTS,
     ConfigError,
     EvalConfig,
     PPOSettings,
@@ -75,7 +76,7 @@ TRAIN_FLAGS_FIXED: Final = frozenset(
 ``--llc-from``, ...), chosen by the engine (``recurrent``) or recorded (``steps_rule``)."""
 FLAG_NAMES: Final = {v: k for k, v in PPO_ALIASES.items()}
 """A field whose flag has another name: ``n_epochs`` is ``--epochs``."""
-FLAG_CHOICES: Final[dict[str, tuple[str, ...]]] = {"backend": BACKENDS}
+FLAG_CHOICES: Final[dict[str, tuple[str, ...]]] = {"backend": BACKENDS, "rollout": ROLLOUTS}
 """Fields whose value is one of a few words."""
 _DEST: Final = "config__"
 

@@ -223,6 +223,11 @@ class TrainConfig:
     cuda_graph: bool = True
     """On a CUDA device, replay the 5 substeps as one captured CUDA graph (false: launch
     their kernels one by one); a capture that fails is an error, never a silent fallback."""
+    rollout: str = "host"
+    """The training rollout loop: ``host`` (numpy, run by run) or ``device`` (batched over
+    the runs of a pack as torch tensors on the simulation's device; feed-forward levels
+    only: a Task-3 run, whose levels are recurrent, resolves to ``host``). The two draw
+    their action noise differently, so a run keeps its loop (docs/warp.md)."""
     steps_rule: str = ""
     """How total_steps was chosen (recorded in the run)."""
 
@@ -282,6 +287,7 @@ class TrainConfig:
             validate_backend(cfg.backend, cfg.device)
         except ValueError as exc:
             raise ConfigError(str(exc)) from None
+        cfg = _resolve_rollout(cfg)
         _bools(cfg, ("bootstrap_timeouts", "freeze_llc_normalizer", "legacy_capsule_mass",
                      "stale_invweight", "cuda_graph"))
         for name in ("llc_from", "init_from"):
@@ -337,6 +343,18 @@ class TrainConfig:
 _TOP_FIELDS: Final = frozenset(f.name for f in fields(TrainConfig))
 CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 """Every key :meth:`TrainConfig.from_dict` accepts at the top level (nested and flat forms)."""
+def _resolve_rollout(cfg: TrainConfig) -> TrainConfig:
+    if cfg.rollout not in ROLLOUTS:
+        raise ConfigError(f"rollout must be one of {', '.join(ROLLOUTS)}, got {cfg.rollout!r}")
+    if cfg.rollout == "device" and cfg.task == 3:
+        # The device loop has no recurrent states yet: Task 3 keeps the host loop, recorded
+        # as such in the run's config.
+        return dataclasses.replace(cfg, rollout="host")
+    return cfg
+
+
+ROLLOUTS: Final = ("host", "device")
+"""The training rollout loops (:attr:`TrainConfig.rollout`)."""
 RUNTIME_FIELDS: Final = frozenset({"torch_threads", "env_workers", "env_threads", "device",
                                    "cuda_graph"})
 """Fields that change how fast a run goes, never what it computes (``device``: the same

@@ -275,8 +275,18 @@ class StackedLevel:
 
         ``xn`` (R, E, G, in) normalised; ``starts`` (R, E): recurrent states reset there.
         """
+        mean, log_std, values, states, nxt = self.forward_tensors(
+            th.from_numpy(xn).to(self.device), starts)
+        # Sampling uses each run's own CPU generator (the same noise on every device).
+        return mean.cpu(), log_std.cpu(), values.cpu(), states, nxt
+
+    def forward_tensors(self, xn: th.Tensor, starts: Bools | None
+                        ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None,
+                                   GroupedLSTMStates | None]:
+        """As :meth:`forward` for ``xn`` (R, E, G, in) a float32 tensor on the policy's
+        device; everything stays there."""
         r, e, g, _ = xn.shape
-        obs = th.from_numpy(xn).to(self.device).permute(0, 2, 1, 3).reshape(r * g, e, -1)
+        obs = xn.permute(0, 2, 1, 3).reshape(r * g, e, -1)
         if self.pad:
             obs = th.cat([obs, obs])
         states = self._states(starts)
@@ -287,8 +297,6 @@ class StackedLevel:
             states = None if states is None else GroupedLSTMStates(*(x[:1] for x in states))
             nxt = None if nxt is None else GroupedLSTMStates(*(x[:1] for x in nxt))
         a = mean.shape[-1]
-        # Sampling uses each run's own CPU generator (the same noise on every device).
-        mean, log_std, values = (x.cpu() for x in (mean, log_std, values))
         return (mean.reshape(r, g, e, a), log_std.reshape(r, g, e, a), values.reshape(r, g, e),
                 states, nxt)
 

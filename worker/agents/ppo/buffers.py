@@ -186,6 +186,19 @@ class GroupedRolloutBuffer(BaseBuffer):
         self.returns = self.advantages + self.values
         self._batch = None
 
+    def use_batch(self, batch: GroupedRolloutSamples, closed: IntArray) -> None:
+        """Take the closed transitions from a collector that keeps them itself (the
+        device-resident pack rollout): ``batch`` holds them env-major as
+        :meth:`training_batch` would, ``closed`` (n_envs,) counts them per env. The arrays
+        are not filled; :meth:`size`, the minibatch plans and ``train()`` read these."""
+        closed = np.asarray(closed, dtype=np.int64).reshape(self.n_envs)
+        if int(closed.sum()) != batch.observations.shape[0]:
+            raise ValueError(f"{int(closed.sum())} closed transitions but a batch of "
+                             f"{batch.observations.shape[0]}")
+        self.opened[:] = closed
+        self.pending[:] = False
+        self._batch = batch
+
     def valid_indices(self) -> tuple[IntArray, IntArray]:
         """(time, env) indices of all closed transitions, env-major (env 0 first, in time order)."""
         n = self.closed_counts()
