@@ -39,6 +39,7 @@ from worker.config import (
     config_diff,
     pack_key,
 )
+from worker.device_rollout import DevicePackRollout
 from worker.errors import CheckpointError, TrainingDiverged, TrainingError
 from worker.rollout import EpisodeTracker, PackRollout, RunRollout
 from worker.rundir import (
@@ -599,7 +600,9 @@ def _train_pack(
 def _run_members(members: list[_Member], vec: EnvBatch, progress: bool) -> None:
     """The iterations of a pack until every run has finished, stopped or failed."""
     lead = members[0].trainer
-    rollout = PackRollout([m.trainer.rollout for m in members], vec, lead.n_envs, lead.T)
+    runs = [m.trainer.rollout for m in members]
+    rollout = (DevicePackRollout(runs, vec, lead.n_envs, lead.T, lead.cfg.bootstrap_timeouts)
+               if lead.cfg.rollout == "device" else PackRollout(runs, vec, lead.n_envs, lead.T))
     rollout.reset([m.trainer.seed_base for m in members])
     total = sum(int(m.trainer.cfg.total_steps or 0) for m in members)
     bar = _progress_bar(total, sum(m.trainer.physics_steps for m in members)) if progress \

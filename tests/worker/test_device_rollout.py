@@ -1,0 +1,183 @@
+"""The device-resident pack rollout (``rollout: device``) computes what the host loop does.
+
+On C MuJoCo (numpy batches as CPU tensors) with the host loop's noise order, its buffers,
+normalisers and episode metrics equal the host loop's over two collects with an update in
+between (episode ends, timeouts bootstrapped, tau windows and a decision pending across the
+cut); with its own noise order a run collects and updates the same alone and in a pack;
+the option is recorded in the run's config; a short pack trains on Warp's CPU device.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch as th
+
+from worker.agents.ppo.packed import StackedTrainer
+from worker.cli import main
+from worker.config import ConfigError, TrainConfig, pack_key
+from worker.device_rollout import DevicePackRollout, Noise
+from worker.rollout import PackRollout
+from worker.sim import rewards as R
+from worker.sim import warp_env as W
+from worker.sim.backends import make_env_batch
+from worker.train import Trainer, make_env, train_pack
+
+E = 2
+
+
+@pytest.fixture(autouse=True)
+def _one_thread() -> Iterator[None]:
+    """One torch thread, as a run's default ``torch_threads`` (many threads on a loaded
+    2-core machine make the small matmuls 10 x slower)."""
+    before = th.get_num_threads()
+    th.set_num_threads(1)
+    yield
+    th.set_num_threads(before)
+
+
+def _cfg(arch: str, seed: int, t: int, **kw: object) -> TrainConfig:
+    return TrainConfig.from_dict({"task": 1, "arch": arch, "seed": seed, "total_steps": 10**6,
+                                  "batch_size": E * t, "minibatch_size": 64, "epochs": 1,
+                                  "n_envs": E, "bootstrap_timeouts": True, **kw}).resolve()
+
+
+def _pack(tmp: Path, arch: str, seeds: tuple[int, ...], t: int, device: bool,
+          noise: Noise = "batch") -> tuple[list[Trainer], PackRollout]:
+    cfgs = [_cfg(arch, s, t) for s in seeds]
+    trainers = [Trainer(c, tmp / str(c.seed)) for c in cfgs]
+    vec = make_env_batch([lambda c=c: make_env(c) for c in cfgs for _ in range(E)])
+    runs = [tr.rollout for tr in trainers]
+    rollout = (DevicePackRollout(runs, vec, E, t, bootstrap=True, noise=noise) if device
+               else PackRollout(runs, vec, E, t))
+    rollout.reset([tr.seed_base for tr in trainers])
+    return trainers, rollout
+
+
+def _same_buffers(a: Trainer, b: Trainer, tol: float) -> None:
+    for name, lv in a.levels.items():
+        ba, bb = lv.learner.rollout_buffer, b.levels[name].learner.rollout_buffer
+        assert np.array_equal(ba.closed_counts(), bb.closed_counts()), name
+        xa, xb = ba.training_batch(), bb.training_batch()
+        for field, x, y in zip(xa._fields, xa, xb, strict=True):
+            assert x.shape == y.shape, (name, field)
+            assert th.allclose(x, y, rtol=tol, atol=tol), (name, field)
+        ra, rb = lv.learner.obs_rms, b.levels[name].learner.obs_rms
+        assert ra.count == rb.count, name
+        assert np.allclose(ra.mean, rb.mean, rtol=tol, atol=tol), name
+        assert np.allclose(ra.var, rb.var, rtol=tol, atol=tol), name
+
+
+@pytest.mark.parametrize("arch", ["dec", "cd"])
+def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str) -> None:
+    # 153 steps per env: the second batch crosses the 300-step time limit (bootstrapped
+    # timeouts) and cuts a tau-window (5 steps), so a decision is pending across the cut.
+    t = 153
+    host_t, host = _pack(tmp_path / "h", arch, (0, 1), t, device=False)
+    dev_t, dev = _pack(tmp_path / "d", arch, (0, 1), t, device=True, noise="step")
+    assert isinstance(dev, DevicePackRollout)
+    seen = [0.0, 0.0]
+    for it in range(2):
+        host.collect()
+        dev.collect()
+        for k, (a, b) in enumerate(zip(host_t, dev_t, strict=True)):
+            _same_buffers(a, b, 1e-6)
+            for name, lv in a.levels.items():  # the rewards the advantages came from
+                buf = lv.learner.rollout_buffer
+                ti, ei = buf.valid_indices()
+                theirs = dev.levels[name].rewards[k][th.from_numpy(ti), th.from_numpy(ei)]
+                assert np.allclose(buf.rewards[ti, ei], theirs.numpy(), atol=1e-6), name
+            if R.HIGH in a.levels:
+                pending = a.levels[R.HIGH].learner.rollout_buffer.pending
+                assert np.array_equal(pending, dev.levels[R.HIGH].pending[k].numpy())
+            sa, sb = a.tracker.summary(), b.tracker.summary()
+            assert sa.keys() == sb.keys()
+            for key, value in sa.items():
+                assert sb[key] == pytest.approx(value, rel=1e-9, abs=1e-9), key
+            seen[k] += sa["episodes"]
+            assert a.physics_steps == b.physics_steps == (it + 1) * t * E
+        if arch == "cd":  # the cut fell inside a window of every env: carried over
+            assert dev.levels[R.HIGH].pending.any()
+        for a, b in zip(host_t, dev_t, strict=True):
+            a.update()
+            b.update()
+            for name, lv in a.levels.items():
+                pa = lv.learner.policy.state_dict()
+                pb = b.levels[name].learner.policy.state_dict()
+                for key, value in pa.items():
+                    assert th.allclose(value, pb[key], rtol=1e-5, atol=1e-6), (name, key)
+        host.sync()
+        dev.sync()
+    assert min(seen) >= E  # every env ended an episode (a fall or the time limit)
+
+
+def test_a_run_collects_and_updates_the_same_alone_and_in_a_pack(tmp_path: Path) -> None:
+    t = 40
+    alone_t, alone = _pack(tmp_path / "a", "cd", (1,), t, device=True)
+    pack_t, pack = _pack(tmp_path / "p", "cd", (0, 1, 2), t, device=True)
+    alone.collect()
+    pack.collect()
+    _same_buffers(alone_t[0], pack_t[1], 0.0)  # bit-identical
+    assert pack_t[0].levels[R.LOW].learner.rollout_buffer.training_batch().actions.ne(
+        pack_t[1].levels[R.LOW].learner.rollout_buffer.training_batch().actions).any()
+    alone_t[0].update()
+    for name in pack_t[0].levels:  # the pack's stacked update
+        learners = [tr.levels[name].learner for tr in pack_t]
+        StackedTrainer(learners).train()
+    for name, lv in alone_t[0].levels.items():
+        mine = lv.learner.policy.state_dict()
+        theirs = pack_t[1].levels[name].learner.policy.state_dict()
+        for key, value in mine.items():
+            assert th.allclose(value, theirs[key], rtol=1e-5, atol=1e-7), (name, key)
+
+
+def test_runs_leave_a_device_pack(tmp_path: Path) -> None:
+    trainers, pack = _pack(tmp_path, "dec", (0, 1, 2), 20, device=True)
+    alone_t, alone = _pack(tmp_path / "a", "dec", (2,), 20, device=True)
+    for _ in range(2):
+        pack.collect()
+        alone.collect()
+    pack.set_active([2])  # runs 0 and 1 left: run 2 goes on with its episodes in flight
+    pack.collect()
+    alone.collect()
+    _same_buffers(alone_t[0], trainers[2], 0.0)
+
+
+def test_the_rollout_option_is_recorded(tmp_path: Path,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    old = TrainConfig.from_dict({"task": 1, "arch": "dec"}).resolve()  # an old config.json
+    assert old.rollout == "host"
+    dev = TrainConfig.from_dict({"task": 1, "arch": "dec", "rollout": "device"}).resolve()
+    assert pack_key(dev) != pack_key(old)  # other noise: never one pack, never resumed
+    assert TrainConfig.from_dict({"task": 3, "arch": "dd", "rollout": "device"}
+                                 ).resolve().rollout == "host"  # recurrent: the host loop
+    with pytest.raises(ConfigError, match="rollout must be one of host, device"):
+        TrainConfig.from_dict({"task": 1, "arch": "dec", "rollout": "gpu"}).resolve()
+    out = tmp_path / "run"
+    code = main(["train", "--task", "1", "--arch", "dec", "--seed", "3", "--steps", "8",
+                 "--batch-size", "8", "--minibatch-size", "4", "--epochs", "1",
+                 "--n-envs", "2", "--rollout", "device", "--out", str(out)])
+    assert code == 0, capsys.readouterr()
+    assert json.loads((out / "config.json").read_text())["rollout"] == "device"
+    assert len((out / "metrics.jsonl").read_text().splitlines()) == 1
+
+
+@pytest.mark.skipif(W.available() is not None, reason=str(W.available()))
+def test_a_short_device_pack_trains_on_warp_cpu(tmp_path: Path) -> None:
+    kw = {"task": 1, "arch": "cd", "batch_size": 16, "minibatch_size": 8, "epochs": 1,
+          "n_envs": 2, "bootstrap_timeouts": True, "backend": "warp", "rollout": "device"}
+    cfgs = [TrainConfig.from_dict({**kw, "seed": s, "total_steps": 32}) for s in (0, 1)]
+    dirs = [tmp_path / f"s{s}" for s in (0, 1)]
+    results = train_pack(cfgs, dirs)
+    assert [(r.status, r.steps) for r in results] == [("finished", 32)] * 2
+    for d in dirs:
+        stored = json.loads((d / "config.json").read_text())
+        assert (stored["backend"], stored["rollout"]) == ("warp", "device")
+        lines = [json.loads(x)["metrics"] for x in (d / "metrics.jsonl").read_text(
+            ).splitlines()]
+        assert len(lines) == 2
+        assert all(np.isfinite(v) for m in lines for v in m.values())
