@@ -6,8 +6,9 @@ over all runs and envs of the pack: the runs' observation normalisers stacked (R
 their rollout buffers (R, T + 1, E, G, ...), per-env episode bookkeeping, high-level decision
 masks (tau windows, starts, maze subgoals, a decision pending across the batch cut), reward
 routing per level, the timeout bootstrap and the restarts. There is no Python loop over runs
-or envs per step; the host reads nothing per step (the Warp backend's ``step_tensors`` reads
-its overflow flags) until the end of :meth:`~DevicePackRollout.collect`, which hands each
+or envs per step; per step the host reads one flag, whether an env timed out (only with
+bootstrapped timeouts, right after the Warp backend's ``step_tensors`` has read its own
+flags), and nothing else until the end of :meth:`~DevicePackRollout.collect`, which hands each
 run's learner its own closed transitions (``GroupedRolloutBuffer.use_batch``), writes its
 normaliser statistics back and files its finished episodes in its tracker, so the update,
 checkpoints and metrics are the host loop's.
@@ -398,17 +399,22 @@ class DevicePackRollout(PackRollout):
             fields = {k: getattr(b, k) for k in ("obs", "terms", "power", "terminated",
                                                  "truncated", "success", "hl_decision",
                                                  "final_obs")}
+            # One small read: the env has just synchronised (it reads its own flags), and
+            # it spares the bootstrap's two forwards on the steps without a timeout.
+            timeouts = self.bootstrap and bool(b.truncated.any())
         else:  # C MuJoCo: its numpy batch as tensors
             hb = self.vec.step(acts.cpu().numpy(), self.env_ids.tolist())
             fields = {k: th.from_numpy(np.ascontiguousarray(getattr(hb, k))).to(self.device)
                       for k in ("obs", "terms", "power", "terminated", "truncated",
                                 "success", "hl_decision", "final_obs")}
+            timeouts = self.bootstrap and bool(hb.truncated.any())
         self.physics_s += time.perf_counter() - t0
         r, e = len(self.runs), self.n_envs
         f = {k: v.reshape(r, e, *v.shape[1:]) for k, v in fields.items()}
         self._after_step_t(f["obs"], f["terms"].double(), f["power"].double(),
                            f["terminated"].bool(), f["truncated"].bool(),
-                           f["success"].bool(), f["hl_decision"].bool(), f["final_obs"])
+                           f["success"].bool(), f["hl_decision"].bool(), f["final_obs"],
+                           timeouts)
 
     def _high_decisions_t(self) -> None:
         hl = self.levels[R.HIGH]
@@ -430,7 +436,7 @@ class DevicePackRollout(PackRollout):
 
     def _after_step_t(self, obs: th.Tensor, terms: th.Tensor, power: th.Tensor,
                       terminated: th.Tensor, truncated: th.Tensor, success: th.Tensor,
-                      hl_decision: th.Tensor, final_obs: th.Tensor) -> None:
+                      hl_decision: th.Tensor, final_obs: th.Tensor, timeouts: bool) -> None:
         dones = terminated | truncated
         low = self.levels[self.low_name]
         high = self.levels.get(R.HIGH)
@@ -445,7 +451,7 @@ class DevicePackRollout(PackRollout):
         self.length += 1
         self.power += power
         self.terms += terms
-        if self.bootstrap:  # every step: reading whether one timed out would cost a sync
+        if timeouts:
             tr = truncated[:, :, None]
             v = self._values_t(low, final_obs.double()).double()
             r_low = th.where(tr, r_low + low.gamma * v, r_low)

@@ -69,6 +69,8 @@ def main() -> None:
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3])
     p.add_argument("--out", type=Path, default=Path("/tmp/hddrl-dec-warp"))
     p.add_argument("--no-cuda-graph", action="store_true")
+    p.add_argument("--rollout", choices=["host", "device"], default="device",
+                   help="the training rollout loop (default: device, batched over the runs)")
     p.add_argument("--batch-size", type=int, default=None,
                    help="override the paper's batch (for a quick pipeline check only)")
     p.add_argument("--summary-only", action="store_true",
@@ -83,7 +85,8 @@ def main() -> None:
     if a.no_cuda_graph or not graph_works(a.device):
         extra["cuda_graph"] = False
     cfgs = [TrainConfig.from_dict({"task": 1, "arch": "dec", "seed": s, "total_steps": a.steps,
-                                   "backend": "warp", "device": a.device, **extra})
+                                   "backend": "warp", "device": a.device,
+                                   "rollout": a.rollout, **extra})
             for s in a.seeds]
     dirs = [a.out / f"seed-{s}" for s in a.seeds]
     t0 = time.perf_counter()
@@ -120,12 +123,13 @@ def report(dirs: list[Path], device: str, wall: float | None, statuses: list[str
             name = th.cuda.get_device_name(th.device(device))
     except Exception:  # the name is a label only
         pass
-    graph = None
+    graph = loop = None
     configs = sorted(Path(d) / "config.json" for d in dirs)
     if configs and configs[0].exists():
-        graph = json.loads(configs[0].read_text()).get("cuda_graph")
+        stored = json.loads(configs[0].read_text())
+        graph, loop = stored.get("cuda_graph"), stored.get("rollout", "host")
     print(json.dumps({"device": name, "backend": "warp", "arch": "dec", "runs": len(dirs),
-                      "cuda_graph": graph,
+                      "cuda_graph": graph, "rollout": loop,
                       "wall_s": None if wall is None else round(wall, 1),
                       "steps_per_run": last_steps, "final_mean_success": last_mean,
                       "goal_success_0_9_by_1M": (None if last_steps < 1_000_000

@@ -15,14 +15,17 @@ import torch as th
 
 from worker.agents.ppo.packed import StackedTrainer, can_stack
 from worker.config import TrainConfig
+from worker.device_rollout import DevicePackRollout
 from worker.rollout import PackRollout
 from worker.sim import warp_env as W
 from worker.sim.backends import make_env_batch
 from worker.train import Trainer, make_env
 
-DEVICES = [("mujoco", "cpu", 1, "dec"), ("mujoco", "cpu", 3, "dd")]
+DEVICES = [("mujoco", "cpu", 1, "dec", "host"), ("mujoco", "cpu", 3, "dd", "host"),
+           ("mujoco", "cpu", 1, "cd", "device")]
 if th.cuda.is_available():  # the GPU session: the same checks on CUDA
-    DEVICES += [("warp", "cuda", 1, "dec"), ("warp", "cuda", 3, "dd")]
+    DEVICES += [("warp", "cuda", 1, "dec", "host"), ("warp", "cuda", 3, "dd", "host"),
+                ("warp", "cuda", 1, "dec", "device"), ("warp", "cuda", 1, "cd", "device")]
 
 
 def _tensors(obj: Any) -> list[th.Tensor]:
@@ -35,10 +38,10 @@ def _tensors(obj: Any) -> list[th.Tensor]:
     return []
 
 
-@pytest.mark.parametrize(("backend", "device", "task", "arch"), DEVICES)
+@pytest.mark.parametrize(("backend", "device", "task", "arch", "loop"), DEVICES)
 def test_policy_buffers_and_updates_on_the_run_device(tmp_path: Path, backend: str,
                                                       device: str, task: int,
-                                                      arch: str) -> None:
+                                                      arch: str, loop: str) -> None:
     if backend == "warp" and W.available() is not None:
         pytest.skip(str(W.available()))
     cfgs = [TrainConfig.from_dict({"task": task, "arch": arch, "seed": s, "total_steps": 24,
@@ -51,9 +54,15 @@ def test_policy_buffers_and_updates_on_the_run_device(tmp_path: Path, backend: s
     vec = make_env_batch([lambda c=c: make_env(c) for c in cfgs for _ in range(c.n_envs)],
                          backend, device)
     try:
-        rollout = PackRollout([t.rollout for t in trainers], vec, 2, trainers[0].T)
+        runs = [t.rollout for t in trainers]
+        rollout = (DevicePackRollout(runs, vec, 2, trainers[0].T, bootstrap=True)
+                   if loop == "device" else PackRollout(runs, vec, 2, trainers[0].T))
         rollout.reset([t.seed_base for t in trainers])
         rollout.collect()
+        if isinstance(rollout, DevicePackRollout):  # the loop's own state and buffers
+            assert {x.device.type for x in _tensors(vars(rollout))} == {want}
+            for lv in rollout.levels.values():
+                assert {x.device.type for x in _tensors(vars(lv))} == {want}, lv.name
         for name, stacked in rollout.stacked.items():
             assert {p.device.type for p in stacked.policy.parameters()} == {want}, name
         for t in trainers:
