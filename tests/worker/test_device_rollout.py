@@ -25,7 +25,7 @@ from worker.rollout import PackRollout
 from worker.sim import rewards as R
 from worker.sim import warp_env as W
 from worker.sim.backends import make_env_batch
-from worker.train import Trainer, make_env, train_pack
+from worker.train import Trainer, TrainingError, make_env, train_pack
 
 E = 2
 
@@ -164,6 +164,13 @@ def test_the_rollout_option_is_recorded(tmp_path: Path,
     assert code == 0, capsys.readouterr()
     assert json.loads((out / "config.json").read_text())["rollout"] == "device"
     assert len((out / "metrics.jsonl").read_text().splitlines()) == 1
+    cfg = {"task": 1, "arch": "dec", "seed": 3, "batch_size": 8, "minibatch_size": 4,
+           "epochs": 1, "n_envs": 2}
+    resumed = train_pack([TrainConfig.from_dict({**cfg, "total_steps": 16,
+                                                 "rollout": "device"})], [out])
+    assert [(r.status, r.steps) for r in resumed] == [("finished", 16)]
+    with pytest.raises(TrainingError, match="rollout"):  # a run keeps its loop
+        train_pack([TrainConfig.from_dict({**cfg, "total_steps": 24})], [out])
 
 
 @pytest.mark.skipif(W.available() is not None, reason=str(W.available()))
