@@ -46,8 +46,12 @@ def measure(loop: str, runs: int, arch: str, steps: int, backend: str, device: s
                          backend, device)
     try:
         rr = [t.rollout for t in trainers]
-        rollout = (DevicePackRollout(rr, vec, ENVS_PER_RUN, steps, bootstrap=True)
-                   if loop == "device" else PackRollout(rr, vec, ENVS_PER_RUN, steps))
+        rollout: PackRollout
+        if loop == "device":
+            rollout = DevicePackRollout(rr, vec, ENVS_PER_RUN, steps, bootstrap=True)
+            rollout.sync_timing = True  # queued policy work is not counted as physics
+        else:
+            rollout = PackRollout(rr, vec, ENVS_PER_RUN, steps)
         rollout.reset([t.seed_base for t in trainers])
         rollout.collect()  # warm-up (allocation, first kernels)
         t0 = time.perf_counter()
@@ -69,6 +73,8 @@ def main() -> None:
     parser.add_argument("--backend", default="mujoco")
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--torch-threads", type=int, default=1)
+    parser.add_argument("--budget-s", type=float, default=float("inf"),
+                        help="start no further pack after this many seconds")
     args = parser.parse_args()
     th.set_num_threads(args.torch_threads)
     name = (th.cuda.get_device_name(th.device(args.device)) if args.device.startswith("cuda")
@@ -80,8 +86,13 @@ def main() -> None:
     print(f"{'runs':>5}{'host ms/step':>14}{'per run':>9}{'device ms/step':>16}"
           f"{'per run':>9}{'host/device':>13}")
     rows: list[dict[str, Any]] = []
+    started = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         for runs in args.packs:
+            if time.perf_counter() - started > args.budget_s:
+                print(f"(time budget of {args.budget_s:.0f} s spent: packs from {runs} runs "
+                      "on are not measured)")
+                break
             h = measure("host", runs, args.arch, args.steps, args.backend, args.device,
                         Path(tmp))
             d = measure("device", runs, args.arch, args.steps, args.backend, args.device,

@@ -250,6 +250,9 @@ class DevicePackRollout(PackRollout):
         """Timeouts are truncations (the env's ``bootstrap_timeouts``): add gamma V(final
         obs) to the rewards of truncated steps."""
         self.noise_mode: Noise = noise
+        self.sync_timing = False
+        """Wait for the device before timing each env step, so that :attr:`physics_s` holds
+        the physics only (benchmarks; training leaves the queue running)."""
         self._state = False
         super().__init__(runs, vec, n_envs, steps_per_env)
 
@@ -392,6 +395,8 @@ class DevicePackRollout(PackRollout):
         controls, _ = self._act(low, self._inputs(low, self.obs), self.starts, None)
         self.starts = th.zeros_like(self.starts)
         acts = controls.reshape(-1, 8)
+        if self.sync_timing and acts.is_cuda:
+            th.cuda.synchronize(acts.device)
         t0 = time.perf_counter()
         step_tensors = getattr(self.vec, "step_tensors", None)
         if step_tensors is not None:

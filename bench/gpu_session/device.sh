@@ -143,10 +143,34 @@ print(json.dumps(summary))
 PY
 }
 
+# Call 4 (optional, on the machine call 3 left warm): the training rollout's own cost per
+# env step, the host loop against the device-resident one (bench/rollout_overhead.py).
+rollout() {
+  local budget=${1:-200}
+  start=$(date +%s)
+  if [ -d "$work/site" ]; then
+    export PYTHONPATH="$work/site:$root${PYTHONPATH:+:$PYTHONPATH}"
+    export MUJOCO_GL=${MUJOCO_GL:-disable}
+  else
+    install
+  fi
+  export PYTHONUNBUFFERED=1 HDDRL_WARP_CACHE="$work/warp-cache"
+  cd "$root"
+  echo "== bench/rollout_overhead.py ($(elapsed) s)"
+  # shellcheck disable=SC2086  # word splitting of the pack list is wanted
+  timeout "$budget" "$py" bench/rollout_overhead.py --backend warp --device "$dev" \
+    --packs ${GPU_ROLLOUT_PACKS:-1 10 60} --steps "${GPU_ROLLOUT_STEPS:-64}" \
+    --budget-s $((budget / 2)) 2>&1 \
+    | grep -v '^Module .* load on device' | tee "$out/rollout.txt"
+  echo "== done in $(elapsed) s"
+}
+
 case "${1:-}" in
   stash) stash ;;
   join) stash; join ;;
   install) install ;;
   run) run "${2:-470}" ;;
-  *) echo "usage: device.sh stash | join | install | run [SECONDS]" >&2; exit 2 ;;
+  rollout) rollout "${2:-200}" ;;
+  *) echo "usage: device.sh stash | join | install | run [SECONDS] | rollout [SECONDS]" >&2
+     exit 2 ;;
 esac
