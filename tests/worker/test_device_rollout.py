@@ -25,7 +25,7 @@ from worker.rollout import PackRollout
 from worker.sim import rewards as R
 from worker.sim import warp_env as W
 from worker.sim.backends import make_env_batch
-from worker.train import Trainer, TrainingError, make_env, train_pack
+from worker.train import Trainer, TrainingError, make_env, train, train_pack
 
 E = 2
 
@@ -47,8 +47,8 @@ def _cfg(arch: str, seed: int, t: int, **kw: object) -> TrainConfig:
 
 
 def _pack(tmp: Path, arch: str, seeds: tuple[int, ...], t: int, device: bool,
-          noise: Noise = "batch") -> tuple[list[Trainer], PackRollout]:
-    cfgs = [_cfg(arch, s, t) for s in seeds]
+          noise: Noise = "batch", **kw: object) -> tuple[list[Trainer], PackRollout]:
+    cfgs = [_cfg(arch, s, t, **kw) for s in seeds]
     trainers = [Trainer(c, tmp / str(c.seed)) for c in cfgs]
     vec = make_env_batch([lambda c=c: make_env(c) for c in cfgs for _ in range(E)])
     runs = [tr.rollout for tr in trainers]
@@ -113,6 +113,34 @@ def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str) -> None
         host.sync()
         dev.sync()
     assert min(seen) >= E  # every env ended an episode (a fall or the time limit)
+
+
+@pytest.mark.parametrize("freeze_rms", [True, False])
+def test_a_frozen_low_level_task_2_equals_the_host_loop(tmp_path: Path,
+                                                        freeze_rms: bool) -> None:
+    # Task 2 with a transferred, frozen low level (llc_from): only the high level learns;
+    # the low level's normaliser learns unless freeze_llc_normalizer.
+    src = tmp_path / "src"
+    assert train(_cfg("cd", 5, 4, total_steps=8), src).status == "finished"
+    kw = {"task": 2, "llc_from": str(src), "freeze_llc_normalizer": freeze_rms}
+    t = 48
+    host_t, host = _pack(tmp_path / "h", "cd", (0, 1), t, device=False, **kw)
+    dev_t, dev = _pack(tmp_path / "d", "cd", (0, 1), t, device=True, noise="step", **kw)
+    loaded = [tr.levels[R.LOW].learner.obs_rms.count for tr in dev_t]  # the source's
+    for _ in range(2):
+        host.collect()
+        dev.collect()
+        for a, b in zip(host_t, dev_t, strict=True):
+            assert not b.levels[R.LOW].learner.trainable.any()
+            assert b.levels[R.LOW].learner.rollout_buffer.size() == 0
+            _same_buffers(a, b, 1e-6)
+            assert a.tracker.summary() == pytest.approx(b.tracker.summary())
+            a.update()
+            b.update()
+        host.sync()
+        dev.sync()
+    low = [tr.levels[R.LOW].learner.obs_rms.count for tr in dev_t]
+    assert low == (loaded if freeze_rms else [c + 2 * t * E for c in loaded])
 
 
 def test_a_run_collects_and_updates_the_same_alone_and_in_a_pack(tmp_path: Path) -> None:
