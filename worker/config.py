@@ -225,9 +225,8 @@ class TrainConfig:
     their kernels one by one); a capture that fails is an error, never a silent fallback."""
     rollout: str = "host"
     """The training rollout loop: ``host`` (numpy, run by run) or ``device`` (batched over
-    the runs of a pack as torch tensors on the simulation's device; feed-forward levels
-    only: a Task-3 run, whose levels are recurrent, resolves to ``host``). The two draw
-    their action noise differently, so a run keeps its loop (docs/warp.md)."""
+    the runs of a pack as torch tensors on the simulation's device). The two draw their
+    action noise differently, so a run keeps its loop (docs/warp.md)."""
     steps_rule: str = ""
     """How total_steps was chosen (recorded in the run)."""
 
@@ -346,10 +345,6 @@ CONFIG_KEYS: Final = _TOP_FIELDS | FLAT_PPO_KEYS
 def _resolve_rollout(cfg: TrainConfig) -> TrainConfig:
     if cfg.rollout not in ROLLOUTS:
         raise ConfigError(f"rollout must be one of {', '.join(ROLLOUTS)}, got {cfg.rollout!r}")
-    if cfg.rollout == "device" and cfg.task == 3:
-        # The device loop has no recurrent states yet: Task 3 keeps the host loop, recorded
-        # as such in the run's config.
-        return dataclasses.replace(cfg, rollout="host")
     return cfg
 
 

@@ -21,8 +21,12 @@ does (per step, the high level's decisions then the low level, each run in turn)
 needs the decision masks on the host every step: it exists to check that the two loops
 compute the same thing (tests/worker/test_device_rollout.py).
 
-Feed-forward levels only (Task 3's recurrent levels keep the host loop) and no deployments
-(evaluation and the live feed act through the host loop).
+Recurrent levels (Task 3's flat and high levels) keep every env's LSTM states stacked
+(4, R, G, E, H), zeroed where an episode starts, and store each transition's input states;
+their learners' buffers cut sequences from numpy arrays, so a recurrent level's batch is
+copied to the host once at the end of the collect (``GroupedRolloutBuffer.load``) and its
+GAE is computed there. No deployments (evaluation and the live feed act through the host
+loop).
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ import torch as th
 from worker.agents.agent import LATENT_WIDTH, LevelRuntime
 from worker.agents.ppo.buffers import GroupedRolloutSamples
 from worker.agents.ppo.core import STD_EPS, gaussian_log_prob
+from worker.agents.ppo.recurrent import GroupedLSTMStates
 from worker.rollout import PackRollout, RunRollout, StackedLevel
 from worker.sim import rewards as R
 from worker.sim.backends import EnvBatch
@@ -82,6 +87,8 @@ class _Level:
         self.k = int(lv.spec.obs_dim)
         self.a = int(lv.spec.act_dim)
         self.device = self.stacked.device
+        self.recurrent = self.stacked.recurrent
+        self.h = int(lv.learner.settings.lstm_size) if self.recurrent else 0
         self.upd = th.zeros(0, dtype=th.bool)
         """Per run: whether its normaliser learns in this batch (set by the collect)."""
 
@@ -144,18 +151,38 @@ class _Level:
         self.opened = th.zeros((r, e), dtype=th.int64, device=dev)
         self.pending = th.zeros((r, e), dtype=th.bool, device=dev)
         self.overflow = th.zeros((), dtype=th.bool, device=dev)
+        n_states = 4 if self.recurrent else 0
+        self.lstm = th.zeros((r, cap, e, n_states, g, self.h), dtype=th.float32, device=dev)
+        """Each transition's input LSTM states (recurrent levels)."""
+        self.state = th.zeros((n_states, r, g, e, self.h), dtype=th.float32, device=dev)
+        """The LSTM states of every env now (actor h, c, critic h, c)."""
         self._ri = th.arange(r, device=dev)[:, None]
         self._ei = th.arange(e, device=dev)[None, :]
 
     def keep(self, rows: th.Tensor) -> None:
         """Only the runs ``rows`` (positions) stay."""
         for name in ("obs", "actions", "values", "log_probs", "rewards", "advantages",
-                     "starts", "dones", "opened", "pending"):
+                     "starts", "dones", "opened", "pending", "lstm"):
             setattr(self, name, getattr(self, name)[rows])
+        self.state = self.state[:, rows]
         self._ri = th.arange(rows.numel(), device=self.device)[:, None]
 
     def _opened(self) -> list[th.Tensor]:
-        return [self.obs, self.actions, self.values, self.log_probs, self.starts]
+        return [self.obs, self.actions, self.values, self.log_probs, self.starts, self.lstm]
+
+    def states(self, starts: th.Tensor | None) -> th.Tensor:
+        """The LSTM states (4, R, G, E, H), zeroed where ``starts`` (R, E)."""
+        if starts is None:
+            return self.state
+        return self.state * (~starts).float()[None, :, None, :, None]
+
+    @staticmethod
+    def grouped(states: th.Tensor) -> GroupedLSTMStates | None:
+        """(4, R, G, E, H) as the stacked policy's (R G, E, H) states (None: feed-forward)."""
+        if states.shape[0] == 0:
+            return None
+        n, r, g, e, h = states.shape
+        return GroupedLSTMStates(*states.reshape(n, r * g, e, h).unbind(0))
 
     def carry_pending(self) -> None:
         """A new batch: each env's pending transition moves to slot 0 (the host buffer's
@@ -168,14 +195,15 @@ class _Level:
         self.opened = p.long()
 
     def add(self, mask: th.Tensor | None, obs: th.Tensor, actions: th.Tensor,
-            values: th.Tensor, logp: th.Tensor, starts: th.Tensor) -> None:
+            values: th.Tensor, logp: th.Tensor, starts: th.Tensor, lstm: th.Tensor) -> None:
         """Open a pending transition where ``mask`` (R, E) (None: everywhere); obs (R, E,
-        G, k), actions (R, E, G, A), values and logp (R, E, G), starts (R, E)."""
+        G, k), actions (R, E, G, A), values and logp (R, E, G), starts (R, E), lstm the
+        input states (R, E, 4, G, H) (4 is 0 for a feed-forward level)."""
         t = self.opened
         full = t >= self.cap
         tc = t.clamp(max=self.cap - 1)
         idx = (self._ri, tc, self._ei)
-        new = [obs, actions, values, logp, starts]
+        new = [obs, actions, values, logp, starts, lstm]
         if mask is None:
             self.overflow |= (full | self.pending).any()
             for arr, v in zip(self._opened(), new, strict=True):
@@ -240,10 +268,6 @@ class DevicePackRollout(PackRollout):
                  steps_per_env: int, bootstrap: bool, noise: Noise = "batch") -> None:
         if any(run.deployment is not None for run in runs):
             raise ValueError("the device rollout trains; deployments use PackRollout")
-        for run in runs:
-            if any(lv.recurrent for lv in run.levels.values()):
-                raise ValueError("the device rollout has no recurrent levels (Task 3): "
-                                 "use rollout: host")
         if noise not in ("batch", "step"):
             raise ValueError(f"noise must be batch or step, got {noise!r}")
         self.bootstrap = bool(bootstrap)
@@ -372,13 +396,19 @@ class DevicePackRollout(PackRollout):
         (R, E, width) and the normalised inputs."""
         lv.update_rms(x, lv.upd, mask)
         xn = lv.normalize(x)
-        mean, log_std, values, _, _ = lv.stacked.forward_tensors(xn, None)
+        before = lv.states(starts)
+        mean, log_std, values, _, nxt = lv.stacked.forward_tensors(
+            xn, None, lv.grouped(before))
+        if nxt is not None:  # keep the next states (of the deciding envs)
+            new = th.stack(list(nxt)).view(before.shape)
+            lv.state = new if mask is None else th.where(
+                mask[None, :, None, :, None], new, lv.state)
         eps = self._noise(lv.name, mask)
         act = mean + th.exp(log_std) * eps  # (R, G, E, A)
         logp = gaussian_log_prob(act, mean, log_std)
         if lv.trainable:
             lv.add(mask, xn, act.transpose(1, 2), values.transpose(1, 2),
-                   logp.transpose(1, 2), starts)
+                   logp.transpose(1, 2), starts, before.permute(1, 3, 0, 2, 4))
         r, _, e, _ = act.shape
         flat = act.clamp(-1.0, 1.0).double().transpose(1, 2).reshape(r, e, -1)
         return th.where(lv.used, flat[:, :, lv.src], 0.0), xn
@@ -433,10 +463,12 @@ class DevicePackRollout(PackRollout):
         self.need_hl = th.zeros_like(need)
         self.hl_starts = self.hl_starts & ~need
 
-    def _values_t(self, lv: _Level, obs: th.Tensor) -> th.Tensor:
-        """V (R, E, G) float32 of raw observations ``obs`` (R, E, D) at level ``lv``."""
+    def _values_t(self, lv: _Level, obs: th.Tensor, starts: th.Tensor | None = None
+                  ) -> th.Tensor:
+        """V (R, E, G) float32 of raw observations ``obs`` (R, E, D) at level ``lv``
+        (recurrent: from the current states, zeroed where ``starts``; not advanced)."""
         xn = lv.normalize(self._inputs(lv, obs))
-        v = lv.stacked.forward_tensors(xn, None)[2]
+        v = lv.stacked.forward_tensors(xn, None, lv.grouped(lv.states(starts)))[2]
         return v.transpose(1, 2)
 
     def _after_step_t(self, obs: th.Tensor, terms: th.Tensor, power: th.Tensor,
@@ -500,6 +532,8 @@ class DevicePackRollout(PackRollout):
             if lv.trainable:
                 self._hand_over(lv)
             lv.save_rms()
+            for k, run in enumerate(self.runs):  # the runs' own recurrent states
+                run.levels[lv.name].states = lv.grouped(lv.state[:, k:k + 1])
         ended = self.ended.cpu().numpy()
         records = self.records.cpu().numpy()
         names = ["return", "return_low", "return_high", "length", "power", "success",
@@ -513,14 +547,17 @@ class DevicePackRollout(PackRollout):
 
     def _hand_over(self, lv: _Level) -> None:
         if lv.name == R.HIGH:
-            last_v = self._values_t(lv, self.obs)
+            last_v = self._values_t(lv, self.obs, self.hl_starts)
             t = (lv.opened - 1).clamp(min=0)
             at_pending = lv.values[lv._ri, t, lv._ei]
             last_v = th.where(lv.pending[..., None], at_pending, last_v)
             last_d = self.hl_starts & ~lv.pending
         else:
-            last_v = self._values_t(lv, self.obs)
+            last_v = self._values_t(lv, self.obs, self.starts)
             last_d = self.starts
+        if lv.recurrent:
+            self._hand_over_arrays(lv, last_v, last_d)
+            return
         n = lv.gae(last_v, last_d).cpu().numpy()
         returns = lv.advantages + lv.values
         for k, run in enumerate(self.runs):
@@ -531,3 +568,18 @@ class DevicePackRollout(PackRollout):
             batch = GroupedRolloutSamples(*(a[k, ti, ei] for a in (
                 lv.obs, lv.actions, lv.values, lv.log_probs, lv.advantages, returns)))
             run.levels[lv.name].learner.rollout_buffer.use_batch(batch, n[k])
+
+    def _hand_over_arrays(self, lv: _Level, last_v: th.Tensor, last_d: th.Tensor) -> None:
+        """A recurrent level: its learner's buffer needs the arrays (its sequences are cut
+        from the episode starts and stored states): one copy to the host per batch, GAE
+        there."""
+        names = {"observations": lv.obs, "actions": lv.actions, "values": lv.values,
+                 "log_probs": lv.log_probs, "rewards": lv.rewards,
+                 "episode_starts": lv.starts, "dones": lv.dones, "lstm_states": lv.lstm}
+        host = {k: v.cpu().numpy() for k, v in names.items()}
+        opened, pending = lv.opened.cpu().numpy(), lv.pending.cpu().numpy()
+        lv_np, ld_np = last_v.cpu().numpy(), last_d.cpu().numpy()
+        for k, run in enumerate(self.runs):
+            buf = run.levels[lv.name].learner.rollout_buffer
+            buf.load({n: a[k] for n, a in host.items()}, opened[k], pending[k])
+            buf.compute_returns_and_advantage(lv_np[k], ld_np[k])

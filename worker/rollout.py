@@ -280,16 +280,21 @@ class StackedLevel:
         # Sampling uses each run's own CPU generator (the same noise on every device).
         return mean.cpu(), log_std.cpu(), values.cpu(), states, nxt
 
-    def forward_tensors(self, xn: th.Tensor, starts: Bools | None
+    def forward_tensors(self, xn: th.Tensor, starts: Bools | None,
+                        states: GroupedLSTMStates | None = None
                         ) -> tuple[th.Tensor, th.Tensor, th.Tensor, GroupedLSTMStates | None,
                                    GroupedLSTMStates | None]:
         """As :meth:`forward` for ``xn`` (R, E, G, in) a float32 tensor on the policy's
-        device; everything stays there."""
+        device; everything stays there. ``states`` (R G, E, H), if given, are the recurrent
+        input states (else the runs' own, zeroed where ``starts``)."""
         r, e, g, _ = xn.shape
         obs = xn.permute(0, 2, 1, 3).reshape(r * g, e, -1)
         if self.pad:
             obs = th.cat([obs, obs])
-        states = self._states(starts)
+        if states is None:
+            states = self._states(starts)
+        elif self.pad:
+            states = GroupedLSTMStates(*(th.cat([x, x]) for x in states))
         with th.no_grad():
             mean, log_std, values, nxt = self.policy.act_group_major(obs, states)
         if self.pad:

@@ -22,7 +22,7 @@ from worker.sim.backends import make_env_batch
 from worker.train import Trainer, make_env
 
 DEVICES = [("mujoco", "cpu", 1, "dec", "host"), ("mujoco", "cpu", 3, "dd", "host"),
-           ("mujoco", "cpu", 1, "cd", "device")]
+           ("mujoco", "cpu", 1, "cd", "device"), ("mujoco", "cpu", 3, "dd", "device")]
 if th.cuda.is_available():  # the GPU session: the same checks on CUDA
     DEVICES += [("warp", "cuda", 1, "dec", "host"), ("warp", "cuda", 3, "dd", "host"),
                 ("warp", "cuda", 1, "dec", "device"), ("warp", "cuda", 1, "cd", "device")]

@@ -72,13 +72,15 @@ def _same_buffers(a: Trainer, b: Trainer, tol: float) -> None:
         assert np.allclose(ra.var, rb.var, rtol=tol, atol=tol), name
 
 
-@pytest.mark.parametrize("arch", ["dec", "cd"])
-def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str) -> None:
-    # 153 steps per env: the second batch crosses the 300-step time limit (bootstrapped
-    # timeouts) and cuts a tau-window (5 steps), so a decision is pending across the cut.
-    t = 153
-    host_t, host = _pack(tmp_path / "h", arch, (0, 1), t, device=False)
-    dev_t, dev = _pack(tmp_path / "d", arch, (0, 1), t, device=True, noise="step")
+@pytest.mark.parametrize(("arch", "task"), [("dec", 1), ("cd", 1), ("dd", 3), ("cen", 3)])
+def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str, task: int) -> None:
+    # Task 1, 153 steps per env: the second batch crosses the 300-step time limit
+    # (bootstrapped timeouts) and cuts a tau-window (5 steps), so a decision is pending
+    # across the cut. Task 3 (recurrent flat and high levels, maze subgoals): 43 steps.
+    t = 153 if task == 1 else 43
+    host_t, host = _pack(tmp_path / "h", arch, (0, 1), t, device=False, task=task)
+    dev_t, dev = _pack(tmp_path / "d", arch, (0, 1), t, device=True, noise="step",
+                       task=task)
     assert isinstance(dev, DevicePackRollout)
     seen = [0.0, 0.0]
     for it in range(2):
@@ -100,7 +102,10 @@ def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str) -> None
                 assert sb[key] == pytest.approx(value, rel=1e-9, abs=1e-9), key
             seen[k] += sa["episodes"]
             assert a.physics_steps == b.physics_steps == (it + 1) * t * E
-        if arch == "cd":  # the cut fell inside a window of every env: carried over
+            for name, lv in a.levels.items():  # recurrent states carried across the cut
+                for x, y in zip(lv.states or (), b.levels[name].states or (), strict=True):
+                    assert th.allclose(x, y, rtol=1e-6, atol=1e-6), name
+        if arch in ("cd", "dd"):  # the cut fell inside a window: carried over
             assert dev.levels[R.HIGH].pending.any()
         for a, b in zip(host_t, dev_t, strict=True):
             a.update()
@@ -112,7 +117,8 @@ def test_the_device_loop_equals_the_host_loop(tmp_path: Path, arch: str) -> None
                     assert th.allclose(value, pb[key], rtol=1e-5, atol=1e-6), (name, key)
         host.sync()
         dev.sync()
-    assert min(seen) >= E  # every env ended an episode (a fall or the time limit)
+    if task == 1:
+        assert min(seen) >= E  # every env ended an episode (a fall or the time limit)
 
 
 @pytest.mark.parametrize("freeze_rms", [True, False])
@@ -181,8 +187,6 @@ def test_the_rollout_option_is_recorded(tmp_path: Path,
     assert old.rollout == "host"
     dev = TrainConfig.from_dict({"task": 1, "arch": "dec", "rollout": "device"}).resolve()
     assert pack_key(dev) != pack_key(old)  # other noise: never one pack, never resumed
-    assert TrainConfig.from_dict({"task": 3, "arch": "dd", "rollout": "device"}
-                                 ).resolve().rollout == "host"  # recurrent: the host loop
     with pytest.raises(ConfigError, match="rollout must be one of host, device"):
         TrainConfig.from_dict({"task": 1, "arch": "dec", "rollout": "gpu"}).resolve()
     out = tmp_path / "run"

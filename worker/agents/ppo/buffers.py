@@ -199,6 +199,27 @@ class GroupedRolloutBuffer(BaseBuffer):
         self.pending[:] = False
         self._batch = batch
 
+    def load(self, arrays: dict[str, npt.NDArray[Any]], opened: IntArray,
+             pending: BoolArray) -> None:
+        """Take the transitions of a collector that keeps them itself, as whole arrays
+        (``observations``, ``actions``, ``values``, ``log_probs``, ``rewards``,
+        ``episode_starts``, ``dones``, each (capacity, n_envs, ...)) and the per-env
+        counters; then :meth:`compute_returns_and_advantage` as usual."""
+        for name in self._loaded_names():
+            if name not in arrays:
+                raise ValueError(f"load() needs the {name} array")
+            own = getattr(self, name)
+            if arrays[name].shape != own.shape:
+                raise ValueError(f"{name}: shape {arrays[name].shape} != {own.shape}")
+            own[...] = arrays[name]
+        self.opened[:] = np.asarray(opened, dtype=np.int64)
+        self.pending[:] = np.asarray(pending, dtype=bool)
+        self._batch = None
+
+    def _loaded_names(self) -> list[str]:
+        return ["observations", "actions", "values", "log_probs", "rewards", "episode_starts",
+                "dones"]
+
     def valid_indices(self) -> tuple[IntArray, IntArray]:
         """(time, env) indices of all closed transitions, env-major (env 0 first, in time order)."""
         n = self.closed_counts()

@@ -375,6 +375,15 @@ class GroupedRecurrentRolloutBuffer(GroupedRolloutBuffer):
         super().set_outcome(env_ids, rewards, dones)
         self._table = None
 
+    def load(self, arrays: dict[str, npt.NDArray[Any]], opened: IntArray,
+             pending: BoolArray) -> None:
+        """As the base class, plus ``lstm_states`` (capacity, n_envs, 4, G, H)."""
+        super().load(arrays, opened, pending)
+        self._table = None
+
+    def _loaded_names(self) -> list[str]:
+        return [*super()._loaded_names(), "lstm_states"]
+
     def sequence_table(self) -> _SequenceTable:
         """Cut every env's closed transitions into sequences (cached until the next change)."""
         if self._table is None:
