@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import torch as th
 
-from worker.agents.ppo.packed import StackedTrainer
+from worker.agents.ppo.packed import StackedTrainer, can_stack
 from worker.cli import main
 from worker.config import ConfigError, TrainConfig, pack_key
 from worker.device_rollout import DevicePackRollout, Noise
@@ -149,19 +149,25 @@ def test_a_frozen_low_level_task_2_equals_the_host_loop(tmp_path: Path,
     assert low == (loaded if freeze_rms else [c + 2 * t * E for c in loaded])
 
 
-def test_a_run_collects_and_updates_the_same_alone_and_in_a_pack(tmp_path: Path) -> None:
+@pytest.mark.parametrize(("arch", "task"), [("cd", 1), ("dd", 3)])
+def test_a_run_collects_and_updates_the_same_alone_and_in_a_pack(tmp_path: Path, arch: str,
+                                                                 task: int) -> None:
     t = 40
-    alone_t, alone = _pack(tmp_path / "a", "cd", (1,), t, device=True)
-    pack_t, pack = _pack(tmp_path / "p", "cd", (0, 1, 2), t, device=True)
+    alone_t, alone = _pack(tmp_path / "a", arch, (1,), t, device=True, task=task)
+    pack_t, pack = _pack(tmp_path / "p", arch, (0, 1, 2), t, device=True, task=task)
     alone.collect()
     pack.collect()
     _same_buffers(alone_t[0], pack_t[1], 0.0)  # bit-identical
     assert pack_t[0].levels[R.LOW].learner.rollout_buffer.training_batch().actions.ne(
         pack_t[1].levels[R.LOW].learner.rollout_buffer.training_batch().actions).any()
     alone_t[0].update()
-    for name in pack_t[0].levels:  # the pack's stacked update
+    for name in pack_t[0].levels:  # as the pack's iteration: stacked where it can
         learners = [tr.levels[name].learner for tr in pack_t]
-        StackedTrainer(learners).train()
+        if can_stack(learners):
+            StackedTrainer(learners).train()
+        else:
+            for learner in learners:
+                learner.train()
     for name, lv in alone_t[0].levels.items():
         mine = lv.learner.policy.state_dict()
         theirs = pack_t[1].levels[name].learner.policy.state_dict()
