@@ -115,6 +115,13 @@ class Job(Base):
     """While in a pack: the id of the pack's first job (the same on every member)."""
     video_id: Mapped[int | None] = mapped_column(sa.ForeignKey("videos.id"))
     """A video job's video."""
+    checkpoint_id: Mapped[int | None] = mapped_column(sa.ForeignKey("artifacts.id"))
+    """An evaluation job's checkpoint (a milestone, or the final one of a succeeded run)
+    once the service holds it: the job may run then, while its run still trains. None: the
+    run's final checkpoint, after the run has succeeded (and jobs stored before)."""
+    wait_step: Mapped[int | None] = mapped_column(sa.BigInteger)
+    """An evaluation job that waits for its run's checkpoint nearest this step (not reached
+    yet); cleared when that checkpoint is known (``checkpoint_id``)."""
     error: Mapped[str | None] = mapped_column(sa.Text)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     started_at: Mapped[datetime | None]

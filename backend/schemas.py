@@ -200,7 +200,10 @@ class EvaluationCreate(Input):
     step: StrictInt | None = Field(default=None, ge=1, le=MAX_STEPS)
     """Evaluate the run's checkpoint nearest this many physics steps (its milestones
     ``checkpoints/step-<N>.pt``, and the final checkpoint of a finished run); it must lie
-    within 10% of it. None (the default): the run's final checkpoint."""
+    within 10% of it. It runs as soon as the service holds that checkpoint, while the run
+    trains too; a step the run has not reached yet (at most 10% past its total steps)
+    waits for it, and fails if the run ends without a checkpoint that near. None (the
+    default): the run's final checkpoint, once the run has succeeded."""
 
 
 class EvaluationPublic(BaseModel):
@@ -214,6 +217,13 @@ class EvaluationPublic(BaseModel):
     step: int | None
     """Physics steps of the checkpoint evaluated: the milestone's, or (final) what the
     result reports; None until then."""
+    requested_step: int | None = None
+    """The ``step`` it was asked for (None: the final checkpoint)."""
+    waiting_for: int | None = None
+    """While queued for a step its run has not reached: that step (it starts once the
+    run's checkpoint nearest it is uploaded; it fails if the run ends without one)."""
+    waiting: str | None = None
+    """What it waits for, in words (set with ``waiting_for``)."""
     terrains: dict[str, dict[str, Any]]
     error: str | None
     created_at: datetime

@@ -274,18 +274,20 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
 
 
 def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
-             replay_dir: Path | None = None) -> dict[str, Any]:
-    """Evaluate the latest checkpoint of ``run_dir``, or the one nearest ``config.step``;
-    see the module docstring."""
+             replay_dir: Path | None = None, checkpoint: Path | None = None) -> dict[str, Any]:
+    """Evaluate the latest checkpoint of ``run_dir``, or the one nearest ``config.step``,
+    or exactly the file ``checkpoint`` of it (a milestone the service named); see the
+    module docstring."""
     try:
         cfg = config.resolve()
     except ConfigError as exc:
         raise TrainingError(str(exc)) from None
     run_dir = Path(run_dir)
-    path, _ = checkpoint_at(run_dir, cfg.step)
+    path = checkpoint if checkpoint is not None else checkpoint_at(run_dir, cfg.step)[0]
     policy = Policy(run_dir, min(cfg.n_envs, cfg.episodes), path)
     seed = run_evaluation_seed(policy.cfg) if cfg.seed is None else cfg.seed
-    run = read_json(run_dir / RUN_FILE)
+    # A run still training has no run.json on the service yet (it is not finished).
+    run = read_json(run_dir / RUN_FILE) if (run_dir / RUN_FILE).exists() else {}
     bar: Any = None
     if progress:
         from tqdm import tqdm

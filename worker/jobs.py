@@ -867,6 +867,34 @@ class Worker:
                 self.api.download(art, path)
         return dest
 
+    def _fetch_checkpoint(self, job: Job, ckpt: ArtifactPublic) -> tuple[Path, Path]:
+        """The run directory and the one checkpoint file an evaluation at a step takes:
+        exactly the artifact its claim names (a milestone, stored while the run may still
+        train), with the run's config. A running run has not uploaded its ``config.json``
+        yet: the run's config as the service stores it stands in."""
+        from worker.config import TrainConfig
+        from worker.rundir import write_config
+
+        dest = self.work_dir / "sources" / f"run-{job.run_id}"
+        resp = self.api.request("GET", f"/api/runs/{job.run_id}/artifacts")
+        by_name = {a.name: a for a in map(ArtifactPublic.model_validate, resp.json())}
+        for name in ("config.json", "run.json"):
+            art = by_name.get(name)
+            path = dest / name
+            if art is None:
+                if name == "config.json":
+                    dest.mkdir(parents=True, exist_ok=True)
+                    write_config(dest, TrainConfig.from_dict(dict(job.claim.run.config))
+                                 .resolve())
+                else:
+                    path.unlink(missing_ok=True)  # not a stale one of an earlier fetch
+            elif not path.exists() or sha256_file(path) != art.sha256:
+                self.api.download(art, path)
+        path = dest / ckpt.name
+        if not path.exists() or sha256_file(path) != ckpt.sha256:
+            self.api.download(ckpt, path)
+        return dest, path
+
     # -- evaluation --------------------------------------------------------------------------
     def _evaluate(self, job: Job) -> None:
         from worker.config import EvalConfig
@@ -876,10 +904,14 @@ class Worker:
         try:
             raw = dict(job.claim.evaluation_config or {})
             cfg = EvalConfig.from_record(raw)
-            run_dir = self._fetch_run(job.run_id, cfg.step)
+            checkpoint: Path | None = None
+            if cfg.step is not None and job.claim.checkpoint is not None:
+                run_dir, checkpoint = self._fetch_checkpoint(job, job.claim.checkpoint)
+            else:
+                run_dir = self._fetch_run(job.run_id, cfg.step)
             replay_dir = self.work_dir / "evaluations" / f"evaluation-{ev_id}"
             shutil.rmtree(replay_dir, ignore_errors=True)
-            result = evaluate(run_dir, cfg, replay_dir=replay_dir)
+            result = evaluate(run_dir, cfg, replay_dir=replay_dir, checkpoint=checkpoint)
             # Local paths mean nothing to the service; replays are artifacts of the run.
             payload = EvaluationResult.model_validate(finite(
                 {k: v for k, v in result.items() if k not in {"run_dir", "replay_dir"}}))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import sqlalchemy as sa
@@ -18,6 +19,7 @@ from backend.models import (
     Job,
     JobKind,
     JobState,
+    Run,
 )
 from backend.schemas import (
     MAX_EPISODES,
@@ -60,49 +62,101 @@ def evaluated_step(config: dict[str, Any] | None, result: dict[str, Any] | None)
     return None
 
 
+def waiting_for(config: dict[str, Any] | None, status: JobState) -> int | None:
+    """The step a queued evaluation waits for (its run has no checkpoint near it yet)."""
+    cfg = config or {}
+    wanted = cfg.get("requested_step")
+    if status != JobState.QUEUED or cfg.get("step") is not None or not isinstance(wanted, int):
+        return None
+    return wanted
+
+
 def public(ev: Evaluation, cells: list[EvaluationCell]) -> EvaluationPublic:
+    wait = waiting_for(ev.config, ev.status)
+    at_step = ev.config.get("step") is not None or ev.config.get("requested_step") is not None
     return EvaluationPublic(
         id=ev.id, run_id=ev.run_id, status=ev.status, config=ev.config,
-        checkpoint="final" if ev.config.get("step") is None else "step",
+        checkpoint="step" if at_step else "final",
         step=evaluated_step(ev.config, ev.result),
+        requested_step=ev.config.get("requested_step"), waiting_for=wait,
+        waiting=None if wait is None else (
+            f"waits for the milestone at {wait:,} physics steps (run {ev.run_id}'s checkpoint "
+            f"nearest it, within {MILESTONE_TOLERANCE:.0%}); it starts once that is uploaded"),
         terrains={c.smoothness: c.stats for c in cells}, error=ev.error,
         created_at=ev.created_at, finished_at=ev.finished_at,
     )
 
 
-def checkpoint_steps(session: Session, run: Any) -> dict[int, str]:
-    """step -> artifact name of the checkpoints an evaluation may take: the run's
-    milestones, and its final checkpoint once it has succeeded (its step no longer moves;
-    a run from before milestones has only that one)."""
-    out: dict[int, str] = {}
-    for name, step in session.execute(sa.select(Artifact.name, Artifact.step).where(
+def checkpoint_artifacts(session: Session, run: Any) -> dict[int, Artifact]:
+    """step -> checkpoint artifact an evaluation may take: the run's milestones, and its
+    final checkpoint once it has succeeded (its step no longer moves; a run from before
+    milestones has only that one)."""
+    out: dict[int, Artifact] = {}
+    for art in session.scalars(sa.select(Artifact).where(
             Artifact.run_id == run.id, Artifact.kind == ArtifactKind.CHECKPOINT,
-            Artifact.step.is_not(None))).all():
-        if step is None:
+            Artifact.step.is_not(None)).order_by(Artifact.id)):
+        if art.step is None:
             continue
-        if milestone_step(name) is not None:
-            out[int(step)] = name
-        elif name == CHECKPOINT_NAME and run.status == JobState.SUCCEEDED:
-            out.setdefault(int(step), name)
+        if milestone_step(art.name) is not None:
+            out[int(art.step)] = art
+        elif art.name == CHECKPOINT_NAME and run.status == JobState.SUCCEEDED:
+            out.setdefault(int(art.step), art)
     return out
 
 
-def milestone_for(session: Session, run: Any, step: int) -> int:
-    """The step of ``run``'s checkpoint nearest ``step``; 422 (field ``step``) if none lies
-    within :data:`MILESTONE_TOLERANCE` of it."""
-    have = checkpoint_steps(session, run)
+def _listed(have: Sequence[int]) -> str:
+    return ", ".join(f"{s:,}" for s in sorted(have)[:20]) or "none"
+
+
+def no_checkpoint_near(run: Any, step: int, have: Sequence[int]) -> str:
+    """Why run ``run`` cannot be evaluated at ``step``."""
+    return (f"run {run.id} has no checkpoint within {MILESTONE_TOLERANCE:.0%} of {step:,} "
+            f"physics steps (its checkpoints: {_listed(have)})")
+
+
+def settled(run: Any, have: Sequence[int], step: int) -> bool:
+    """Whether the checkpoint of ``run`` nearest ``step`` is known: the run has one at or
+    past it (later ones lie farther), or it has ended (no more come)."""
+    return run.status.terminal or max(have, default=-1) >= step
+
+
+def resolve(session: Session, run: Any, step: int) -> tuple[Artifact | None, str | None]:
+    """The checkpoint an evaluation of ``run`` at ``step`` takes (None while not known,
+    :func:`settled`), or why there is none."""
+    have = checkpoint_artifacts(session, run)
+    if not settled(run, list(have), step):
+        return None, None
     best = nearest(list(have), step)
     if best is None or not near_enough(best, step):
-        listed = ", ".join(f"{s:,}" for s in sorted(have)[:20]) or "none yet"
-        raise InvalidInputError(
-            f"step: run {run.id} has no checkpoint within {MILESTONE_TOLERANCE:.0%} of "
-            f"{step:,} physics steps (its checkpoints: {listed})", field="step")
-    return best
+        return None, no_checkpoint_near(run, step, list(have))
+    return have[best], None
+
+
+def pin(session: Session, job: Job, art: Artifact) -> None:
+    """Give a queued evaluation job its checkpoint: it may be claimed from now on."""
+    job.checkpoint_id, job.wait_step = art.id, None
+    ev = session.get_one(Evaluation, job.evaluation_id)
+    ev.config = {**ev.config, "step": int(art.step or 0)}  # a new dict: the JSON is saved
+
+
+def lock_run(session: Session, run_id: int) -> Run:
+    """The run's row, held by this transaction (an evaluation request and a milestone upload
+    of one run decide in turn whether the evaluation waits)."""
+    run = session.scalars(sa.select(Run).where(Run.id == run_id).with_for_update()
+                          .execution_options(populate_existing=True)).one_or_none()
+    if run is None:
+        get_run(session, run_id)  # raises the 404
+        raise NotFoundError(f"run {run_id} does not exist", field="run_id")
+    return run
 
 
 def create(
     db: Database, settings: Settings, run_id: int, body: EvaluationCreate,
 ) -> EvaluationPublic:
+    """Queue an evaluation per condition. At a ``step``: of the run's checkpoint nearest it,
+    which may run at once if the service holds it (while the run trains too), or waits for
+    it (a step the run has not reached yet); without: of the final checkpoint, once the run
+    has succeeded."""
     if len(set(body.conditions)) != len(body.conditions):
         raise InvalidInputError(f"conditions: each at most once, got {body.conditions}",
                                 field="conditions")
@@ -113,11 +167,25 @@ def create(
             field="episodes",
         )
     with db.write() as s:
-        run = get_run(s, run_id)
-        if run.status in (JobState.FAILED, JobState.CANCELLED):
-            raise ConflictError(f"run {run_id} {run.status.value}; there is nothing to evaluate",
-                           field="run_id")
-        step = None if body.step is None else milestone_for(s, run, body.step)
+        run = lock_run(s, run_id)
+        ckpt: Artifact | None = None
+        if body.step is None:
+            if run.status in (JobState.FAILED, JobState.CANCELLED):
+                raise ConflictError(f"run {run_id} {run.status.value}; there is no final "
+                                    "checkpoint to evaluate (a milestone may be: give step)",
+                                    field="run_id")
+        else:
+            last = run.total_steps * (1 + MILESTONE_TOLERANCE)
+            if body.step > last and not run.status.terminal:
+                raise InvalidInputError(
+                    f"step: run {run_id} trains {run.total_steps:,} physics steps; "
+                    f"{body.step:,} lies past its end", field="step")
+            ckpt, why = resolve(s, run, body.step)
+            if why is not None:
+                raise InvalidInputError(
+                    f"step: {why}" + (f"; run {run_id} {run.status.value}"
+                                      if run.status.terminal else ""), field="step")
+        step = None if ckpt is None else int(ckpt.step or 0)
         paired = body.seed is not None
         seed = body.seed if body.seed is not None else evaluation_seed(run.id, run.seed)
         created: list[Evaluation] = []
@@ -137,13 +205,17 @@ def create(
                 "deterministic": cfg.deterministic, "seed": cfg.seed,
                 "draws": "paired" if paired else "run", "condition": cfg.condition_params(),
             }
-            if step is not None:  # absent: the final checkpoint (as every older evaluation)
-                config["step"] = step
+            if body.step is not None:  # absent: the final checkpoint (as every older one)
+                config["requested_step"] = body.step
+                if step is not None:  # the checkpoint's step; set once known when waiting
+                    config["step"] = step
             ev = Evaluation(run_id=run_id, status=JobState.QUEUED, config=config)
             s.add(ev)
             s.flush()
             s.add(Job(kind=JobKind.EVALUATE, run_id=run_id, evaluation_id=ev.id,
-                      state=JobState.QUEUED, max_attempts=settings.max_attempts))
+                      state=JobState.QUEUED, max_attempts=settings.max_attempts,
+                      checkpoint_id=ckpt.id if ckpt is not None else None,
+                      wait_step=body.step if body.step is not None and ckpt is None else None))
             created.append(ev)
         s.flush()
         out = public(created[0], [])

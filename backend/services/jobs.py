@@ -18,6 +18,7 @@ from __future__ import annotations
 import secrets
 from collections.abc import Collection, Sequence
 from datetime import datetime, timedelta
+from pathlib import Path
 from typing import Any
 
 import sqlalchemy as sa
@@ -35,7 +36,15 @@ from backend.models import (
     Run,
     utcnow,
 )
-from backend.schemas import ClaimedJob, ClaimedRun, Finish, JobPublic, Outcome, RunPublic
+from backend.schemas import (
+    ArtifactPublic,
+    ClaimedJob,
+    ClaimedRun,
+    Finish,
+    JobPublic,
+    Outcome,
+    RunPublic,
+)
 from backend.services import artifacts, evaluations, runs, videos
 from backend.services.runs import get_run
 from backend.settings import Settings
@@ -55,13 +64,16 @@ def public(job: Job) -> JobPublic:
 
 
 def _candidates() -> sa.Select[int, JobKind, str | None]:
-    # Evaluations wait in the queue until their run has succeeded; videos draw replays that
-    # are stored already (live ones too, while the run trains).
+    # An evaluation runs once its checkpoint is stored (a milestone: while its run still
+    # trains), or, of the final checkpoint, once its run has succeeded; videos draw replays
+    # that are stored already (live ones too, while the run trains).
     run_done = sa.exists().where(Run.id == Job.run_id, Run.status == JobState.SUCCEEDED)
+    evaluable = sa.and_(Job.wait_step.is_(None),
+                        sa.or_(Job.checkpoint_id.is_not(None), run_done))
     return (
         sa.select(Job.id, Job.kind, Job.pack_key)
         .where(Job.state == JobState.QUEUED,
-               sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), run_done))
+               sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), evaluable))
         # Someone waits for a video, and it takes seconds: before the older jobs.
         .order_by(sa.case((Job.kind == JobKind.VIDEO, 0), else_=1), Job.id)
         .limit(1)
@@ -117,8 +129,7 @@ def claim(db: Database, settings: Settings, worker: str,
 def _claimed(s: Session, settings: Settings, job: Job, lease: str) -> ClaimedJob:
     run = get_run(s, job.run_id)
     ev = s.get(Evaluation, job.evaluation_id) if job.evaluation_id is not None else None
-    ckpt = s.scalars(sa.select(Artifact).where(
-        Artifact.run_id == run.id, Artifact.name == CHECKPOINT_NAME)).one_or_none()
+    ckpt = _checkpoint_of(s, job, ev)
     return ClaimedJob(
         job_id=job.id, kind=job.kind, lease=lease, attempt=job.attempts,
         max_attempts=job.max_attempts, heartbeat_interval_s=settings.heartbeat_interval_s,
@@ -129,6 +140,54 @@ def _claimed(s: Session, settings: Settings, job: Job, lease: str) -> ClaimedJob
         checkpoint=artifacts.public(ckpt) if ckpt else None,
         video=videos.task(s, job) if job.kind == JobKind.VIDEO else None,
     )
+
+
+def _checkpoint_of(s: Session, job: Job, ev: Evaluation | None) -> Artifact | None:
+    """The checkpoint a claimed job starts from: an evaluation's own (its milestone: exactly
+    the file stored when it was chosen, not whatever the run's latest is by now); else
+    the run's latest."""
+    if job.checkpoint_id is not None:
+        return s.get(Artifact, job.checkpoint_id)
+    step = ev.config.get("step") if ev is not None else None
+    if isinstance(step, int):  # queued at a step before evaluations named their checkpoint
+        from worker.rundir import milestone_name
+
+        named = s.scalars(sa.select(Artifact).where(
+            Artifact.run_id == job.run_id, Artifact.name == milestone_name(step))).one_or_none()
+        if named is not None:
+            return named
+    return s.scalars(sa.select(Artifact).where(
+        Artifact.run_id == job.run_id, Artifact.name == CHECKPOINT_NAME)).one_or_none()
+
+
+def store_artifact(db: Database, store: artifacts.ArtifactStore, job_id: int, lease: str,
+                   tmp: Path, name: str, kind: ArtifactKind, size: int, sha: str,
+                   step: int | None) -> ArtifactPublic:
+    """Store an uploaded file of a held job's run; a checkpoint of a training job (a
+    milestone) lets the evaluations waiting for it run."""
+    with db.write() as s:
+        job = held_job(s, job_id, lease, lock=True)
+        art = store.commit(s, tmp, job.run_id, name, kind, size, sha, step, job.evaluation_id)
+        if kind == ArtifactKind.CHECKPOINT and job.kind == JobKind.TRAIN and step is not None:
+            _release_waiting(s, evaluations.lock_run(s, job.run_id))
+        return artifacts.public(art)
+
+
+def _release_waiting(session: Session, run: Run) -> None:
+    """Evaluation jobs of ``run`` waiting for a step: those whose checkpoint is now known
+    (``evaluations.settled``) take it; those with none near enough fail, saying why."""
+    waiting = session.scalars(sa.select(Job).where(
+        Job.run_id == run.id, Job.kind == JobKind.EVALUATE, Job.state == JobState.QUEUED,
+        Job.wait_step.is_not(None)).order_by(Job.id).with_for_update()).all()
+    for job in waiting:
+        ckpt, why = evaluations.resolve(session, run, int(job.wait_step or 0))
+        if ckpt is not None:
+            evaluations.pin(session, job, ckpt)
+        elif why is not None:
+            ended = f"; run {run.id} {run.status.value}" if run.status.terminal else ""
+            transition(session, job, JobState.FAILED, expect={JobState.QUEUED},
+                       error=f"{why}{ended}")
+    session.flush()
 
 
 # ---------------------------------------------------------------------------- transitions
@@ -199,13 +258,17 @@ def _mirror_run(session: Session, job: Job, to: JobState, error: str | None,
         return
     run.finished_at = now
     run.error = error if to != JobState.SUCCEEDED else None
+    # No more checkpoints come: evaluations waiting for a step take the nearest or fail
+    # (their jobs after the run's, the lock order of every transition).
+    _release_waiting(session, run)
     if to == JobState.SUCCEEDED:
         return
-    # Evaluations still waiting for the run can never run: they end too (their jobs
-    # after the run's, the lock order of every transition).
+    # Those of the final checkpoint can never run: they end too. Those whose checkpoint
+    # (a milestone) is stored still run.
     reason = f"run {run.id} {to.value}"
     waiting = session.scalars(sa.select(Job).where(
         Job.run_id == run.id, Job.kind == JobKind.EVALUATE, Job.state == JobState.QUEUED,
+        Job.checkpoint_id.is_(None), Job.wait_step.is_(None),
     ).order_by(Job.id).with_for_update()).all()
     for ev_job in waiting:
         transition(session, ev_job, JobState.CANCELLED, expect={JobState.QUEUED}, error=reason)

@@ -103,11 +103,8 @@ def _held(services: ServicesDep, job_id: int, lease: str, name: str) -> JobPubli
 
 def _commit(services: ServicesDep, job_id: int, lease: str, tmp: Path, name: str,
             kind: ArtifactKind, size: int, sha: str, step: int | None) -> ArtifactPublic:
-    with services.db.write() as s:
-        job = jobs.held_job(s, job_id, lease)
-        art = services.store.commit(s, tmp, job.run_id, name, kind, size, sha, step,
-                                    job.evaluation_id)
-        return artifacts.public(art)
+    return jobs.store_artifact(services.db, services.store, job_id, lease, tmp, name, kind,
+                               size, sha, step)
 
 
 @router.post("/jobs/{job_id}/progress", status_code=204)
