@@ -386,6 +386,9 @@ class FindingGroup(BaseModel):
     steps_min: int | None
     steps_max: int | None
     """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
+    missing_at_budget: list[int] = []
+    """With a ``budget``: this side's runs without an evaluation at it (F1: not trained
+    that far), left out of the statistic."""
 
 
 class Finding(BaseModel):
@@ -403,12 +406,21 @@ class Finding(BaseModel):
     """The value of "no difference" (0.5 for a probability of improvement)."""
     verdict: Literal["supported", "contradicted", "not enough runs yet"]
     groups: list[FindingGroup]
+    budget: int | None = None
+    """The common budget it was judged at (physics steps); None: each run's final
+    evaluation (F1: the training both sides reached)."""
 
 
 class ReproductionResponse(BaseModel):
     findings: list[Finding]
     min_runs: int
     """Runs per side before a verdict is given."""
+    budget: int | None = None
+    """The common budget asked for (as Compare's): each run's evaluation nearest it, within
+    ``budget_tolerance``. None: each run's final evaluation."""
+    budget_tolerance: float = 0.1
+    missing_at_budget: list[int] = []
+    """With a ``budget``: runs without an evaluation at it (left out of every finding)."""
 
 
 class Health(BaseModel):

@@ -418,3 +418,42 @@ def test_a_budget_takes_each_runs_evaluation_near_it(study: tuple[ServerProcess,
     assert sorted(i for r in f["rows"] for i in r["missing_at_budget"]) == sorted(runs)
     assert f["iqm"] == {} and f["probability_of_improvement"] == []
     assert bad == [422] * 4
+
+
+def test_reproduction_at_a_common_budget(study: tuple[ServerProcess, Any]) -> None:
+    """The findings at a budget take the evaluations the comparison takes at it; runs
+    without one are listed as missing per side and overall; each finding names its budget."""
+    server, runs = study
+    with server.client(auth=False) as c:
+        final = c.get("/api/reproduction").json()
+        done = max(c.get(f"/api/runs/{i}").json()["steps_done"] for i in runs)
+        near = c.get("/api/reproduction", params={"budget": done + 30})
+        far = c.get("/api/reproduction", params={"budget": 10 * done})
+        bad = [c.get("/api/reproduction", params={"budget": b}).status_code
+               for b in (0, -1, "1M", 10**13)]
+    assert near.status_code == far.status_code == 200, (near.text, far.text)
+    assert bad == [422] * 4
+    assert final["budget"] is None and final["missing_at_budget"] == []
+    assert all("each run's final evaluation" in f["statistic"] or f["id"] == "F1"
+               for f in final["findings"])
+    n = near.json()
+    assert n["budget"] == done + 30 and n["budget_tolerance"] == 0.1
+    assert n["missing_at_budget"] == []
+    for a, b in zip(final["findings"], n["findings"], strict=True):
+        assert (a["id"], a["task"], a["value"], a["low"], a["high"]) == (
+            b["id"], b["task"], b["value"], b["low"], b["high"])
+        assert b["budget"] == done + 30
+        assert f"{done + 30:,} physics steps" in b["statistic"], b["statistic"]
+    f = far.json()
+    assert f["missing_at_budget"] == sorted(runs)
+    by = {(x["id"], x["task"]): x for x in f["findings"]}
+    f5 = by[("F5", 1)]
+    assert f5["value"] is None and f5["groups"][0]["runs"] == []
+    assert f5["groups"][0]["missing_at_budget"] == sorted(runs)
+    f2 = by[("F2", 1)]  # C_D's two runs (decentralised low level) against Cen's one
+    cd = sorted(i for i, r in runs.items() if r["arch"] == "cd")
+    cen = sorted(i for i, r in runs.items() if r["arch"] == "cen")
+    assert [g["missing_at_budget"] for g in f2["groups"]] == [cd, cen]
+    f1 = by[("F1", 1)]  # training curves: the Cen run has not trained that far
+    assert f1["groups"][1]["missing_at_budget"] == cen and f1["groups"][1]["runs"] == []
+    assert f"{10 * done:,} physics steps" in f1["statistic"]

@@ -78,6 +78,13 @@ def test_milestones_evaluations_at_a_step_and_compare_at_a_budget(tmp_path: Path
             assert cd["runs"] == [other["id"]] and cd["steps"] == [200]
             assert data["missing_at_budget"] == [run["id"]]
             assert c.get("/api/compare", params={"task": 1, "budget": 0}).status_code == 422
+            # The reproduction view at the same budget takes the same evaluations.
+            rep = c.get("/api/reproduction", params={"budget": 410}).json()
+            f2 = next(f for f in rep["findings"] if f["id"] == "F2")
+            assert f2["budget"] == 410 and "410 physics steps" in f2["statistic"]
+            low = f2["groups"][0]  # decentralised low levels: C_D
+            assert low["runs"] == [run["id"]] and low["steps_min"] == low["steps_max"] == 400
+            assert low["missing_at_budget"] == [other["id"]] == rep["missing_at_budget"]
             # The worker's log says which checkpoint each evaluation took.
             log = pool.log("w1")
             assert "(checkpoints/step-400.pt, 400 physics steps)" in log, log[-2000:]

@@ -61,9 +61,16 @@ def compare(
 
 
 @router.get("/reproduction", dependencies=[CanRead])
-def reproduction(services: ServicesDep) -> ReproductionResponse:
+def reproduction(
+    services: ServicesDep,
+    budget: Annotated[int | None, Query(
+        ge=1, le=MAX_STEPS,
+        description="judge the findings at this many physics steps: each run's evaluation "
+                    "whose checkpoint is nearest it (within budget_tolerance; F1: training up "
+                    "to it); absent: each run's final evaluation")] = None,
+) -> ReproductionResponse:
     """The paper's findings F1-F5 per task, with our runs' evidence and a verdict."""
-    return reproduction_service.reproduction(services.db, services.keys)
+    return reproduction_service.reproduction(services.db, services.keys, budget)
 
 
 @router.get("/reference", dependencies=[CanRead])
