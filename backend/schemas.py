@@ -217,12 +217,12 @@ class EvaluationPublic(BaseModel):
     step: int | None
     """Physics steps of the checkpoint evaluated: the milestone's, or (final) what the
     result reports; None until then."""
-    requested_step: int | None = None
+    requested_step: int | None
     """The ``step`` it was asked for (None: the final checkpoint)."""
-    waiting_for: int | None = None
+    waiting_for: int | None
     """While queued for a step its run has not reached: that step (it starts once the
     run's checkpoint nearest it is uploaded; it fails if the run ends without one)."""
-    waiting: str | None = None
+    waiting: str | None
     """What it waits for, in words (set with ``waiting_for``)."""
     terrains: dict[str, dict[str, Any]]
     error: str | None
@@ -386,7 +386,7 @@ class FindingGroup(BaseModel):
     steps_min: int | None
     steps_max: int | None
     """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
-    missing_at_budget: list[int] = []
+    missing_at_budget: list[int]
     """With a ``budget``: this side's runs without an evaluation at it (F1: not trained
     that far), left out of the statistic."""
 
@@ -406,7 +406,7 @@ class Finding(BaseModel):
     """The value of "no difference" (0.5 for a probability of improvement)."""
     verdict: Literal["supported", "contradicted", "not enough runs yet"]
     groups: list[FindingGroup]
-    budget: int | None = None
+    budget: int | None
     """The common budget it was judged at (physics steps); None: each run's final
     evaluation (F1: the training both sides reached)."""
 
@@ -415,11 +415,11 @@ class ReproductionResponse(BaseModel):
     findings: list[Finding]
     min_runs: int
     """Runs per side before a verdict is given."""
-    budget: int | None = None
+    budget: int | None
     """The common budget asked for (as Compare's): each run's evaluation nearest it, within
     ``budget_tolerance``. None: each run's final evaluation."""
-    budget_tolerance: float = 0.1
-    missing_at_budget: list[int] = []
+    budget_tolerance: float
+    missing_at_budget: list[int]
     """With a ``budget``: runs without an evaluation at it (left out of every finding)."""
 
 

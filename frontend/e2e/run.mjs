@@ -259,6 +259,20 @@ async function main() {
     await shot("07c-compare-budget");
     await page.getByTestId("budget-control").getByRole("radio", { name: "Final" }).click();
     await page.waitForURL((u) => !u.search.includes("budget="));
+    // The reproduction view at a common budget: its own Budget control, in the URL; each
+    // finding's evidence names it, and the run without an evaluation at it is listed.
+    await page.getByTestId("repro-budget-input").fill("1B");
+    await page.getByTestId("repro-budget-input").press("Enter");
+    await page.waitForURL(/repro_budget=1000000000/);
+    await page.getByTestId("repro-budget-banner").waitFor();
+    await page.getByTestId("repro-budget-missing").filter({ hasText: `#${runId}` }).waitFor();
+    const f5Evidence = (await repro.locator("tr[data-finding=F5] td").first().textContent()) ?? "";
+    check(f5Evidence.includes("1,000,000,000 physics steps"), `F5's evidence names the budget (got "${f5Evidence}")`);
+    check((await repro.locator("tr[data-finding=F5]").getByTestId("finding-missing").textContent())?.includes(`#${runId}`),
+      "F5 lists the run missing at the budget");
+    await shot("07e-reproduction-budget");
+    await page.getByTestId("repro-budget-control").getByRole("radio", { name: "Final" }).click();
+    await page.waitForURL((u) => !u.search.includes("repro_budget="));
     // The compared run in the embedded viewer.
     await page.getByTestId("compare-watch").getByRole("button", { name: /Watch/ }).click();
     await page.getByTestId("compare-watch").frameLocator("iframe.viewer-frame").getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
@@ -326,6 +340,45 @@ async function main() {
     await page.getByTestId("runs-table").locator(`a[href="/runs/${runId}"]`).waitFor();
     check(await page.getByTestId("runs-table").locator(".status-succeeded").first().isVisible(), "the runs table shows the run succeeded");
     await shot("08-runs");
+
+    // 7b. Evaluate a running run at a milestone it has stored, and at one it has not
+    // reached: the first is ready (its checkpoint is stored), the second waits for its
+    // milestone, and fails saying why when the run is cancelled before reaching it.
+    const auth = { Authorization: `Bearer ${token}`, "Content-Type": "application/json" };
+    const training = await fetch(`${base}/api/runs`, {
+      method: "POST", headers: auth,
+      body: JSON.stringify({ task: 1, arch: "dec", seed: 3, total_steps: 40_000, overrides: { batch_size: 500, minibatch_size: 100, epochs: 1, n_envs: 2, checkpoint_every: 1000 } }),
+    }).then((r) => r.json());
+    check(Number.isInteger(training.id), `the training run is queued (${JSON.stringify(training)})`);
+    const milestoneDeadline = Date.now() + TRAIN_TIMEOUT_MS;
+    for (;;) {
+      const arts = await fetch(`${base}/api/runs/${training.id}/artifacts?kind=checkpoint`).then((r) => r.json());
+      if (arts.some((a) => a.name === "checkpoints/step-1000.pt")) break;
+      check(Date.now() < milestoneDeadline, `run #${training.id} stored its first milestone in time`);
+      await new Promise((r) => setTimeout(r, 500));
+    }
+    await page.goto(`${base}/runs/${training.id}`);
+    await page.locator(".page-head .status-running").waitFor();
+    await page.getByRole("button", { name: "Evaluate…" }).click();
+    await page.locator("#eval-episodes").fill("2");
+    await page.getByTestId("eval-milestone-1000").click();
+    check((await page.locator("#eval-step").inputValue()) === "1000", "picking a stored milestone fills the step");
+    await shot("07f-evaluate-running-run");
+    await page.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    await page.getByTestId("evaluation-ready").first().waitFor();
+    await page.getByRole("button", { name: "Evaluate…" }).click();
+    await page.locator("#eval-episodes").fill("2");
+    await page.getByTestId("eval-at-step").check();
+    await page.locator("#eval-step").fill("36000");
+    await page.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    const waitingCard = page.getByTestId("evaluation-waiting");
+    await waitingCard.waitFor();
+    check(/Waiting for the milestone at 36k steps/.test((await waitingCard.textContent()) ?? ""), "the run page shows what the evaluation waits for");
+    await shot("07g-run-evaluation-waiting");
+    await fetch(`${base}/api/runs/${training.id}/cancel`, { method: "POST", headers: auth });
+    await page.locator(".page-head .status-cancelled").waitFor({ timeout: 60_000 });
+    await page.locator("[data-testid^=evaluation-] .banner-error").filter({ hasText: "no checkpoint within 10% of 36,000 physics steps" }).waitFor({ timeout: 30_000 });
+    log(`run #${training.id}: evaluations at a stored and at an unreached milestone`);
 
     // 8. Select rows: compare a selection; cancel a long run (launched through the API).
     const long = await fetch(`${base}/api/runs`, {

@@ -1029,6 +1029,8 @@ export interface components {
             finished_at: string | null;
             /** Id */
             id: number;
+            /** Requested Step */
+            requested_step: number | null;
             /** Run Id */
             run_id: number;
             status: components["schemas"]["JobState"];
@@ -1040,6 +1042,10 @@ export interface components {
                     [key: string]: unknown;
                 };
             };
+            /** Waiting */
+            waiting: string | null;
+            /** Waiting For */
+            waiting_for: number | null;
         };
         /**
          * EvaluationResult
@@ -1093,6 +1099,8 @@ export interface components {
          * @description One of the paper's findings (F1-F5) and what our runs say about it.
          */
         Finding: {
+            /** Budget */
+            budget: number | null;
             /** Claim */
             claim: string;
             /** Groups */
@@ -1124,6 +1132,8 @@ export interface components {
         FindingGroup: {
             /** Label */
             label: string;
+            /** Missing At Budget */
+            missing_at_budget: number[];
             /** Runs */
             runs: number[];
             /** Steps Max */
@@ -1490,10 +1500,16 @@ export interface components {
         };
         /** ReproductionResponse */
         ReproductionResponse: {
+            /** Budget */
+            budget: number | null;
+            /** Budget Tolerance */
+            budget_tolerance: number;
             /** Findings */
             findings: components["schemas"]["Finding"][];
             /** Min Runs */
             min_runs: number;
+            /** Missing At Budget */
+            missing_at_budget: number[];
         };
         /** RunCreate */
         RunCreate: {
@@ -2347,7 +2363,10 @@ export interface operations {
     };
     reproduction_api_reproduction_get: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description judge the findings at this many physics steps: each run's evaluation whose checkpoint is nearest it (within budget_tolerance; F1: training up to it); absent: each run's final evaluation */
+                budget?: number | null;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -2361,6 +2380,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ReproductionResponse"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };

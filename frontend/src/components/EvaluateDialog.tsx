@@ -58,7 +58,9 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
     || (a.name === "checkpoints/latest.pt" && single?.status === "succeeded"))).map((a) => a.step as number))].sort((a, b) => a - b);
   const [busy, setBusy] = useState(false);
   const [errors, setErrors] = useState<Record<string, string>>({});
-  const usable = runs.filter((r) => r.status !== "failed" && r.status !== "cancelled");
+  // A failed or cancelled run has no final checkpoint, but its milestones may be evaluated.
+  const usable = runs.filter((r) => atStep || (r.status !== "failed" && r.status !== "cancelled"));
+  const training = runs.some((r) => r.status === "queued" || r.status === "running");
 
   const submit = async () => {
     const step = atStep ? parseSteps(stepText) : null;
@@ -69,10 +71,12 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
     setBusy(true);
     setErrors({});
     let ok = 0;
+    let waiting = 0;
+    let ready = 0;
     const failed: string[] = [];
     for (const run of usable) {
       try {
-        await withToken(() => unwrap(api.POST("/api/runs/{run_id}/evaluations", {
+        const made = await withToken(() => unwrap(api.POST("/api/runs/{run_id}/evaluations", {
           params: { path: { run_id: run.id } },
           body: {
             episodes: Number(episodes.trim() || NaN) as number, smoothness: terrains, deterministic,
@@ -84,6 +88,8 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
           },
         })));
         ok++;
+        if (made.waiting_for != null) waiting++;
+        else if (made.checkpoint === "step" || run.status === "succeeded") ready++;
       } catch (exc) {
         const e = exc as ApiError;
         // A step with no checkpoint near it is about that run: the others may have one.
@@ -101,9 +107,14 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
       }
     }
     setBusy(false);
+    const when = [
+      ready ? `${ready} start${ready === 1 ? "s" : ""} when a worker is free (its checkpoint is stored)` : "",
+      waiting ? `${waiting} wait${waiting === 1 ? "s" : ""} for the milestone at ${compactSteps(step)} steps` : "",
+      ok - ready - waiting ? `${ok - ready - waiting} start${ok - ready - waiting === 1 ? "s" : ""} when the run has finished` : "",
+    ].filter(Boolean).join("; ");
     onClose(failed.length
       ? { kind: "error", text: `Queued ${ok} evaluation(s); ${failed.length} failed: ${failed.join("; ")}` }
-      : { kind: "ok", text: `Queued ${ok} evaluation${ok === 1 ? "" : "s"}; they start when their run has finished.` });
+      : { kind: "ok", text: `Queued ${ok} evaluation${ok === 1 ? "" : "s"}: ${when}.` });
   };
 
   return (
@@ -131,7 +142,9 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
           Deterministic actions (the paper sampled them)
         </label>
         <Field label="Checkpoint" error={errors.step}
-          hint="Milestones: every checkpoint_every steps (1M by default) and at the end.">
+          hint={training
+            ? "Milestones: every checkpoint_every steps (1M by default) and at the end. One stored already is evaluated while the run trains on; a step not reached yet waits for its milestone."
+            : "Milestones: every checkpoint_every steps (1M by default) and at the end."}>
           <div className="stack">
             <label className="check-label">
               <input type="radio" name="eval-checkpoint" checked={!atStep} onChange={() => setAtStep(false)} />
@@ -151,9 +164,21 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
               </datalist>
             )}
             {single && ckpts.data && (
-              <span className="muted small" data-testid="eval-checkpoints">
-                {steps.length ? `This run's checkpoints: ${steps.map((x) => compactSteps(x)).join(", ")}` : "This run has no checkpoint to choose yet."}
-              </span>
+              <div className="row gap small" data-testid="eval-checkpoints">
+                {steps.length ? (
+                  <>
+                    <span className="muted">This run's checkpoints{training ? " so far" : ""}:</span>
+                    {steps.map((x) => (
+                      <button key={x} type="button" className="milestone-pick"
+                        aria-pressed={atStep && parseSteps(stepText) === x} data-testid={`eval-milestone-${x}`}
+                        title={`${x.toLocaleString("en-US")} physics steps`}
+                        onClick={() => { setAtStep(true); setStepText(String(x)); }}>
+                        {compactSteps(x)}
+                      </button>
+                    ))}
+                  </>
+                ) : <span className="muted">This run has no checkpoint to choose yet{training ? "; a step not reached yet waits for its milestone" : ""}.</span>}
+              </div>
             )}
           </div>
         </Field>

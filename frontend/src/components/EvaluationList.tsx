@@ -29,7 +29,8 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
   const cond = cfg.condition?.name && cfg.condition.name !== "nominal"
     ? ` · ${Object.entries(cfg.condition).map(([k, v]) => (k === "name" ? String(v) : `${k} ${String(v)}`)).join(", ")}` : "";
   const terrains = Object.keys(ev.terrains).sort((a, b) => Number(b) - Number(a));
-  const checkpoint = ev.checkpoint === "step" ? `checkpoint at ${compactSteps(ev.step)} steps`
+  const checkpoint = ev.checkpoint === "step"
+    ? (ev.step != null ? `checkpoint at ${compactSteps(ev.step)} steps` : `checkpoint nearest ${compactSteps(ev.requested_step ?? null)} steps`)
     : `final checkpoint${ev.step != null ? ` (${compactSteps(ev.step)} steps)` : ""}`;
   const retDigits = digitsFor(run.task).return;
   return (
@@ -50,7 +51,15 @@ function EvaluationCard({ ev, run, paper }: { ev: EvaluationPublic; run: RunPubl
         )}
       </header>
       {ev.error && <div className="banner banner-error"><pre>{ev.error}</pre></div>}
-      {ev.status === "queued" && run.status !== "succeeded" && <p className="muted">Starts when the run has finished training.</p>}
+      {ev.waiting_for != null && (
+        <p className="muted" data-testid="evaluation-waiting" title={ev.waiting ?? undefined}>
+          Waiting for the milestone at {compactSteps(ev.waiting_for)} steps (the run has trained {compactSteps(run.steps_done)} so far):
+          it starts once the run's checkpoint nearest it is stored, and fails if the run ends without one within 10%.
+        </p>
+      )}
+      {ev.status === "queued" && ev.waiting_for == null && (ev.checkpoint === "step" || run.status === "succeeded")
+        && <p className="muted" data-testid="evaluation-ready">Its checkpoint is stored: it starts when a worker is free{run.status === "running" ? ", while the run trains on" : ""}.</p>}
+      {ev.status === "queued" && ev.checkpoint === "final" && run.status !== "succeeded" && <p className="muted">Starts when the run has finished training.</p>}
       {terrains.length > 0 && (
         <table className="data-table">
           <thead>

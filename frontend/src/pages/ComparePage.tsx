@@ -153,9 +153,10 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
 }
 
 /** The paper's findings for one task, with our evidence (computed by the service). */
-function ReproductionView({ findings, task, minRuns }: { findings: Finding[]; task: number; minRuns: number }) {
+function ReproductionView({ findings, task, minRuns, tolerance }: { findings: Finding[]; task: number; minRuns: number; tolerance: number }) {
   const mine = findings.filter((f) => f.task === task);
   if (!mine.length) return null;
+  const budget = mine[0]?.budget ?? null;
   const steps = (lo: number | null | undefined, hi: number | null | undefined) =>
     lo == null || hi == null ? "–" : lo === hi ? compactSteps(lo) : `${compactSteps(lo)}–${compactSteps(hi)}`;
   return (
@@ -170,13 +171,26 @@ function ReproductionView({ findings, task, minRuns }: { findings: Finding[]; ta
               <th className="left">{f.id}: {f.claim}</th>
               <td className="left small">{f.statistic}</td>
               <td className="num">{formatEst(f)}<div className="ci">no difference: {f.null}</div></td>
-              <td className="left small">{f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}</td>
+              <td className="left small" data-testid="finding-runs">
+                {f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}
+                {f.groups.some((g) => (g.missing_at_budget ?? []).length > 0) && (
+                  <div className="muted" data-testid="finding-missing">
+                    without an evaluation at {compactSteps(f.budget ?? null)}: {f.groups.filter((g) => (g.missing_at_budget ?? []).length > 0)
+                      .map((g) => `${g.label} ${(g.missing_at_budget ?? []).map((x) => `#${x}`).join(", ")}`).join("; ")}
+                  </div>
+                )}
+              </td>
               <td className={`left verdict-${f.verdict.replace(/ /g, "-")}`}>{f.verdict}</td>
             </tr>
           ))}
         </tbody>
       </table>
-      <p className="footnote muted small">A verdict needs {minRuns} runs per side and an interval clear of “no difference”.</p>
+      <p className="footnote muted small">
+        A verdict needs {minRuns} runs per side and an interval clear of “no difference”.{" "}
+        {budget != null
+          ? `Judged at a common budget of ${compactSteps(budget)} physics steps: each run's evaluation nearest it, within ${Math.round(tolerance * 100)}% (F1: training up to it).`
+          : "Judged at each run's final evaluation."}
+      </p>
     </div>
   );
 }
@@ -215,8 +229,10 @@ function caption(data: CompareResponse): string {
 const budgetText = (b: number | null) => (b == null ? "" : parseSteps(compactSteps(b)) === b ? compactSteps(b) : String(b));
 
 /** Compare at each run's final checkpoint, or at a common budget (the checkpoint nearest a step). */
-function BudgetControl({ budget, suggestions, onChange }: {
+function BudgetControl({ budget, suggestions, onChange, id = "budget" }: {
   budget: number | null; suggestions: readonly number[]; onChange: (b: number | null) => void;
+  /** Prefix of its test ids and list id (two controls on one page). */
+  id?: string;
 }) {
   const [text, setText] = useState(budgetText(budget));
   const [bad, setBad] = useState(false);
@@ -229,15 +245,15 @@ function BudgetControl({ budget, suggestions, onChange }: {
     else if (v != null && v >= 1) onChange(v);
   };
   return (
-    <form className="row gap budget-control" data-testid="budget-control" onSubmit={(e) => { e.preventDefault(); apply(); }}>
+    <form className="row gap budget-control" data-testid={`${id}-control`} onSubmit={(e) => { e.preventDefault(); apply(); }}>
       <Segmented label="Budget" value={budget == null ? "final" : "step"}
         onChange={(m) => (m === "final" ? onChange(null) : text.trim() ? apply() : input.current?.focus())}
         options={[{ value: "final", label: "Final", title: "each run's final evaluation" },
           { value: "step", label: "At step", title: "each run's evaluation nearest a common budget" }]} />
-      <input ref={input} aria-label="Budget in physics steps" data-testid="budget-input" value={text} placeholder="e.g. 1M"
-        list="budget-steps" onChange={(e) => setText(e.target.value)} onBlur={() => text.trim() && text !== budgetText(budget) && apply()}
+      <input ref={input} aria-label="Budget in physics steps" data-testid={`${id}-input`} value={text} placeholder="e.g. 1M"
+        list={`${id}-steps`} onChange={(e) => setText(e.target.value)} onBlur={() => text.trim() && text !== budgetText(budget) && apply()}
         aria-invalid={bad} style={{ width: "6em" }} />
-      <datalist id="budget-steps">{suggestions.map((x) => <option key={x} value={compactSteps(x)} />)}</datalist>
+      <datalist id={`${id}-steps`}>{suggestions.map((x) => <option key={x} value={compactSteps(x)} />)}</datalist>
       {bad && <span className="field-error small" role="alert">steps such as 1M or 500000</span>}
     </form>
   );
@@ -259,6 +275,9 @@ export function ComparePage() {
   const condition = CONDITION_CHOICES.find((c) => c.key === conditionParam)?.key ?? "nominal";
   const budgetParam = parseSteps(query.get("budget") ?? "");
   const budget = budgetParam != null && budgetParam >= 1 ? budgetParam : null;
+  // The reproduction view's own budget (its findings at a common budget, as Compare's).
+  const reproParam = parseSteps(query.get("repro_budget") ?? "");
+  const reproBudget = reproParam != null && reproParam >= 1 ? reproParam : null;
   const gridParam = Number(query.get("grid"));
   const grid = GRID_CHOICES.find((g) => g === gridParam) ?? 250;
   const [smoothing, setSmoothing] = useState(0);
@@ -282,7 +301,9 @@ export function ComparePage() {
     } },
   })), 15000);
   const d = data.data;
-  const repro = useApi("reproduction", () => unwrap(api.GET("/api/reproduction")), 30000);
+  const repro = useApi(`reproduction:${reproBudget ?? ""}`, () => unwrap(api.GET("/api/reproduction", {
+    params: { query: { budget: reproBudget ?? undefined } },
+  })), 30000);
   const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
   const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
   const anyCurves = d ? Object.values(d.curves).some((l) => l.length > 0) : false;
@@ -414,8 +435,20 @@ export function ComparePage() {
             <div className="card">
               <div className="card-head">
                 <h2>Reproduction <span className="muted small">the paper's findings, our runs' evidence (all runs, nominal evaluations)</span></h2>
+                <div className="grow" />
+                <BudgetControl id="repro-budget" budget={reproBudget} suggestions={budgetSteps}
+                  onChange={(b) => set({ repro_budget: b == null ? null : String(b) })} />
               </div>
-              <ReproductionView findings={repro.data.findings} task={d.task} minRuns={repro.data.min_runs} />
+              {repro.data.budget != null && (
+                <div className="banner banner-info" data-testid="repro-budget-banner">
+                  Findings at a common budget of <strong>{compactSteps(repro.data.budget)}</strong> physics steps: each run's evaluation whose checkpoint is nearest it, within {Math.round(repro.data.budget_tolerance * 100)}%.
+                  {repro.data.missing_at_budget.length > 0 && (
+                    <>{" "}{repro.data.missing_at_budget.length} run{repro.data.missing_at_budget.length === 1 ? " has" : "s have"} none and {repro.data.missing_at_budget.length === 1 ? "is" : "are"} left out
+                      {" "}(<span data-testid="repro-budget-missing">{repro.data.missing_at_budget.map((x) => `#${x}`).join(", ")}</span>).</>
+                  )}
+                </div>
+              )}
+              <ReproductionView findings={repro.data.findings} task={d.task} minRuns={repro.data.min_runs} tolerance={repro.data.budget_tolerance} />
             </div>
           )}
 
