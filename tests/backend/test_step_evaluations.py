@@ -5,14 +5,28 @@ for a step not reached yet, failing when the run ends without a checkpoint near 
 from __future__ import annotations
 
 import hashlib
+import json
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import httpx
+import pytest
+import sqlalchemy as sa
+from alembic import command
 
-from tests.backend.server import ProtocolWorker, create_run, running_server
+from backend import migrate
+from tests.backend.postgres import DATABASES, database_env
+from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
 BODY = {"episodes": 2, "smoothness": [1.0], "seed": 7}
+
+
+@pytest.fixture(params=DATABASES)
+def service(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[ServerProcess]:
+    """A service on SQLite, then one on PostgreSQL."""
+    with running_server(tmp_path / "data", **database_env(request)) as server:
+        yield server
 
 
 def _evaluate(c: httpx.Client, run_id: int, step: int) -> httpx.Response:
@@ -24,8 +38,9 @@ def _ev(c: httpx.Client, ev_id: int) -> dict[str, Any]:
     return out
 
 
-def test_an_evaluation_at_a_stored_milestone_runs_while_its_run_trains(tmp_path: Path) -> None:
-    with running_server(tmp_path / "data") as service, service.client() as c:
+def test_an_evaluation_at_a_stored_milestone_runs_while_its_run_trains(
+        service: ServerProcess) -> None:
+    with service.client() as c:
         w = ProtocolWorker(c)
         run = create_run(c, total_steps=1000)
         train = w.claim()
@@ -51,8 +66,8 @@ def test_an_evaluation_at_a_stored_milestone_runs_while_its_run_trains(tmp_path:
         assert _ev(c, ev["id"])["status"] == "running"
 
 
-def test_a_step_not_reached_waits_for_its_milestone(tmp_path: Path) -> None:
-    with running_server(tmp_path / "data") as service, service.client() as c:
+def test_a_step_not_reached_waits_for_its_milestone(service: ServerProcess) -> None:
+    with service.client() as c:
         w = ProtocolWorker(c)
         run = create_run(c, total_steps=1000)
         train = w.claim()
@@ -151,3 +166,49 @@ def test_the_final_checkpoint_settles_a_step_near_the_end(tmp_path: Path) -> Non
         assert got["config"]["step"] == 1000 and got["waiting_for"] is None
         job = w.claim()
         assert job is not None and job["checkpoint"]["name"] == "checkpoints/latest.pt"
+
+
+def test_an_older_database_upgrades_its_queued_step_evaluations(tmp_path: Path) -> None:
+    """A database at revision 0006 with a running run, its milestone, an evaluation queued
+    at that step and a final one: the service upgrades it on start, loses nothing, and the
+    one at the step may run now (it used to wait for the run's end), the final one waits."""
+    data = tmp_path / "data"
+    data.mkdir()
+    url = f"sqlite:///{data / 'hddrl.db'}"
+    cfg = migrate.alembic_config(url)
+    command.upgrade(cfg, "0006")
+    engine = sa.create_engine(url)
+    config = {**BODY, "draws": "paired", "condition": {"name": "nominal"}, "deterministic": False}
+    with engine.begin() as conn:
+        conn.execute(sa.text(
+            "INSERT INTO runs (id, task, arch, seed, total_steps, variant, config, status, "
+            "attempts, steps_done, metrics_version, created_at) VALUES (1, 1, 'cen', 0, 1000, "
+            "'scratch', '{}', 'running', 1, 400, 0, '2026-01-01 00:00:00')"))
+        conn.execute(sa.text(
+            "INSERT INTO artifacts (id, run_id, kind, name, size, sha256, step, created_at) "
+            "VALUES (1, 1, 'checkpoint', 'checkpoints/step-400.pt', 4, :sha, 400, "
+            "'2026-01-01 00:00:00')"), {"sha": "a" * 64})
+        for ev_id, ev_config in ((1, {**config, "step": 400}), (2, config)):
+            conn.execute(sa.text(
+                "INSERT INTO evaluations (id, run_id, status, config, created_at) VALUES "
+                "(:id, 1, 'queued', :config, '2026-01-01 00:00:00')"),
+                {"id": ev_id, "config": json.dumps(ev_config)})
+        conn.execute(sa.text(
+            "INSERT INTO jobs (id, kind, run_id, state, attempts, max_attempts, worker, lease, "
+            "heartbeat_at, cancel_requested, created_at) VALUES (1, 'train', 1, 'running', 1, "
+            "3, 'old', 'lease-1', '2026-01-01 00:00:00', 0, '2026-01-01 00:00:00')"))
+        for job_id, ev_id in ((2, 1), (3, 2)):
+            conn.execute(sa.text(
+                "INSERT INTO jobs (id, kind, run_id, evaluation_id, state, attempts, "
+                "max_attempts, cancel_requested, created_at) VALUES (:id, 'evaluate', 1, :ev, "
+                "'queued', 0, 3, 0, '2026-01-01 00:00:00')"), {"id": job_id, "ev": ev_id})
+    engine.dispose()
+    with running_server(data) as service, service.client() as c:
+        evs = c.get("/api/runs/1/evaluations").json()
+        assert [(e["id"], e["status"], e["checkpoint"], e["step"]) for e in evs] == [
+            (1, "queued", "step", 400), (2, "queued", "final", None)]
+        assert evs[0]["config"] == {**config, "step": 400} and evs[1]["config"] == config
+        job = ProtocolWorker(c).claim()
+        assert job is not None and job["evaluation_id"] == 1, job
+        assert job["checkpoint"]["name"] == "checkpoints/step-400.pt"
+        assert ProtocolWorker(c).claim() is None  # the final one waits for the run's end
