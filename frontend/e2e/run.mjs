@@ -379,6 +379,8 @@ async function main() {
     await page.locator(".page-head .status-cancelled").waitFor({ timeout: 60_000 });
     await page.locator("[data-testid^=evaluation-] .banner-error").filter({ hasText: "no checkpoint within 10% of 36,000 physics steps" }).waitFor({ timeout: 30_000 });
     log(`run #${training.id}: evaluations at a stored and at an unreached milestone`);
+    await page.getByRole("link", { name: "Runs", exact: true }).first().click();
+    await page.getByTestId("runs-table").waitFor();
 
     // 8. Select rows: compare a selection; cancel a long run (launched through the API).
     const long = await fetch(`${base}/api/runs`, {
