@@ -54,7 +54,7 @@ def test_an_evaluation_at_a_milestone_runs_while_its_run_trains(
         pool = Workers(service, tmp_path / "workers")
         try:
             pool.start("trainer")
-            run = create_run(c, arch="cd", total_steps=4000, overrides=OVERRIDES)
+            run = create_run(c, arch="cd", total_steps=6000, overrides=OVERRIDES)
             wait_for(lambda: run_state(c, run["id"])["status"] == "running", 60, "training")
             pool.start("evaluator")  # the train job is taken: this one evaluates
             ev = c.post(f"/api/runs/{run['id']}/evaluations", json={**BODY, "step": 400})
