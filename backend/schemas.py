@@ -200,7 +200,10 @@ class EvaluationCreate(Input):
     step: StrictInt | None = Field(default=None, ge=1, le=MAX_STEPS)
     """Evaluate the run's checkpoint nearest this many physics steps (its milestones
     ``checkpoints/step-<N>.pt``, and the final checkpoint of a finished run); it must lie
-    within 10% of it. None (the default): the run's final checkpoint."""
+    within 10% of it. It runs as soon as the service holds that checkpoint, while the run
+    trains too; a step the run has not reached yet (at most 10% past its total steps)
+    waits for it, and fails if the run ends without a checkpoint that near. None (the
+    default): the run's final checkpoint, once the run has succeeded."""
 
 
 class EvaluationPublic(BaseModel):
@@ -214,6 +217,13 @@ class EvaluationPublic(BaseModel):
     step: int | None
     """Physics steps of the checkpoint evaluated: the milestone's, or (final) what the
     result reports; None until then."""
+    requested_step: int | None
+    """The ``step`` it was asked for (None: the final checkpoint)."""
+    waiting_for: int | None
+    """While queued for a step its run has not reached: that step (it starts once the
+    run's checkpoint nearest it is uploaded; it fails if the run ends without one)."""
+    waiting: str | None
+    """What it waits for, in words (set with ``waiting_for``)."""
     terrains: dict[str, dict[str, Any]]
     error: str | None
     created_at: datetime
@@ -376,6 +386,9 @@ class FindingGroup(BaseModel):
     steps_min: int | None
     steps_max: int | None
     """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
+    missing_at_budget: list[int]
+    """With a ``budget``: this side's runs without an evaluation at it (F1: not trained
+    that far), left out of the statistic."""
 
 
 class Finding(BaseModel):
@@ -393,12 +406,21 @@ class Finding(BaseModel):
     """The value of "no difference" (0.5 for a probability of improvement)."""
     verdict: Literal["supported", "contradicted", "not enough runs yet"]
     groups: list[FindingGroup]
+    budget: int | None
+    """The common budget it was judged at (physics steps); None: each run's final
+    evaluation (F1: the training both sides reached)."""
 
 
 class ReproductionResponse(BaseModel):
     findings: list[Finding]
     min_runs: int
     """Runs per side before a verdict is given."""
+    budget: int | None
+    """The common budget asked for (as Compare's): each run's evaluation nearest it, within
+    ``budget_tolerance``. None: each run's final evaluation."""
+    budget_tolerance: float
+    missing_at_budget: list[int]
+    """With a ``budget``: runs without an evaluation at it (left out of every finding)."""
 
 
 class Health(BaseModel):
