@@ -378,6 +378,15 @@ async function main() {
     await fetch(`${base}/api/runs/${training.id}/cancel`, { method: "POST", headers: auth });
     await page.locator(".page-head .status-cancelled").waitFor({ timeout: 60_000 });
     await page.locator("[data-testid^=evaluation-] .banner-error").filter({ hasText: "no checkpoint within 10% of 36,000 physics steps" }).waitFor({ timeout: 30_000 });
+    // The cancelled run's milestones can still be evaluated, from its Checkpoints tab.
+    await page.getByRole("tab", { name: /Checkpoints/ }).click();
+    await page.getByTestId("evaluate-checkpoint-1000").click();
+    const evalDialog = page.getByRole("dialog");
+    check((await page.locator("#eval-step").inputValue()) === "1000", "the Checkpoints tab preselects its milestone");
+    check(await evalDialog.getByRole("radio", { name: /^Final/ }).isDisabled(), "a cancelled run offers no final checkpoint");
+    await page.locator("#eval-episodes").fill("2");
+    await evalDialog.getByRole("button", { name: /Queue 1 evaluation/ }).click();
+    await page.locator("article[data-testid^=evaluation-]").nth(2).waitFor();
     log(`run #${training.id}: evaluations at a stored and at an unreached milestone`);
     await page.getByRole("link", { name: "Runs", exact: true }).first().click();
     await page.getByTestId("runs-table").waitFor();

@@ -48,7 +48,9 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
   const uses = (k: ConditionKey) => conditions.includes(k);
   // Which checkpoint: the final one, or the one nearest a step (a milestone; the service
   // refuses a step with no checkpoint within 10% of it).
-  const [atStep, setAtStep] = useState(initialStep != null);
+  // Failed or cancelled runs have no final checkpoint: only their milestones.
+  const noFinal = runs.length > 0 && runs.every((r) => r.status === "failed" || r.status === "cancelled");
+  const [atStep, setAtStep] = useState(initialStep != null || noFinal);
   const [stepText, setStepText] = useState(initialStep != null ? String(initialStep) : "");
   const single = runs.length === 1 ? runs[0] : undefined;
   const ckpts = useApi(single ? `ckpts:${single.id}` : null, () => unwrap(api.GET("/api/runs/{run_id}/artifacts", {
@@ -121,7 +123,7 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
     <Modal title={runs.length === 1 ? `Evaluate run #${runs[0]?.id}` : `Evaluate ${runs.length} runs`} onClose={() => onClose()}>
       <form className="stack" onSubmit={(e) => { e.preventDefault(); void submit(); }}>
         {usable.length < runs.length && (
-          <p className="muted">{runs.length - usable.length} failed or cancelled run(s) are left out.</p>
+          <p className="muted">{runs.length - usable.length} failed or cancelled run(s) are left out (they have no final checkpoint; at a step, their milestones count).</p>
         )}
         <Field label="Episodes per terrain" htmlFor="eval-episodes" error={errors.episodes} hint="The paper: 100 per seed and terrain">
           <input id="eval-episodes" inputMode="numeric" value={episodes} onChange={(e) => setEpisodes(e.target.value)} />
@@ -147,8 +149,8 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
             : "Milestones: every checkpoint_every steps (1M by default) and at the end."}>
           <div className="stack">
             <label className="check-label">
-              <input type="radio" name="eval-checkpoint" checked={!atStep} onChange={() => setAtStep(false)} />
-              Final (the run's latest checkpoint)
+              <input type="radio" name="eval-checkpoint" checked={!atStep} disabled={noFinal} onChange={() => setAtStep(false)} />
+              Final (the run's latest checkpoint){noFinal ? ": none, the run did not finish" : ""}
             </label>
             <label className="check-label">
               <input type="radio" name="eval-checkpoint" checked={atStep} onChange={() => setAtStep(true)} data-testid="eval-at-step" />

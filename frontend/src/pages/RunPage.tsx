@@ -19,7 +19,10 @@ import { Link, navigate, useLocation, withQuery } from "../router";
 
 type Tab = "curves" | "watch" | "evaluations" | "checkpoints" | "config" | "jobs";
 
-function Checkpoints({ run }: { run: RunPublic }) {
+/** Milestone checkpoints (the engine keeps one every `checkpoint_every` steps). */
+const MILESTONE = /^checkpoints\/step-\d+\.pt$/;
+
+function Checkpoints({ run, onEvaluate }: { run: RunPublic; onEvaluate: (step: number) => void }) {
   const arts = useApi(`arts:${run.id}`, () => unwrap(api.GET("/api/runs/{run_id}/artifacts", { params: { path: { run_id: run.id } } })),
     TERMINAL.has(run.status) ? null : 10000);
   if (arts.loading) return <Spinner label="Loading checkpoints" />;
@@ -38,7 +41,13 @@ function Checkpoints({ run }: { run: RunPublic }) {
             <td className="num">{bytes(a.size)}</td>
             <td><Time iso={a.created_at} /></td>
             <td><code className="muted small" title={a.sha256}>{a.sha256.slice(0, 12)}…</code></td>
-            <td><a href={`/api/artifacts/${a.id}`} download>Download</a></td>
+            <td className="row gap">
+              <a href={`/api/artifacts/${a.id}`} download>Download</a>
+              {a.step != null && (MILESTONE.test(a.name) || (a.name === "checkpoints/latest.pt" && run.status === "succeeded")) && (
+                <button type="button" className="link-button" data-testid={`evaluate-checkpoint-${a.step}`}
+                  title="Evaluate this checkpoint (now, also while the run trains)" onClick={() => onEvaluate(a.step as number)}>Evaluate…</button>
+              )}
+            </td>
           </tr>
         ))}
       </tbody>
@@ -117,6 +126,8 @@ export function RunPage({ id }: { id: number }) {
   const { withToken } = useAuth();
   const tab = (query.get("tab") as Tab | null) ?? "curves";
   const [dialog, setDialog] = useState<"cancel" | "evaluate" | null>(null);
+  // The checkpoint the Evaluate dialog preselects (from the Checkpoints tab).
+  const [evaluateStep, setEvaluateStep] = useState<number | null>(null);
   const [actionError, setActionError] = useState<string | null>(null);
   const runQ = useApi(`run:${id}`, () => unwrap(api.GET("/api/runs/{run_id}", { params: { path: { run_id: id } } })), 2000);
   const run = runQ.data;
@@ -166,7 +177,8 @@ export function RunPage({ id }: { id: number }) {
           title={watchable ? "Watch an evaluated episode in 3D" : "Watch the run's live episodes in 3D (evaluate it to replay evaluation episodes)"}>
           Watch ▶
         </button>
-        <button type="button" disabled={run.status === "failed" || run.status === "cancelled"} onClick={() => setDialog("evaluate")}>Evaluate…</button>
+        <button type="button" onClick={() => { setEvaluateStep(null); setDialog("evaluate"); }}
+          title={run.status === "failed" || run.status === "cancelled" ? "No final checkpoint; its milestones can be evaluated" : undefined}>Evaluate…</button>
         <Link className="button" to={`/compare?task=${run.task}`}>Compare Task {run.task}</Link>
         {live && <button type="button" className="danger-ghost" onClick={() => setDialog("cancel")}>Cancel run</button>}
       </div>
@@ -213,7 +225,7 @@ export function RunPage({ id }: { id: number }) {
         </>
       )}
       {tab === "evaluations" && <EvaluationList run={run} onEvaluate={() => setDialog("evaluate")} />}
-      {tab === "checkpoints" && <Checkpoints run={run} />}
+      {tab === "checkpoints" && <Checkpoints run={run} onEvaluate={(step) => { setEvaluateStep(step); setDialog("evaluate"); }} />}
       {tab === "config" && <ConfigTable run={run} />}
       {tab === "jobs" && <Jobs run={run} />}
 
@@ -227,7 +239,7 @@ export function RunPage({ id }: { id: number }) {
         </Modal>
       )}
       {dialog === "evaluate" && (
-        <EvaluateDialog runs={[run]} onClose={(notice) => {
+        <EvaluateDialog runs={[run]} step={evaluateStep} onClose={(notice) => {
           setDialog(null);
           if (notice?.kind === "error") setActionError(notice.text);
           else if (notice) navigate(withQuery(path, query, { tab: "evaluations" }), { replace: true });
