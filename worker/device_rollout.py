@@ -168,11 +168,12 @@ class _Level:
         self._ri = th.arange(rows.numel(), device=self.device)[:, None]
 
     def _opened(self) -> list[th.Tensor]:
-        return [self.obs, self.actions, self.values, self.log_probs, self.starts, self.lstm]
+        arrays = [self.obs, self.actions, self.values, self.log_probs, self.starts]
+        return [*arrays, self.lstm] if self.recurrent else arrays
 
     def states(self, starts: th.Tensor | None) -> th.Tensor:
         """The LSTM states (4, R, G, E, H), zeroed where ``starts`` (R, E)."""
-        if starts is None:
+        if starts is None or not self.recurrent:
             return self.state
         return self.state * (~starts).float()[None, :, None, :, None]
 
@@ -203,7 +204,7 @@ class _Level:
         full = t >= self.cap
         tc = t.clamp(max=self.cap - 1)
         idx = (self._ri, tc, self._ei)
-        new = [obs, actions, values, logp, starts, lstm]
+        new = [obs, actions, values, logp, starts, lstm][:len(self._opened())]
         if mask is None:
             self.overflow |= (full | self.pending).any()
             for arr, v in zip(self._opened(), new, strict=True):
