@@ -34,7 +34,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Final, Literal
 
 import numpy as np
 import torch as th
@@ -48,6 +48,10 @@ from worker.sim import rewards as R
 from worker.sim.backends import EnvBatch
 
 Noise = Literal["batch", "step"]
+
+ACC: Final = ("return_low", "return_high", "length", "power",
+              *[f"reward/{n}" for n in R.TERM_NAMES])
+"""What is summed over a running episode, per env (the host tracker's record less success)."""
 
 
 def _assembly(lv: LevelRuntime, width: int) -> tuple[th.Tensor, th.Tensor]:
@@ -299,7 +303,7 @@ class DevicePackRollout(PackRollout):
         rows = th.tensor([old.index(s) for s in self.slots], dtype=th.long,
                          device=self.device)
         for name in ("obs", "latent", "need_hl", "starts", "hl_starts", "hl_open",
-                     "hl_reward", "ret_low", "ret_high", "length", "power", "terms"):
+                     "hl_reward", "acc", "_one"):
             setattr(self, name, getattr(self, name)[rows])
         for name, lv in kept.items():
             lv.keep(rows)
@@ -326,11 +330,9 @@ class DevicePackRollout(PackRollout):
         self.hl_open = th.zeros_like(ones)
         gh = self.levels[R.HIGH].g if self.hier else 0
         self.hl_reward = th.zeros((r, e, gh), dtype=th.float64, device=dev)
-        self.ret_low = th.zeros((r, e), dtype=th.float64, device=dev)
-        self.ret_high = th.zeros((r, e), dtype=th.float64, device=dev)
-        self.power = th.zeros((r, e), dtype=th.float64, device=dev)
-        self.length = th.zeros((r, e), dtype=th.int64, device=dev)
-        self.terms = th.zeros((r, e, len(R.TERM_NAMES)), dtype=th.float64, device=dev)
+        self.acc = th.zeros((r, e, len(ACC)), dtype=th.float64, device=dev)
+        """The running episodes' sums, columns :data:`ACC`."""
+        self._one = th.ones((r, e, 1), dtype=th.float64, device=dev)
         for lv in self.levels.values():
             lv.alloc(r, e)
         self._state = True
@@ -349,7 +351,7 @@ class DevicePackRollout(PackRollout):
         if self.hier:
             self.hl_open &= self.levels[R.HIGH].pending
         self._draw_batch_noise()
-        n_log = 6 + len(R.TERM_NAMES)
+        n_log = len(ACC) + 1
         self.ended = th.zeros((self.T, len(self.runs), self.n_envs), dtype=th.bool,
                               device=self.device)
         self.records = th.zeros((self.T, len(self.runs), self.n_envs, n_log),
@@ -483,12 +485,11 @@ class DevicePackRollout(PackRollout):
         self.obs = obs.double()
         r_low = terms @ low.weights.T
         r_high = terms @ high.weights.T if high is not None else None
-        self.ret_low += r_low.sum(-1)
-        if r_high is not None:
-            self.ret_high += r_high.sum(-1)
-        self.length += 1
-        self.power += power
-        self.terms += terms
+        # One add for every sum (float64 counts the length exactly).
+        high_sum = r_high.sum(-1, keepdim=True) if r_high is not None else th.zeros_like(
+            self._one)
+        self.acc += th.cat([r_low.sum(-1, keepdim=True), high_sum, self._one,
+                            power[..., None], terms], 2)
         if timeouts:
             tr = truncated[:, :, None]
             v = self._values_t(low, final_obs.double()).double()
@@ -504,17 +505,11 @@ class DevicePackRollout(PackRollout):
             high.set_outcome(closing, self.hl_reward, dones)
             self.hl_open = self.hl_open & ~closing
         # Episode ends: this step's records of the envs that ended, then fresh accumulators.
-        rec = th.cat([(self.ret_low + self.ret_high)[..., None], self.ret_low[..., None],
-                      self.ret_high[..., None], self.length.double()[..., None],
-                      self.power[..., None], success.double()[..., None], self.terms], 2)
         self.ended[self.t] = dones
-        self.records[self.t] = rec
+        self.records[self.t, :, :, :-1] = self.acc
+        self.records[self.t, :, :, -1] = success.double()
         keep = (~dones).double()
-        self.ret_low = self.ret_low * keep
-        self.ret_high = self.ret_high * keep
-        self.power = self.power * keep
-        self.length = self.length * (~dones).long()
-        self.terms = self.terms * keep[..., None]
+        self.acc *= keep[..., None]
         self.starts = self.starts | dones
         self.hl_starts = self.hl_starts | dones
         self.latent = self.latent * keep[..., None]
@@ -537,13 +532,14 @@ class DevicePackRollout(PackRollout):
                 run.levels[lv.name].states = lv.grouped(lv.state[:, k:k + 1])
         ended = self.ended.cpu().numpy()
         records = self.records.cpu().numpy()
-        names = ["return", "return_low", "return_high", "length", "power", "success",
-                 *[f"reward/{n}" for n in R.TERM_NAMES]]
+        names = [*ACC, "success"]
         for k, run in enumerate(self.runs):
             ts, es = np.nonzero(ended[:, k])  # step order, then env order: the host's
             for t, i in zip(ts.tolist(), es.tolist(), strict=True):
-                run.tracker.finished.append(dict(zip(names, records[t, k, i].tolist(),
-                                                     strict=True)))
+                rec = dict(zip(names, records[t, k, i].tolist(), strict=True))
+                # As EpisodeTracker.end (its key order too).
+                run.tracker.finished.append({
+                    "return": rec["return_low"] + rec["return_high"], **rec})
             run.physics_steps += self.T * self.n_envs
 
     def _hand_over(self, lv: _Level) -> None:
