@@ -175,6 +175,22 @@ def test_a_run_collects_and_updates_the_same_alone_and_in_a_pack(tmp_path: Path,
             assert th.allclose(value, theirs[key], rtol=1e-5, atol=1e-7), (name, key)
 
 
+def test_the_batch_noise_is_each_steps_own_standard_normal(tmp_path: Path) -> None:
+    # The training noise order: the actions' standardised noise, recovered from the
+    # buffer, is N(0, 1) and fresh at every step of every env.
+    trainers, pack = _pack(tmp_path, "dec", (0, 1), 64, device=True)
+    pack.collect()
+    for tr in trainers:
+        learner = tr.levels[R.FLAT].learner
+        batch = learner.rollout_buffer.training_batch()  # env-major: env 0's steps first
+        with th.no_grad():
+            mean, log_std, _ = learner.policy.evaluate_group_major(
+                batch.observations.transpose(0, 1))
+        eps = (batch.actions.transpose(0, 1) - mean) / log_std.exp()  # (G, N, A)
+        assert abs(float(eps.mean())) < 0.05 and abs(float(eps.std()) - 1.0) < 0.05
+        assert not th.isclose(eps[:, :-1], eps[:, 1:]).all(-1).any()  # no draw reused
+
+
 def test_runs_leave_a_device_pack(tmp_path: Path) -> None:
     trainers, pack = _pack(tmp_path, "dec", (0, 1, 2), 20, device=True)
     alone_t, alone = _pack(tmp_path / "a", "dec", (2,), 20, device=True)
