@@ -1,0 +1,42 @@
+"""bench/transfer.py end to end at a tiny budget: a Task-1 source, its Task-2 transfer and
+scratch runs, paired evaluation, curves and movement statistics."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bench import transfer
+
+
+def test_transfer_bench_tiny(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "t"
+    summary = transfer.main([
+        "--steps", "2400", "--source-steps", "400", "--batch-size", "400",
+        "--minibatch-size", "64", "--epochs", "1", "--n-envs", "2", "--episodes", "2",
+        "--smoothness", "1.0", "--window", "1200", "--jobs", "1", "--out", str(out)])
+    # The transfer run loaded the source's low level; the scratch run did not.
+    cfg = json.loads((out / "transfer" / "config.json").read_text())
+    assert cfg["llc_from"] == str(out / "source")
+    assert json.loads((out / "scratch" / "config.json").read_text())["llc_from"] is None
+    for name in ("transfer", "scratch"):
+        part = summary[name]
+        # Task-2 episodes last 1000 steps: with 2 envs the first ones end at 2000 physics
+        # steps, so only the second window has finished episodes.
+        assert [c["to_step"] for c in part["curve"]] == [2400]
+        assert 0.0 <= part["curve"][0]["success"] <= 1.0
+        ev = part["eval"]["1.0"]
+        assert 0.0 <= ev["success_ratio"] <= 1.0 and 0.0 <= ev["fell_ratio"] <= 1.0
+        # Movement comes from the replays: a robot that took 1000 random-ish steps moved.
+        assert ev["path_m"] > 0.0 and ev["displacement_m"] <= ev["path_m"] + 1e-9
+        assert np.isfinite(ev["progress_m"])
+    # Paired: both runs faced the same draws.
+    draws = [[(e["seed"], e["target_xy"]) for e in
+              json.loads((out / f"{n}_eval.json").read_text())["episodes"]]
+             for n in ("transfer", "scratch")]
+    assert draws[0] == draws[1]
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert json.loads(last)["steps"] == 2400
