@@ -24,10 +24,17 @@ def test_transfer_bench_tiny(tmp_path: Path, capsys: pytest.CaptureFixture[str])
     assert json.loads((out / "scratch" / "config.json").read_text())["llc_from"] is None
     for name in ("transfer", "scratch"):
         part = summary[name]
-        # Task-2 episodes last 1000 steps: with 2 envs the first ones end at 2000 physics
-        # steps, so only the second window has finished episodes.
-        assert [c["to_step"] for c in part["curve"]] == [2400]
-        assert 0.0 <= part["curve"][0]["success"] <= 1.0
+        # Where random-policy episodes end (falls) depends on the CPU's floating-point path;
+        # what holds everywhere: the time limit (1000 steps per env, 2 envs) ends an episode
+        # by 2000 physics steps, and the curve has a point exactly for the windows whose
+        # iterations finished episodes.
+        ended = [json.loads(line)["step"] for line in
+                 (out / name / "metrics.jsonl").read_text().splitlines()
+                 if "episode/success_ratio" in json.loads(line)["metrics"]]
+        assert ended and min(ended) <= 2000
+        assert [c["to_step"] for c in part["curve"]] == sorted(
+            {-(-s // 1200) * 1200 for s in ended})
+        assert all(0.0 <= c["success"] <= 1.0 for c in part["curve"])
         ev = part["eval"]["1.0"]
         assert 0.0 <= ev["success_ratio"] <= 1.0 and 0.0 <= ev["fell_ratio"] <= 1.0
         # Movement comes from the replays: a robot that took 1000 random-ish steps moved.
