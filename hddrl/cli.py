@@ -1,6 +1,7 @@
 """The ``hddrl`` entry point: the engine's commands (train, evaluate, inspect, worker,
-ray-workers) and the service's (up, serve). Each side declares its own; neither imports
-the other, and declaring them loads neither the learner nor the web stack."""
+ray-workers), the service's (up, serve) and ``stats`` (``hddrl.stats``). Each side declares
+its own; neither imports the other, and declaring them loads neither the learner nor the web
+stack."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import sys
 from collections.abc import Sequence
 
 from backend import commands as service
+from hddrl.stats import command as stats
 from worker import cli as engine
 
 
@@ -17,10 +19,11 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, parser_class=type(p))
     engine.add_commands(sub)
     service.add_commands(sub)
+    stats.add_commands(sub)
     return p
 
 
-COMMANDS = {**engine.COMMANDS, **service.COMMANDS}
+COMMANDS = {**engine.COMMANDS, **service.COMMANDS, **stats.COMMANDS}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
