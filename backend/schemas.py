@@ -453,6 +453,9 @@ class FieldMeta(BaseModel):
     maximum: float | None
     """The engine's bound, or this service's limit where that is lower."""
     exclusive_minimum: bool
+    max_items: int | None = None
+    """For a list (``hidden``): the most entries this service accepts; ``minimum`` and
+    ``maximum`` then bound each entry."""
 
 
 class TaskMeta(BaseModel):

@@ -63,6 +63,25 @@ class Settings(BaseSettings):
     """Most SGD passes per batch (``epochs``)."""
     max_total_steps: int = Field(default=1_000_000_000, ge=1, le=10_000_000_000)
     """Largest physics-step budget of one run (``total_steps``)."""
+    max_minibatch_size: int = Field(default=100_000, ge=1, le=10_000_000)
+    """Most transitions per minibatch (``minibatch_size``)."""
+    max_hidden_layers: int = Field(default=8, ge=1, le=1000)
+    """Most hidden layers of one network (the length of ``hidden``)."""
+    max_hidden_width: int = Field(default=1024, ge=1, le=4096)
+    """Widest hidden layer (each entry of ``hidden``)."""
+    max_lstm_size: int = Field(default=1024, ge=1, le=4096)
+    """Largest LSTM cell of a recurrent level (``lstm_size``)."""
+    max_seq_len: int = Field(default=1000, ge=1, le=100_000)
+    """Longest truncated-BPTT sequence of a recurrent level (``seq_len``)."""
+    max_milestones: int = Field(default=1000, ge=1, le=1_000_000)
+    """Most milestone checkpoints one run keeps: ``total_steps / checkpoint_every``, rounded
+    up (each is kept for good; the defaults give 40)."""
+    max_torch_threads: int = Field(default=16, ge=1, le=256)
+    """Most PyTorch threads of one run (``torch_threads``)."""
+    max_env_workers: int = Field(default=16, ge=1, le=256)
+    """Most environment processes of one run (``env_workers``)."""
+    max_env_threads: int = Field(default=16, ge=1, le=256)
+    """Most environment threads of one run (``env_threads``)."""
 
     @field_validator("database_url")
     @classmethod

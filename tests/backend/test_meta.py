@@ -75,12 +75,52 @@ def test_the_bounds_in_meta_are_the_ones_enforced(anon: httpx.Client,
     ({"overrides": {**TINY, "batch_size": 10**7}}, "overrides.batch_size"),
     ({"overrides": {**TINY, "epochs": 1000}}, "overrides.epochs"),
     ({"total_steps": 2 * 10**9}, "total_steps"),
+    # What no worker can run (issue 24.1): each bounded by an operator's limit.
+    ({"total_steps": 1e9}, "total_steps"),
+    ({"overrides": {**TINY, "hidden": [4096] * 2000}}, "overrides.hidden"),
+    ({"overrides": {**TINY, "hidden": [64] * 9}}, "overrides.hidden"),
+    ({"overrides": {**TINY, "hidden": [64, 1025]}}, "overrides.hidden"),
+    ({"overrides": {**TINY, "checkpoint_every": 1}, "total_steps": 10**9},
+     "overrides.checkpoint_every"),
+    ({"overrides": {**TINY, "env_workers": 256}}, "overrides.env_workers"),
+    ({"overrides": {**TINY, "env_threads": 17}}, "overrides.env_threads"),
+    ({"overrides": {**TINY, "torch_threads": 256}}, "overrides.torch_threads"),
+    ({"overrides": {**TINY, "lstm_size": 1025}}, "overrides.lstm_size"),
+    ({"overrides": {**TINY, "seq_len": 1001}}, "overrides.seq_len"),
+    ({"overrides": {**TINY, "minibatch_size": 100_001}}, "overrides.minibatch_size"),
 ])
 def test_strict_integers_and_service_limits(client: httpx.Client, body: dict[str, Any],
                                             field: str) -> None:
     r = _post(client, **body)
     assert r.status_code == 422, r.text
     assert r.json()["field"] == field, r.text
+    ours = set(body.get("overrides", {})) - set(TINY)
+    if ours and ours != {"epochs", "n_envs", "batch_size"}:
+        assert "HDDRL_MAX_" in r.json()["detail"], r.text
+
+
+def test_the_issues_config_is_refused_field_by_field(client: httpx.Client) -> None:
+    """The config of issue 24.1 (~33 G parameters, a checkpoint every iteration)."""
+    overrides = {"hidden": [4096] * 2000, "checkpoint_every": 1, "env_workers": 256,
+                 "torch_threads": 256}
+    seen = []
+    while overrides:
+        r = client.post("/api/runs", json={"task": 1, "arch": "cen", "total_steps": 10**9,
+                                           "overrides": overrides})
+        assert r.status_code == 422, r.text
+        field = r.json()["field"].removeprefix("overrides.")
+        assert "HDDRL_MAX_" in r.json()["detail"], r.text
+        seen.append(field)
+        del overrides[field]
+    assert sorted(seen) == ["checkpoint_every", "env_workers", "hidden", "torch_threads"]
+
+
+def test_configs_at_the_limits_are_accepted(client: httpx.Client) -> None:
+    ok = {**TINY, "hidden": [1024] * 8, "torch_threads": 16, "env_workers": 1,
+          "checkpoint_every": 1_000_000, "lstm_size": 1024, "seq_len": 1000}
+    r = _post(client, total_steps=10**9, overrides=ok)
+    assert r.status_code == 201, r.text
+    assert client.post(f"/api/runs/{r.json()['id']}/cancel").status_code == 200
 
 
 def test_the_operator_sets_the_limits(tmp_path: Path) -> None:
@@ -89,6 +129,7 @@ def test_the_operator_sets_the_limits(tmp_path: Path) -> None:
     dist.mkdir()
     (dist / "index.html").write_text("<html><head><title>t</title></head><body></body></html>")
     with running_server(tmp_path / "data", HDDRL_MAX_N_ENVS=4, HDDRL_MAX_TOTAL_STEPS=1000,
+                        HDDRL_MAX_HIDDEN_LAYERS=2, HDDRL_MAX_MILESTONES=4,
                         HDDRL_DASHBOARD_DIR=dist) as server, server.client() as c:
         meta = c.get("/api/meta").json()
         page = c.get("/compare?task=1").text
@@ -98,6 +139,13 @@ def test_the_operator_sets_the_limits(tmp_path: Path) -> None:
         assert json.loads(embedded.group(1)) == meta
         fields = {f["key"]: f for f in meta["fields"]}
         assert fields["n_envs"]["maximum"] == 4
+        assert (fields["hidden"]["max_items"], fields["hidden"]["maximum"]) == (2, 1024)
+        r = _post(c, overrides={**TINY, "hidden": [8, 8, 8]})
+        assert r.status_code == 422 and "HDDRL_MAX_HIDDEN_LAYERS" in r.json()["detail"]
+        r = _post(c, overrides={**TINY, "checkpoint_every": 99})  # 400 / 99: 5 milestones
+        assert r.status_code == 422 and r.json()["field"] == "overrides.checkpoint_every"
+        assert "at least 100" in r.json()["detail"], r.text
+        assert _post(c, overrides={**TINY, "checkpoint_every": 100}).status_code == 201
         r = _post(c, overrides={**TINY, "n_envs": 8})
         assert r.status_code == 422 and r.json()["field"] == "overrides.n_envs"
         assert "at most 4" in r.json()["detail"] and "HDDRL_MAX_N_ENVS" in r.json()["detail"]

@@ -1080,6 +1080,8 @@ export interface components {
             help: string;
             /** Key */
             key: string;
+            /** Max Items */
+            max_items?: number | null;
             /** Maximum */
             maximum: number | null;
             /** Minimum */
