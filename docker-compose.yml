@@ -48,6 +48,9 @@ services:
       HDDRL_HEARTBEAT_TIMEOUT_S: ${HDDRL_HEARTBEAT_TIMEOUT_S:-60}
       # Host names the API answers to: "api" for the workers, plus the published names.
       HDDRL_ALLOWED_HOSTS: api,${HDDRL_ALLOWED_HOSTS:-localhost}
+      # Every read needs a token: behind Docker's port forwarding (or a proxy on the host)
+      # the client address says nothing about who is asking.
+      HDDRL_OPEN_LOCAL_READS: "false"
     volumes:
       - data:/data        # artifacts (checkpoints, replays); the database is in Postgres
       - token:/secrets    # the API token, written on first start, read by the workers
@@ -57,7 +60,7 @@ services:
       postgres:
         condition: service_healthy
     healthcheck:
-      # From inside the container: a loopback read, which needs no token.
+      # From inside the container: /api/health, which is open (it shows only job counts).
       test: ["CMD", "python", "-c",
              "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8000/api/health', timeout=3)"]
       interval: 5s

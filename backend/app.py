@@ -33,7 +33,7 @@ from backend.services import artifacts, jobs
 from backend.services import meta as meta_service
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
-from backend.static import mount_dashboard
+from backend.static import SecurityHeaders, mount_api_docs, mount_dashboard
 from backend.viewer.config import link_settings
 
 log = logging.getLogger(__name__)
@@ -110,6 +110,7 @@ def create_app(settings: Settings) -> FastAPI:
                     "'Authorization: Bearer <token>' (the token is in DATA_DIR/token).",
         lifespan=lifespan,
         default_response_class=SafeJSONResponse,
+        docs_url=None, redoc_url=None,  # /docs is served from a pinned package, below
     )
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
@@ -121,6 +122,8 @@ def create_app(settings: Settings) -> FastAPI:
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,
                        max_json=settings.max_body_bytes, max_upload=settings.max_artifact_bytes,
                        max_form=settings.max_form_bytes)
+    app.add_middleware(SecurityHeaders)  # outermost: the Gate's own refusals get them too
+    mount_api_docs(app)
     # Last: the dashboard's catch-all route must not shadow an API route.
     catalogue = meta_service.meta(settings).model_dump(mode="json")  # computed once, here
     mount_dashboard(app, settings.dashboard_dir or ROOT / "frontend" / "dist",

@@ -6,7 +6,23 @@ Each class's docstring is its default message.
 
 from __future__ import annotations
 
+import re
 from typing import ClassVar
+
+_ABSOLUTE_PATH = re.compile(r"(?<![\w.:/~-])/(?!api/)(?:[\w.@+-]+/)+[\w.@+-]*")
+"""A POSIX path of two or more components not inside a word, URL or relative path (API
+routes, ``/api/...``, are no server paths)."""
+
+
+def without_paths(text: str) -> str:
+    """``text`` with each absolute server path cut to its last part or two
+    (``/srv/data/work/worker-0/run-3/checkpoints/latest.pt`` -> ``.../checkpoints/latest.pt``):
+    error texts tell no client how the server's disk is laid out."""
+    def cut(m: re.Match[str]) -> str:
+        parts = [p for p in m.group(0).split("/") if p]
+        return ".../" + "/".join(parts[-min(2, len(parts) - 1):])
+
+    return _ABSOLUTE_PATH.sub(cut, text)
 
 
 class ServiceError(Exception):

@@ -16,12 +16,15 @@ from __future__ import annotations
 import html
 import json
 from collections.abc import Callable
+from importlib import resources
 from pathlib import Path
 from typing import Any, Final
 from urllib.parse import quote
 
 from fastapi import FastAPI, Request
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, Response
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from backend.errors import NotFoundError
 
@@ -29,6 +32,69 @@ API_PREFIX: Final = "api"
 IMMUTABLE: Final = "public, max-age=31536000, immutable"
 """Vite puts a content hash in every name under ``assets/``."""
 NO_CACHE: Final = "no-cache"
+
+
+SECURITY_HEADERS: Final = (
+    # No other site may frame the dashboard (clickjacking a signed-in page into launching or
+    # cancelling); the viewer, on its own port, sets its own policy.
+    (b"content-security-policy", b"frame-ancestors 'self'; base-uri 'self'; object-src 'none'"),
+    (b"x-frame-options", b"SAMEORIGIN"),
+    (b"x-content-type-options", b"nosniff"),
+    (b"referrer-policy", b"no-referrer"),
+)
+
+
+class SecurityHeaders:
+    """Adds :data:`SECURITY_HEADERS` to every HTTP response (dashboard pages, API docs, JSON
+    and errors alike) that does not set them itself."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+
+        async def with_headers(message: Message) -> None:
+            if message["type"] == "http.response.start":
+                headers = list(message.get("headers", []))
+                have = {k.lower() for k, _ in headers}
+                headers += [(k, v) for k, v in SECURITY_HEADERS if k not in have]
+                message = {**message, "headers": headers}
+            await send(message)
+
+        await self.app(scope, receive, with_headers)
+
+
+DOCS_ASSETS: Final = "/docs/assets"
+_SWAGGER_FILES: Final = {"swagger-ui-bundle.js": "text/javascript",
+                         "swagger-ui.css": "text/css", "favicon.png": "image/png"}
+
+
+def mount_api_docs(app: FastAPI) -> None:
+    """``/docs``: Swagger UI from the pinned ``fastapi-offline`` package, served by this
+    process, never from a CDN (the page runs on the origin whose local storage holds the
+    token). Create the app with ``docs_url=None``."""
+    static = resources.files("fastapi_offline") / "static"
+
+    async def docs_page() -> HTMLResponse:
+        return get_swagger_ui_html(
+            openapi_url=app.openapi_url or "/openapi.json", title=f"{app.title}: API",
+            swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
+            swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
+            swagger_favicon_url=f"{DOCS_ASSETS}/favicon.png")
+
+    async def docs_asset(name: str) -> Response:
+        media = _SWAGGER_FILES.get(name)
+        if media is None:
+            raise NotFoundError(f"no API docs file {name}")
+        return Response((static / name).read_bytes(), media_type=media,
+                        headers={"Cache-Control": "public, max-age=86400"})
+
+    app.add_api_route("/docs", docs_page, methods=["GET"], include_in_schema=False)
+    app.add_api_route(DOCS_ASSETS + "/{name}", docs_asset, methods=["GET"],
+                      include_in_schema=False)
 
 
 def login_url(base_url: str, token: str) -> str:

@@ -25,6 +25,7 @@ from backend.errors import (
     ServiceError,
     UnauthorizedError,
     UnavailableError,
+    without_paths,
 )
 from backend.hosts import LOOPBACK_NAMES, host_name
 from worker.jsonsafe import finite
@@ -46,7 +47,9 @@ class SafeJSONResponse(JSONResponse):
 
 def _error(status: int, detail: str, field: str | None, kind: str, *,
            headers: dict[str, str] | None = None, **extra: Any) -> JSONResponse:
-    return SafeJSONResponse({"detail": detail, "field": field, "error": kind, **extra},
+    # The one place every error body is made: no server path leaves through it.
+    return SafeJSONResponse({"detail": without_paths(detail), "field": field, "error": kind,
+                             **extra},
                             status_code=status, headers=headers)
 
 

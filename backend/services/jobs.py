@@ -25,7 +25,13 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from backend.db import Database
-from backend.errors import ConflictError, InvalidInputError, LeaseLostError, NotFoundError
+from backend.errors import (
+    ConflictError,
+    InvalidInputError,
+    LeaseLostError,
+    NotFoundError,
+    without_paths,
+)
 from backend.models import (
     Artifact,
     ArtifactKind,
@@ -221,6 +227,8 @@ def transition(
                             f"{' or '.join(sorted(s.value for s in expect))}", field="job_id")
     now = utcnow()
     job.state = to
+    if error is not None:
+        error = without_paths(error)  # workers report their own paths; clients see none
     if to == JobState.RUNNING:
         job.worker, job.lease, job.heartbeat_at, job.pack_id = worker, lease, now, pack_id
         job.attempts += 1

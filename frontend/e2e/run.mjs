@@ -188,6 +188,9 @@ async function main() {
     await page.getByTestId("viewer-embed").waitFor();
     const src = (await page.locator("iframe.viewer-frame").getAttribute("src")) ?? "";
     check(src.includes("#token=") && !src.split("#")[0].includes("token"), `the token rides in the fragment only (${src.split("#")[0]})`);
+    const readToken = readFileSync(join(data, "token.read"), "utf8").trim();
+    check(src.endsWith(`#token=${encodeURIComponent(readToken)}`) && !src.includes(encodeURIComponent(token)),
+      "the viewer gets the read-only token, never the full one");
     const viewer = page.frameLocator("iframe.viewer-frame");
     await viewer.getByRole("button", { name: "Play" }).waitFor({ timeout: 180_000 });
     check(await viewer.getByText("needs the API token").count() === 0, "the embedded viewer is unlocked");

@@ -212,10 +212,15 @@ def test_evaluation_draws_are_derived_per_run_or_paired(client: httpx.Client) ->
 
 
 def test_tokens_say_what_they_allow(server: ServerProcess, anon: httpx.Client) -> None:
-    read = {"Authorization": f"Bearer {(server.data_dir / 'token.read').read_text().strip()}"}
+    viewer = (server.data_dir / 'token.read').read_text().strip()
+    read = {"Authorization": f"Bearer {viewer}"}
     assert anon.get("/api/auth").status_code == 401  # never open, not even locally
-    assert anon.get("/api/auth", headers=server.auth).json() == {"scope": "full"}
-    assert anon.get("/api/auth", headers=read).json() == {"scope": "read"}
+    # The dashboard hands the viewer the read-only token, never its own (issue 24.9).
+    assert anon.get("/api/auth", headers=server.auth).json() == {"scope": "full",
+                                                                 "viewer_token": viewer}
+    assert anon.get("/api/auth", headers=read).json() == {"scope": "read",
+                                                          "viewer_token": viewer}
+    assert viewer != server.token
     body = {"task": 1, "arch": "cen", "total_steps": 400}
     assert anon.post("/api/runs", json=body, headers=read).status_code == 401
     assert anon.post("/api/worker/claim", json={"worker": "w"}, headers=read).status_code == 401

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Request, Response
 from pydantic import BaseModel
 
 from backend.api.deps import Credentials, ServicesDep, token_scope
@@ -29,13 +29,18 @@ def health(services: ServicesDep) -> Health:
 class TokenCheck(BaseModel):
     scope: Literal["full", "read"]
     """full: the token allows everything; read: reads only (the viewer's token)."""
+    viewer_token: str
+    """The read-only token: what the dashboard hands the 3D viewer (which only reads), so
+    the full token never leaves the dashboard's origin."""
 
 
 @router.get("/api/auth")
-def check_token(request: Request, services: ServicesDep, _creds: Credentials) -> TokenCheck:
+def check_token(request: Request, response: Response, services: ServicesDep,
+                _creds: Credentials) -> TokenCheck:
     """Whether the bearer token is valid, and for what. Never open without one (not even
     locally): the viewer asks here before it shows a browser anything."""
     scope = token_scope(request, services)
     if scope is None:
         raise UnauthorizedError()
-    return TokenCheck(scope=scope)  # type: ignore[arg-type]
+    response.headers["Cache-Control"] = "no-store"
+    return TokenCheck(scope=scope, viewer_token=services.read_token)  # type: ignore[arg-type]

@@ -18,8 +18,46 @@ export function setToken(token: string | null): void {
   try {
     if (token) localStorage.setItem(TOKEN_KEY, token.trim());
     else localStorage.removeItem(TOKEN_KEY);
+    localStorage.removeItem(VIEWER_TOKEN_KEY);
   } catch {
     /* storage disabled: the token lives until reload */
+  }
+  listeners.forEach((fn) => fn());
+  void refreshViewerToken();
+}
+
+// The 3D viewer only reads: it gets the service's read-only token (GET /api/auth tells a
+// valid token's holder which it is), never the dashboard's own.
+const VIEWER_TOKEN_KEY = "hddrl.viewer-token";
+
+/** The read-only token handed to the viewer, once the service has named it. */
+export function getViewerToken(): string | null {
+  try {
+    return localStorage.getItem(VIEWER_TOKEN_KEY);
+  } catch {
+    return null;
+  }
+}
+
+/** Ask the service for the viewer's token (with the saved token); forget it if refused. */
+export async function refreshViewerToken(): Promise<void> {
+  const token = getToken();
+  let viewer: string | null = null;
+  if (token) {
+    try {
+      const r = await fetch("/api/auth", { headers: { Authorization: `Bearer ${token}` } });
+      const body = r.ok ? ((await r.json()) as { viewer_token?: unknown }) : {};
+      viewer = typeof body.viewer_token === "string" ? body.viewer_token : null;
+    } catch {
+      viewer = null;
+    }
+  }
+  if (viewer === getViewerToken()) return;
+  try {
+    if (viewer) localStorage.setItem(VIEWER_TOKEN_KEY, viewer);
+    else localStorage.removeItem(VIEWER_TOKEN_KEY);
+  } catch {
+    /* storage disabled */
   }
   listeners.forEach((fn) => fn());
 }

@@ -1749,6 +1749,8 @@ export interface components {
              * @enum {string}
              */
             scope: "full" | "read";
+            /** Viewer Token */
+            viewer_token: string;
         };
         /** ValidationError */
         ValidationError: {

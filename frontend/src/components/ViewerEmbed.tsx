@@ -2,7 +2,16 @@
 // viewer's own port. The token rides in the fragment (never a query string, so neither
 // the API's log nor the viewer's sees it); the viewer lets only the dashboard's origin
 // frame it (Content-Security-Policy: frame-ancestors) and checks websocket origins.
-import { viewerUrl } from "../lib/viewer";
+import { useEffect, useState } from "react";
+import { getViewerToken, onTokenChange } from "../api/client";
+import { viewerUrl, withToken } from "../lib/viewer";
+
+/** The viewer's read-only token, following changes (sign-in, sign-out). */
+function useViewerToken(): string | null {
+  const [token, setToken] = useState(getViewerToken());
+  useEffect(() => onTokenChange(() => setToken(getViewerToken())), []);
+  return token;
+}
 
 export function ViewerEmbed({ runId, evaluationId, episode }: {
   runId: number; evaluationId?: number; episode?: { terrain: string; index: number };
@@ -11,8 +20,9 @@ export function ViewerEmbed({ runId, evaluationId, episode }: {
     note={evaluationId != null ? `Episodes of evaluation #${evaluationId}` : "Following the run's live episodes"} />;
 }
 
-/** The viewer at `src` (an /api/viewer address with the token in its fragment). */
-export function ViewerFrame({ src, note }: { src: string; note: string }) {
+/** The viewer at `src` (an /api/viewer address), given the read-only token in the fragment. */
+export function ViewerFrame({ src: page, note }: { src: string; note: string }) {
+  const src = withToken(page, useViewerToken());
   return (
     <div className="stack" data-testid="viewer-embed">
       <div className="toolbar">
