@@ -16,7 +16,7 @@ ENV PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
     RAY_USAGE_STATS_ENABLED=0
-# Offscreen OpenGL (Mesa's software EGL) for video export by workers (worker.video).
+# Offscreen OpenGL (Mesa's software EGL) for video export by workers (worker.render).
 RUN apt-get update \
     && apt-get install -y --no-install-recommends libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri \
     && rm -rf /var/lib/apt/lists/*
@@ -38,7 +38,7 @@ COPY backend/ backend/
 COPY worker/ worker/
 COPY --from=dashboard /src/frontend/dist frontend/dist
 # Editable: the service finds migrations/ and frontend/dist beside its package.
-RUN pip install --no-deps -e . && python -c "import backend.app, worker.ray_workers"
+RUN pip install --no-deps -e . && python -c "import backend.app, worker.service.ray"
 USER hddrl
 ENV HDDRL_DATA_DIR=/data
 EXPOSE 8000

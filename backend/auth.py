@@ -9,8 +9,8 @@ import secrets
 from pathlib import Path
 
 from backend.errors import ServiceError
-from worker.protocol import TokenFileError as ProtocolTokenError
-from worker.protocol import read_token_file
+from worker.service.protocol import TokenFileError as ProtocolTokenError
+from worker.service.protocol import read_token_file
 
 
 class TokenFileError(ServiceError):

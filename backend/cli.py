@@ -29,7 +29,7 @@ from backend.errors import ServiceError
 from backend.settings import Settings, load_settings
 from backend.static import login_url
 from backend.viewer.server import start_beside_api
-from worker.restarts import Restarts
+from worker.service.restarts import Restarts
 
 log = logging.getLogger("hddrl")
 

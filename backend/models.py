@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import sqlalchemy as sa
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
-from worker.protocol import TERMINAL_STATES, ArtifactKind, JobKind, JobState
+from worker.service.protocol import TERMINAL_STATES, ArtifactKind, JobKind, JobState
 
 __all__ = ["TERMINAL_STATES", "ArtifactKind", "JobKind", "JobState"]
 
@@ -109,7 +109,7 @@ class Job(Base):
     heartbeat_at: Mapped[datetime | None]
     cancel_requested: Mapped[bool] = mapped_column(default=False)
     pack_key: Mapped[str | None] = mapped_column(sa.String(64))
-    """Hash of ``worker.config.pack_key`` of a train job's config: jobs with equal keys may
+    """Hash of ``worker.config.train.pack_key`` of a train job's config: jobs with equal keys may
     train together in one pack (one claim). None: claimed alone (and jobs stored before)."""
     pack_id: Mapped[int | None]
     """While in a pack: the id of the pack's first job (the same on every member)."""
@@ -246,7 +246,7 @@ class Video(Base):
     """``id:sha256`` of each replay, comma-separated: the videos of a replay's content."""
     replay_ids: Mapped[list[int]] = mapped_column(sa.JSON)
     settings: Mapped[dict[str, Any]]
-    """``colors`` and ``config`` (``worker.video.VideoConfig`` fields)."""
+    """``colors`` and ``config`` (``worker.render.spec.VideoConfig`` fields)."""
     status: Mapped[JobState] = mapped_column(_enum(JobState), default=JobState.QUEUED)
     frames_done: Mapped[int] = mapped_column(default=0)
     frames_total: Mapped[int | None]

@@ -9,7 +9,7 @@ from pydantic import AfterValidator, BaseModel, Field
 
 from backend.models import Variant
 from worker.agents.architectures import ARCH_CODES, TASKS, validate_arch
-from worker.protocol import (
+from worker.service.protocol import (
     MAX_EPISODES,
     MAX_ID,
     MAX_METRIC_RECORDS,
@@ -174,7 +174,7 @@ class Series(BaseModel):
 
 
 ConditionName = Literal["nominal", "leg_disabled", "leg_weak", "payload", "obs_noise"]
-"""``worker.config.CONDITIONS`` (a test keeps the two equal)."""
+"""``worker.config.eval.CONDITIONS`` (a test keeps the two equal)."""
 
 
 def _nominal() -> list[ConditionName]:
@@ -191,7 +191,7 @@ class EvaluationCreate(Input):
     for head-to-head comparisons)."""
     conditions: list[ConditionName] = Field(default_factory=_nominal, min_length=1,
                                             max_length=5)
-    """Robustness conditions (``worker.config.EvalConfig.condition``); one evaluation each,
+    """Robustness conditions (``worker.config.eval.EvalConfig.condition``); one evaluation each,
     on the same draws."""
     leg: Literal["FL", "HL", "HR", "FR"] = "FL"
     weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)

@@ -31,7 +31,7 @@ from typing import Any
 import httpx
 import numpy as np
 
-from worker.catalog import architectures
+from worker.config.catalog import architectures
 
 ARCHS = tuple(a["code"] for a in architectures())
 """Every architecture of the catalogue (the paper's six and the per-joint ones)."""

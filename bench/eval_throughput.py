@@ -16,9 +16,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-from worker.config import EvalConfig, TrainConfig
-from worker.evaluate import evaluate
-from worker.train import train
+from worker.config.eval import EvalConfig
+from worker.config.train import TrainConfig
+from worker.engine.evaluate import evaluate
+from worker.engine.pack import train
 
 
 def main() -> None:

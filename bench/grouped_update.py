@@ -28,7 +28,7 @@ from worker.agents.ppo.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )
-from worker.config import PPOSettings
+from worker.agents.ppo.settings import PPOSettings
 
 N_ENVS = 8
 STEPS_PER_ENV = 2000  # 16,000 transitions

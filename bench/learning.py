@@ -16,9 +16,10 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
-from worker.config import EvalConfig, TrainConfig
-from worker.evaluate import evaluate
-from worker.train import train, train_pack
+from worker.config.eval import EvalConfig
+from worker.config.train import TrainConfig
+from worker.engine.evaluate import evaluate
+from worker.engine.pack import train, train_pack
 
 
 def run_one(arch: str, seed: int, steps: int, out: Path, episodes: int) -> dict[str, Any]:

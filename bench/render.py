@@ -4,7 +4,7 @@ Usage: python bench/render.py [--steps 300] [--robots 1] [--smoothness 0.6] [--b
 
 Records a Task-1 episode of ``--steps`` environment steps (random actions, on the terrain
 of the given smoothness) with the engine's replay writer, renders it as the worker does
-(``worker.video.render_in_subprocess``: a child process with offscreen EGL, else OSMesa;
+(``worker.render.child.render_in_subprocess``: a child process with offscreen EGL, else OSMesa;
 MP4 and GIF), and prints the per-frame time and the total. The baseline, measured in the
 same run: MuJoCo's renderer on the env's own model (the whole 800 m x 80 m height field),
 a few frames. Goal (not asserted anywhere): a 300-step episode in under 30 s.
@@ -26,8 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from worker.replay import REPLAY_VERSION, Recording
-from worker.video import RenderRequest, VideoConfig, gl_backends, render_in_subprocess
+from worker.render.child import RenderRequest, gl_backends, render_in_subprocess
+from worker.render.spec import VideoConfig
+from worker.run.replay import REPLAY_VERSION, Recording
 
 _BASELINE = """
 import json, sys, time

@@ -24,11 +24,12 @@ from typing import Any
 
 import torch as th
 
-from worker.config import TrainConfig
-from worker.device_rollout import DevicePackRollout
-from worker.rollout import PackRollout
+from worker.config.train import TrainConfig
+from worker.engine.build import make_env
+from worker.engine.device_rollout import DevicePackRollout
+from worker.engine.rollout import PackRollout
+from worker.engine.trainer import Trainer
 from worker.sim.backends import make_env_batch
-from worker.train import Trainer, make_env
 
 ENVS_PER_RUN = 8
 

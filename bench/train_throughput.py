@@ -19,8 +19,8 @@ from stable_baselines3.common.env_util import make_vec_env
 
 import worker.sim  # noqa: F401
 from worker.agents.architectures import ARCH_CODES
-from worker.config import TrainConfig
-from worker.train import train
+from worker.config.train import TrainConfig
+from worker.engine.pack import train
 
 
 def stock_sps(steps: int, batch: int, minibatch: int, epochs: int, n_envs: int,

@@ -30,9 +30,10 @@ from typing import Any
 
 import numpy as np
 
-from worker.config import EvalConfig, TrainConfig
-from worker.evaluate import evaluate
-from worker.train import train
+from worker.config.eval import EvalConfig
+from worker.config.train import TrainConfig
+from worker.engine.evaluate import evaluate
+from worker.engine.pack import train
 
 
 def _train(cfg: TrainConfig, run_dir: Path) -> str:

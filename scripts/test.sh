@@ -21,7 +21,7 @@ if ! ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 && ! command -v initdb 
   fi
 fi
 # Offscreen OpenGL for the video tests (MuJoCo's renderer): Mesa's EGL, which renders in
-# software without a GPU or display (worker.video falls back to OSMesa if EGL is missing).
+# software without a GPU or display (worker.render falls back to OSMesa if EGL is missing).
 gl_libs=$(ldconfig -p 2>/dev/null || true)
 if ! grep -q 'libEGL\.so\.1' <<<"$gl_libs" || ! grep -q 'libEGL_mesa' <<<"$gl_libs"; then
   if [ "$(id -u)" = 0 ]; then

@@ -10,8 +10,10 @@ import sys
 import pytest
 
 from hddrl.cli import build_parser, main
+from worker.agents.ppo.settings import PPOSettings
 from worker.cli import config_flags, config_overrides
-from worker.config import PPOSettings, TrainConfig, field_docs
+from worker.config.catalog import field_docs
+from worker.config.train import TrainConfig
 
 BASE = ["train", "--task", "2", "--arch", "cd", "--out", "/tmp/never-written"]
 

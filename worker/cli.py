@@ -19,15 +19,11 @@ from pathlib import Path
 from typing import Any, Final, NoReturn
 
 from worker.agents.architectures import ARCH_CODES
-from worker.config import (
-    PPO_ALIASES,
-    ROLLOUTS,
-    ConfigError,
-    EvalConfig,
-    PPOSettings,
-    TrainConfig,
-    field_docs,
-)
+from worker.agents.ppo.settings import PPO_ALIASES, PPOSettings
+from worker.config.catalog import field_docs
+from worker.config.eval import EvalConfig
+from worker.config.train import ROLLOUTS, TrainConfig
+from worker.errors import ConfigError
 from worker.sim.backends import BACKENDS
 
 EXIT_USAGE: Final = 2
@@ -213,7 +209,7 @@ def add_commands(sub: Any) -> None:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from worker.train import train
+    from worker.engine.pack import train
 
     overrides = config_overrides(args)
     cfg = TrainConfig.from_dict({
@@ -235,9 +231,9 @@ def _train_pack(cfg: TrainConfig, seeds: list[int], out: Path, progress: bool) -
     """``--seeds``: one pack in ``out``, a run directory per seed; one JSON line per run."""
     import dataclasses
 
-    from worker.config import pack_key
-    from worker.rundir import PackInfo, read_pack, seed_dir, write_pack
-    from worker.train import check_pack, train_pack
+    from worker.config.train import pack_key
+    from worker.engine.pack import check_pack, train_pack
+    from worker.run.rundir import PackInfo, read_pack, seed_dir, write_pack
 
     if len(set(seeds)) != len(seeds):
         dups = sorted({s for s in seeds if seeds.count(s) > 1})
@@ -285,8 +281,8 @@ def _check_same_pack(out: Path, stored: Any, given: Any) -> None:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from worker.evaluate import evaluate
-    from worker.rundir import checkpoint_at, milestones
+    from worker.engine.evaluate import evaluate
+    from worker.run.rundir import checkpoint_at, milestones
 
     cfg = EvalConfig(episodes=args.episodes, smoothness=tuple(args.smoothness),
                      deterministic=args.deterministic, seed=args.seed, n_envs=args.n_envs,
@@ -315,7 +311,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _inspect(args: argparse.Namespace) -> int:
-    from worker.inspect_run import describe
+    from worker.engine.inspect import describe
 
     info = describe(args.run_dir)
     if args.json:
@@ -333,7 +329,7 @@ def _inspect(args: argparse.Namespace) -> int:
 
 
 def _worker(args: argparse.Namespace) -> int:
-    from worker.jobs import run_worker
+    from worker.service.loop import run_worker
 
     code: int = run_worker(args.server, args.token_file, name=args.name, max_jobs=args.max_jobs)
     return code
@@ -341,7 +337,7 @@ def _worker(args: argparse.Namespace) -> int:
 
 def _ray_workers(args: argparse.Namespace) -> int:
     try:
-        from worker.ray_workers import run_ray_workers
+        from worker.service.ray import run_ray_workers
     except ModuleNotFoundError as exc:
         if exc.name != "ray":
             raise

@@ -1,4 +1,4 @@
-"""The engine's exceptions: one root, each message a complete one-line explanation."""
+"""The engine's exceptions, each message a complete one-line explanation."""
 
 from __future__ import annotations
 
@@ -13,3 +13,7 @@ class TrainingDiverged(TrainingError):  # noqa: N818  (public name of the contra
 
 class CheckpointError(TrainingError):
     """A checkpoint is missing, unreadable, foreign or tampered with; it was not used."""
+
+
+class ConfigError(ValueError):
+    """A configuration value is invalid; the message names the field."""

@@ -53,8 +53,9 @@ from backend.services.evaluations import condition_of, evaluated_step
 from backend.services.metrics import KeyCache
 from backend.services.watch import is_watch_rollout
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
-from worker.config import CONDITIONS, default_steps
-from worker.rundir import MILESTONE_TOLERANCE, near_enough
+from worker.config.eval import CONDITIONS
+from worker.config.train import default_steps
+from worker.run.rundir import MILESTONE_TOLERANCE, near_enough
 
 BOOTSTRAP_SAMPLES: Final = 2000
 PAPER_TRIALS: Final = 10

@@ -31,9 +31,10 @@ from backend.schemas import (
 from backend.services import aggregates
 from backend.services.runs import get_run
 from backend.settings import Settings
-from worker.config import ConfigError, EvalConfig, evaluation_seed
+from worker.config.eval import EvalConfig, evaluation_seed
+from worker.errors import ConfigError
 from worker.jsonsafe import finite
-from worker.rundir import (
+from worker.run.rundir import (
     CHECKPOINT_NAME,
     MILESTONE_TOLERANCE,
     milestone_step,

@@ -54,7 +54,7 @@ from backend.schemas import (
 from backend.services import artifacts, evaluations, runs, videos
 from backend.services.runs import get_run
 from backend.settings import Settings
-from worker.protocol import VideoProgress
+from worker.service.protocol import VideoProgress
 
 CHECKPOINT_NAME = "checkpoints/latest.pt"
 
@@ -156,7 +156,7 @@ def _checkpoint_of(s: Session, job: Job, ev: Evaluation | None) -> Artifact | No
         return s.get(Artifact, job.checkpoint_id)
     step = ev.config.get("step") if ev is not None else None
     if isinstance(step, int):  # queued at a step before evaluations named their checkpoint
-        from worker.rundir import milestone_name
+        from worker.run.rundir import milestone_name
 
         named = s.scalars(sa.select(Artifact).where(
             Artifact.run_id == job.run_id, Artifact.name == milestone_name(step))).one_or_none()

@@ -1,6 +1,6 @@
 """The catalogue (``GET /api/meta``) and the service's limits on what a run may ask for.
 
-Everything comes from the engine's definitions (``worker.catalog``) and this service's
+Everything comes from the engine's definitions (``worker.config.catalog``) and this service's
 settings, so the dashboard's forms and legends, and the checks of ``POST /api/runs``,
 follow one source.
 """
@@ -22,9 +22,9 @@ from backend.schemas import (
 )
 from backend.services.aggregates import COMPARE_CURVES, GRID_POINTS, LATEST_KEYS
 from backend.settings import Settings
-from worker import catalog
 from worker.agents.architectures import TASKS
-from worker.config import TrainConfig
+from worker.config import catalog
+from worker.config.train import TrainConfig
 
 SERVICE_LIMITS: Final = {"n_envs": "max_n_envs", "batch_size": "max_batch_size",
                          "epochs": "max_epochs", "total_steps": "max_total_steps",

@@ -1,6 +1,6 @@
 """Replays: a run's recorded episodes, stored as ``.npz`` artifacts of kind ``replay``.
 
-The engine writes them and ``worker.replay`` owns the format and the names: evaluation jobs
+The engine writes them and ``worker.run.replay`` owns the format and the names: evaluation jobs
 upload one per episode as ``evaluations/<evaluation>/s<smoothness>_ep<index>.npz``, training
 jobs upload live rollouts as ``live/<slot>.npz``. A replay's id is its artifact's
 id. The files are read here with numpy alone, so the API never imports the learning code.
@@ -12,11 +12,8 @@ from __future__ import annotations
 
 import enum
 import math
-import zipfile
 from collections.abc import Mapping
 from datetime import datetime
-from functools import lru_cache
-from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
@@ -25,22 +22,23 @@ import sqlalchemy as sa
 from pydantic import BaseModel, Field
 
 from backend.db import Database
-from backend.errors import ConflictError, NotFoundError
+from backend.errors import NotFoundError
 from backend.models import Artifact, ArtifactKind
 from backend.services.artifacts import ArtifactStore
+from backend.services.replay_files import (
+    ReplayUnreadableError,
+    load,
+    meta_of_file,
+)
 from backend.services.runs import get_run
 from backend.services.videos import VideoPublic, latest_for
 from backend.viewer.config import viewer_link
-from worker.replay import LIVE_PREFIX, META_KEY, decode_meta, parse_evaluation_name
+from worker.run.replay import LIVE_PREFIX, parse_evaluation_name
 from worker.sim import constants as C
 from worker.sim import terrain as T
 
 LATENT_WIDTH: Final = C.LATENT_DIM
 MAX_LIST: Final = 10_000
-
-
-class ReplayUnreadableError(ConflictError):
-    """The stored file is not a readable replay."""
 
 
 class ReplaySource(enum.StrEnum):
@@ -117,64 +115,6 @@ class ReplayPublic(ReplaySummary):
     """K x 8 clipped latents, one per decision."""
     meta: dict[str, Any]
     """Everything the engine stored about the episode."""
-
-
-# ---------------------------------------------------------------------------- files
-
-
-class ReplayTooLargeError(ReplayUnreadableError):
-    """The replay is larger, unpacked, than the service reads."""
-
-
-MAX_META_BYTES: Final = 1 << 20
-
-
-def _check_size(path: Path, keys: list[str] | None, max_bytes: int) -> None:
-    """Refuse before inflating: a few kilobytes of zeros can unpack to gigabytes."""
-    with zipfile.ZipFile(path) as zf:
-        infos = [i for i in zf.infolist()
-                 if keys is None or i.filename.removesuffix(".npy") in keys]
-        total = sum(i.file_size for i in infos)
-    if total > max_bytes:
-        raise ReplayTooLargeError(
-            f"{path.name} unpacks to {total} bytes; the service reads at most {max_bytes} "
-            "(HDDRL_MAX_REPLAY_BYTES)")
-
-
-def _load(path: Path, *, meta_only: bool, max_bytes: int = MAX_META_BYTES) -> dict[str, Any]:
-    try:
-        _check_size(path, [META_KEY] if meta_only else None,
-                    MAX_META_BYTES if meta_only else max_bytes)
-        with np.load(path, allow_pickle=False) as z:
-            keys = [META_KEY] if meta_only else list(z.files)
-            out: dict[str, Any] = {k: z[k] for k in keys}
-        meta = decode_meta(out.pop(META_KEY))
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, UnicodeDecodeError) as exc:
-        raise ReplayUnreadableError(f"{path.name} is not a readable replay: {exc}") from None
-    if not isinstance(meta, dict):
-        raise ReplayUnreadableError(f"{path.name}: meta is not an object")
-    out["meta"] = meta
-    return out
-
-
-@lru_cache(maxsize=4096)
-def _cached_meta(path: str, sha256: str) -> Mapping[str, Any] | None:
-    """Keyed by content hash, so a replaced file is read again."""
-    del sha256
-    try:
-        meta: Mapping[str, Any] = _load(Path(path), meta_only=True)["meta"]
-    except ReplayUnreadableError:
-        return None
-    return meta
-
-
-def _meta_of(path: Path | None, sha256: str) -> Mapping[str, Any] | None:
-    return None if path is None else _cached_meta(str(path), sha256)
-
-
-def meta_of(store: ArtifactStore, art: Artifact) -> Mapping[str, Any] | None:
-    """A stored replay's meta (None if its file is missing or unreadable)."""
-    return _meta_of(store.file_of(art), art.sha256)
 
 
 def _arrays(raw: Mapping[str, Any], name: str) -> dict[str, np.ndarray]:
@@ -277,7 +217,7 @@ def list_for_run(db: Database, store: ArtifactStore, run_id: int, viewer_base: s
                 if source is None or source_of(a.name) == source]
         videos = latest_for(s, rows)
         s.expunge_all()
-    items = [_summary(a, _meta_of(store.file_of(a), a.sha256), viewer_base, videos.get(a.id))
+    items = [_summary(a, meta_of_file(store.file_of(a), a.sha256), viewer_base, videos.get(a.id))
              for a in rows]
     items.sort(key=_order)
     return items[:limit]
@@ -295,7 +235,7 @@ def read(db: Database, store: ArtifactStore, replay_id: int, viewer_base: str,
     path = store.file_of(art)
     if path is None:
         raise NotFoundError(f"replay {replay_id} has no file", field="replay_id")
-    raw = _load(path, meta_only=False, max_bytes=max_bytes)
+    raw = load(path, meta_only=False, max_bytes=max_bytes)
     meta: dict[str, Any] = raw["meta"]
     arrays = _arrays(raw, art.name)
     summary = _summary(art, meta, viewer_base, video)

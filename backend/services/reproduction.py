@@ -27,7 +27,7 @@ from backend.services import rl_stats
 from backend.services.aggregates import nice_span, stored_rollups
 from backend.services.compare import Scores, _label, _latest, _tables
 from backend.services.metrics import KeyCache
-from worker.rundir import MILESTONE_TOLERANCE
+from worker.run.rundir import MILESTONE_TOLERANCE
 
 MIN_RUNS: Final = 3
 """Runs per side before a verdict is given."""

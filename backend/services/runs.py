@@ -32,15 +32,9 @@ from backend.schemas import (
 from backend.services import aggregates, meta
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS
-from worker.catalog import IDENTITY_FIELDS
-from worker.config import (
-    CONFIG_KEYS,
-    ConfigError,
-    TrainConfig,
-    TransferSource,
-    check_transfer,
-    pack_key,
-)
+from worker.config.catalog import IDENTITY_FIELDS
+from worker.config.train import CONFIG_KEYS, TrainConfig, TransferSource, check_transfer, pack_key
+from worker.errors import ConfigError
 
 CONFIG_FIELDS: Final = CONFIG_KEYS
 """Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
@@ -168,7 +162,7 @@ def _new_run(
 
 
 def pack_hash(cfg: TrainConfig) -> str:
-    """What jobs that may share a pack have in common (``worker.config.pack_key``)."""
+    """What jobs that may share a pack have in common (``worker.config.train.pack_key``)."""
     return hashlib.sha256(pack_key(cfg).encode()).hexdigest()
 
 

@@ -1,5 +1,5 @@
 """Videos of replays: an MP4 and a GIF preview of one or more replays of one draw, rendered
-by a worker (``worker.video``) as a video job.
+by a worker (``worker.render``) as a video job.
 
 A request names replays (and optionally colours and a resolution); its key hashes what the
 video shows: the replays' ids and contents (a live slot replaced by a newer episode is
@@ -29,9 +29,10 @@ from backend.models import Artifact, ArtifactKind, Job, JobKind, JobState, Video
 from backend.schemas import MAX_ID, Input
 from backend.services import artifacts
 from backend.services.artifacts import ArtifactStore
+from backend.services.replay_files import ReplayUnreadableError, meta_of
 from backend.settings import Settings
-from worker.protocol import ArtifactPublic, VideoTask, video_artifact_names
-from worker.video import MAX_ACTORS, VideoConfig, VideoError, draw_of
+from worker.render.spec import MAX_ACTORS, VideoConfig, VideoError, draw_of
+from worker.service.protocol import ArtifactPublic, VideoTask, video_artifact_names
 
 Color = Annotated[str, StringConstraints(pattern=r"^#[0-9a-fA-F]{6}$")]
 ReplayId = Annotated[int, Field(ge=1, le=MAX_ID)]
@@ -119,8 +120,6 @@ def request(db: Database, store: ArtifactStore, settings: Settings,
             body: VideoRequest) -> tuple[VideoPublic, bool]:
     """The video of these replays, queued if it is new (or failed before); and whether it
     is new work (False: the same video was already queued, rendering or done)."""
-    from backend.services.replays import ReplayUnreadableError, meta_of
-
     ids = list(body.replay_ids)
     if len(set(ids)) != len(ids):
         raise InvalidInputError("replay_ids: each replay at most once", field="replay_ids")

@@ -2,7 +2,7 @@
 
 A watch is two to four runs of one task and one episode condition: the terrain
 (smoothness), the evaluation seed and episode index that draw its height field, start pose
-and target (``worker.evaluate.episode_seed``: the same for every run given that seed), the
+and target (``worker.engine.evaluate.episode_seed``: the same for every run given that seed), the
 robustness condition and whether actions are deterministic.
 
 Each run's episode is a replay it already has (any of its succeeded evaluations with that
@@ -50,8 +50,9 @@ from backend.services.evaluations import smoothness_key
 from backend.settings import Settings
 from backend.viewer.config import viewer_link
 from worker.agents.architectures import ARCH_BY_CODE, ARCH_LABELS
-from worker.config import ConfigError, EvalConfig
-from worker.replay import episode_file, evaluation_name
+from worker.config.eval import EvalConfig
+from worker.errors import ConfigError
+from worker.run.replay import episode_file, evaluation_name
 
 MAX_RUNS: Final = 4
 MAX_EPISODE: Final = 19

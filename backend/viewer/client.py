@@ -12,7 +12,7 @@ from typing import Any
 
 import httpx
 
-from worker.protocol import TokenFileError, read_token_file
+from worker.service.protocol import TokenFileError, read_token_file
 
 log = logging.getLogger(__name__)
 

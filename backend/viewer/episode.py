@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
-from worker.shading import height_colors
+from worker.render.shading import height_colors
 from worker.sim import constants as C
 from worker.sim import terrain as T
 from worker.sim.envs import TASKS, AntTaskEnv

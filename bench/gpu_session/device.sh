@@ -12,7 +12,7 @@
 # warm (30 s after a call): make the calls back to back. `run` then installs the wheels with
 # pip --no-index --no-deps into $GPU_WORK/site (PYTHONPATH; a venv there would not see the
 # image's CUDA torch), and within SECONDS (default 470) runs bench/gpu_pack.py, the CUDA
-# variant of tests/worker/test_device.py and the Dec learning check on Warp with the time
+# variant of tests/worker/engine/test_device.py and the Dec learning check on Warp with the time
 # left. Logs and results go to $OUT (what comes back); the last line is one JSON object.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -80,7 +80,7 @@ for name in ("numpy", "torch", "mujoco", "warp", "mujoco_warp", "gymnasium", "st
 import torch
 print("python", platform.python_version(), "| torch cuda:", torch.cuda.is_available(),
       torch.cuda.get_device_name(0) if torch.cuda.is_available() else "-")
-import worker.train, worker.sim.warp_env  # noqa: E401  the engine imports with these wheels
+import worker.engine, worker.sim.warp_env  # noqa: E401  the engine imports with these wheels
 print("engine imports: ok")
 PY
 }
@@ -102,10 +102,10 @@ run() {
 
   left=$((budget - $(elapsed)))
   if [ "$left" -gt 150 ]; then
-    echo "== tests/worker/test_device.py, CUDA Task 1 ($(elapsed) s)"
+    echo "== tests/worker/engine/test_device.py, CUDA Task 1 ($(elapsed) s)"
     status_tests=passed
     timeout 90 "$py" -m pytest -q --noconftest -p no:cacheprovider -o addopts="" \
-      tests/worker/test_device.py -k "$dev and dec" 2>&1 | tee "$out/tests.txt" \
+      tests/worker/engine/test_device.py -k "$dev and dec" 2>&1 | tee "$out/tests.txt" \
       || status_tests=failed
   fi
 

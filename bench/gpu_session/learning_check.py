@@ -20,9 +20,9 @@ from typing import Any
 
 import numpy as np
 
-from worker.config import TrainConfig
+from worker.config.train import TrainConfig
+from worker.engine.pack import train_pack
 from worker.sim.warp_env import CudaGraphError, WarpSettings, WarpVectorEnv
-from worker.train import train_pack
 
 C_CURVE = {300_000: 0.05, 400_000: 0.23, 500_000: 0.70, 690_000: 0.98, 1_000_000: 0.99}
 """The C backend's Dec training success ratio (docs/benchmarks.md, separate runs)."""

@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 
 from tests.backend.server import ProtocolWorker, create_run
-from worker.replay import REPLAY_VERSION, Recording, live_name
+from worker.run.replay import REPLAY_VERSION, Recording, live_name
 from worker.sim.envs import AntTaskEnv
 
 
@@ -115,7 +115,7 @@ def watch_of(client: httpx.Client, out: Path, archs: tuple[str, ...] = ("dec", "
 def fulfil_watch(client: httpx.Client, out: Path, watch: dict[str, Any],
                  steps: tuple[int, ...]) -> dict[str, Any]:
     """Play a queued watch's rollouts as its evaluation jobs, through the worker protocol."""
-    from worker.evaluate import episode_seed
+    from worker.engine.evaluate import episode_seed
 
     w = ProtocolWorker(client, "watch")
     s = watch["smoothness"]

@@ -6,7 +6,7 @@ import httpx
 import pytest
 
 from tests.backend.server import TINY, ProtocolWorker, ServerProcess, create_run
-from worker.config import evaluation_seed
+from worker.config.eval import evaluation_seed
 
 
 def test_health_and_openapi(anon: httpx.Client) -> None:

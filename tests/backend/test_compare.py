@@ -364,7 +364,7 @@ def test_condition_names_are_the_engines() -> None:
     import typing
 
     from backend.schemas import ConditionName
-    from worker.config import CONDITIONS
+    from worker.config.eval import CONDITIONS
 
     assert typing.get_args(ConditionName) == CONDITIONS
 

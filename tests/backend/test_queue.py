@@ -19,7 +19,9 @@ from tests.backend.server import (
     create_run,
     running_server,
 )
-from worker.jobs import Api, RefusedError, WorkerOptions
+from worker.service.client import Api
+from worker.service.errors import RefusedError
+from worker.service.options import WorkerOptions
 
 
 @pytest.fixture(scope="module", params=DATABASES)

@@ -15,8 +15,9 @@ import pytest
 from backend.viewer.episode import build_episode
 from tests.backend.replay_fixtures import Recorded, claim_own, live_run, record_episode
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
-from worker.evaluate import episode_seed
-from worker.jobs import Worker, WorkerOptions
+from worker.engine.evaluate import episode_seed
+from worker.service.loop import Worker
+from worker.service.options import WorkerOptions
 
 
 @pytest.fixture(scope="module")

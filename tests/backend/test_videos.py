@@ -15,10 +15,11 @@ from PIL import Image
 
 from tests.backend.replay_fixtures import claim_own
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
-from tests.worker.video_fixtures import record
-from worker.evaluate import episode_seed
-from worker.jobs import Worker, WorkerOptions
-from worker.video import probe_mp4
+from tests.worker.render.video_fixtures import record
+from worker.engine.evaluate import episode_seed
+from worker.render.encode import probe_mp4
+from worker.service.loop import Worker
+from worker.service.options import WorkerOptions
 
 SIZE = {"width": 192, "height": 144}
 

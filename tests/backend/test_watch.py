@@ -26,7 +26,7 @@ from tests.backend.server import (
     running_server,
     wait_for,
 )
-from worker.evaluate import episode_seed
+from worker.engine.evaluate import episode_seed
 
 
 @pytest.fixture(scope="module")

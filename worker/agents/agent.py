@@ -1,7 +1,7 @@
 """Running an architecture on a batch of environments: observation routing, the
 hierarchical step protocol, action assembly and reward routing.
 
-Training, evaluation and the live feed all act through :mod:`worker.rollout` (one batched
+Training, evaluation and the live feed all act through :mod:`worker.engine.rollout` (one batched
 forward per level for a whole pack of runs), which holds the per-run :class:`LevelRuntime`
 objects.
 Hierarchical protocol (spec 6.3 with recommendation 7): when an env needs a high-level

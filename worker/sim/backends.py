@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Final, Protocol
 
-if TYPE_CHECKING:  # kept light: worker.config imports validate_backend
+if TYPE_CHECKING:  # kept light: worker.config.train imports validate_backend
     from worker.sim.vector import F64, EnvFactory, StepBatch
 
 BACKENDS: Final = ("mujoco", "warp")

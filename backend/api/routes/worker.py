@@ -30,7 +30,7 @@ from backend.schemas import (
     MetricBatch,
 )
 from backend.services import artifacts, jobs, metrics
-from worker.protocol import VideoProgress
+from worker.service.protocol import VideoProgress
 
 router = APIRouter(prefix="/api/worker", tags=["worker"], dependencies=[Authorized])
 

@@ -1049,7 +1049,7 @@ export interface components {
         };
         /**
          * EvaluationResult
-         * @description What ``worker.evaluate.evaluate`` returns, non-finite numbers as null.
+         * @description What ``worker.engine.evaluate.evaluate`` returns, non-finite numbers as null.
          */
         EvaluationResult: {
             /** Episodes */

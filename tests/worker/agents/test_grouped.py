@@ -26,7 +26,7 @@ from worker.agents.ppo.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )
-from worker.config import PPOSettings
+from worker.agents.ppo.settings import PPOSettings
 
 OBS, ACT = 5, 2
 

@@ -6,9 +6,9 @@ from functools import partial
 
 import numpy as np
 
-from worker.config import TrainConfig
+from worker.config.train import TrainConfig
+from worker.engine.build import make_env
 from worker.sim.vector import ProcessVectorEnv, SerialVectorEnv, ThreadedVectorEnv
-from worker.train import make_env
 
 
 def test_process_and_serial_vector_envs_agree() -> None:

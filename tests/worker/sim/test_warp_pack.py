@@ -8,10 +8,11 @@ from pathlib import Path
 import pytest
 
 from worker.cli import main
-from worker.config import ConfigError, TrainConfig, pack_key
-from worker.inspect_run import describe
+from worker.config.train import TrainConfig, pack_key
+from worker.engine.inspect import describe
+from worker.engine.pack import train_pack
+from worker.errors import ConfigError, TrainingError
 from worker.sim import warp_env as W
-from worker.train import TrainingError, train_pack
 
 TINY = {"task": 1, "arch": "dec", "batch_size": 12, "minibatch_size": 6, "epochs": 1,
         "n_envs": 2, "bootstrap_timeouts": True}

@@ -13,7 +13,7 @@ import numpy.typing as npt
 import torch as th
 from torch import nn
 
-from worker.config import PPOSettings
+from worker.agents.ppo.settings import PPOSettings
 
 FloatArray = npt.NDArray[np.floating[Any]]
 BoolArray = npt.NDArray[np.bool_]

@@ -32,7 +32,7 @@ from worker.agents.ppo.recurrent import (
     GroupedRecurrentActorCriticPolicy,
     GroupedRecurrentRolloutBuffer,
 )
-from worker.config import DEFAULT_LR, PPOSettings
+from worker.agents.ppo.settings import DEFAULT_LR, PPOSettings
 
 
 class GroupedPPO(PPO):

@@ -18,7 +18,7 @@ from worker.agents.ppo.core import (
     gaussian_log_prob,
     head_gains,
 )
-from worker.config import PPOSettings
+from worker.agents.ppo.settings import PPOSettings
 
 
 class GroupedPolicyBase(BasePolicy):
