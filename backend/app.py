@@ -16,6 +16,7 @@ from starlette.concurrency import run_in_threadpool
 from backend.api.deps import Services
 from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
 from backend.api.routes import (
+    bundles,
     compare,
     evaluations,
     health,
@@ -116,7 +117,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
     for module in (health, meta, runs, studies, evaluations, compare, worker, replays,
-                   videos, watch):
+                   videos, watch, bundles):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

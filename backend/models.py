@@ -66,7 +66,8 @@ class Study(Base):
 
 class Run(Base):
     __tablename__ = "runs"
-    __table_args__ = (sa.Index("ix_runs_task_arch_status", "task", "arch", "status"),)
+    __table_args__ = (sa.Index("ix_runs_task_arch_status", "task", "arch", "status"),
+                      sa.UniqueConstraint("import_key", name="uq_runs_import_key"))
 
     id: Mapped[int] = mapped_column(primary_key=True)
     study_id: Mapped[int | None] = mapped_column(sa.ForeignKey("studies.id"), index=True)
@@ -87,6 +88,13 @@ class Run(Base):
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     started_at: Mapped[datetime | None]
     finished_at: Mapped[datetime | None]
+    provenance: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON)
+    """What made the run (``worker.provenance.collect``), from its uploaded ``config.json``."""
+    origin: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON)
+    """An imported run: where its bundle came from (``backend.services.bundles``)."""
+    import_key: Mapped[str | None] = mapped_column(sa.String(64))
+    """What was trained (``worker.bundle.run_key``): set on import and on export, so the
+    same run imported twice is found."""
 
 
 class Job(Base):

@@ -127,6 +127,28 @@ class RunPublic(BaseModel):
     pack: list[int] = Field(default_factory=list)
     """While it trains in a pack (one process, runs differing only in their seeds): the
     runs of the pack, itself included."""
+    provenance: dict[str, Any] | None = None
+    """What made the run (``worker.provenance``): versions, git commit, Python, CPU, OS,
+    backend, device. None: not recorded (a run from before, or one not started yet)."""
+    origin: dict[str, Any] | None = None
+    """An imported run: where it came from (service and run id, or host and directory),
+    when it was imported. None: trained through this service."""
+
+
+class ImportedRun(BaseModel):
+    run_id: int
+    key: str
+    """What was trained (``worker.bundle.run_key``)."""
+    source: str
+    """The directory or the origin's run id it came from."""
+    created: bool
+    """False: the same run was here already (imported before, or this service's own)."""
+    message: str
+
+
+class ImportResult(BaseModel):
+    runs: list[ImportedRun]
+    study_id: int | None
 
 
 T = TypeVar("T")

@@ -11,7 +11,7 @@ import itertools
 import operator
 import threading
 from collections import OrderedDict
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -135,16 +135,8 @@ def append(
             raise InvalidInputError(
                 f"records: run {run_id} would have {len(had) + len(new)} metric keys; at most "
                 f"{max_keys_per_run} (HDDRL_MAX_METRIC_KEYS_PER_RUN)", field="records")
-        ids = keys.ids(s, names)
-        rows = [(run_id, ids[k], r.step, v, r.wall_time)
-                for r in records for k, v in r.values.items()]
-        rows.sort(key=lambda row: (row[1], row[2]))  # primary-key order: fewer page splits
-        p = _placeholder(s)
-        result = s.connection().exec_driver_sql(
-            "INSERT INTO metric_points (run_id, key_id, step, value, wall_time) "
-            f"VALUES ({p}, {p}, {p}, {p}, {p}) ON CONFLICT DO NOTHING", rows)
-        inserted = max(0, int(result.rowcount))
-        aggregates.roll_up(s, run_id, ids, rows, all_new=inserted == len(rows))
+        inserted = store_points(s, keys, run_id, [(r.step, r.wall_time, r.values)
+                                                  for r in records])
         top = max(r.step for r in records)
         if inserted:
             s.execute(sa.update(Run).where(Run.id == run_id).values(
@@ -154,6 +146,25 @@ def append(
         if new:
             keys.add_run_names(s, run_id, new)
         return n, inserted
+
+
+def store_points(session: Session, keys: KeyCache, run_id: int,
+                 records: Sequence[tuple[int, float, Mapping[str, float]]]) -> int:
+    """Insert (step, wall_time, values) records of a run and roll them up (the caller
+    checked them); returns the points new."""
+    ids = keys.ids(session, {k for _, _, values in records for k in values})
+    rows = [(run_id, ids[k], step, v, wall_time)
+            for step, wall_time, values in records for k, v in values.items()]
+    if not rows:
+        return 0
+    rows.sort(key=lambda row: (row[1], row[2]))  # primary-key order: fewer page splits
+    p = _placeholder(session)
+    result = session.connection().exec_driver_sql(
+        "INSERT INTO metric_points (run_id, key_id, step, value, wall_time) "
+        f"VALUES ({p}, {p}, {p}, {p}, {p}) ON CONFLICT DO NOTHING", rows)
+    inserted = max(0, int(result.rowcount))
+    aggregates.roll_up(session, run_id, ids, rows, all_new=inserted == len(rows))
+    return inserted
 
 
 def list_keys(db: Database, run_id: int) -> list[str]:

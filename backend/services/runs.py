@@ -61,7 +61,8 @@ def public(run: Run, latest: dict[str, float] | None = None) -> RunPublic:
         status=run.status, attempts=run.attempts, worker=run.worker, steps_done=run.steps_done,
         progress=min(1.0, run.steps_done / run.total_steps) if run.total_steps else 0.0,
         error=run.error, created_at=run.created_at, started_at=run.started_at,
-        finished_at=run.finished_at, latest=latest or {},
+        finished_at=run.finished_at, latest=latest or {}, provenance=run.provenance,
+        origin=run.origin,
     )
 
 
