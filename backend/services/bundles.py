@@ -439,8 +439,7 @@ def _export_run(s: Session, store: ArtifactStore, run: Run, k: int, index: Mappi
                           .order_by(Artifact.name)))
     sums: dict[str, str] = {}
     for art in arts:
-        if art.kind == ArtifactKind.VIDEO or art.name.startswith(EVALUATIONS_DIR + "/") \
-                or art.name == "metrics.jsonl":
+        if art.kind == ArtifactKind.VIDEO or art.name.startswith(EVALUATIONS_DIR + "/"):
             continue
         path = store.file_of(art)
         if path is None:
@@ -456,7 +455,8 @@ def _export_run(s: Session, store: ArtifactStore, run: Run, k: int, index: Mappi
         files[f"{base}/config.json"] = path
         sums["config.json"] = sha256_file(path)
     metrics_path = work / f"{k}-metrics.jsonl"
-    if _write_metrics(s, run.id, metrics_path):
+    # The worker's own file when it uploaded one (the same bytes), else from the points.
+    if "metrics.jsonl" not in sums and _write_metrics(s, run.id, metrics_path):
         files[f"{base}/metrics.jsonl"] = metrics_path
     if run.import_key is None:
         run.import_key = run_key({n: v for n, v in sums.items()

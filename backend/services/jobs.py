@@ -15,6 +15,7 @@ writing over the new attempt.
 
 from __future__ import annotations
 
+import json
 import secrets
 from collections.abc import Collection, Sequence
 from datetime import datetime, timedelta
@@ -54,6 +55,8 @@ from backend.schemas import (
 from backend.services import artifacts, evaluations, runs, videos
 from backend.services.runs import get_run
 from backend.settings import Settings
+from worker.jsonsafe import finite
+from worker.run.rundir import CONFIG_FILE, PROVENANCE_KEY
 from worker.service.protocol import VideoProgress
 
 CHECKPOINT_NAME = "checkpoints/latest.pt"
@@ -173,10 +176,24 @@ def store_artifact(db: Database, store: artifacts.ArtifactStore, job_id: int, le
     milestone) lets the evaluations waiting for it run."""
     with db.write() as s:
         job = held_job(s, job_id, lease, lock=True)
+        if name == CONFIG_FILE and job.kind == JobKind.TRAIN:
+            _record_provenance(get_run(s, job.run_id), tmp, size)
         art = store.commit(s, tmp, job.run_id, name, kind, size, sha, step, job.evaluation_id)
         if kind == ArtifactKind.CHECKPOINT and job.kind == JobKind.TRAIN and step is not None:
             _release_waiting(s, evaluations.lock_run(s, job.run_id))
         return artifacts.public(art)
+
+
+def _record_provenance(run: Run, path: Path, size: int) -> None:
+    """What made the run, from the ``config.json`` its worker wrote (absent: unchanged)."""
+    if size > 1 << 20:
+        return
+    try:
+        prov = json.loads(path.read_text(encoding="utf-8")).get(PROVENANCE_KEY)
+    except (OSError, UnicodeDecodeError, ValueError, AttributeError):
+        return
+    if isinstance(prov, dict):
+        run.provenance = finite(prov)
 
 
 def _release_waiting(session: Session, run: Run) -> None:

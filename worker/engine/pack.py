@@ -29,6 +29,7 @@ from worker.engine.rollout import PackRollout
 from worker.engine.sinks import FanoutSink, JsonlSink, MetricsSink
 from worker.engine.trainer import RESUMABLE_FIELDS, Trainer, TrainResult
 from worker.errors import ConfigError, TrainingDiverged, TrainingError
+from worker.provenance import collect
 from worker.run.rundir import (
     CHECKPOINT,
     CONFIG_FILE,
@@ -174,7 +175,7 @@ def _train_pack(
         # Everything is validated and loaded: only now touch the directories.
         for t, r in zip(trainers, resume, strict=True):
             t.out_dir.mkdir(parents=True, exist_ok=True)
-            write_config(t.out_dir, t.cfg)
+            write_config(t.out_dir, t.cfg, provenance=collect(t.cfg.backend, t.cfg.device))
             truncate_milestones(t.out_dir, t.physics_steps)  # left by an attempt that died
             if r:
                 truncate_metrics(t.out_dir, t.physics_steps)

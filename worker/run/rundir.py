@@ -33,6 +33,8 @@ from worker.config.train import TrainConfig
 from worker.errors import CheckpointError, ConfigError, TrainingError
 
 CONFIG_FILE: Final = "config.json"
+PROVENANCE_KEY: Final = "provenance"
+"""The key of ``config.json`` that records what made the run (not a config field)."""
 RUN_FILE: Final = "run.json"
 METRICS_FILE: Final = "metrics.jsonl"
 CHECKPOINT_NAME: Final = "checkpoints/latest.pt"
@@ -94,13 +96,21 @@ def load_run_config(run_dir: Path) -> TrainConfig:
         raise TrainingError(f"run directory {run_dir} does not exist")
     path = run_dir / CONFIG_FILE
     try:
-        return TrainConfig.from_dict(read_json(path)).resolve()
+        data = read_json(path)
+        data.pop(PROVENANCE_KEY, None)  # what made the run, not how to train it
+        return TrainConfig.from_dict(data).resolve()
     except (ConfigError, TypeError) as exc:
         raise TrainingError(f"{path}: {exc}") from None
 
 
-def write_config(run_dir: Path, cfg: TrainConfig) -> None:
-    write_json_atomic(run_dir / CONFIG_FILE, cfg.to_dict())
+def write_config(run_dir: Path, cfg: TrainConfig,
+                 provenance: Mapping[str, Any] | None = None) -> None:
+    """``config.json``: the config, and under ``provenance`` what made the run
+    (``worker.provenance.collect``: versions, commit, CPU, backend, device)."""
+    data = cfg.to_dict()
+    if provenance is not None:
+        data[PROVENANCE_KEY] = dict(provenance)
+    write_json_atomic(run_dir / CONFIG_FILE, data)
 
 
 def read_run(run_dir: Path) -> dict[str, Any]:
