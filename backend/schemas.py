@@ -316,6 +316,10 @@ class CompareRow(BaseModel):
     hierarchical architectures)."""
     paper_seeds: int | None
     """Trials the paper pooled (10)."""
+    physics: list[str] = Field(default_factory=list)
+    """The MuJoCo versions and backends the row's evaluated runs trained on
+    (``worker.provenance.physics_key``; "not recorded" for runs from before): more than one
+    means the row mixes physics that differ."""
 
 
 class Estimate(BaseModel):

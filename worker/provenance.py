@@ -79,6 +79,9 @@ def collect(backend: str, device: str) -> dict[str, Any]:
     }
 
 
+NOT_RECORDED: Final = "not recorded"
+
+
 def physics_key(prov: dict[str, Any] | None) -> str | None:
     """What must agree for two runs' physics to be the same: the MuJoCo version and the
     backend (with mujoco-warp's version on the warp backend). None: not recorded."""

@@ -55,6 +55,7 @@ from backend.services.watch import is_watch_rollout
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
 from worker.config.eval import CONDITIONS
 from worker.config.train import default_steps
+from worker.provenance import NOT_RECORDED, physics_key
 from worker.run.rundir import MILESTONE_TOLERANCE, near_enough
 
 BOOTSTRAP_SAMPLES: Final = 2000
@@ -219,7 +220,7 @@ def compare(
             f"grid_points: one of {', '.join(map(str, GRID_POINTS))}; got {grid_points}",
             field="grid_points")
     cols = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
-            Run.metrics_version)
+            Run.metrics_version, Run.provenance)
     with db.read() as s:
         if run_ids is None:
             if task is None:
@@ -272,6 +273,7 @@ def compare(
             paper_label=paper["label"] if paper else None,
             paper_steps=default_steps(arch) if paper and arch in ARCH_LABELS else None,
             paper_seeds=PAPER_TRIALS if paper else None,
+            physics=sorted({physics_key(r.provenance) or NOT_RECORDED for r in evaluated}),
         ))
     iqm_, improvement, profile = stats
     return CompareResponse(

@@ -9,6 +9,7 @@ import json
 import sqlite3
 import tarfile
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -16,7 +17,7 @@ import httpx
 import pytest
 
 from hddrl.cli import main
-from tests.backend.server import TINY, ServerProcess, running_server, wait_for
+from tests.backend.server import TINY, ServerProcess, wait_for
 from worker.bundle import MANIFEST
 from worker.jobs import Worker, WorkerOptions
 
@@ -46,15 +47,27 @@ def made(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return {"run": run, "ev": root / "ev.json", "pack": pack, "root": root}
 
 
+@contextmanager
+def _server(data_dir: Path) -> Iterator[ServerProcess]:
+    # Two services start side by side with the engine loading: give them time.
+    svc = ServerProcess(data_dir).start(timeout=240)
+    try:
+        yield svc
+    finally:
+        if svc.proc is not None:
+            svc.proc.kill()
+            svc.proc.wait()
+
+
 @pytest.fixture(scope="module")
 def a(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
-    with running_server(tmp_path_factory.mktemp("a") / "data") as s:
+    with _server(tmp_path_factory.mktemp("a") / "data") as s:
         yield s
 
 
 @pytest.fixture(scope="module")
 def b(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
-    with running_server(tmp_path_factory.mktemp("b") / "data") as s:
+    with _server(tmp_path_factory.mktemp("b") / "data") as s:
         yield s
 
 
@@ -228,14 +241,16 @@ def test_a_truncated_changed_or_unknown_bundle_is_refused_whole(
     incomplete.mkdir()
     for name in ("config.json", "run.json"):
         (incomplete / name).write_bytes((made["run"] / name).read_bytes())
-    fresh = running_server(tmp_path / "fresh")  # nothing imported yet: nothing may appear
-    with fresh as svc:
-        before = counts(svc)
-        for path, why in ((truncated, "truncated"), (changed, "checksum mismatch"),
-                          (newer, "version 99"), (incomplete, "no checkpoints/latest.pt")):
-            code, out, err = hddrl(capsys, "import", path, *flags(svc))
-            assert code == 2 and out == "", (path, out)
-            assert len(err.strip().splitlines()) == 1 and why in err, (path, err)
-            assert counts(svc) == before, path
-        # A run page's own bundle downloads over HTTP too.
-        assert httpx.get(f"{svc.url}/api/runs/1/bundle", timeout=10).status_code == 404
+    before = counts(b)
+    for path, why in ((truncated, "truncated"), (changed, "checksum mismatch"),
+                      (newer, "version 99"), (incomplete, "no checkpoints/latest.pt")):
+        code, out, err = hddrl(capsys, "import", path, *flags(b))
+        assert code == 2 and out == "", (path, out)
+        assert len(err.strip().splitlines()) == 1 and why in err, (path, err)
+        assert counts(b) == before, path
+    # What the dashboard's "Download bundle" links fetch.
+    assert httpx.get(f"{b.url}/api/runs/999/bundle", timeout=10).status_code == 404
+    got = httpx.get(f"{b.url}/api/runs/1/bundle", headers=b.auth, timeout=60)
+    assert got.status_code == 200 and got.headers["content-type"] == "application/x-tar"
+    with tarfile.open(fileobj=io.BytesIO(got.content)) as tar:
+        assert tar.getnames()[0] == MANIFEST

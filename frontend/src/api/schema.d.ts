@@ -42,6 +42,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/bundle": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Runs
+         * @description Several runs as one bundle (``?run=1&run=2``).
+         */
+        get: operations["export_runs_api_bundle_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/compare": {
         parameters: {
             query?: never;
@@ -107,6 +127,27 @@ export interface paths {
         /** Health */
         get: operations["health_api_health_get"];
         put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/imports": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        /**
+         * Import Bundle
+         * @description Import the runs of the bundle in the body (``worker.bundle`` format). A run that
+         *     is here already is named, not stored twice; a bad bundle is refused whole (422).
+         */
+        put: operations["import_bundle_api_imports_put"];
         post?: never;
         delete?: never;
         options?: never;
@@ -265,6 +306,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/runs/{run_id}/bundle": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Run
+         * @description The run (and the transfer source it loads) as a bundle.
+         */
+        get: operations["export_run_api_runs__run_id__bundle_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/runs/{run_id}/cancel": {
         parameters: {
             query?: never;
@@ -401,6 +462,26 @@ export interface paths {
         };
         /** Read Study */
         get: operations["read_study_api_studies__study_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/bundle": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Study
+         * @description Every run of the study, with evaluations and replays, as a bundle.
+         */
+        get: operations["export_study_api_studies__study_id__bundle_get"];
         put?: never;
         post?: never;
         delete?: never;
@@ -882,6 +963,8 @@ export interface components {
             paper_seeds: number | null;
             /** Paper Steps */
             paper_steps: number | null;
+            /** Physics */
+            physics?: string[];
             /** Runs */
             runs: number[];
             /** Seeds */
@@ -1186,6 +1269,26 @@ export interface components {
         HTTPValidationError: {
             /** Detail */
             detail?: components["schemas"]["ValidationError"][];
+        };
+        /** ImportedRun */
+        ImportedRun: {
+            /** Created */
+            created: boolean;
+            /** Key */
+            key: string;
+            /** Message */
+            message: string;
+            /** Run Id */
+            run_id: number;
+            /** Source */
+            source: string;
+        };
+        /** ImportResult */
+        ImportResult: {
+            /** Runs */
+            runs: components["schemas"]["ImportedRun"][];
+            /** Study Id */
+            study_id: number | null;
         };
         /**
          * Improvement
@@ -1568,10 +1671,18 @@ export interface components {
             };
             /** Llc From */
             llc_from: number | null;
+            /** Origin */
+            origin?: {
+                [key: string]: unknown;
+            } | null;
             /** Pack */
             pack?: number[];
             /** Progress */
             progress: number;
+            /** Provenance */
+            provenance?: {
+                [key: string]: unknown;
+            } | null;
             /** Seed */
             seed: number;
             /** Stalled */
@@ -2020,6 +2131,8 @@ export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
 export type SchemaHeartbeatReply = components['schemas']['HeartbeatReply'];
 export type SchemaHttpValidationError = components['schemas']['HTTPValidationError'];
+export type SchemaImportedRun = components['schemas']['ImportedRun'];
+export type SchemaImportResult = components['schemas']['ImportResult'];
 export type SchemaImprovement = components['schemas']['Improvement'];
 export type SchemaInterval = components['schemas']['Interval'];
 export type SchemaIqmCell = components['schemas']['IqmCell'];
@@ -2110,6 +2223,37 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TokenCheck"];
+                };
+            };
+        };
+    };
+    export_runs_api_bundle_get: {
+        parameters: {
+            query: {
+                run: number[];
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/x-tar": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
@@ -2233,6 +2377,30 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    import_bundle_api_imports_put: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/x-tar": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ImportResult"];
                 };
             };
         };
@@ -2518,6 +2686,37 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ArtifactPublic"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    export_run_api_runs__run_id__bundle_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/x-tar": unknown;
                 };
             };
             /** @description Validation Error */
@@ -2845,6 +3044,37 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["StudyPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    export_study_api_studies__study_id__bundle_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/x-tar": unknown;
                 };
             };
             /** @description Validation Error */

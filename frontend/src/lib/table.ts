@@ -38,6 +38,8 @@ export interface TableRow {
   steps: number[];
   episodes: Record<string, number>;
   cells: Record<string, Record<MetricKey, CellValue>>;
+  /** MuJoCo versions and backends of the row's runs (ours): more than one mixes physics. */
+  physics?: string[];
 }
 
 export interface CompareTable {
@@ -73,6 +75,7 @@ export interface RowLike {
   paper_label?: string | null;
   steps?: number[];
   paper_steps?: number | null;
+  physics?: string[];
 }
 
 const EMPTY: CellValue = { mean: null, std: null, ci: null };
@@ -98,7 +101,7 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
       episodes[t] = r.terrains[t]?.episodes ?? 0;
     }
     out.push({ arch: r.arch, variant: r.variant, label: archLabel(r.arch, r.variant), source: "ours",
-      seeds: r.seeds, runs: r.runs, steps: r.steps ?? [], episodes, cells });
+      seeds: r.seeds, runs: r.runs, steps: r.steps ?? [], episodes, cells, physics: r.physics ?? [] });
     if (r.paper) {
       const pc: TableRow["cells"] = {};
       for (const t of terrains) {

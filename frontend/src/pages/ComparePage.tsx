@@ -54,6 +54,8 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
                   {paper ? <span className="muted">paper{r.label !== archLabel(r.arch, r.variant) ? ` (${r.label})` : ""}</span> : (
                     <span className="arch-tag"><i style={{ background: archColor(r.arch) }} />{r.label}</span>
                   )}
+                  {(r.physics?.length ?? 0) > 1 && <span className="tag warn" data-testid="mixed-physics"
+                    title={`This row pools runs trained on different physics: ${r.physics?.join("; ")}. Their results are not directly comparable.`}>mixed physics</span>}
                 </th>
                 <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}` : "no evaluated run"}>
                   {paper ? <span className="muted">10</span> : r.seeds.length || <span className="muted">0</span>}

@@ -65,6 +65,46 @@ function flatten(cfg: Record<string, unknown>, prefix = ""): Record<string, unkn
   return out;
 }
 
+type Provenance = {
+  versions?: Record<string, string | null>;
+  git?: { commit?: string | null; dirty?: boolean | null };
+  python?: string; cpu?: { model?: string; cores?: number | null }; os?: string;
+  backend?: string; device?: string; gpu?: string | null;
+};
+
+/** "AMD EPYC 7B13, 16 cores; mujoco on cpu; MuJoCo 3.3.5": the machine a run trained on. */
+export function trainedOn(p: Provenance | null | undefined): string {
+  if (!p) return "a machine that did not record itself";
+  const cpu = p.cpu?.model ? `${p.cpu.model}${p.cpu.cores ? `, ${p.cpu.cores} cores` : ""}` : "an unknown CPU";
+  const dev = `${p.backend ?? "mujoco"} on ${p.gpu ?? p.device ?? "cpu"}`;
+  const mj = p.versions?.mujoco ? `; MuJoCo ${p.versions.mujoco}` : "";
+  return `${cpu}; ${dev}${mj}`;
+}
+
+/** "imported from http://lab:8000 run #12" or "imported from node7:/runs/dec_s0". */
+export function importedFrom(o: Record<string, unknown>): string {
+  const where = o.service ? `${String(o.service)}${o.run_id != null ? ` run #${String(o.run_id)}` : ""}`
+    : `${String(o.host ?? "a machine")}${o.path ? `:${String(o.path)}` : ""}`;
+  return `imported from ${where}`;
+}
+
+function ProvenanceTable({ run }: { run: RunPublic }) {
+  const p = run.provenance as Provenance | null | undefined;
+  if (!p) return <p className="muted small" data-testid="provenance">What made this run was not recorded (it trained before runs recorded it, or has not uploaded its config yet).</p>;
+  const rows: [string, string][] = [
+    ...Object.entries(p.versions ?? {}).map(([k, v]): [string, string] => [k, v ?? "not installed"]),
+    ["git commit", p.git?.commit ? `${p.git.commit.slice(0, 12)}${p.git.dirty ? " (with uncommitted changes)" : ""}` : "not a git checkout"],
+    ["Python", p.python ?? "–"], ["CPU", p.cpu?.model ? `${p.cpu.model} (${p.cpu.cores ?? "?"} cores)` : "–"],
+    ["OS", p.os ?? "–"], ["backend", p.backend ?? "–"], ["device", p.gpu ? `${p.device ?? ""} (${p.gpu})` : p.device ?? "–"],
+  ];
+  return (
+    <table className="data-table config-table" data-testid="provenance">
+      <caption>What made this run</caption>
+      <tbody>{rows.map(([k, v]) => <tr key={k}><th>{k}</th><td><code>{v}</code></td></tr>)}</tbody>
+    </table>
+  );
+}
+
 function ConfigTable({ run }: { run: RunPublic }) {
   const cfg = flatten(run.config as Record<string, unknown>);
   // The engine's defaults, from the catalogue, by the field's place in the config.
@@ -95,6 +135,7 @@ function ConfigTable({ run }: { run: RunPublic }) {
           })}
         </tbody>
       </table>
+      <ProvenanceTable run={run} />
     </div>
   );
 }
@@ -180,9 +221,16 @@ export function RunPage({ id }: { id: number }) {
         <button type="button" onClick={() => { setEvaluateStep(null); setDialog("evaluate"); }}
           title={run.status === "failed" || run.status === "cancelled" ? "No final checkpoint; its milestones can be evaluated" : undefined}>Evaluate…</button>
         <Link className="button" to={`/compare?task=${run.task}`}>Compare Task {run.task}</Link>
+        {!live && <a className="button" href={`/api/runs/${run.id}/bundle`} download={`run-${run.id}.tar`}
+          title="The run with its metrics, checkpoints, evaluations and replays, for hddrl import into another service">Download bundle</a>}
         {live && <button type="button" className="danger-ghost" onClick={() => setDialog("cancel")}>Cancel run</button>}
       </div>
       {actionError && <div className="banner banner-error" role="alert">{actionError}</div>}
+      {run.origin && (
+        <div className="banner banner-info" data-testid="run-origin">
+          This run was {importedFrom(run.origin)}{run.origin.imported_at ? <> on <Time iso={String(run.origin.imported_at)} /></> : null}, trained on {trainedOn(run.provenance as Provenance | null)}.
+        </div>
+      )}
 
       <div className="summary card">
         <div className="summary-progress">

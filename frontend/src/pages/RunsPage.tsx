@@ -180,6 +180,8 @@ export function RunsPage() {
         {study && (
           <span className="chip">study {study} <button type="button" aria-label="Remove study filter" onClick={() => set({ study: null })}>×</button></span>
         )}
+        {study && <a className="button" href={`/api/studies/${study}/bundle`} download={`study-${study}.tar`}
+          title="Every run of the study with its evaluations and replays, for hddrl import into another service">Download study bundle</a>}
         {filtersOn && <button type="button" className="link-button" onClick={() => navigate("/runs", { replace: true })}>Clear filters</button>}
       </div>
 
