@@ -89,11 +89,11 @@ class Run(Base):
     started_at: Mapped[datetime | None]
     finished_at: Mapped[datetime | None]
     provenance: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON)
-    """What made the run (``worker.provenance.collect``), from its uploaded ``config.json``."""
+    """What made the run (``worker.run.provenance.collect``), from its uploaded ``config.json``."""
     origin: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON)
     """An imported run: where its bundle came from (``backend.services.bundles``)."""
     import_key: Mapped[str | None] = mapped_column(sa.String(64))
-    """What was trained (``worker.bundle.run_key``): set on import and on export, so the
+    """What was trained (``worker.run.bundle.run_key``): set on import and on export, so the
     same run imported twice is found."""
 
 

@@ -128,7 +128,7 @@ class RunPublic(BaseModel):
     """While it trains in a pack (one process, runs differing only in their seeds): the
     runs of the pack, itself included."""
     provenance: dict[str, Any] | None = None
-    """What made the run (``worker.provenance``): versions, git commit, Python, CPU, OS,
+    """What made the run (``worker.run.provenance``): versions, git commit, Python, CPU, OS,
     backend, device. None: not recorded (a run from before, or one not started yet)."""
     origin: dict[str, Any] | None = None
     """An imported run: where it came from (service and run id, or host and directory),
@@ -138,7 +138,7 @@ class RunPublic(BaseModel):
 class ImportedRun(BaseModel):
     run_id: int
     key: str
-    """What was trained (``worker.bundle.run_key``)."""
+    """What was trained (``worker.run.bundle.run_key``)."""
     source: str
     """The directory or the origin's run id it came from."""
     created: bool
@@ -318,7 +318,7 @@ class CompareRow(BaseModel):
     """Trials the paper pooled (10)."""
     physics: list[str] = Field(default_factory=list)
     """The MuJoCo versions and backends the row's evaluated runs trained on
-    (``worker.provenance.physics_key``; "not recorded" for runs from before): more than one
+    (``worker.run.provenance.physics_key``; "not recorded" for runs from before): more than one
     means the row mixes physics that differ."""
 
 

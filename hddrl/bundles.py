@@ -1,5 +1,5 @@
 """``hddrl import`` and ``hddrl export``: runs travel between services and machines as
-bundles (``worker.bundle``). Both talk to a service over HTTP with a token file, like
+bundles (``worker.run.bundle``). Both talk to a service over HTTP with a token file, like
 ``hddrl worker``; neither loads the learner or the web stack."""
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Final
 
-from worker.bundle import BundleError, bundle_dirs
 from worker.cli import nonneg_int
+from worker.run.bundle import BundleError, bundle_dirs
 
 TIMEOUT_S: Final = 3600.0
 """A large bundle takes a while to send and to check."""
@@ -52,7 +52,7 @@ def _server_flags(p: argparse.ArgumentParser) -> None:
 def _client(args: argparse.Namespace) -> Any:
     import httpx
 
-    from worker.protocol import TokenFileError, read_token_file
+    from worker.service.protocol import TokenFileError, read_token_file
 
     try:
         token = read_token_file(args.token_file)

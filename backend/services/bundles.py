@@ -1,4 +1,4 @@
-"""Import and export of runs as bundles (the format: :mod:`worker.bundle`).
+"""Import and export of runs as bundles (the format: :mod:`worker.run.bundle`).
 
 :func:`import_bundle` reads a bundle file (``hddrl import`` uploads one, built from run
 directories or exported by another service; a route or command may pass any local file)
@@ -53,7 +53,10 @@ from backend.services import evaluations as evaluations_service
 from backend.services import metrics as metrics_service
 from backend.services.artifacts import ArtifactStore, check_name
 from backend.services.runs import get_run
-from worker.bundle import (
+from worker.config.train import TrainConfig
+from worker.errors import TrainingError
+from worker.jsonsafe import finite
+from worker.run.bundle import (
     EVALUATIONS_DIR,
     KEY_FILES,
     BundleError,
@@ -64,12 +67,8 @@ from worker.bundle import (
     sha256_file,
     write_bundle,
 )
-from worker.config import TrainConfig
-from worker.errors import TrainingError
-from worker.jsonsafe import finite
-from worker.protocol import EvaluationResult
-from worker.replay import evaluation_name
-from worker.rundir import (
+from worker.run.replay import evaluation_name
+from worker.run.rundir import (
     CHECKPOINT_NAME,
     load_run_config,
     milestone_name,
@@ -77,6 +76,7 @@ from worker.rundir import (
     read_checkpoint_file,
     read_json,
 )
+from worker.service.protocol import EvaluationResult
 
 _TERMINAL = (JobState.SUCCEEDED, JobState.FAILED, JobState.CANCELLED)
 

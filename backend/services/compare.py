@@ -55,7 +55,7 @@ from backend.services.watch import is_watch_rollout
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
 from worker.config.eval import CONDITIONS
 from worker.config.train import default_steps
-from worker.provenance import NOT_RECORDED, physics_key
+from worker.run.provenance import NOT_RECORDED, physics_key
 from worker.run.rundir import MILESTONE_TOLERANCE, near_enough
 
 BOOTSTRAP_SAMPLES: Final = 2000

@@ -18,8 +18,9 @@ import pytest
 
 from hddrl.cli import main
 from tests.backend.server import TINY, ServerProcess, wait_for
-from worker.bundle import MANIFEST
-from worker.jobs import Worker, WorkerOptions
+from worker.run.bundle import MANIFEST
+from worker.service.loop import Worker
+from worker.service.options import WorkerOptions
 
 TRAIN = ["--batch-size", "200", "--minibatch-size", "64", "--epochs", "1", "--n-envs", "2",
          "--no-progress"]

@@ -29,7 +29,7 @@ from worker.engine.rollout import PackRollout
 from worker.engine.sinks import FanoutSink, JsonlSink, MetricsSink
 from worker.engine.trainer import RESUMABLE_FIELDS, Trainer, TrainResult
 from worker.errors import ConfigError, TrainingDiverged, TrainingError
-from worker.provenance import collect
+from worker.run.provenance import collect
 from worker.run.rundir import (
     CHECKPOINT,
     CONFIG_FILE,

@@ -106,7 +106,7 @@ def load_run_config(run_dir: Path) -> TrainConfig:
 def write_config(run_dir: Path, cfg: TrainConfig,
                  provenance: Mapping[str, Any] | None = None) -> None:
     """``config.json``: the config, and under ``provenance`` what made the run
-    (``worker.provenance.collect``: versions, commit, CPU, backend, device)."""
+    (``worker.run.provenance.collect``: versions, commit, CPU, backend, device)."""
     data = cfg.to_dict()
     if provenance is not None:
         data[PROVENANCE_KEY] = dict(provenance)

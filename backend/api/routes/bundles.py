@@ -25,7 +25,7 @@ _TAR: dict[int | str, dict[str, Any]] = {200: {"content": {"application/x-tar": 
             openapi_extra={"requestBody": {"required": True, "content": {
                 "application/x-tar": {"schema": {"type": "string", "format": "binary"}}}}})
 async def import_bundle(request: Request, services: ServicesDep) -> ImportResult:
-    """Import the runs of the bundle in the body (``worker.bundle`` format). A run that
+    """Import the runs of the bundle in the body (``worker.run.bundle`` format). A run that
     is here already is named, not stored twice; a bad bundle is refused whole (422)."""
     tmp, _size, _sha = await services.store.receive(request.stream(),
                                                     services.settings.max_artifact_bytes)

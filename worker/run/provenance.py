@@ -16,7 +16,7 @@ from typing import Any, Final
 PACKAGES: Final = ("hddrl", "mujoco", "mujoco-warp", "warp-lang", "torch", "numpy",
                    "gymnasium", "stable-baselines3")
 """The distributions whose versions a run records (None: not installed)."""
-_ROOT: Final = Path(__file__).resolve().parent.parent
+_ROOT: Final = Path(__file__).resolve().parents[2]
 
 
 def package_version(name: str) -> str | None:
@@ -65,7 +65,7 @@ def gpu_name(device: str) -> str | None:
 
 
 def collect(backend: str, device: str) -> dict[str, Any]:
-    """Everything :mod:`worker.provenance` records for a run on ``backend``/``device``."""
+    """Everything :mod:`worker.run.provenance` records for a run on ``backend``/``device``."""
     return {
         "versions": {name: package_version(name) for name in PACKAGES},
         "git": git_state(),

@@ -3,7 +3,7 @@
 
 A bundle is an uncompressed tar whose first member is ``hddrl-bundle.json`` (the
 manifest); the other members are the runs' files, each run a normal run directory under
-``runs/<k>/`` (the layout of :mod:`worker.rundir`)::
+``runs/<k>/`` (the layout of :mod:`worker.run.rundir`)::
 
     hddrl-bundle.json
     runs/0/config.json  run.json  metrics.jsonl  checkpoints/latest.pt  checkpoints/step-<N>.pt
@@ -225,7 +225,7 @@ def _extract(tar: tarfile.TarFile, member: tarfile.TarInfo, files: Mapping[str, 
 
 def origin_here(**extra: Any) -> dict[str, Any]:
     """Where a bundle is made: this host and the hddrl version, plus ``extra``."""
-    from worker.provenance import package_version
+    from worker.run.provenance import package_version
 
     return {"host": socket.gethostname(), "hddrl": package_version("hddrl"), **extra}
 
