@@ -1,6 +1,7 @@
 """Render the example study's learning curves as a PNG, from its shipped data.
 
 Usage: python scripts/example_figure.py SOURCE [--out docs/img/example-study.png]
+       python scripts/example_figure.py SOURCE --table    # the README's table, as Markdown
 
 SOURCE is a bundle (``examples/*.tar``, ``hddrl export``'s format) or a directory holding run
 directories (``config.json`` + ``metrics.jsonl`` each, at any depth). One panel per metric
@@ -31,6 +32,11 @@ COLOURS = [(0, 114, 178), (213, 94, 0), (0, 158, 115), (204, 121, 167), (230, 15
            (86, 180, 233)]
 METRICS = (("episode/success_ratio", "training success ratio", (0.0, 1.0)),
            ("episode/return", "episode return (training)", None))
+# The paper's Table 1 (Task 1, 40M steps): return, success ratio, power of successful episodes
+# on s = 1.0 / 0.8 / 0.6 (shared/spec/reference.md).
+PAPER = {"cen": ((99.08, 0.971, 879.47), (97.16, 0.965, 867.22), (94.55, 0.932, 938.32)),
+         "dec": ((104.47, 0.993, 578.29), (103.12, 0.988, 585.96), (99.41, 0.963, 625.93))}
+TERRAINS = ("1.0", "0.8", "0.6")
 SCALE = 2  # drawn at twice the size, then downsampled: smooth lines without anti-aliasing
 
 
@@ -74,6 +80,61 @@ def read_runs(source: Path) -> Iterator[Series]:
             cfg_file, met_file = tar.extractfile(members[name]), tar.extractfile(members[metrics])
             assert cfg_file is not None and met_file is not None
             yield _parse(json.loads(cfg_file.read()), met_file.read().decode().splitlines())
+
+
+def read_evaluations(bundle: Path) -> list[tuple[str, int, list[dict]]]:
+    """(arch, seed, episodes) of every paper-protocol evaluation in a bundle: 100 sampled
+    episodes on each terrain, the run's own draws, nominal condition."""
+    out = []
+    with tarfile.open(bundle) as tar:
+        manifest = json.load(tar.extractfile("hddrl-bundle.json"))  # type: ignore[arg-type]
+        for run in manifest["runs"]:
+            cfg = json.load(tar.extractfile(f"{run['dir']}/config.json"))  # type: ignore[arg-type]
+            for ev in run.get("evaluations") or []:
+                c = ev.get("config") or {}
+                if (c.get("episodes") != 100 or c.get("deterministic")
+                        or c.get("draws") != "run"
+                        or (c.get("condition") or {}).get("name", "nominal") != "nominal"):
+                    continue
+                result = json.load(tar.extractfile(ev["file"]))  # type: ignore[arg-type]
+                out.append((str(cfg["arch"]), int(cfg["seed"]), result["episodes"]))
+    return out
+
+
+def table(bundle: Path) -> str:
+    """Markdown: per architecture and terrain, mean (std over seeds) of the runs' return,
+    success ratio and power of successful episodes, beside the paper's values."""
+    per: dict[str, dict[str, list[tuple[float, float, float]]]] = defaultdict(
+        lambda: defaultdict(list))
+    seeds: dict[str, set[int]] = defaultdict(set)
+    for arch, seed, episodes in read_evaluations(bundle):
+        seeds[arch].add(seed)
+        for t in TERRAINS:
+            eps = [e for e in episodes if f"{float(e['smoothness']):.1f}" == t]
+            wins = [e["power"] for e in eps if e["success"] and e.get("power") is not None]
+            per[arch][t].append((float(np.mean([e["return"] for e in eps])),
+                                 float(np.mean([e["success"] for e in eps])),
+                                 float(np.mean(wins)) if wins else float("nan")))
+
+    def ms(values: list[float], digits: int) -> str:
+        v = np.asarray(values, dtype=float)
+        v = v[np.isfinite(v)]
+        if not len(v):
+            return "-"
+        return f"{v.mean():.{digits}f} ({v.std(ddof=1) if len(v) > 1 else 0.0:.{digits}f})"
+
+    lines = ["| arch | seeds | s | return | success | power (successful) | paper (40M): "
+             "return / success / power |", "|---|---|---|---|---|---|---|"]
+    for arch in sorted(per, key=list(LABELS).index):
+        for i, t in enumerate(TERRAINS):
+            rows = per[arch][t]
+            paper = PAPER.get(arch)
+            ref = (f"{paper[i][0]:.1f} / {paper[i][1]:.3f} / {paper[i][2]:.0f}" if paper
+                   else "-")
+            lines.append(f"| {LABELS[arch]} | {len(seeds[arch])} | {t} | "
+                         f"{ms([r[0] for r in rows], 1)} | {ms([r[1] for r in rows], 3)} | "
+                         f"{ms([r[2] for r in rows], 0)} | {ref} |")
+    return "\n".join(lines)
 
 
 def _window(values: np.ndarray, n: int) -> np.ndarray:
@@ -153,11 +214,11 @@ def render(runs: list[Series], out: Path, window: int, note: str) -> None:
         for i, a in enumerate(archs):
             steps, mean, lo_, hi_ = curves[a]
             colour = COLOURS[i % len(COLOURS)]
-            band = [px(x, y) for x, y in zip(steps, hi_)] + \
-                   [px(x, y) for x, y in zip(steps[::-1], lo_[::-1])]
+            band = [px(x, y) for x, y in zip(steps, hi_, strict=True)] + \
+                   [px(x, y) for x, y in zip(steps[::-1], lo_[::-1], strict=True)]
             draw.polygon(band, fill=(*colour, 60))
-            draw.line([px(x, y) for x, y in zip(steps, mean)], fill=colour, width=3 * SCALE,
-                      joint="curve")
+            draw.line([px(x, y) for x, y in zip(steps, mean, strict=True)], fill=colour,
+                      width=3 * SCALE, joint="curve")
             lx, ly = left + 12 * SCALE, top + (10 + 20 * i) * SCALE
             draw.line([(lx, ly + 8 * SCALE), (lx + 22 * SCALE, ly + 8 * SCALE)], fill=colour,
                       width=4 * SCALE)
@@ -171,23 +232,30 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("source", type=Path, help="a bundle (.tar) or a directory of run directories")
     ap.add_argument("--out", type=Path, default=Path("docs/img/example-study.png"))
+    ap.add_argument("--table", action="store_true",
+                    help="print the evaluation table (Markdown) instead of drawing")
     ap.add_argument("--window", type=int, default=4, help="iterations averaged per point")
     ap.add_argument("--note", default="The paper (40M steps): Dec reaches ~1.0 within ~1M "
                     "steps, Cen ~0.9 only after 3-5M.")
     args = ap.parse_args(argv)
     if not args.source.exists():
-        print(f"source: {args.source} does not exist", file=sys.stderr)
+        sys.stderr.write(f"source: {args.source} does not exist\n")
         return 2
     if args.window < 1:
-        print("--window: must be at least 1", file=sys.stderr)
+        sys.stderr.write("--window: must be at least 1\n")
         return 2
+    if args.table:
+        if args.source.is_dir():
+            sys.stderr.write("--table: needs a bundle (.tar)\n")
+            return 2
+        sys.stdout.write(table(args.source) + "\n")
+        return 0
     runs = list(read_runs(args.source))
     if not runs:
-        print(f"source: {args.source} holds no run (config.json + metrics.jsonl)",
-              file=sys.stderr)
+        sys.stderr.write(f"source: {args.source} holds no run (config.json + metrics.jsonl)\n")
         return 2
     render(runs, args.out, args.window, args.note)
-    print(f"wrote {args.out} ({len(runs)} runs)")
+    sys.stdout.write(f"wrote {args.out} ({len(runs)} runs)\n")
     return 0
 
 
