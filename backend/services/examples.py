@@ -23,7 +23,7 @@ from backend.services import bundles
 from backend.services import metrics as metrics_service
 from backend.services.artifacts import ArtifactStore
 from backend.settings import Settings
-from worker.bundle import BundleError, read_manifest
+from worker.run.bundle import BundleError, read_manifest
 
 ROOT: Final = Path(__file__).resolve().parents[2]
 NAME: Final = re.compile(r"^[a-z0-9][a-z0-9-]{0,63}$")
