@@ -19,6 +19,7 @@ from backend.api.routes import (
     bundles,
     compare,
     evaluations,
+    examples,
     health,
     meta,
     replays,
@@ -117,7 +118,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
     for module in (health, meta, runs, studies, evaluations, compare, worker, replays,
-                   videos, watch, bundles):
+                   videos, watch, bundles, examples):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

@@ -151,6 +151,20 @@ class ImportResult(BaseModel):
     study_id: int | None
 
 
+class ExamplePublic(BaseModel):
+    """An example study shipped with the service (``examples/<name>.tar``)."""
+
+    name: str
+    title: str
+    runs: int
+    """Runs in the bundle."""
+    size_bytes: int
+    loaded_runs: int
+    """How many of its runs this service holds already (loading again stores nothing)."""
+    study_id: int | None
+    """The study its loaded runs belong to, once loaded."""
+
+
 T = TypeVar("T")
 
 

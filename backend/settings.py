@@ -48,6 +48,9 @@ class Settings(BaseSettings):
     """Largest artifact upload (checkpoints, replays)."""
     dashboard_dir: Path | None = None
     """Built dashboard served at /; None means ``frontend/dist`` of the checkout, if built."""
+    examples_dir: Path | None = None
+    """Example studies (bundles) the dashboard offers to load; None means ``examples/`` of
+    the checkout. Nothing is loaded unless somebody asks."""
     sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
     max_metric_keys_per_run: int = Field(default=2_000, ge=1, le=1_000_000)
     """Distinct metric names one run may report (the engine logs a few dozen per level)."""

@@ -1,7 +1,7 @@
 """The ``hddrl`` entry point: the engine's commands (train, evaluate, inspect, worker,
-ray-workers), the service's (up, serve), ``stats`` (``hddrl.stats``) and the bundles'
-(import, export). Each side declares its own; neither imports the other, and declaring them
-loads neither the learner nor the web stack."""
+ray-workers), the service's (up, serve), ``stats`` (``hddrl.stats``), the bundles' (import,
+export) and the example studies' (example). Each side declares its own; neither imports the
+other, and declaring them loads neither the learner nor the web stack."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import sys
 from collections.abc import Sequence
 
 from backend import commands as service
-from hddrl import bundles
+from hddrl import bundles, examples
 from hddrl.stats import command as stats
 from worker import cli as engine
 
@@ -22,10 +22,12 @@ def build_parser() -> argparse.ArgumentParser:
     service.add_commands(sub)
     stats.add_commands(sub)
     bundles.add_commands(sub)
+    examples.add_commands(sub)
     return p
 
 
-COMMANDS = {**engine.COMMANDS, **service.COMMANDS, **stats.COMMANDS, **bundles.COMMANDS}
+COMMANDS = {**engine.COMMANDS, **service.COMMANDS, **stats.COMMANDS, **bundles.COMMANDS,
+            **examples.COMMANDS}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

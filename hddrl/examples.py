@@ -52,10 +52,11 @@ def _example(args: argparse.Namespace) -> int:
                              f"({len(manifest['runs'])} runs, "
                              f"{path.stat().st_size / 2**20:.1f} MiB)\n")
         return 0
-    from hddrl.bundles import import_files
+    from hddrl.bundles import COMMANDS as BUNDLE_COMMANDS
 
-    path = _bundle(args.name)
-    return import_files([path], args.server, args.token_file)
+    # Loading is ``hddrl import examples/NAME.tar``: the same checks, the same idempotence.
+    return BUNDLE_COMMANDS["import"](argparse.Namespace(
+        paths=[_bundle(args.name)], server=args.server, token_file=args.token_file))
 
 
 COMMANDS: Final = {"example": _example}

@@ -10,11 +10,11 @@
 //   HDDRL_BIN=... HDDRL_E2E_KEEP=1 npm run e2e     (other hddrl; keep the data directory)
 import { spawn } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, rmSync, writeFileSync } from "node:fs";
-import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { CHROMIUM, launch } from "./browser.mjs";
+import { freePort, stopServer, waitHealthy } from "./service.mjs";
 
 const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const ROOT = resolve(FRONTEND, "..");
@@ -30,52 +30,6 @@ function log(msg) {
 }
 function check(cond, msg) {
   if (!cond) throw new Error(`check failed: ${msg}`);
-}
-
-function freePort() {
-  return new Promise((res, rej) => {
-    const srv = createServer();
-    srv.once("error", rej);
-    srv.listen(0, "127.0.0.1", () => {
-      const { port } = srv.address();
-      srv.close(() => res(port));
-    });
-  });
-}
-
-async function waitHealthy(base, proc, timeoutMs = 120_000) {
-  const deadline = Date.now() + timeoutMs;
-  while (Date.now() < deadline) {
-    if (proc.exitCode !== null) throw new Error(`hddrl up exited with ${proc.exitCode} (see server.log)`);
-    try {
-      const r = await fetch(`${base}/api/health`);
-      if (r.ok) return;
-    } catch {
-      /* not up yet */
-    }
-    await new Promise((r) => setTimeout(r, 300));
-  }
-  throw new Error("hddrl up did not answer /api/health in time");
-}
-
-async function stopServer(proc) {
-  if (proc.exitCode !== null) return;
-  const exited = new Promise((r) => proc.once("exit", r));
-  try {
-    process.kill(-proc.pid, "SIGTERM"); // the whole group: up and its workers
-  } catch {
-    proc.kill("SIGTERM");
-  }
-  const timer = new Promise((r) => setTimeout(() => r("timeout"), 30_000));
-  if ((await Promise.race([exited, timer])) === "timeout") {
-    log("hddrl up did not stop in 30 s; killing it");
-    try {
-      process.kill(-proc.pid, "SIGKILL");
-    } catch {
-      proc.kill("SIGKILL");
-    }
-    await exited;
-  }
 }
 
 async function main() {
@@ -426,7 +380,7 @@ async function main() {
     if (page) await page.screenshot({ path: join(ARTIFACTS, "failure.png"), fullPage: true }).catch(() => undefined);
   } finally {
     if (browser) await browser.close();
-    await stopServer(proc);
+    await stopServer(proc, log);
     if (process.env.HDDRL_E2E_KEEP) log(`data kept in ${data}`);
     else rmSync(data, { recursive: true, force: true });
   }

@@ -58,3 +58,17 @@ def test_end_to_end_in_chromium() -> None:
         pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
     r = _npm("e2e", timeout=840)
     assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+
+
+@pytest.mark.timeout(600)
+def test_the_example_study_from_the_empty_runs_page() -> None:
+    """The empty Runs page loads the shipped example on a click; Compare then shows it."""
+    if os.environ.get("HDDRL_E2E") == "0":
+        pytest.skip("HDDRL_E2E=0")
+    _need_node()
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
+    if not (FRONTEND / "dist" / "index.html").is_file():
+        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
+    r = _npm("e2e:example", timeout=540)
+    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]

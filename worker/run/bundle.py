@@ -133,16 +133,7 @@ def read_bundle(path: Path, dest: Path) -> dict[str, Any]:
                           ) from None
     with tar:
         try:
-            first = tar.next()
-            if first is None or first.name != MANIFEST or not first.isfile():
-                raise BundleError(f"{path.name} is not an hddrl bundle (no {MANIFEST} first)")
-            if first.size > MAX_MANIFEST_BYTES:
-                raise BundleError(f"{MANIFEST} is larger than {MAX_MANIFEST_BYTES} bytes")
-            fh = tar.extractfile(first)
-            raw = fh.read() if fh is not None else b""
-            if len(raw) != first.size:
-                raise BundleError(f"{path.name} is truncated (in {MANIFEST})")
-            manifest = _manifest(raw)
+            first, manifest = _first(tar, path)
             files: dict[str, Any] = manifest["files"]
             seen: set[str] = set()
             for member in tar:  # iterates from the start: the manifest again, first
@@ -159,6 +150,34 @@ def read_bundle(path: Path, dest: Path) -> dict[str, Any]:
         raise BundleError(f"{path.name} is incomplete or truncated: {missing[0]} is missing"
                           + (f" (and {len(missing) - 1} more files)" if len(missing) > 1 else ""))
     return manifest
+
+
+def read_manifest(path: Path) -> dict[str, Any]:
+    """The manifest of the bundle at ``path``, checked, without reading the other members
+    (listing a bundle: what it holds, its runs' keys). :class:`BundleError` as
+    :func:`read_bundle`; the members themselves are checked only by :func:`read_bundle`."""
+    try:
+        with tarfile.open(path, mode="r:") as tar:
+            return _first(tar, path)[1]
+    except tarfile.TarError as exc:
+        raise BundleError(f"{path.name} is not an hddrl bundle (not a tar file: {exc})"
+                          ) from None
+    except OSError as exc:
+        raise BundleError(f"{path.name} could not be read ({exc})") from None
+
+
+def _first(tar: tarfile.TarFile, path: Path) -> tuple[tarfile.TarInfo, dict[str, Any]]:
+    """The manifest member (it must come first) and the manifest, checked."""
+    first = tar.next()
+    if first is None or first.name != MANIFEST or not first.isfile():
+        raise BundleError(f"{path.name} is not an hddrl bundle (no {MANIFEST} first)")
+    if first.size > MAX_MANIFEST_BYTES:
+        raise BundleError(f"{MANIFEST} is larger than {MAX_MANIFEST_BYTES} bytes")
+    fh = tar.extractfile(first)
+    raw = fh.read() if fh is not None else b""
+    if len(raw) != first.size:
+        raise BundleError(f"{path.name} is truncated (in {MANIFEST})")
+    return first, _manifest(raw)
 
 
 def _manifest(raw: bytes) -> dict[str, Any]:

@@ -117,6 +117,46 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/examples": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Examples
+         * @description The example studies this service can load, and whether each is loaded.
+         */
+        get: operations["list_examples_api_examples_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/examples/{name}/load": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Load Example
+         * @description Import the example (201); if all its runs are here already, 200 and nothing new.
+         */
+        post: operations["load_example_api_examples__name__load_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/health": {
         parameters: {
             query?: never;
@@ -144,7 +184,7 @@ export interface paths {
         get?: never;
         /**
          * Import Bundle
-         * @description Import the runs of the bundle in the body (``worker.bundle`` format). A run that
+         * @description Import the runs of the bundle in the body (``worker.run.bundle`` format). A run that
          *     is here already is named, not stored twice; a bad bundle is refused whole (422).
          */
         put: operations["import_bundle_api_imports_put"];
@@ -1147,6 +1187,24 @@ export interface components {
             [key: string]: unknown;
         };
         /**
+         * ExamplePublic
+         * @description An example study shipped with the service (``examples/<name>.tar``).
+         */
+        ExamplePublic: {
+            /** Loaded Runs */
+            loaded_runs: number;
+            /** Name */
+            name: string;
+            /** Runs */
+            runs: number;
+            /** Size Bytes */
+            size_bytes: number;
+            /** Study Id */
+            study_id: number | null;
+            /** Title */
+            title: string;
+        };
+        /**
          * FieldMeta
          * @description One config field: what a form needs to offer it and check it.
          */
@@ -2123,6 +2181,7 @@ export type SchemaEstimate = components['schemas']['Estimate'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
+export type SchemaExamplePublic = components['schemas']['ExamplePublic'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
 export type SchemaFinding = components['schemas']['Finding'];
 export type SchemaFindingGroup = components['schemas']['FindingGroup'];
@@ -2348,6 +2407,66 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["EpisodePublic"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    list_examples_api_examples_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ExamplePublic"][];
+                };
+            };
+        };
+    };
+    load_example_api_examples__name__load_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                name: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Loaded before: nothing was stored again. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ImportResult"];
+                };
+            };
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ImportResult"];
                 };
             };
             /** @description Validation Error */

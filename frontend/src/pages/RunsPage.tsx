@@ -7,6 +7,7 @@ import { latestOf, speedOf, type Latest } from "../api/latest";
 import { TERMINAL, type ArchCode, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
+import { ExampleOffer } from "../components/ExampleOffer";
 import { ArchTag, EmptyState, ErrorBanner, Modal, ProgressBar, SkeletonRows, StatusBadge } from "../components/ui";
 import { ARCHS, ARCH_LABEL, TASKS, TASK_NAME, isArch } from "../lib/archs";
 import { duration, etaSeconds, fixed, num, relativeTime } from "../lib/format";
@@ -204,6 +205,7 @@ export function RunsPage() {
       {!runs.loading && items && items.length === 0 && !filtersOn ? (
         <EmptyState title="No runs yet" action={<Link className="button primary" to="/launch">Launch a run or a study</Link>}>
           Runs appear here as soon as they are queued, with live progress, speed and success ratio.
+          <ExampleOffer onLoaded={runs.reload} />
         </EmptyState>
       ) : !runs.loading && items && filtered.length === 0 ? (
         <EmptyState title="No runs match" action={<button type="button" onClick={() => navigate("/runs", { replace: true })}>Clear filters</button>}>
