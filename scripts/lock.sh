@@ -34,8 +34,8 @@ for e in "${EXTRAS[@]}"; do all_extras+=(--extra "$e"); done
 "$UV" pip compile pyproject.toml -c requirements/all.txt "${common[@]}" -o requirements/base.txt
 # pip itself and what building the editable install needs ([build-system] requires).
 python3 -c 'import tomllib; print("\n".join(["pip", *tomllib.load(open("pyproject.toml", "rb"))
-            ["build-system"]["requires"]]))' > "$tmp/build.in"
-"$UV" pip compile "$tmp/build.in" -c requirements/all.txt "${common[@]}" -o requirements/build.txt
+            ["build-system"]["requires"]]))' > requirements/build.in
+"$UV" pip compile requirements/build.in -c requirements/all.txt "${common[@]}" -o requirements/build.txt
 for e in "${EXTRAS[@]}"; do
   "$UV" pip compile pyproject.toml --extra "$e" -c requirements/all.txt "${common[@]}" \
     -o "$tmp/$e.txt"
