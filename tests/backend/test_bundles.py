@@ -182,7 +182,12 @@ def test_a_study_exported_from_one_service_imports_into_another(
         f"/api/studies/{sid}").json()["name"]
     for src, run in zip(src_ids, runs, strict=True):
         assert run["origin"]["service"] == a.url and run["origin"]["run_id"] == src
-        assert run["config"] == ca.get(f"/api/runs/{src}").json()["config"]
+        theirs_run = ca.get(f"/api/runs/{src}").json()
+        assert run["config"] == theirs_run["config"]
+        # What made it: recorded by the worker's config.json, carried along.
+        assert theirs_run["provenance"]["backend"] == "mujoco"
+        assert theirs_run["provenance"]["cpu"]["cores"] and run["provenance"] == theirs_run[
+            "provenance"]
         mine = {x["name"]: x["sha256"] for x in cb.get(f"/api/runs/{run['id']}/artifacts").json()}
         theirs = {x["name"]: x["sha256"]
                   for x in ca.get(f"/api/runs/{src}/artifacts").json()
