@@ -10,6 +10,10 @@ from schemathesis.checks import not_a_server_error
 
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run
 
+# Bundle uploads (PUT /api/imports) are raw bytes of a tar; generated bodies go as they are
+# (the service must refuse them cleanly, never with a 5xx).
+schemathesis.serializer.alias("application/x-tar", "application/octet-stream")
+
 
 @pytest.fixture(scope="module")
 def api_schema(server: ServerProcess) -> schemathesis.BaseSchema:
