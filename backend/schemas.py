@@ -306,21 +306,42 @@ class TerrainStats(BaseModel):
     per_seed: dict[str, SeedSpread]
     """Mean and std across seeds of each seed's own value."""
     ci95: dict[str, Interval]
-    """95% percentile bootstrap intervals of the pooled values (seeds resampled)."""
+    """95% percentile bootstrap intervals of the pooled values: over seeds (whole seeds
+    resampled) or, for a row of one seed, over its episodes (``ci_over``)."""
+    ci_over: Literal["seeds", "episodes"]
+    """What ``ci95`` resampled: seeds, or (one seed) that seed's episodes, which says
+    nothing about how another seed would do."""
 
 
 class CompareRow(BaseModel):
+    """One row of like runs: an architecture, variant, transfer source and the training
+    settings that differ from the spec's (``backend.services.rows``)."""
+
     arch: str
     variant: Variant
     label: str
+    """The architecture's name and the row's differences ("Dec · lr 0.0001")."""
+    key: str
+    """A stable id of the row (the same runs' row in every response)."""
+    spec: bool
+    """Trained with the spec's settings (shown first)."""
+    settings: list[str]
+    """The training settings that differ from the spec's defaults."""
+    source: str | None
+    """A transfer row's source row."""
     seeds: list[int]
     runs: list[int]
+    duplicates: list[int]
+    """Evaluated runs left out because another run of the row has their seed (the latest
+    run of a seed counts, once)."""
     steps: list[int]
     """Physics steps each evaluated run had trained (its evaluated checkpoint), in ``runs``
     order."""
     missing_at_budget: list[int]
     """With a ``budget``: this row's runs without a succeeded evaluation at it (none within
     ``budget_tolerance``); they are left out of the row and the aggregates."""
+    unevaluated: list[int]
+    """This row's runs without an evaluation of the response's ``protocol`` (offer it)."""
     terrains: dict[str, TerrainStats]
     paper: dict[str, dict[str, float | None]] | None
     """The paper's values for this row (Tables 1-3), when it reports one."""
@@ -340,9 +361,11 @@ class Estimate(BaseModel):
     value: float | None
     low: float | None
     high: float | None
-    """The 95% stratified bootstrap interval (``aggregate_method``)."""
+    """The 95% bootstrap interval over whole runs (``aggregate_method``); None for one run."""
     runs: int
-    """Runs the estimate is over (all terrains together for ``all``)."""
+    """Runs the estimate is over (each with all its terrains for ``all``)."""
+    reliable: bool
+    """False below ``RELIABLE_FROM`` runs, where the interval's coverage falls short."""
 
 
 class IqmCell(BaseModel):
@@ -361,12 +384,23 @@ class Improvement(BaseModel):
     value: float | None
     low: float | None
     high: float | None
+    """Newcombe's 95% interval (``aggregate_method``)."""
+    p_value: float | None
+    """Exact one-sided Mann-Whitney p-value for "A above B", uncorrected for the other
+    pairs of the matrix."""
+    runs_a: int
+    runs_b: int
+    reliable: bool
+    """False below 6 runs a side (the interval's coverage falls short there)."""
 
 
 class ProfileCurve(BaseModel):
     fraction: list[float]
-    low: list[float]
-    high: list[float]
+    low: list[float] | None
+    high: list[float] | None
+    """None for one run."""
+    runs: int
+    reliable: bool
 
 
 class PerformanceProfile(BaseModel):
@@ -380,11 +414,25 @@ class Curve(BaseModel):
     arch: str
     variant: Variant
     label: str
+    key: str
+    """The row's id (``CompareRow.key``)."""
     runs: list[int]
     steps: list[int]
     mean: list[float | None]
     std: list[float | None]
     n: list[int]
+
+
+class ProtocolInfo(BaseModel):
+    """An evaluation protocol (``backend.services.protocols``)."""
+
+    key: str
+    label: str
+    """ "100 sampled episodes on 1.0 / 0.8 / 0.6, nominal, own draws"."""
+    paper: bool
+    """The paper's protocol."""
+    runs: int
+    """Runs with an evaluation of it (the response's protocol: the runs it pools)."""
 
 
 class CompareResponse(BaseModel):
@@ -417,18 +465,46 @@ class CompareResponse(BaseModel):
     missing_at_budget: list[int]
     """With a ``budget``: the compared runs without an evaluation at it (every row's
     ``missing_at_budget``)."""
+    protocol: ProtocolInfo | None
+    """The evaluation protocol every cell pools (None: no evaluation under ``condition``)."""
+    protocols: list[ProtocolInfo]
+    """The protocols these runs have evaluations of under ``condition`` (most runs first);
+    ``protocol=<key>`` picks one."""
+    unevaluated: list[int]
+    """Runs without an evaluation of ``protocol`` (each row's ``unevaluated``)."""
 
 
 class FindingGroup(BaseModel):
     label: str
     runs: list[int]
-    """The runs on this side of the statistic."""
+    """The runs on this side of the statistic (one per seed)."""
     steps_min: int | None
     steps_max: int | None
     """The budget: physics steps of the evaluated checkpoints (F1: of training)."""
     missing_at_budget: list[int]
     """With a ``budget``: this side's runs without an evaluation at it (F1: not trained
     that far), left out of the statistic."""
+
+
+class FindingPart(BaseModel):
+    """One comparison of a finding (F2: a decentralised low level against its central
+    counterpart; F3: an architecture's transfer row against its scratch row; F4: C_D_TL
+    against one other row)."""
+
+    a: str
+    b: str
+    runs_a: list[int]
+    runs_b: list[int]
+    value: float | None
+    """P(a run of A is better than a run of B) + P(tie)/2."""
+    low: float | None
+    high: float | None
+    """Newcombe's 95% interval (``reliable`` false below 6 runs a side)."""
+    reliable: bool
+    p_value: float | None
+    """Exact one-sided p-value for "A better"."""
+    tested: bool
+    """False: too few runs to reach the level (left out of the finding's test)."""
 
 
 class Finding(BaseModel):
@@ -439,22 +515,38 @@ class Finding(BaseModel):
     claim: str
     statistic: str
     value: float | None
+    """P(a run of the claimed-better side is better) + P(tie)/2 (F5: P(a run's success
+    falls from 1.0 to 0.6)); None for a finding of several parts (see ``parts``)."""
     low: float | None
     high: float | None
-    """95% bootstrap interval."""
+    """95% interval (Newcombe's; F5: Wilson's); ``reliable`` false below 6 runs a side."""
+    reliable: bool
     null: float
-    """The value of "no difference" (0.5 for a probability of improvement)."""
-    verdict: Literal["supported", "contradicted", "not enough runs yet"]
+    """The value of "no difference" (0.5)."""
+    p_value: float | None
+    """Exact one-sided p-value for the claim (parts: the largest part's)."""
+    p_adjusted: float | None
+    """Holm-adjusted two-sided p across the findings with enough runs (None: too few)."""
+    verdict: Literal["supported", "contradicted", "inconclusive"]
+    runs_needed: int | None
+    """Inconclusive: runs per side that would detect the observed effect (power 0.8)."""
     groups: list[FindingGroup]
+    parts: list[FindingPart]
+    rows: str
+    """Which rows were compared: the training settings they share ('the spec's settings',
+    or their differences)."""
     budget: int | None
     """The common budget it was judged at (physics steps); None: each run's final
-    evaluation (F1: the training both sides reached)."""
+    evaluation (F1: the training every compared run reached)."""
 
 
 class ReproductionResponse(BaseModel):
     findings: list[Finding]
-    min_runs: int
-    """Runs per side before a verdict is given."""
+    level: float
+    """The chance of any verdict among the findings when nothing differs."""
+    method: str
+    protocol: dict[int, ProtocolInfo | None]
+    """Per task, the evaluation protocol the findings pooled."""
     budget: int | None
     """The common budget asked for (as Compare's): each run's evaluation nearest it, within
     ``budget_tolerance``. None: each run's final evaluation."""

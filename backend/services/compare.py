@@ -38,6 +38,7 @@ from backend.schemas import (
     IqmCell,
     PerformanceProfile,
     ProfileCurve,
+    ProtocolInfo,
     SeedSpread,
     TerrainStats,
 )
@@ -51,8 +52,11 @@ from backend.services.aggregates import (
 )
 from backend.services.evaluations import condition_of, evaluated_step
 from backend.services.metrics import KeyCache
+from backend.services.protocols import PAPER, Protocol, parse_key, protocol_of
+from backend.services.rows import RowKey, deduplicated, row_keys
 from backend.services.watch import is_watch_rollout
-from worker.agents.architectures import ARCH_CODES, ARCH_LABELS
+from hddrl.stats import verdict
+from worker.agents.architectures import ARCH_CODES, ARCH_LABELS, HIERARCHICAL
 from worker.config.eval import CONDITIONS
 from worker.config.train import default_steps
 from worker.run.provenance import NOT_RECORDED, physics_key
@@ -175,6 +179,7 @@ def pooled_cell(seeds: Sequence[SeedCell], rng: np.random.Generator,
         power_success_mean=pow_mean, power_success_std=pow_std,
         length_mean=sum(c.length_sum for c in seeds) / total if total else None,
         per_seed=spread, ci95=bootstrap(*units, rng=rng),
+        ci_over="seeds" if len(seeds) > 1 or episodes is None else "episodes",
     )
 
 
@@ -210,27 +215,26 @@ def compare(
     db: Database, keys: KeyCache, cache: CompareCache, task: int | None = None,
     curve_keys: Sequence[str] = DEFAULT_CURVE_KEYS, grid_points: int = 100,
     run_ids: Sequence[int] | None = None, condition: str = "nominal",
-    budget: int | None = None,
+    budget: int | None = None, protocol: str | None = None,
 ) -> CompareResponse:
     """All runs of ``task``, or the runs ``run_ids`` of one task (``task`` if the selection
     has runs of it, else its lowest task); each run's final evaluation, or (``budget``) its
-    evaluation nearest that many physics steps, within ``MILESTONE_TOLERANCE`` of it."""
+    evaluation nearest that many physics steps, within ``MILESTONE_TOLERANCE`` of it; all of
+    one protocol (``protocol``, else the paper's where any run has it)."""
     if grid_points not in GRID_POINTS:
         raise InvalidInputError(
             f"grid_points: one of {', '.join(map(str, GRID_POINTS))}; got {grid_points}",
             field="grid_points")
-    cols = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
-            Run.metrics_version, Run.provenance)
     with db.read() as s:
         if run_ids is None:
             if task is None:
                 raise InvalidInputError("task: give a task or runs", field="task")
             reference.for_task(task)  # validates the task
-            runs = list(s.execute(sa.select(*cols).where(Run.task == task)
+            runs = list(s.execute(sa.select(*RUN_COLUMNS).where(Run.task == task)
                                   .order_by(Run.id)).all())
             tasks = [task]
         else:
-            chosen = list(s.execute(sa.select(*cols).where(Run.id.in_(list(run_ids)))
+            chosen = list(s.execute(sa.select(*RUN_COLUMNS).where(Run.id.in_(list(run_ids)))
                                     .order_by(Run.id)).all())
             missing = sorted(set(run_ids) - {r.id for r in chosen})
             if missing:
@@ -239,39 +243,52 @@ def compare(
             tasks = sorted({int(r.task) for r in chosen})
             task = task if task in tasks else tasks[0]
             runs = [r for r in chosen if r.task == task]
-        latest, steps_of, conditions = _latest(
-            s, task, runs, [r.id for r in runs] if run_ids is not None else None, condition,
-            budget)
-        table_key = ("table", tuple(sorted(latest.items())))
+        sel = _latest(s, task, runs, [r.id for r in runs] if run_ids is not None else None,
+                      condition, budget, protocol)
+        rows_of = row_keys(runs, transfer_sources(s, runs), with_steps=budget is None)
+        latest, duplicates = _one_per_seed(runs, sel.evaluation, rows_of)
+        table_key = ("table", task, tuple(sorted(latest.items())),
+                     tuple(sorted((i, rows_of[i].id) for i in latest)))
         hit = cache.get(table_key)
         if hit is None:
-            tables, scores = _tables(s, runs, latest)
-            stats = _run_statistics(scores)
+            tables, scores = _tables(s, runs, latest, rows_of)
+            stats = _run_statistics(scores, task)
             hit = (tables, stats)
             cache.put(table_key, hit, 4096 * (1 + sum(len(t) for t in tables.values()))
                       + 64 * 2**10 * (1 + len(scores)) ** 2 // 8)
         tables, stats = hit
-        curves = {k: _curves(s, keys, cache, runs, k, grid_points) for k in curve_keys}
-    groups: dict[tuple[str, str], list[Any]] = {}
+        curves = {k: _curves(s, keys, cache, runs, k, grid_points, rows_of) for k in curve_keys}
+    groups: dict[RowKey, list[Any]] = {}
     for r in runs:
-        groups.setdefault((r.arch, r.variant.value), []).append(r)
+        groups.setdefault(rows_of[int(r.id)], []).append(r)
     if run_ids is None:  # the whole task: also the rows the paper reports and we lack
+        have = {(g.arch, g.variant) for g in groups}
         for ref in reference.for_task(task):
-            groups.setdefault((ref["arch"], ref["variant"]), [])
+            if (ref["arch"], ref["variant"]) not in have:
+                groups[RowKey(ref["arch"], ref["variant"], "", ())] = []
     rows = []
-    for (arch, variant), members in sorted(groups.items(), key=lambda g: _row_order(*g[0])):
+    papered: set[tuple[str, str]] = set()
+    for key, members in sorted(groups.items(), key=lambda g: _row_order(g[0])):
         evaluated = [r for r in members if r.id in latest]
-        paper = reference.row(task, arch, variant)
+        # The paper's row beside the first of ours of its architecture (spec settings first).
+        paper = None
+        if (key.arch, key.variant) not in papered:
+            paper = reference.row(task, key.arch, key.variant)
+            papered.add((key.arch, key.variant))
         rows.append(CompareRow(
-            arch=arch, variant=Variant(variant), label=_label(arch, variant),
+            arch=key.arch, variant=Variant(key.variant), label=key.label, key=key.id,
+            spec=key.spec, settings=[f"{k} {v}".strip() for k, v in key.settings],
+            source=key.source or None,
             seeds=sorted({r.seed for r in evaluated}), runs=[r.id for r in evaluated],
-            steps=[steps_of.get(r.id, r.steps_done) for r in evaluated],
+            duplicates=sorted(i for i in duplicates if rows_of[i] == key),
+            steps=[sel.steps.get(r.id, r.steps_done) for r in evaluated],
             missing_at_budget=[] if budget is None else sorted(
-                r.id for r in members if r.id not in latest),
-            terrains=tables.get((arch, variant), {}),
+                r.id for r in members if r.id not in sel.evaluation),
+            unevaluated=sorted(r.id for r in members if r.id in set(sel.unevaluated)),
+            terrains=tables.get(key, {}),
             paper=paper["terrains"] if paper else None,
             paper_label=paper["label"] if paper else None,
-            paper_steps=default_steps(arch) if paper and arch in ARCH_LABELS else None,
+            paper_steps=default_steps(key.arch) if paper and key.arch in ARCH_LABELS else None,
             paper_seeds=PAPER_TRIALS if paper else None,
             physics=sorted({physics_key(r.provenance) or NOT_RECORDED for r in evaluated}),
         ))
@@ -282,35 +299,88 @@ def compare(
         reference_source=str(reference.reference()["source"]),
         iqm=iqm_, probability_of_improvement=improvement, performance_profile=profile,
         aggregate_method=rl_stats.METHOD, condition=condition,  # type: ignore[arg-type]
-        conditions=conditions, budget=budget, budget_tolerance=MILESTONE_TOLERANCE,
+        conditions=sel.conditions, budget=budget, budget_tolerance=MILESTONE_TOLERANCE,
         missing_at_budget=[] if budget is None else sorted(
-            r.id for r in runs if r.id not in latest))
+            r.id for r in runs if r.id not in sel.evaluation),
+        protocol=_protocol_info(sel.protocol, len(latest)),
+        protocols=[ProtocolInfo(key=p.key, label=p.label, paper=p.paper, runs=n)
+                   for p, n in sel.protocols],
+        unevaluated=sel.unevaluated)
+
+
+RUN_COLUMNS: Final = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
+                      Run.metrics_version, Run.config, Run.llc_from_run_id, Run.provenance)
+"""What a comparison reads of each run."""
+
+
+def transfer_sources(s: Session, runs: Sequence[Any]) -> dict[int, Any]:
+    """The transfer sources of ``runs`` (run id -> its columns), for their rows' names."""
+    ids = sorted({int(r.llc_from_run_id) for r in runs if r.llc_from_run_id is not None})
+    out: dict[int, Any] = {}
+    for i in range(0, len(ids), 500):
+        for r in s.execute(sa.select(*RUN_COLUMNS).where(Run.id.in_(ids[i:i + 500]))).all():
+            out[int(r.id)] = r
+    return out
+
+
+def _one_per_seed(runs: Sequence[Any], latest: dict[int, int], rows_of: dict[int, RowKey]
+                  ) -> tuple[dict[int, int], list[int]]:
+    """The evaluations to use, one run per seed and row (two runs of one seed would count
+    one seed twice); and the evaluated runs left out for it."""
+    by_row: dict[RowKey, list[Any]] = {}
+    for r in runs:
+        if int(r.id) in latest:
+            by_row.setdefault(rows_of[int(r.id)], []).append(r)
+    left: list[int] = []
+    for members in by_row.values():
+        left += deduplicated(members)[1]
+    return {r: e for r, e in latest.items() if r not in set(left)}, sorted(left)
+
+
+def _protocol_info(p: Protocol | None, runs: int) -> ProtocolInfo | None:
+    if p is None:
+        return None
+    return ProtocolInfo(key=p.key, label=p.label, paper=p.paper, runs=runs)
 
 
 _ARCH_ORDER: Final = {a: i for i, a in enumerate(ARCH_CODES)}
 
 
-def _row_order(arch: str, variant: str) -> tuple[bool, int]:
-    """Scratch rows first, then transfer; within each, the architectures' fixed order."""
-    return variant != Variant.SCRATCH.value, _ARCH_ORDER.get(arch, 99)
+def _row_order(key: RowKey) -> tuple[bool, bool, int, str]:
+    """Rows trained with the spec's settings first; scratch before transfer; within each,
+    the architectures' fixed order, then the label."""
+    return (not key.spec, key.variant != Variant.SCRATCH.value, _ARCH_ORDER.get(key.arch, 99),
+            key.label)
 
 
-def _label(arch: str, variant: str) -> str:
-    base = ARCH_LABELS.get(arch, arch)
-    return f"{base}_TL" if variant == Variant.TRANSFER.value else base
+@dataclass(frozen=True)
+class Selection:
+    """The evaluations a comparison uses: one per run, all of one protocol."""
+
+    evaluation: dict[int, int]
+    """run id -> its evaluation in the table."""
+    steps: dict[int, int]
+    """run id -> physics steps of the checkpoint that evaluation evaluated."""
+    conditions: list[str]
+    """Conditions these runs have succeeded evaluations of (nominal first)."""
+    protocol: Protocol | None
+    """The protocol of every evaluation used (None: no evaluation under the condition)."""
+    protocols: list[tuple[Protocol, int]]
+    """The protocols under the condition, with how many runs have an evaluation of each."""
+    unevaluated: list[int]
+    """Runs without a succeeded evaluation of ``protocol`` (at any checkpoint)."""
 
 
 def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | None,
-            condition: str, budget: int | None
-            ) -> tuple[dict[int, int], dict[int, int], list[str]]:
-    """run id -> the succeeded evaluation under ``condition`` the table uses, and the
-    physics steps of the checkpoint it evaluated; and the conditions these runs have
-    succeeded evaluations of (nominal first).
+            condition: str, budget: int | None, protocol: str | None = None) -> Selection:
+    """Per run, the succeeded evaluation under ``condition`` and one protocol the table uses.
 
-    Without ``budget``: the evaluation of the most trained checkpoint (the final one),
-    the latest of those. With one: the evaluation whose checkpoint is nearest it, if
-    within ``MILESTONE_TOLERANCE``, the latest of equals. Evaluations stored before
-    milestones that report no steps evaluated the run's final checkpoint.
+    The protocol: ``protocol`` (a key) if given; else the paper's if any run has it; else
+    the one most runs have (then the most episodes). Without ``budget``: the evaluation of
+    the most trained checkpoint (the final one), the latest of those. With one: the
+    evaluation whose checkpoint is nearest it, if within ``MILESTONE_TOLERANCE``, the latest
+    of equals. Evaluations stored before milestones that report no steps evaluated the
+    run's final checkpoint.
     """
     q = (sa.select(Evaluation.run_id, Evaluation.id, Evaluation.config, Evaluation.result)
          .where(Evaluation.status == JobState.SUCCEEDED))
@@ -322,8 +392,8 @@ def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | Non
         for i in range(0, len(run_ids), 500):
             rows += s.execute(q.where(Evaluation.run_id.in_(run_ids[i:i + 500]))).all()
     done = {int(r.id): int(r.steps_done) for r in runs}
-    best: dict[int, tuple[tuple[int, int], int, int]] = {}
     seen: set[str] = set()
+    by_protocol: dict[Protocol, list[tuple[int, int, int]]] = {}
     for run_id, ev_id, config, result in rows:
         if is_watch_rollout(config):  # an episode or a few to watch, not a result
             continue
@@ -332,44 +402,59 @@ def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | Non
         if name != condition:
             continue
         step = evaluated_step(config, result)
-        if step is None:
-            step = done.get(int(run_id), 0)
+        by_protocol.setdefault(protocol_of(config), []).append(
+            (int(run_id), int(ev_id), done.get(int(run_id), 0) if step is None else step))
+    counts = sorted(((p, len({r for r, _, _ in evs})) for p, evs in by_protocol.items()),
+                    key=lambda pc: (-pc[1], -pc[0].episodes, pc[0].key))
+    chosen: Protocol | None
+    if protocol is not None:
+        try:
+            chosen = parse_key(protocol)
+        except ValueError as exc:
+            raise InvalidInputError(f"protocol: {exc}", field="protocol") from None
+    elif PAPER in by_protocol:
+        chosen = PAPER
+    else:
+        chosen = counts[0][0] if counts else None
+    best: dict[int, tuple[tuple[int, int], int, int]] = {}
+    for run_id, ev_id, step in by_protocol.get(chosen, []) if chosen is not None else []:
         if budget is None:
-            rank = (step, int(ev_id))
+            rank = (step, ev_id)
         elif near_enough(step, budget):
-            rank = (-abs(step - budget), int(ev_id))
+            rank = (-abs(step - budget), ev_id)
         else:
             continue
-        if int(run_id) not in best or rank > best[int(run_id)][0]:
-            best[int(run_id)] = (rank, int(ev_id), step)
-    return ({r: b[1] for r, b in best.items()}, {r: b[2] for r, b in best.items()},
-            [c for c in CONDITIONS if c in seen])
+        if run_id not in best or rank > best[run_id][0]:
+            best[run_id] = (rank, ev_id, step)
+    have = {r for r, _, _ in by_protocol.get(chosen, [])} if chosen is not None else set()
+    return Selection({r: b[1] for r, b in best.items()}, {r: b[2] for r, b in best.items()},
+                     [c for c in CONDITIONS if c in seen], chosen, counts,
+                     sorted(int(r.id) for r in runs if int(r.id) not in have))
 
 
-Scores = dict[tuple[str, str], dict[str, list[tuple[int, float, float, float]]]]
-"""(arch, variant) -> terrain -> (run id, success ratio, mean return, mean power of
-successful episodes or NaN) of each run."""
+Scores = dict[RowKey, dict[str, list[tuple[int, float, float, float]]]]
+"""row -> terrain -> (run id, success ratio, mean return, mean power of successful
+episodes or NaN) of each run."""
 
 
 def _tables(
-    s: Session, runs: Sequence[Any], latest: dict[int, int],
-) -> tuple[dict[tuple[str, str], dict[str, TerrainStats]], Scores]:
+    s: Session, runs: Sequence[Any], latest: dict[int, int], keys: dict[int, RowKey],
+) -> tuple[dict[RowKey, dict[str, TerrainStats]], Scores]:
     if not latest:
         return {}, {}
     run_of_eval = {ev: run_id for run_id, ev in latest.items()}
-    meta = {r.id: r for r in runs}
     rows: list[EvaluationSummary] = []
     evals = sorted(run_of_eval)
     for i in range(0, len(evals), 500):
         rows += s.execute(sa.select(EvaluationSummary)
                           .where(EvaluationSummary.evaluation_id.in_(evals[i:i + 500]))).scalars()
-    cells: dict[tuple[str, str], dict[str, list[tuple[int, SeedCell]]]] = {}
+    cells: dict[RowKey, dict[str, list[tuple[int, SeedCell]]]] = {}
     for r in rows:
-        run = meta[run_of_eval[r.evaluation_id]]
-        cells.setdefault((run.arch, run.variant.value), {}).setdefault(r.smoothness, []).append(
-            (run.id, SeedCell(r.evaluation_id, r.episodes, r.successes, r.return_sum,
+        run_id = run_of_eval[r.evaluation_id]
+        cells.setdefault(keys[run_id], {}).setdefault(r.smoothness, []).append(
+            (run_id, SeedCell(r.evaluation_id, r.episodes, r.successes, r.return_sum,
                               r.return_m2, r.power_n, r.power_sum, r.power_m2, r.length_sum)))
-    out: dict[tuple[str, str], dict[str, TerrainStats]] = {}
+    out: dict[RowKey, dict[str, TerrainStats]] = {}
     scores: Scores = {}
     for group, terrains in cells.items():
         out[group] = {}
@@ -390,62 +475,78 @@ ALL_TERRAINS: Final = "all"
 METRICS: Final = ("success_ratio", "return_mean")
 
 
-def _run_statistics(scores: Scores) -> tuple[
+def _run_statistics(scores: Scores, task: int) -> tuple[
         dict[str, dict[str, IqmCell]], list[Improvement], PerformanceProfile]:
-    """IQM, probability of improvement and performance profiles (``rl_stats``) per row,
-    per terrain and over all terrains (stratified), from each run's score."""
-    groups = sorted(scores, key=lambda g: _row_order(*g))
+    """IQM, probability of improvement and performance profiles per row, per terrain and
+    over all terrains, from each run's scores (whole runs resampled: ``rl_stats``)."""
+    groups = sorted(scores, key=_row_order)
 
-    def strata(group: tuple[str, str], metric: int, terrain: str) -> list[FArray]:
-        cells = scores[group]
-        keys = sorted(cells, key=float, reverse=True) if terrain == ALL_TERRAINS else [terrain]
-        return [np.array([row[metric] for row in cells[k]], dtype=np.float64)
-                for k in keys if k in cells]
+    def matrix(group: RowKey, metric: int, terrains: Sequence[str]) -> FArray:
+        """(runs, terrains) of the runs that have all of ``terrains``."""
+        by_run: dict[int, dict[str, float]] = {}
+        for t in terrains:
+            for row in scores[group].get(t, []):
+                by_run.setdefault(row[0], {})[t] = row[metric]
+        return np.array([[v[t] for t in terrains] for v in by_run.values()
+                         if len(v) == len(terrains)], dtype=np.float64).reshape(-1, len(terrains))
 
-    def terrains_of(group: tuple[str, str]) -> list[str]:
-        return [*sorted(scores[group], key=float, reverse=True), ALL_TERRAINS]
+    def terrains_of(group: RowKey) -> list[str]:
+        return sorted(scores[group], key=float, reverse=True)
 
     iqm_: dict[str, dict[str, IqmCell]] = {}
     profiles: dict[str, dict[str, ProfileCurve]] = {}
     for g in groups:
-        label = _label(*g)
+        label = g.label
         iqm_[label], profiles[label] = {}, {}
-        for t in terrains_of(g):
+        ts = terrains_of(g)
+        for t in [*ts, ALL_TERRAINS]:
+            cols = ts if t == ALL_TERRAINS else [t]
             cell = {}
             for m, name in enumerate(METRICS, start=1):
-                st = strata(g, m, t)
-                e = rl_stats.iqm_estimate(st)
-                cell[name] = Estimate(value=e.value, low=e.low, high=e.high,
-                                      runs=sum(x.size for x in st))
+                e = rl_stats.iqm_estimate(matrix(g, m, cols))
+                cell[name] = Estimate(value=e.value, low=e.low, high=e.high, runs=e.runs,
+                                      reliable=e.reliable)
             iqm_[label][t] = IqmCell(**cell)
-            prof = rl_stats.performance_profile(strata(g, 1, t))
+            prof = rl_stats.performance_profile(matrix(g, 1, cols))
             if prof is not None:
                 profiles[label][t] = ProfileCurve(fraction=prof.fraction, low=prof.low,
-                                                  high=prof.high)
+                                                  high=prof.high, runs=prof.runs,
+                                                  reliable=prof.reliable)
     improvement: list[Improvement] = []
     for i, ga in enumerate(groups):
         for gb in groups[i + 1:]:
-            shared = [t for t in scores[ga] if t in scores[gb]]
-            shared = [*sorted(shared, key=float, reverse=True), ALL_TERRAINS] if shared else []
-            for t in shared:
+            shared = sorted(set(scores[ga]) & set(scores[gb]), key=float, reverse=True)
+            for t in [*shared, ALL_TERRAINS] if shared else []:
+                cols = shared if t == ALL_TERRAINS else [t]
                 for m, name in enumerate(METRICS, start=1):
-                    sa_, sb = strata(ga, m, t), strata(gb, m, t)
-                    if t == ALL_TERRAINS:  # the strata both rows have, aligned
-                        keys = [k for k in sorted(scores[ga], key=float, reverse=True)
-                                if k in scores[gb]]
-                        sa_ = [np.array([r[m] for r in scores[ga][k]]) for k in keys]
-                        sb = [np.array([r[m] for r in scores[gb][k]]) for k in keys]
-                    e = rl_stats.probability_of_improvement(sa_, sb)
-                    la, lb = _label(*ga), _label(*gb)
-                    improvement.append(Improvement(a=la, b=lb, terrain=t, metric=name,  # type: ignore[arg-type]
-                                                   value=e.value, low=e.low, high=e.high))
-                    # P(B > A) = 1 - P(A > B), draw for draw: the reverse interval mirrors.
-                    improvement.append(Improvement(
-                        a=lb, b=la, terrain=t, metric=name,  # type: ignore[arg-type]
-                        value=None if e.value is None else 1.0 - e.value,
-                        low=None if e.high is None else 1.0 - e.high,
-                        high=None if e.low is None else 1.0 - e.low))
+                    if name == "return_mean" and task == 1 and (
+                            (ga.arch in HIERARCHICAL) != (gb.arch in HIERARCHICAL)):
+                        continue  # Task 1's flat and hierarchical returns differ in kind
+                    xa, xb = matrix(ga, m, cols), matrix(gb, m, cols)
+                    if not xa.size or not xb.size:
+                        continue
+                    test = verdict.unpaired("", _by_run(xa, cols), _by_run(xb, cols))
+                    improvement += _both_ways(ga.label, gb.label, t, name, test)
     return iqm_, improvement, PerformanceProfile(taus=list(rl_stats.PROFILE_TAUS), rows=profiles)
+
+
+def _by_run(m: FArray, cols: Sequence[str]) -> dict[int, dict[str, float]]:
+    return {i: dict(zip(cols, row.tolist(), strict=True)) for i, row in enumerate(m)}
+
+
+def _both_ways(la: str, lb: str, terrain: str, metric: str, e: verdict.Test
+               ) -> list[Improvement]:
+    """P(A > B) and P(B > A) = 1 - P(A > B) (the interval mirrored, the p-values swapped)."""
+    lo, hi = e.ci if e.ci is not None else (None, None)
+    v = e.probability_of_improvement
+    m: Any = metric
+    return [Improvement(a=la, b=lb, terrain=terrain, metric=m, value=v, low=lo, high=hi,
+                        p_value=e.p_value, runs_a=e.n_a, runs_b=e.n_b, reliable=e.ci_reliable),
+            Improvement(a=lb, b=la, terrain=terrain, metric=m,
+                        value=None if v is None else 1.0 - v,
+                        low=None if hi is None else 1.0 - hi,
+                        high=None if lo is None else 1.0 - lo, p_value=e.p_other,
+                        runs_a=e.n_b, runs_b=e.n_a, reliable=e.ci_reliable)]
 
 
 def _episodes(s: Session, evaluation_id: int, smoothness: str) -> FArray:
@@ -459,6 +560,7 @@ def _episodes(s: Session, evaluation_id: int, smoothness: str) -> FArray:
 
 def _curves(
     s: Session, keys: KeyCache, cache: CompareCache, runs: Sequence[Any], name: str, g: int,
+    rows_of: dict[int, RowKey],
 ) -> list[Curve]:
     """Mean and std across seeds on a common step grid (bucket means per run)."""
     key_id = keys.lookup(s, [name]).get(name)
@@ -483,13 +585,13 @@ def _curves(
             rollups[run_id] = rollup
             cache.put(("bins", run_id, key_id, span, version[run_id]), rollup, rollup.nbytes)
     per_run = {r.id: rollups[r.id].means(span, g) for r in runs}
-    per_group: dict[tuple[str, str], list[int]] = {}
+    per_group: dict[RowKey, list[int]] = {}
     for r in runs:
         if np.isfinite(per_run[r.id]).any():
-            per_group.setdefault((r.arch, r.variant.value), []).append(r.id)
+            per_group.setdefault(rows_of[int(r.id)], []).append(r.id)
     steps = [round((b + 1) * span / g) for b in range(g)]
     out = []
-    for (arch, variant), ids_ in sorted(per_group.items(), key=lambda x: _row_order(*x[0])):
+    for key, ids_ in sorted(per_group.items(), key=lambda x: _row_order(x[0])):
         m = np.vstack([per_run[i] for i in ids_])
         n = np.isfinite(m).sum(axis=0)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -498,7 +600,7 @@ def _curves(
             std = np.where(n > 1, np.sqrt(dev / np.maximum(n - 1, 1)), np.nan)
         keep = n > 0
         out.append(Curve(
-            arch=arch, variant=Variant(variant), label=_label(arch, variant), runs=ids_,
+            arch=key.arch, variant=Variant(key.variant), label=key.label, key=key.id, runs=ids_,
             steps=[st for st, k in zip(steps, keep, strict=True) if k],
             mean=[_opt(v) for v, k in zip(mean, keep, strict=True) if k],
             std=[_opt(v) for v, k in zip(std, keep, strict=True) if k],

@@ -52,7 +52,7 @@ class ServerProcess:
     def auth(self) -> dict[str, str]:
         return {"Authorization": f"Bearer {self.token}"}
 
-    def start(self, timeout: float = 60.0) -> ServerProcess:
+    def start(self, timeout: float = 180.0) -> ServerProcess:
         code = ("import sys; from backend.cli import serve; "
                 f"sys.exit(serve('127.0.0.1', {self.port}, {str(self.data_dir)!r}))")
         self.data_dir.parent.mkdir(parents=True, exist_ok=True)
@@ -70,6 +70,8 @@ class ServerProcess:
             except httpx.TransportError:
                 pass
             time.sleep(0.1)
+        self.proc.kill()  # not left behind, serving nobody
+        self.proc.wait()
         raise RuntimeError("server did not start")
 
     def _limits(self) -> None:

@@ -73,7 +73,10 @@ def test_table_cells_pool_episodes_like_the_paper(study: tuple[ServerProcess, An
         res = c.get("/api/compare", params={"task": 1}).json()
     rows = {(r["arch"], r["variant"]): r for r in res["rows"]}
     cd = rows[("cd", "scratch")]
-    assert cd["seeds"] == [0, 1] and cd["label"] == "C_D" and len(cd["runs"]) == 2
+    assert cd["seeds"] == [0, 1] and len(cd["runs"]) == 2
+    # A row of like runs, named by how its settings differ from the spec's.
+    assert cd["label"].startswith("C_D · ") and not cd["spec"] and cd["duplicates"] == []
+    assert "batch_size 200" in cd["settings"] and "400 steps" in cd["settings"]
     eps = [e for r in runs.values() if r["arch"] == "cd" for e in r["episodes"]
            if e["smoothness"] == 1.0]
     ret = np.array([e["return"] for e in eps])
@@ -101,6 +104,11 @@ def test_table_cells_pool_episodes_like_the_paper(study: tuple[ServerProcess, An
     single = rows[("cen", "scratch")]["terrains"]["1.0"]
     assert single["per_seed"]["return_mean"]["std"] is None  # one seed: no spread
     assert single["ci95"]["return_mean"]["low"] < single["return_mean"]  # episode bootstrap
+    assert single["ci_over"] == "episodes" and cell["ci_over"] == "seeds"  # said which
+    # Not the paper's protocol (40 episodes on two terrains): said, and the one pooled.
+    assert res["protocol"]["paper"] is False and res["protocol"]["runs"] == 3
+    assert res["protocol"]["label"] == "40 sampled episodes on 1.0 / 0.6, nominal, own draws"
+    assert [p["runs"] for p in res["protocols"]] == [3] and res["unevaluated"] == []
 
 
 def test_curves_average_seeds_on_a_common_grid(study: tuple[ServerProcess, Any]) -> None:
@@ -277,34 +285,44 @@ def test_rliable_aggregates_and_budgets_from_the_runs(study: tuple[ServerProcess
         return [float(np.mean([e["success"] for e in r["episodes"] if e["smoothness"] == s]))
                 for r in sorted(runs.values(), key=lambda r: r["id"]) if r["arch"] == arch]
 
+    label = {(r["arch"], r["variant"]): r["label"] for r in res["rows"]}
+    lcd, lcen = label[("cd", "scratch")], label[("cen", "scratch")]
     cd, cen = score("cd", 1.0), score("cen", 1.0)
-    iqm_cd = res["iqm"]["C_D"]["1.0"]["success_ratio"]
+    iqm_cd = res["iqm"][lcd]["1.0"]["success_ratio"]
     assert iqm_cd["value"] == pytest.approx(np.mean(cd)) and iqm_cd["runs"] == 2  # n < 4
-    assert iqm_cd["low"] <= iqm_cd["value"] <= iqm_cd["high"]
+    assert iqm_cd["low"] <= iqm_cd["value"] <= iqm_cd["high"] and not iqm_cd["reliable"]
     both = score("cd", 1.0) + score("cd", 0.6)
-    assert res["iqm"]["C_D"]["all"]["success_ratio"]["value"] == pytest.approx(
+    assert res["iqm"][lcd]["all"]["success_ratio"]["value"] == pytest.approx(
         np.sort(both)[1:3].mean())  # 4 scores over two terrains: the middle two
-    assert res["iqm"]["C_D"]["all"]["success_ratio"]["runs"] == 4
-    assert "Dd" not in res["iqm"] and set(res["iqm"]) == {"Cen", "C_D"}
+    # Runs are the unit: two runs, not two runs x two terrains.
+    assert res["iqm"][lcd]["all"]["success_ratio"]["runs"] == 2
+    one = res["iqm"][lcen]["all"]["success_ratio"]  # one run: no across-seed interval
+    assert one["runs"] == 1 and one["low"] is None and one["high"] is None
+    assert set(res["iqm"]) == {lcen, lcd}
 
     def poi(x: list[float], y: list[float]) -> float:
         return float(np.mean([(a > b) + 0.5 * (a == b) for a in x for b in y]))
 
     by = {(p["a"], p["b"], p["terrain"], p["metric"]): p
           for p in res["probability_of_improvement"]}
-    p = by[("Cen", "C_D", "1.0", "success_ratio")]
-    assert p["value"] == pytest.approx(poi(cen, cd))
-    q = by[("C_D", "Cen", "1.0", "success_ratio")]
+    p = by[(lcen, lcd, "1.0", "success_ratio")]
+    assert p["value"] == pytest.approx(poi(cen, cd)) and (p["runs_a"], p["runs_b"]) == (1, 2)
+    q = by[(lcd, lcen, "1.0", "success_ratio")]
     assert q["value"] == pytest.approx(1 - p["value"]) and q["low"] == pytest.approx(1 - p["high"])
-    mean_terrains = np.mean([poi(score("cen", s), score("cd", s)) for s in (1.0, 0.6)])
-    assert by[("Cen", "C_D", "all", "success_ratio")]["value"] == pytest.approx(mean_terrains)
-    assert ("Cen", "C_D", "0.6", "return_mean") in by
+    assert q["p_value"] is not None and not q["reliable"]
+    # Over all terrains: each run's mean over them, whole runs compared.
+    means = {a: [np.mean(v) for v in zip(score(a, 1.0), score(a, 0.6), strict=True)]
+             for a in ("cen", "cd")}
+    assert by[(lcen, lcd, "all", "success_ratio")]["value"] == pytest.approx(
+        poi(means["cen"], means["cd"]))
+    # Task 1's flat and hierarchical returns differ in kind: no P(A > B) between them.
+    assert (lcen, lcd, "0.6", "return_mean") not in by
     prof = res["performance_profile"]
     assert prof["taus"][0] == 0.0 and prof["taus"][-1] == 1.0 and len(prof["taus"]) == 21
-    curve = prof["rows"]["C_D"]["1.0"]
+    curve = prof["rows"][lcd]["1.0"]
     for tau, f in zip(prof["taus"], curve["fraction"], strict=True):
         assert f == pytest.approx(np.mean([x > tau for x in cd]))
-    assert "stratified" in res["aggregate_method"]
+    assert "whole runs" in res["aggregate_method"]
     # Budgets: each evaluated run's steps and seeds, the paper's 40M (x 5/6 hierarchical).
     rows = {(r["arch"], r["variant"]): r for r in res["rows"]}
     # (These evaluation results name no checkpoint steps: the run's trained steps stand in.)
@@ -370,30 +388,35 @@ def test_condition_names_are_the_engines() -> None:
 
 
 def test_reproduction_findings_from_the_runs(study: tuple[ServerProcess, Any]) -> None:
-    """F1-F5 with their evidence; verdicts wait for enough runs."""
+    """F1-F5 with their evidence; each finding compares what the paper compares, so two
+    C_D runs against one Cen run are no evidence for F2 (Dec vs Cen, C_D vs C_C, D_D vs D_C)."""
     server, runs = study
     with server.client(auth=False) as c:
         res = c.get("/api/reproduction").json()
     by = {(f["id"], f["task"]): f for f in res["findings"]}
     assert set(by) == {("F1", 1), ("F2", 1), ("F5", 1), ("F3", 2), ("F4", 2), ("F5", 2),
                        ("F3", 3), ("F4", 3), ("F5", 3)}
-    assert res["min_runs"] == 3
+    assert res["level"] == 0.05 and "Holm" in res["method"]
 
     def success(r: dict[str, Any], s: float) -> float:
         return float(np.mean([e["success"] for e in r["episodes"] if e["smoothness"] == s]))
 
     evaluated = [r for r in runs.values() if "episodes" in r]
     f5 = by[("F5", 1)]
-    diffs = [success(r, 1.0) - success(r, 0.6) for r in evaluated]
-    assert f5["value"] == pytest.approx(np.mean(diffs)) and f5["null"] == 0.0
+    diffs = np.array([success(r, 1.0) - success(r, 0.6) for r in evaluated])
+    assert f5["value"] == pytest.approx(np.mean((diffs > 0) + 0.5 * (diffs == 0)))
+    assert f5["null"] == 0.5 and f5["p_value"] is not None
     assert sorted(f5["groups"][0]["runs"]) == sorted(r["id"] for r in evaluated)
     assert f5["low"] <= f5["value"] <= f5["high"]
-    assert f5["verdict"] in ("supported", "contradicted", "not enough runs yet")
-    f2 = by[("F2", 1)]  # C_D's two runs against Cen's one: too few for a verdict
-    assert f2["verdict"] == "not enough runs yet" and f2["value"] is not None
-    assert [len(g["runs"]) for g in f2["groups"]] == [2, 1]
-    assert by[("F1", 1)]["verdict"] == "not enough runs yet"  # no Dec run
-    assert by[("F3", 2)]["value"] is None and by[("F3", 2)]["verdict"] == "not enough runs yet"
+    assert f5["verdict"] == "inconclusive" and f5["p_adjusted"] is None  # 3 runs: too few
+    f2 = by[("F2", 1)]
+    assert f2["verdict"] == "inconclusive" and f2["value"] is None
+    assert [p["a"].split(" ")[0] + " " + p["b"].split(" ")[0] for p in f2["parts"]] == [
+        "Dec Cen", "C_D C_C", "D_D D_C"]
+    assert not any(p["tested"] for p in f2["parts"])
+    assert by[("F1", 1)]["verdict"] == "inconclusive"  # no Dec run
+    assert by[("F3", 2)]["value"] is None and by[("F3", 2)]["verdict"] == "inconclusive"
+    assert res["protocol"]["1"]["paper"] is False
 
 
 def test_a_budget_takes_each_runs_evaluation_near_it(study: tuple[ServerProcess, Any]) -> None:
@@ -410,7 +433,14 @@ def test_a_budget_takes_each_runs_evaluation_near_it(study: tuple[ServerProcess,
                for b in (0, -1, "1M", 10**13)]
     assert near.status_code == far.status_code == 200, (near.text, far.text)
     assert final["budget"] is None and final["missing_at_budget"] == []
-    assert near.json()["rows"] == final["rows"] and near.json()["iqm"] == final["iqm"]
+    # At a budget the rows no longer differ by their budgets (every run is judged at the
+    # same step): the same runs and cells, the budget gone from their names.
+    def cells(res: dict[str, Any]) -> list[Any]:
+        return [(r["arch"], r["runs"], r["terrains"]) for r in res["rows"]]
+
+    assert cells(near.json()) == cells(final)
+    assert list(near.json()["iqm"].values()) == list(final["iqm"].values())
+    assert all("400 steps" not in r["label"] for r in near.json()["rows"])
     assert near.json()["budget"] == max(done.values()) + 30
     f = far.json()
     assert f["missing_at_budget"] == sorted(runs)
@@ -450,10 +480,11 @@ def test_reproduction_at_a_common_budget(study: tuple[ServerProcess, Any]) -> No
     f5 = by[("F5", 1)]
     assert f5["value"] is None and f5["groups"][0]["runs"] == []
     assert f5["groups"][0]["missing_at_budget"] == sorted(runs)
-    f2 = by[("F2", 1)]  # C_D's two runs (decentralised low level) against Cen's one
+    f2 = by[("F2", 1)]  # its sides list the runs without an evaluation at the budget
     cd = sorted(i for i, r in runs.items() if r["arch"] == "cd")
     cen = sorted(i for i, r in runs.items() if r["arch"] == "cen")
-    assert [g["missing_at_budget"] for g in f2["groups"]] == [cd, cen]
+    missing = {g["label"].split(" ")[0]: g["missing_at_budget"] for g in f2["groups"]}
+    assert missing["C_D"] == cd and missing["Cen"] == cen and missing["Dec"] == []
     f1 = by[("F1", 1)]  # training curves: the Cen run has not trained that far
     assert f1["groups"][1]["missing_at_budget"] == cen and f1["groups"][1]["runs"] == []
     assert f"{10 * done:,} physics steps" in f1["statistic"]

@@ -40,6 +40,11 @@ def compare(
         description="compare at this many physics steps: each run's evaluation whose "
                     "checkpoint is nearest it (within budget_tolerance); absent: each run's "
                     "final evaluation")] = None,
+    protocol: Annotated[str | None, Query(
+        max_length=1000, description="the evaluation protocol the cells pool (a key from "
+                                     "the response's protocols); absent: the paper's (100 "
+                                     "sampled episodes on 1.0 / 0.8 / 0.6, nominal) where any "
+                                     "run has it, else the one most runs have")] = None,
 ) -> CompareResponse:
     """The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
     or for the selected ``runs`` of one task (``task`` if they have runs of it)."""
@@ -57,7 +62,7 @@ def compare(
         raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
                                    keys, grid_points, run_ids=run_ids, condition=condition,
-                                   budget=budget)
+                                   budget=budget, protocol=protocol)
 
 
 @router.get("/reproduction", dependencies=[CanRead])
