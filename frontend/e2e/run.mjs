@@ -182,17 +182,18 @@ async function main() {
     // The evaluation drew its own episodes: a seed derived from the run, recorded.
     const evs = await fetch(`${base}/api/runs/${runId}/evaluations`).then((r) => r.json());
     check(evs[0]?.config?.draws === "run" && Number.isInteger(evs[0]?.config?.seed), `the evaluation records its own draws (${JSON.stringify(evs[0]?.config)})`);
-    // The aggregates beside the table: IQM of the run's success ratios with intervals.
+    // The aggregates beside the table: IQM of the run's success ratios; one run has no
+    // interval across runs.
     const iqm = page.getByTestId("iqm-table");
     await iqm.waitFor();
-    const iqmCell = (await iqm.locator("tr[data-row=Cen] td").first().textContent())?.trim() ?? "";
-    check(/^\d\.\d{3} \[\d\.\d{3}, \d\.\d{3}\]$/.test(iqmCell), `the IQM cell reads value [low, high] (got "${iqmCell}")`);
+    const iqmCell = (await iqm.locator("tr[data-arch=cen] td").first().textContent())?.trim() ?? "";
+    check(/^\d\.\d{3}$/.test(iqmCell), `the IQM cell of one run reads its value, no interval (got "${iqmCell}")`);
     await page.getByTestId("performance-profile").locator("canvas").first().waitFor();
-    // The reproduction view: Task 1's findings, one run is not enough for a verdict.
+    // The reproduction view: Task 1's findings, one run is no evidence either way.
     const repro = page.getByTestId("reproduction-table");
     await repro.waitFor();
     check((await repro.locator("tr[data-finding]").count()) === 3, "Task 1 lists F1, F2 and F5");
-    check((await repro.locator("tr[data-finding=F5] .verdict-not-enough-runs-yet").count()) === 1, "one run gives no verdict yet");
+    check((await repro.locator("tr[data-finding=F5] .verdict-inconclusive").count()) === 1, "one run gives no verdict");
     await page.getByTestId("compare-charts").locator("canvas").first().waitFor();
     await shot("07-compare");
     // The payload condition's table: the same row, its own evaluation.
@@ -283,9 +284,9 @@ async function main() {
     await csv.saveAs(join(ARTIFACTS, "compare-task1.csv"));
     const csvText = readFileSync(join(ARTIFACTS, "compare-task1.csv"), "utf8");
     check(csvText.startsWith("architecture,variant,source,seeds"), "the CSV export has its header");
-    check(csvText.includes("Cen,scratch,ours,1,"), "the CSV export has our Cen row");
+    check(/\nCen[^,\n]*,scratch,ours,1,/.test(csvText), "the CSV export has our Cen row");
     check(csvText.includes("\nstatistic,row,versus,terrain,metric,tau,value,ci95 low,ci95 high,runs\n"), "the CSV export has the aggregates block");
-    check(/\niqm,Cen,,all,success_ratio,/.test(csvText) && csvText.includes("\nperformance_profile,Cen,"), "the CSV export has IQM and profiles");
+    check(/\niqm,Cen[^,\n]*,,all,success_ratio,/.test(csvText) && csvText.includes("\nperformance_profile,Cen"), "the CSV export has IQM and profiles");
     const [tex] = await Promise.all([page.waitForEvent("download"), page.getByTestId("export-latex").click()]);
     await tex.saveAs(join(ARTIFACTS, "compare-task1.tex"));
     const texText = readFileSync(join(ARTIFACTS, "compare-task1.tex"), "utf8");

@@ -1,7 +1,8 @@
 import { describe, expect, it } from "vitest";
 import { aggregateTerrains, aggregatesCsv, aggregatesLatex, formatEst, improvementMatrix, type Aggregates } from "./aggregates";
 
-const est = (value: number, runs = 2) => ({ value, low: value - 0.1, high: value + 0.1, runs });
+const est = (value: number, runs = 2) => ({ value, low: value - 0.1, high: value + 0.1, runs, reliable: false });
+const pair = { p_value: 0.1, runs_a: 2, runs_b: 2, reliable: false };
 const agg: Aggregates = {
   aggregate_method: "rliable",
   iqm: {
@@ -9,11 +10,11 @@ const agg: Aggregates = {
     Dec: { "1.0": { success_ratio: est(0.9), return_mean: est(99) }, all: { success_ratio: est(0.9), return_mean: est(99) } },
   },
   probability_of_improvement: [
-    { a: "Cen", b: "Dec", terrain: "all", metric: "success_ratio", value: 0.25, low: 0.1, high: 0.4 },
-    { a: "Dec", b: "Cen", terrain: "all", metric: "success_ratio", value: 0.75, low: 0.6, high: 0.9 },
-    { a: "Dec", b: "Cen", terrain: "1.0", metric: "success_ratio", value: 1, low: 1, high: 1 },
+    { a: "Cen", b: "Dec", terrain: "all", metric: "success_ratio", value: 0.25, low: 0.1, high: 0.4, ...pair },
+    { a: "Dec", b: "Cen", terrain: "all", metric: "success_ratio", value: 0.75, low: 0.6, high: 0.9, ...pair },
+    { a: "Dec", b: "Cen", terrain: "1.0", metric: "success_ratio", value: 1, low: 1, high: 1, ...pair },
   ],
-  performance_profile: { taus: [0, 0.5, 1], rows: { Dec: { all: { fraction: [1, 1, 0], low: [1, 0.5, 0], high: [1, 1, 0] } } } },
+  performance_profile: { taus: [0, 0.5, 1], rows: { Dec: { all: { fraction: [1, 1, 0], low: [1, 0.5, 0], high: [1, 1, 0], runs: 2, reliable: false } } } },
 };
 
 describe("aggregates", () => {

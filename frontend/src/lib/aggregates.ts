@@ -12,6 +12,8 @@ export interface Est {
   value: number | null;
   low: number | null;
   high: number | null;
+  /** False where too few runs for the interval to hold its coverage (shown in grey). */
+  reliable?: boolean;
 }
 
 /** Terrains the aggregates cover, as the table orders them (highest smoothness first), then "all". */
@@ -34,7 +36,9 @@ export function formatEst(e: Est | undefined, digits = 3): string {
 }
 
 /** P(row > column) for every pair of rows on one terrain and metric (null on the diagonal). */
-export function improvementMatrix(a: Aggregates, terrain: string, metric: AggMetric): { labels: string[]; cells: (Est | null)[][] } {
+export type Pair = Aggregates["probability_of_improvement"][number];
+
+export function improvementMatrix(a: Aggregates, terrain: string, metric: AggMetric): { labels: string[]; cells: (Pair | null)[][] } {
   const labels = Object.keys(a.iqm);
   const by = new Map(a.probability_of_improvement
     .filter((p) => p.terrain === terrain && p.metric === metric)
@@ -67,7 +71,7 @@ export function aggregatesCsv(a: Aggregates): string {
   for (const [row, byTerrain] of Object.entries(a.performance_profile.rows)) {
     for (const [t, curve] of Object.entries(byTerrain)) {
       taus.forEach((tau, i) => push(["performance_profile", row, null, t, "success_ratio", tau,
-        curve.fraction[i] ?? null, curve.low[i] ?? null, curve.high[i] ?? null, null]));
+        curve.fraction[i] ?? null, curve.low?.[i] ?? null, curve.high?.[i] ?? null, null]));
     }
   }
   return lines.join("\n") + "\n";
@@ -87,7 +91,7 @@ export function aggregatesLatex(a: Aggregates, task: number): string {
   const lines = [
     "\\begin{table}[t]",
     "\\centering",
-    `\\caption{Task ${task}: interquartile mean of the runs' success ratios (95\\% stratified bootstrap CI).}`,
+    `\\caption{Task ${task}: interquartile mean of the runs' success ratios (95\\% bootstrap CI over whole runs).}`,
     `\\begin{tabular}{l${" c".repeat(terrains.length)}}`,
     "\\toprule",
     "Architecture & " + terrains.map((t) => (t === ALL ? "All" : `Smoothness ${t}`)).join(" & ") + " \\\\",
@@ -102,7 +106,7 @@ export function aggregatesLatex(a: Aggregates, task: number): string {
     lines.push(
       "\\begin{table}[t]",
       "\\centering",
-      `\\caption{Task ${task}: probability that a run of the row's architecture has a higher success ratio than one of the column's, averaged over terrains (95\\% CI).}`,
+      `\\caption{Task ${task}: probability that a run of the row's architecture has a higher success ratio than one of the column's, each run's mean over the terrains (95\\% Newcombe CI).}`,
       `\\begin{tabular}{l${" c".repeat(m.labels.length)}}`,
       "\\toprule",
       "P(row $>$ column) & " + m.labels.map(latexEscape).join(" & ") + " \\\\",

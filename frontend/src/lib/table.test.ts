@@ -58,26 +58,34 @@ describe("buildTable", () => {
 });
 
 describe("bestCells", () => {
-  it("highlights the highest return and ratio and the lowest power among our rows", () => {
-    const t = buildTable(2, rows);
+  it("bolds the best only where its interval across seeds clears every other row's", () => {
+    const t = buildTable(2, rows.map((r) => ({ ...r, seeds: [0, 1] })));
     const best = bestCells(t);
-    expect(best.has(cellId(3, "1.0", "return"))).toBe(true); // C_D 120
-    expect(best.has(cellId(2, "1.0", "ratio"))).toBe(true); // Dec 0.993
-    expect(best.has(cellId(3, "1.0", "psuc"))).toBe(true); // C_D 400
+    expect(best.has(cellId(3, "1.0", "return"))).toBe(true); // C_D 120 [119, 121] clear of 104.47 [103.47, 105.47]
     expect(best.has(cellId(1, "1.0", "return"))).toBe(false); // paper rows never compete
+    expect(best.has(cellId(2, "1.0", "ratio"))).toBe(false); // Dec 0.993 is ahead, but no interval says so
+    expect(best.has(cellId(3, "1.0", "psuc"))).toBe(false);
   });
 
-  it("shares the highlight between values equal at the displayed precision", () => {
-    const best = bestCells(buildTable(1, rows));
-    expect(best.has(cellId(0, "0.8", "return"))).toBe(true); // 90.00
-    expect(best.has(cellId(2, "0.8", "return"))).toBe(true); // 90.004 -> 90.00
-    expect(best.has(cellId(0, "0.8", "psuc"))).toBe(false); // the only value: nothing to beat
+  it("bolds nothing a point estimate wins by a hair, a tie, or one seed", () => {
+    const close = rows.map((r) => ({ ...r, seeds: [0, 1] }));
+    const best = bestCells(buildTable(1, close));
+    expect(best.has(cellId(0, "0.8", "return"))).toBe(false); // 90.00 and 90.00: a tie
+    expect(best.has(cellId(2, "0.8", "return"))).toBe(false);
+    const one = bestCells(buildTable(2, rows)); // Dec and C_D: one seed each
+    expect(one.has(cellId(3, "1.0", "return"))).toBe(false);
   });
 
   it("ranks flat and hierarchical returns apart in Task 1", () => {
-    const best = bestCells(buildTable(1, rows));
-    expect(best.has(cellId(2, "1.0", "return"))).toBe(true); // Dec, best flat
+    const best = bestCells(buildTable(1, rows.map((r) => ({ ...r, seeds: [0, 1] }))));
+    expect(best.has(cellId(2, "1.0", "return"))).toBe(true); // Dec 104.47 [103.47, 105.47] vs Cen 99.08 [98.08, 100.08]
     expect(best.has(cellId(3, "1.0", "return"))).toBe(false); // C_D alone among hierarchical
+  });
+
+  it("names rows by the service's labels", () => {
+    const t = buildTable(1, [{ ...rows[1]!, label: "Dec · lr 0.0001", key: "k1" }]);
+    expect(t.rows[0]?.label).toBe("Dec · lr 0.0001");
+    expect(t.rows[0]?.key).toBe("k1");
   });
 });
 
@@ -120,7 +128,9 @@ describe("toLatex", () => {
     expect(tex).toContain("\\begin{tabular}{l c c c c c c c c c}");
     expect(tex).toContain("\\multicolumn{3}{c}{Smoothness 1.0}");
     expect(tex).toContain("\\cmidrule(lr){2-4} \\cmidrule(lr){5-7} \\cmidrule(lr){8-10}");
-    expect(tex).toContain("C\\_D (1) & \\textbf{120.000 (1.234)} & 0.500 & \\textbf{400.00 (10.00)}");
+    expect(tex).toContain("C\\_D (1) & 120.000 (1.234) & 0.500 & 400.00 (10.00)"); // one seed: nothing separates it
+    const two = toLatex(buildTable(2, rows.map((r) => ({ ...r, seeds: [0, 1] }))), { includePaper: false, includeCi: false, caption: "x" });
+    expect(two).toContain("C\\_D (2) & \\textbf{120.000 (1.234)} & 0.500 & 400.00 (10.00)");
     expect(tex).toContain("\\quad\\textit{paper (10, 40M)} & \\textcolor{gray}{\\textit{99.080 (22.480)}}");
     expect(tex).toContain(" & -- & ");
     expect(tex).toContain("Cen (2, 500k–1M) & ");

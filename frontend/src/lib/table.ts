@@ -25,15 +25,21 @@ export interface CellValue {
   mean: number | null;
   std: number | null;
   ci: { low: number | null; high: number | null } | null;
+  /** What the interval resampled: seeds, or (a row of one seed) its episodes. */
+  ciOver?: "seeds" | "episodes";
 }
 
 export interface TableRow {
   arch: string;
   variant: string;
   label: string;
+  /** The row's id (ours: the service's row key). */
+  key: string;
   source: "ours" | "paper";
   seeds: number[];
   runs: number[];
+  /** Evaluated runs left out: another run of the row has their seed. */
+  duplicates?: number[];
   /** Physics steps each evaluated run trained (ours), or the paper's budget (one value). */
   steps: number[];
   episodes: Record<string, number>;
@@ -63,11 +69,16 @@ export interface StatsLike {
   power_success_mean: number | null;
   power_success_std?: number | null;
   ci95?: Record<string, { low: number | null; high: number | null }>;
+  ci_over?: "seeds" | "episodes";
 }
 
 export interface RowLike {
   arch: string;
   variant: string;
+  /** The service's name for the row ("Dec · lr 0.0001"); absent: the architecture's. */
+  label?: string;
+  key?: string;
+  duplicates?: number[];
   seeds: number[];
   runs: number[];
   terrains: Record<string, StatsLike>;
@@ -83,10 +94,11 @@ const EMPTY: CellValue = { mean: null, std: null, ci: null };
 function cellsOf(stats: StatsLike | undefined, withCi: boolean): Record<MetricKey, CellValue> {
   if (!stats) return { return: EMPTY, ratio: EMPTY, psuc: EMPTY };
   const ci = (k: string) => (withCi ? (stats.ci95?.[k] ?? null) : null);
+  const ciOver = withCi ? { ciOver: stats.ci_over ?? "seeds" } : {};
   return {
-    return: { mean: stats.return_mean, std: stats.return_std ?? null, ci: ci("return_mean") },
-    ratio: { mean: stats.success_ratio, std: null, ci: ci("success_ratio") },
-    psuc: { mean: stats.power_success_mean, std: stats.power_success_std ?? null, ci: ci("power_success_mean") },
+    return: { mean: stats.return_mean, std: stats.return_std ?? null, ci: ci("return_mean"), ...ciOver },
+    ratio: { mean: stats.success_ratio, std: null, ci: ci("success_ratio"), ...ciOver },
+    psuc: { mean: stats.power_success_mean, std: stats.power_success_std ?? null, ci: ci("power_success_mean"), ...ciOver },
   };
 }
 
@@ -100,8 +112,10 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
       cells[t] = cellsOf(r.terrains[t], true);
       episodes[t] = r.terrains[t]?.episodes ?? 0;
     }
-    out.push({ arch: r.arch, variant: r.variant, label: archLabel(r.arch, r.variant), source: "ours",
-      seeds: r.seeds, runs: r.runs, steps: r.steps ?? [], episodes, cells, physics: r.physics ?? [] });
+    const label = r.label ?? archLabel(r.arch, r.variant);
+    const key = r.key ?? `${r.arch}/${r.variant}/${label}`;
+    out.push({ arch: r.arch, variant: r.variant, label, key, source: "ours",
+      seeds: r.seeds, runs: r.runs, duplicates: r.duplicates ?? [], steps: r.steps ?? [], episodes, cells, physics: r.physics ?? [] });
     if (r.paper) {
       const pc: TableRow["cells"] = {};
       for (const t of terrains) {
@@ -109,7 +123,7 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
         pc[t] = cellsOf(p ? (p as unknown as StatsLike) : undefined, false);
       }
       out.push({ arch: r.arch, variant: r.variant, label: r.paper_label ?? archLabel(r.arch, r.variant),
-        source: "paper", seeds: [], runs: [], steps: r.paper_steps != null ? [r.paper_steps] : [], episodes: {}, cells: pc });
+        key: `paper:${key}`, source: "paper", seeds: [], runs: [], steps: r.paper_steps != null ? [r.paper_steps] : [], episodes: {}, cells: pc });
     }
   }
   return { task, terrains: [...terrains], rows: out, digits: digitsFor(task) };
@@ -150,30 +164,39 @@ export function cellId(row: number, terrain: string, key: MetricKey): string {
 }
 
 /**
- * The best of our rows per column, compared at the displayed precision (ties share it).
- * In Task 1, flat and hierarchical returns are not comparable (spec 10.1): each group has
- * its own best return.
+ * The best of our rows per column, bold only where the intervals separate it: its 95%
+ * interval across seeds lies clear of every other row's (so each needs two or more seeds;
+ * an interval over one seed's episodes says nothing about other seeds). A point estimate
+ * ahead by a hair is not "best". In Task 1, flat and hierarchical returns are not
+ * comparable (spec 10.1): each group has its own best return.
  */
 export function bestCells(table: CompareTable): Set<string> {
   const best = new Set<string>();
   const groupOf = (r: TableRow, key: MetricKey) =>
     table.task === 1 && key === "return" ? (HIERARCHICAL.has(r.arch) ? "hier" : "flat") : "all";
+  type Entry = { i: number; v: number; low: number | null; high: number | null };
   for (const t of table.terrains) {
     for (const m of METRICS) {
-      const groups = new Map<string, { i: number; v: number }[]>();
+      const groups = new Map<string, Entry[]>();
       table.rows.forEach((r, i) => {
         if (r.source !== "ours") return;
-        const v = r.cells[t]?.[m.key]?.mean;
+        const c = r.cells[t]?.[m.key];
+        const v = c?.mean;
         if (v == null || !Number.isFinite(v)) return;
         const g = groupOf(r, m.key);
         const list = groups.get(g) ?? [];
-        list.push({ i, v: round(v, table.digits[m.key]) });
+        const seeds = c?.ciOver !== "episodes" && r.seeds.length > 1;
+        list.push({ i, v: round(v, table.digits[m.key]), low: seeds ? (c?.ci?.low ?? null) : null, high: seeds ? (c?.ci?.high ?? null) : null });
         groups.set(g, list);
       });
       for (const list of groups.values()) {
         if (list.length < 2) continue; // a lone value is not "best" of anything
-        const target = m.better === "max" ? Math.max(...list.map((x) => x.v)) : Math.min(...list.map((x) => x.v));
-        for (const x of list) if (x.v === target) best.add(cellId(x.i, t, m.key));
+        const sign = m.better === "max" ? 1 : -1;
+        const top = list.reduce((a, b) => (sign * b.v > sign * a.v ? b : a));
+        if (list.some((x) => x !== top && x.v === top.v)) continue; // a tie: nothing separates
+        const clear = list.every((x) => x === top || (top.low != null && top.high != null && x.low != null && x.high != null
+          && (sign > 0 ? top.low > x.high : top.high < x.low)));
+        if (clear) best.add(cellId(top.i, t, m.key));
       }
     }
   }

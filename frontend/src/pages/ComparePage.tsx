@@ -49,7 +49,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
             if (r.source === "paper" && !showPaper) return null;
             const paper = r.source === "paper";
             return (
-              <tr key={`${r.arch}${r.variant}${r.source}`} className={paper ? "paper-row" : "ours-row"} data-arch={r.arch}>
+              <tr key={r.key} className={paper ? "paper-row" : "ours-row"} data-arch={r.arch} data-row={r.label}>
                 <th className="left">
                   {paper ? <span className="muted">paper{r.label !== archLabel(r.arch, r.variant) ? ` (${r.label})` : ""}</span> : (
                     <span className="arch-tag"><i style={{ background: archColor(r.arch) }} />{r.label}</span>
@@ -57,7 +57,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
                   {(r.physics?.length ?? 0) > 1 && <span className="tag warn" data-testid="mixed-physics"
                     title={`This row pools runs trained on different physics: ${r.physics?.join("; ")}. Their results are not directly comparable.`}>mixed physics</span>}
                 </th>
-                <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}` : "no evaluated run"}>
+                <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}${r.duplicates?.length ? `; left out (a second run of a seed): ${r.duplicates.map((x) => `#${x}`).join(", ")}` : ""}` : "no evaluated run"}>
                   {paper ? <span className="muted">10</span> : r.seeds.length || <span className="muted">0</span>}
                 </td>
                 <td className="num" data-testid="row-steps" title={r.steps.length ? r.steps.map((x) => x.toLocaleString("en-US")).join(", ") + " physics steps" : undefined}>
@@ -67,7 +67,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
                   const c = r.cells[t]?.[m.key] ?? { mean: null, std: null, ci: null };
                   const isBest = best.has(cellId(i, t, m.key));
                   const d = table.digits[m.key];
-                  const ci = showCi && !paper ? formatCi(m.key, c, d) : "";
+                  const ci = showCi && !paper ? formatCi(m.key, c, d) + (c.ciOver === "episodes" && formatCi(m.key, c, d) ? " episodes" : "") : "";
                   const episodes = r.episodes[t];
                   return (
                     <td key={`${t}${m.key}`} className={`num${isBest ? " best" : ""}${c.mean == null ? " missing" : ""}`}
@@ -97,7 +97,7 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
       if (!c) return [];
       const arch = archOf.get(label);
       return [{ label, color: arch ? archColor(arch) : "#888", dash: label.endsWith("_TL") ? [6, 3] : undefined,
-        values: c.fraction, band: { lower: c.low, upper: c.high }, width: 2 }];
+        values: c.fraction, band: c.low && c.high ? { lower: c.low, upper: c.high } : undefined, width: 2 }];
     });
     return lines;
   }, [agg, rows, terrain, archOf]);
@@ -115,11 +115,11 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
           </thead>
           <tbody>
             {rows.map((label) => (
-              <tr key={label} className="ours-row" data-row={label}>
+              <tr key={label} className="ours-row" data-row={label} data-arch={archOf.get(label)}>
                 <th className="left">{label}</th>
                 {terrains.map((t) => {
                   const e = agg.iqm[label]?.[t]?.success_ratio;
-                  return <td key={t} className="num" title={e ? `${e.runs} run-terrain scores` : undefined}>{formatEst(e)}</td>;
+                  return <td key={t} className={`num${e && !e.reliable ? " unreliable" : ""}`} title={e ? reliability(e.runs, e.reliable, e.low != null) : undefined}>{formatEst(e)}</td>;
                 })}
                 {terrains.map((t) => <td key={`r${t}`} className="num">{formatEst(agg.iqm[label]?.[t]?.return_mean, 2)}</td>)}
               </tr>
@@ -139,7 +139,8 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
             <tbody>
               {matrix.labels.map((l, i) => (
                 <tr key={l}><th className="left">{l}</th>
-                  {(matrix.cells[i] ?? []).map((c, j) => <td key={j} className="num">{c ? formatEst(c, 2) : ""}</td>)}
+                  {(matrix.cells[i] ?? []).map((c, j) => <td key={j} className={`num${c && !c.reliable ? " unreliable" : ""}`}
+                    title={c ? `${c.runs_a} against ${c.runs_b} runs; one-sided exact p = ${c.p_value?.toPrecision(2) ?? "–"} (not corrected for the other pairs)${c.reliable ? "" : "; interval unreliable below 6 runs a side"}` : undefined}>{c ? formatEst(c, 2) : ""}</td>)}
                 </tr>
               ))}
             </tbody>
@@ -154,25 +155,48 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
   );
 }
 
-/** The paper's findings for one task, with our evidence (computed by the service). */
-function ReproductionView({ findings, task, minRuns, tolerance }: { findings: Finding[]; task: number; minRuns: number; tolerance: number }) {
+function reliability(runs: number, reliable: boolean, hasInterval: boolean): string {
+  if (!hasInterval) return `${runs} run${runs === 1 ? "" : "s"}: no interval across runs`;
+  return `${runs} runs${reliable ? "" : "; too few for the interval to hold its 95% coverage"}`;
+}
+
+/** The paper's findings for one task, with our evidence and a verdict (computed by the service). */
+function ReproductionView({ findings, task, level, tolerance }: { findings: Finding[]; task: number; level: number; tolerance: number }) {
   const mine = findings.filter((f) => f.task === task);
   if (!mine.length) return null;
   const budget = mine[0]?.budget ?? null;
   const steps = (lo: number | null | undefined, hi: number | null | undefined) =>
     lo == null || hi == null ? "–" : lo === hi ? compactSteps(lo) : `${compactSteps(lo)}–${compactSteps(hi)}`;
+  const p = (v: number | null | undefined) => (v == null ? "–" : v < 0.001 ? v.toExponential(1) : v.toFixed(3));
   return (
     <div className="table-wrap">
       <table className="compare-table" data-testid="reproduction-table">
         <thead>
-          <tr><th className="left">Finding</th><th className="left">Evidence</th><th className="num">Statistic [95% CI]</th><th className="left">Runs (budget)</th><th className="left">Verdict</th></tr>
+          <tr><th className="left">Finding</th><th className="left">Evidence</th><th className="num">P(better) [95% CI]</th><th className="num" title="one-sided exact p for the claim; Holm-adjusted two-sided p across the findings">p (Holm)</th><th className="left">Runs (budget)</th><th className="left">Verdict</th></tr>
         </thead>
         <tbody>
           {mine.map((f) => (
             <tr key={`${f.id}${f.task}`} data-finding={f.id}>
               <th className="left">{f.id}: {f.claim}</th>
-              <td className="left small">{f.statistic}</td>
-              <td className="num">{formatEst(f)}<div className="ci">no difference: {f.null}</div></td>
+              <td className="left small">
+                {f.statistic}
+                <div className="muted">{f.rows}</div>
+                {f.parts.length > 1 && (
+                  <ul className="finding-parts" data-testid="finding-parts">
+                    {f.parts.map((x) => (
+                      <li key={`${x.a}${x.b}`} className={x.tested ? "" : "muted"}>
+                        {x.a} vs {x.b}: {x.runs_a.length} against {x.runs_b.length} runs
+                        {x.value != null ? `, P = ${formatEst({ value: x.value, low: x.low, high: x.high }, 2)}${x.reliable ? "" : " (interval unreliable)"}, p = ${p(x.p_value)}` : ""}
+                        {x.tested ? "" : " — too few runs to count"}
+                      </li>
+                    ))}
+                  </ul>
+                )}
+              </td>
+              <td className={`num${f.value != null && !f.reliable ? " unreliable" : ""}`} title={f.value != null && !f.reliable ? "fewer than 6 runs a side: the interval's coverage falls short of 95%" : undefined}>
+                {f.value != null ? formatEst(f) : "–"}<div className="ci">no difference: {f.null}</div>
+              </td>
+              <td className="num">{p(f.p_value)}<div className="ci">{f.p_adjusted == null ? "too few runs" : `Holm ${p(f.p_adjusted)}`}</div></td>
               <td className="left small" data-testid="finding-runs">
                 {f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}
                 {f.groups.some((g) => (g.missing_at_budget ?? []).length > 0) && (
@@ -182,16 +206,20 @@ function ReproductionView({ findings, task, minRuns, tolerance }: { findings: Fi
                   </div>
                 )}
               </td>
-              <td className={`left verdict-${f.verdict.replace(/ /g, "-")}`}>{f.verdict}</td>
+              <td className={`left verdict-${f.verdict}`}>
+                {f.verdict}
+                {f.verdict === "inconclusive" && f.runs_needed != null && <div className="muted small">about {f.runs_needed} runs a side would tell</div>}
+              </td>
             </tr>
           ))}
         </tbody>
       </table>
       <p className="footnote muted small">
-        A verdict needs {minRuns} runs per side and an interval clear of “no difference”.{" "}
+        Each finding: an exact one-sided test on each run's score (its mean over the terrains), Holm's correction across the findings;
+        a verdict either way at most {Math.round(level * 100)}% of the time when nothing differs. Three runs a side can never give one; five can.{" "}
         {budget != null
           ? `Judged at a common budget of ${compactSteps(budget)} physics steps: each run's evaluation nearest it, within ${Math.round(tolerance * 100)}% (F1: training up to it).`
-          : "Judged at each run's final evaluation."}
+          : "Judged at each run's final evaluation (F1: training up to the steps every compared run reached)."}
       </p>
     </div>
   );
@@ -291,7 +319,9 @@ export function ComparePage() {
   const [notice, setNotice] = useState<string | null>(null);
   const set = (changes: Record<string, string | null>) => navigate(withQuery(path, query, changes), { replace: true });
 
-  const key = JSON.stringify({ selection, task, keys, grid, condition, budget });
+  // The evaluation protocol the cells pool (a key the service lists); absent: its default.
+  const protocol = query.get("protocol");
+  const key = JSON.stringify({ selection, task, keys, grid, condition, budget, protocol });
   // Every number on this page comes from the service, for a task or a selection alike.
   const data = useApi(key, () => unwrap(api.GET("/api/compare", {
     params: { query: {
@@ -300,6 +330,7 @@ export function ComparePage() {
       curve_keys: keys, grid_points: grid as (typeof GRID_CHOICES)[number],
       condition: condition === "nominal" ? undefined : condition,
       budget: budget ?? undefined,
+      protocol: protocol ?? undefined,
     } },
   })), 15000);
   const d = data.data;
@@ -341,13 +372,14 @@ export function ComparePage() {
     else setNotice("Every finished run of this task has an evaluation (or one is queued).");
   };
 
-  // Runs compared without an evaluation at the budget: evaluate them at it.
-  const evaluateMissing = async () => {
-    const missing = new Set(d?.missing_at_budget ?? []);
-    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, limit: 500 } } }));
+  // Runs compared without an evaluation at the budget (or of the protocol): evaluate them.
+  const evaluateMissing = async (ids: readonly number[] = d?.missing_at_budget ?? [], finished = false) => {
+    const missing = new Set(ids);
+    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, limit: 500, status: finished ? "succeeded" : undefined } } }));
     const todo = page.items.filter((r) => missing.has(r.id));
     setEvaluateStep(d?.budget ?? null);
     if (todo.length) setEvaluate(todo);
+    else setNotice("None of these runs has finished training yet.");
   };
   const budgetSteps = useMemo(() => [...new Set((d?.rows ?? []).flatMap((r) => r.steps))].sort((a, b) => a - b), [d]);
 
@@ -407,14 +439,32 @@ export function ComparePage() {
                   <>
                     {" "}{d.missing_at_budget.length} run{d.missing_at_budget.length === 1 ? " has" : "s have"} no evaluation at it and {d.missing_at_budget.length === 1 ? "is" : "are"} left out
                     {" "}(<span data-testid="budget-missing">{d.missing_at_budget.map((x) => `#${x}`).join(", ")}</span>).{" "}
-                    <button type="button" className="link-button" onClick={() => void evaluateMissing()}>Evaluate them at {compactSteps(d.budget)}…</button>
+                    <button type="button" className="link-button" onClick={() => void evaluateMissing(d.missing_at_budget)}>Evaluate them at {compactSteps(d.budget)}…</button>
                   </>
+                )}
+              </div>
+            )}
+            {d.protocol && (!d.protocol.paper || d.protocols.length > 1 || d.unevaluated.length > 0) && (
+              <div className={`banner ${d.protocol.paper ? "banner-info" : "banner-warn"}`} data-testid="protocol-banner">
+                Every cell pools <strong>{d.protocol.label}</strong>
+                {d.protocol.paper ? " (the paper's protocol)." : ": not the paper's protocol (100 sampled episodes on each of 1.0 / 0.8 / 0.6, nominal), so not comparable with the paper's rows."}
+                {d.protocols.length > 1 && (
+                  <>{" "}<select aria-label="Evaluation protocol" data-testid="protocol-select" value={d.protocol.key}
+                    onChange={(e) => set({ protocol: e.target.value })}>
+                    {d.protocols.map((p) => <option key={p.key} value={p.key}>{p.label} ({p.runs} run{p.runs === 1 ? "" : "s"})</option>)}
+                  </select></>
+                )}
+                {d.unevaluated.length > 0 && (
+                  <>{" "}{d.unevaluated.length} run{d.unevaluated.length === 1 ? " has" : "s have"} no evaluation of it
+                    {" "}(<span data-testid="protocol-missing">{d.unevaluated.map((x) => `#${x}`).join(", ")}</span>).{" "}
+                    <button type="button" className="link-button" onClick={() => void evaluateMissing(d.unevaluated, true)}>Evaluate the finished ones…</button></>
                 )}
               </div>
             )}
             <TableView table={table} showPaper={showPaper} showCi={showCi} />
             <p className="footnote muted small">
-              Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>){d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
+              Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>) only where its 95% interval across seeds clears every other row's{d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
+              Rows hold like runs: a setting that differs from the spec's makes its own row, named by it; a second run of a seed counts once. A row of one seed has no interval across seeds (one over its episodes is marked "episodes").
               CI: {d.ci_method}. Power: sum over the episode of |ctrl · joint velocity|, successful episodes only.
             </p>
           </div>
@@ -450,7 +500,7 @@ export function ComparePage() {
                   )}
                 </div>
               )}
-              <ReproductionView findings={repro.data.findings} task={d.task} minRuns={repro.data.min_runs} tolerance={repro.data.budget_tolerance} />
+              <ReproductionView findings={repro.data.findings} task={d.task} level={repro.data.level} tolerance={repro.data.budget_tolerance} />
             </div>
           )}
 
