@@ -61,11 +61,16 @@ def test_milestones_evaluations_at_a_step_and_compare_at_a_budget(tmp_path: Path
                 assert res.status_code == 200, res.text
                 data = res.json()
                 return data, next(x for x in data["rows"] if x["arch"] == "cd"
-                                  and x["variant"] == "scratch")
+                                  and x["variant"] == "scratch" and x["runs"])
 
-            data, cd = row({})
+            data, _ = row({})
             assert data["budget"] is None and data["missing_at_budget"] == []
-            assert cd["runs"] == [run["id"], other["id"]] and cd["steps"] == [600, 200]
+            # Final evaluations after 600 and after 200 steps: two experiments, two rows.
+            cds = [x for x in data["rows"] if x["arch"] == "cd" and x["runs"]]
+            assert sorted((x["runs"], x["steps"]) for x in cds) == [
+                ([run["id"]], [600]), ([other["id"]], [200])]
+            assert {"600 steps", "200 steps"} <= {s for x in cds for s in x["settings"]}
+            # At a common budget the runs' totals are no difference: one row.
             data, cd = row({"budget": 410})
             assert data["budget"] == 410 and data["budget_tolerance"] == 0.1
             assert cd["runs"] == [run["id"]] and cd["steps"] == [400]
@@ -73,7 +78,7 @@ def test_milestones_evaluations_at_a_step_and_compare_at_a_budget(tmp_path: Path
             assert cd["terrains"]["1.0"]["return_mean"] == at_done["terrains"]["1.0"][
                 "return_mean"]
             # The aggregates follow the budget: one run of C_D at 400 steps.
-            assert data["iqm"]["C_D"]["1.0"]["success_ratio"]["runs"] == 1
+            assert data["iqm"][cd["label"]]["1.0"]["success_ratio"]["runs"] == 1
             data, cd = row({"budget": 200})
             assert cd["runs"] == [other["id"]] and cd["steps"] == [200]
             assert data["missing_at_budget"] == [run["id"]]
@@ -82,7 +87,7 @@ def test_milestones_evaluations_at_a_step_and_compare_at_a_budget(tmp_path: Path
             rep = c.get("/api/reproduction", params={"budget": 410}).json()
             f2 = next(f for f in rep["findings"] if f["id"] == "F2")
             assert f2["budget"] == 410 and "410 physics steps" in f2["statistic"]
-            low = f2["groups"][0]  # decentralised low levels: C_D
+            low = next(g for g in f2["groups"] if g["label"].startswith("C_D"))
             assert low["runs"] == [run["id"]] and low["steps_min"] == low["steps_max"] == 400
             assert low["missing_at_budget"] == [other["id"]] == rep["missing_at_budget"]
             # The worker's log says which checkpoint each evaluation took.
