@@ -484,6 +484,9 @@ class FindingGroup(BaseModel):
     missing_at_budget: list[int]
     """With a ``budget``: this side's runs without an evaluation at it (F1: not trained
     that far), left out of the statistic."""
+    without_score: list[int]
+    """Evaluated runs (in ``runs``) without a score, left out of the statistic (F2: no
+    successful episode, so no power, on some terrain)."""
 
 
 class FindingPart(BaseModel):

@@ -124,10 +124,14 @@ def _run_scores(scores: Scores, row: RowKey | None, metric: int, terrains: Seque
 
 
 def _group(label: str, ids: Sequence[int], steps: Mapping[int, int],
-           missing: Sequence[int] = ()) -> FindingGroup:
+           missing: Sequence[int] = (), scored: Sequence[int] | None = None) -> FindingGroup:
+    """One side: its runs (one per seed), their budget, those without an evaluation at it
+    and those without a score (``scored``: the runs that have one; None: all)."""
     got = [steps[i] for i in ids if i in steps]
+    left = [] if scored is None else sorted(set(ids) - set(scored))
     return FindingGroup(label=label, runs=sorted(ids), steps_min=min(got, default=None),
-                        steps_max=max(got, default=None), missing_at_budget=sorted(missing))
+                        steps_max=max(got, default=None), missing_at_budget=sorted(missing),
+                        without_score=left)
 
 
 def _part(a: str, b: str, xa: Mapping[int, Any], xb: Mapping[int, Any], t: verdict.Test,
@@ -179,7 +183,8 @@ def _compared(fid: str, task: _Task, claim: str, statistic: str,
         for label, row, xs in ((la, ra, xa), (lb, rb, xb)):
             if label not in {g.label for g in groups}:
                 gone = [i for i in task.everyone.get(row, []) if i in task.missing] if row else []
-                groups.append(_group(label, list(xs), task.steps, gone))
+                evaluated = task.members.get(row, []) if row is not None else []
+                groups.append(_group(label, evaluated, task.steps, gone, list(xs)))
     if tests:
         test: verdict.Test | None = tests[0] if len(tests) == 1 else verdict.all_of(fid, tests)
     else:  # nothing can reach the level yet: runs_needed says how far off

@@ -65,9 +65,11 @@ class EvalConfig:
     weak_factor: float = 0.5
     """Control scale of the weak leg's actuators (leg_weak)."""
     payload_factor: float = 1.5
-    """Torso mass multiplier (payload; 1.5: +50 %)."""
+    """Torso mass and inertia multiplier (payload): the torso only, so 1.5 takes the robot
+    from 8.79 to 10.42 kg (+19 %)."""
     obs_noise_std: float = 0.1
-    """Std of the observation noise (obs_noise), in observation units."""
+    """Std of the observation noise (obs_noise), the same on every input in its raw unit
+    (0.1: about 6 degrees on a joint angle, nothing on joint forces of order 100)."""
     step: int | None = None
     """Evaluate the checkpoint nearest this many physics steps (the run's milestones
     ``checkpoints/step-<N>.pt`` and its latest checkpoint); None: the latest checkpoint

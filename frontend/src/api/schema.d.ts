@@ -1320,6 +1320,8 @@ export interface components {
             steps_max: number | null;
             /** Steps Min */
             steps_min: number | null;
+            /** Without Score */
+            without_score: number[];
         };
         /**
          * FindingPart

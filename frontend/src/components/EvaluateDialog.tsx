@@ -212,7 +212,7 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
               ))}
             </div>
             {(uses("leg_disabled") || uses("leg_weak")) && (
-              <label className="check-label">Leg
+              <label className="check-label" title="Disabled: the leg's two actuators get control 0, and the policy observes that 0 as the leg's last control">Leg
                 <select aria-label="Leg" value={leg} onChange={(e) => setLeg(e.target.value as (typeof LEGS)[number])}>
                   {LEGS.map((l) => <option key={l} value={l}>{l}</option>)}
                 </select>
@@ -224,13 +224,15 @@ export function EvaluateDialog({ runs, onClose, step: initialStep = null }: {
               </label>
             )}
             {uses("payload") && (
-              <label className="check-label">Torso mass ×
+              <label className="check-label" title="Multiplies the torso's mass and inertia only: x1.5 takes the robot from 8.79 to 10.42 kg (+19 %), not +50 %">Torso mass ×
                 <input aria-label="Torso mass factor" inputMode="decimal" value={payload} onChange={(e) => setPayload(e.target.value)} style={{ width: "6em" }} />
+                <span className="muted small" data-testid="payload-hint">torso only: ×1.5 is +19 % of the robot's 8.79 kg</span>
               </label>
             )}
             {uses("obs_noise") && (
-              <label className="check-label">Noise std
+              <label className="check-label" title="The same std on every input in its raw unit: 0.1 is about 6 degrees on a joint angle and nothing on joint forces of order 100">Noise std
                 <input aria-label="Observation noise std" inputMode="decimal" value={noise} onChange={(e) => setNoise(e.target.value)} style={{ width: "6em" }} />
+                <span className="muted small" data-testid="noise-hint">raw units on every input: 0.1 ≈ 6° on angles, nil on forces</span>
               </label>
             )}
           </div>

@@ -199,6 +199,12 @@ function ReproductionView({ findings, task, level, tolerance }: { findings: Find
               <td className="num">{p(f.p_value)}<div className="ci">{f.p_adjusted == null ? "too few runs" : `Holm ${p(f.p_adjusted)}`}</div></td>
               <td className="left small" data-testid="finding-runs">
                 {f.groups.map((g) => `${g.label}: ${g.runs.length} (${steps(g.steps_min, g.steps_max)})`).join("; ")}
+                {f.groups.some((g) => g.without_score.length > 0) && (
+                  <div className="muted" data-testid="finding-unscored">
+                    no score (left out): {f.groups.filter((g) => g.without_score.length > 0)
+                      .map((g) => `${g.label} ${g.without_score.map((x) => `#${x}`).join(", ")}`).join("; ")}
+                  </div>
+                )}
                 {f.groups.some((g) => (g.missing_at_budget ?? []).length > 0) && (
                   <div className="muted" data-testid="finding-missing">
                     without an evaluation at {compactSteps(f.budget ?? null)}: {f.groups.filter((g) => (g.missing_at_budget ?? []).length > 0)
