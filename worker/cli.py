@@ -233,12 +233,12 @@ def _train_pack(cfg: TrainConfig, seeds: list[int], out: Path, progress: bool) -
 
     from worker.config.train import pack_key
     from worker.engine.pack import check_pack, train_pack
-    from worker.run.rundir import PackInfo, read_pack, seed_dir, write_pack
+    from worker.run.rundir import CONFIG_FILE, PackInfo, read_pack, seed_dir, write_pack
 
     if len(set(seeds)) != len(seeds):
         dups = sorted({s for s in seeds if seeds.count(s) > 1})
         raise CliError(f"--seeds: seed {', '.join(map(str, dups))} is given twice")
-    if (out / "config.json").exists():
+    if (out / CONFIG_FILE).exists():
         raise CliError(f"--out: {out} holds a single run, not a pack; use another --out")
     configs = [dataclasses.replace(cfg, seed=s) for s in seeds]
     info = PackInfo(pack_key(cfg), tuple(seeds))

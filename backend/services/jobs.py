@@ -56,10 +56,8 @@ from backend.services import artifacts, evaluations, runs, videos
 from backend.services.runs import get_run
 from backend.settings import Settings
 from worker.jsonsafe import finite
-from worker.run.rundir import CONFIG_FILE, PROVENANCE_KEY
+from worker.run.rundir import CHECKPOINT_NAME, CONFIG_FILE, PROVENANCE_KEY
 from worker.service.protocol import VideoProgress
-
-CHECKPOINT_NAME = "checkpoints/latest.pt"
 
 
 def public(job: Job) -> JobPublic:

@@ -2,13 +2,12 @@
 
 Poses come from forward kinematics (``mujoco.mj_kinematics``) of the recorded qpos on
 the task's compiled model; the terrain is rebuilt exactly from the episode seed, as
-evaluation drew it (``AntTaskEnv.reset(seed=...)``).
+evaluation drew it (``AntTaskEnv.reset(seed=...)``), and cropped around the episode as the
+video crops it (``worker.render.scene``: one rule for both).
 """
 
 from __future__ import annotations
 
-import logging
-import math
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
@@ -18,12 +17,11 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
+from worker.render.scene import height_grid, sink_frames, task_env, window, world_x, world_y
 from worker.render.shading import height_colors
 from worker.sim import constants as C
 from worker.sim import terrain as T
-from worker.sim.envs import TASKS, AntTaskEnv
-
-log = logging.getLogger(__name__)
+from worker.sim.envs import AntTaskEnv
 
 F64 = npt.NDArray[np.float64]
 
@@ -37,8 +35,6 @@ GRID_MAX_LINES: Final = 120
 """Most grid lines along one axis; the spacing doubles until the patch fits."""
 GRID_LIFT_M: Final = 0.008
 """Grid lines float this far above the surface so they are not hidden in it."""
-SINKING_MARKERS: Final = C.MAZE_MARKER_BODIES[1:]
-"""Task-3 subgoal markers (firs, second) that the env sinks once their cell is entered."""
 
 
 @dataclass(frozen=True)
@@ -161,17 +157,6 @@ class Episode:
         return "outcome unknown"
 
 
-def task_env(task: int, smoothness: float, seed: int | None) -> AntTaskEnv:
-    """The task's env with the episode's terrain, start and target in its model."""
-    env = AntTaskEnv(task=task, smoothness=smoothness)
-    env.reset(seed=seed if seed is not None else 0)
-    if seed is None and smoothness != 1.0:
-        # Without the seed the exact terrain is unknown: draw the floor flat, not a wrong one.
-        log.warning("replay has no episode seed; drawing its terrain flat")
-        env.set_terrain(np.zeros(T.NROW * T.NCOL, dtype=np.float32), 0.0)
-    return env
-
-
 def forward_kinematics(model: mujoco.MjModel, qpos: npt.ArrayLike) -> tuple[F64, F64]:
     """World positions and orientations of bodies 1.. for each row of ``qpos``."""
     q = np.asarray(qpos, dtype=np.float64)
@@ -189,24 +174,9 @@ def forward_kinematics(model: mujoco.MjModel, qpos: npt.ArrayLike) -> tuple[F64,
 def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
     """The height field over the bounding box of ``xy`` (k, 2) plus a margin, shaded over
     its own span of heights (one patch: one colour range for every robot drawn on it)."""
-    model = env.model
-    hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
-    adr = int(model.hfield_adr[hid])
-    grid = model.hfield_data[adr: adr + T.NROW * T.NCOL].reshape(T.NROW, T.NCOL)
-    lo = xy.min(axis=0) - TERRAIN_MARGIN_M
-    hi = xy.max(axis=0) + TERRAIN_MARGIN_M
-
-    def index(v: float, half: float, n: int) -> int:
-        return int(np.clip(round((v + half) / (2 * half) * (n - 1)), 0, n - 1))
-
-    c0, c1 = index(lo[0], T.SIZE_X, T.NCOL), index(hi[0], T.SIZE_X, T.NCOL)
-    r0, r1 = index(lo[1], T.SIZE_Y, T.NROW), index(hi[1], T.SIZE_Y, T.NROW)
-    stride = max(1, math.ceil(max(c1 - c0, r1 - r0) / (TERRAIN_MAX_SIDE - 1)))
-    cols = np.unique(np.r_[np.arange(c0, c1, stride), c1])
-    rows = np.unique(np.r_[np.arange(r0, r1, stride), r1])
-    x = -T.SIZE_X + 2 * T.SIZE_X * cols / (T.NCOL - 1)
-    y = -T.SIZE_Y + 2 * T.SIZE_Y * rows / (T.NROW - 1)
-    z = grid[np.ix_(rows, cols)] * T.ELEVATION_Z + env.terrain_offset
+    rows, cols = window(xy, TERRAIN_MARGIN_M, TERRAIN_MAX_SIDE)
+    x, y = world_x(cols), world_y(rows)
+    z = height_grid(env)[np.ix_(rows, cols)] * T.ELEVATION_Z + env.terrain_offset
     gx, gy = np.meshgrid(x, y)  # (rows, cols), like the grid
     vertices = np.stack([gx, gy, z], axis=-1).reshape(-1, 3).astype(np.float32)
     nr, nc = rows.size, cols.size
@@ -217,18 +187,6 @@ def terrain_patch(env: AntTaskEnv, xy: F64) -> TerrainPatch:
     return TerrainPatch(vertices=vertices, faces=faces, z_offset=env.terrain_offset,
                         colors=height_colors(vertices[:, 2]),
                         grid=draped_grid(x, y, z.astype(np.float64)))
-
-
-def _hidden_from(task: int, torso_xy: F64) -> dict[str, int]:
-    """The env sinks marker k+1 once the torso enters subgoal region k (Task 3)."""
-    cfg = TASKS[task]
-    out: dict[str, int] = {}
-    for region, marker in zip(cfg.subgoal_regions, SINKING_MARKERS, strict=False):
-        inside = [i for i, (x, y) in enumerate(torso_xy.tolist()) if i > 0
-                  and region.contains(x, y)]
-        if inside:
-            out[marker] = inside[0]
-    return out
 
 
 def _terrain_of(replay: dict[str, Any]) -> tuple[int, float, int | None]:
@@ -270,7 +228,7 @@ def _episode(replay: dict[str, Any], env: AntTaskEnv, poses: tuple[F64, F64, F64
         latents=np.asarray(replay.get("latents") or [], dtype=np.float64).reshape(
             -1, C.LATENT_DIM),
         target=target, terrain=patch,
-        hidden_from=_hidden_from(task, torso_xy) if TASKS[task].maze else {},
+        hidden_from=sink_frames(task, torso_xy),
         robot=robot,
     )
 

@@ -37,7 +37,8 @@ from backend.hosts import LOOPBACK_NAMES, host_name
 from backend.viewer.client import ApiClient, ViewerError
 from backend.viewer.config import ViewerSettings, load_viewer_settings
 from backend.viewer.episode import Episode, EpisodeCache, build_episode, build_group
-from backend.viewer.session import Query, Session
+from backend.viewer.query import Query
+from backend.viewer.session import Session
 
 log = logging.getLogger(__name__)
 

@@ -1,4 +1,10 @@
-"""One browser's viewer: its own GUI, episode and playback position.
+"""One browser's viewer: its own GUI, episode and playback position, wired together here.
+
+What it needs of the viewer is :class:`~backend.viewer.host.SessionHost`; the address it
+opens is a :class:`~backend.viewer.query.Query`; the Playback folder and its clock are
+:mod:`backend.viewer.playback`, the text and plots :mod:`backend.viewer.panels`, every label
+:mod:`backend.viewer.labels`. Here: the episode choosers, opening, live and watch polling,
+and drawing a frame with the camera.
 
 Every GUI element is created on ``client.gui`` and every scene node on ``client.scene``,
 so two browsers never share a position. Callbacks ignore programmatic changes (their
@@ -11,9 +17,7 @@ import logging
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Final, TypeVar
-from urllib.parse import parse_qs
+from typing import Any, Final
 
 import numpy as np
 import viser
@@ -21,159 +25,44 @@ import viser.uplot
 
 from backend.viewer.client import ViewerError
 from backend.viewer.episode import Episode
+from backend.viewer.host import SessionHost
+from backend.viewer.labels import (
+    LIVE,
+    episode_label,
+    robot_label,
+    source_key,
+    source_label,
+    terrain_label,
+    watch_progress,
+)
+from backend.viewer.panels import Panels
+from backend.viewer.playback import AtEnd, Playback
+from backend.viewer.query import Query
 from backend.viewer.scene import EpisodeScene
-
-if TYPE_CHECKING:
-    from backend.viewer.server import Viewer
 
 log = logging.getLogger(__name__)
 
-SPEEDS: Final = {"0.25x": 0.25, "0.5x": 0.5, "1x": 1.0, "2x": 2.0, "4x": 4.0}
-LIVE: Final = "live"
 NONE: Final = "(none)"
 CAMERA_OFFSET: Final = np.array([-2.5, -2.5, 1.8])
 """Camera position relative to the torso when an episode opens."""
 MAZE_CAMERA_OFFSET: Final = np.array([-2.0, -5.0, 8.0])
 """High enough to see over the 2 m walls of Task 3."""
-PLOT_EVERY_S: Final = 0.5
-"""Plots grow while playing; redrawing them at most twice a second keeps traffic low."""
-LATENT_COLORS: Final = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
-                        "#e377c2", "#7f7f7f")
-
-H = TypeVar("H")
-
-
-@dataclass(frozen=True)
-class Query:
-    """What the viewer URL asks for: ``?replay=`` or ``?run=&evaluation=&terrain=&episode=``,
-    ``live=1`` to follow a training run, ``?watch=`` for runs side by side on one draw,
-    ``frame=`` and ``play=0`` to start elsewhere."""
-
-    replay: int | None = None
-    watch: int | None = None
-    run: int | None = None
-    evaluation: int | None = None
-    terrain: float | None = None
-    episode: int | None = None
-    live: bool = False
-    frame: int = 0
-    play: bool = True
-
-    @classmethod
-    def parse(cls, search: str) -> Query:
-        raw = {k: v[-1] for k, v in parse_qs(search.lstrip("?")).items() if v}
-
-        def num(key: str, kind: type[int] | type[float]) -> Any:
-            try:
-                return kind(raw[key]) if key in raw else None
-            except ValueError:
-                return None
-
-        return cls(replay=num("replay", int), watch=num("watch", int), run=num("run", int),
-                   evaluation=num("evaluation", int), terrain=num("terrain", float),
-                   episode=num("episode", int), live=raw.get("live") in ("1", "true"),
-                   frame=max(0, num("frame", int) or 0), play=raw.get("play") not in ("0", "false"))
-
 
 def _assign(handle: viser.GuiInputHandle[Any], value: Any) -> None:
     """Set a GUI value (viser's setter, which mypy takes for read-only)."""
     handle.value = value  # type: ignore[misc]
 
 
-def source_key(replay: dict[str, Any]) -> str:
-    if replay["source"] == "evaluation" and replay.get("evaluation_id") is not None:
-        return f"evaluation:{replay['evaluation_id']}"
-    return str(replay["source"])
-
-
-def source_label(key: str) -> str:
-    if key == LIVE:
-        return "Live (while training)"
-    if key.startswith("evaluation:"):
-        return f"Evaluation #{key.split(':', 1)[1]}"
-    return "Other replays"
-
-
-def episode_label(r: dict[str, Any]) -> str:
-    mark = {True: "ok", False: "fail", None: "?"}[r.get("success")]
-    head = f"step {r['step']:,}" if r["source"] == LIVE and r.get("step") is not None \
-        else f"episode {r.get('episode')}"
-    return f"{head} · {mark} · {r.get('length')} steps · #{r['id']}"
-
-
-def terrain_label(s: float | None) -> str:
-    return "unknown" if s is None else f"{s:.1f}" + (" (flat)" if s == 1.0 else "")
-
-
-SWATCHES: Final = {"🔵": (50, 120, 220), "🟠": (240, 150, 20), "🟣": (150, 90, 190),
-                   "🟢": (40, 160, 90), "🔴": (215, 50, 40), "🟤": (140, 80, 50),
-                   "🟡": (250, 210, 60), "⚫": (30, 30, 30), "⚪": (235, 235, 235)}
-"""Markdown cannot colour text: the nearest coloured disc stands for a robot's colour."""
-
-
-def swatch(colour: str) -> str:
-    rgb = np.array([int(colour[i:i + 2], 16) for i in (1, 3, 5)], dtype=np.float64)
-    return min(SWATCHES, key=lambda k: float(((np.array(SWATCHES[k]) - rgb) ** 2).sum()))
-
-
-def robot_label(r: dict[str, Any]) -> str:
-    """How a watch names one of its robots (in the scene, the plot and the table)."""
-    return f"{r['label']} #{r['run_id']}"
-
-
-def _draw(w: dict[str, Any]) -> str:
-    cond = w["condition"]
-    params = ", ".join(f"{k} {v}" for k, v in cond.items() if k != "name")
-    return (f"Task {w['task']} · terrain {terrain_label(w['smoothness'])} · seed {w['seed']}, "
-            f"episode {w['episode']} · {cond['name']}" + (f" ({params})" if params else "")
-            + (" · deterministic" if w["deterministic"] else ""))
-
-
-def watch_progress(w: dict[str, Any]) -> str:
-    """A watch whose episodes are still being rolled out (or whose rollout failed)."""
-    head = ("**Side by side: a rollout failed.** Ask for the watch again on the dashboard."
-            if w["state"] == "failed" else
-            f"**Side by side: rolling out the episodes** ({w['ready']} of {len(w['runs'])} "
-            "ready) ...")
-    rows = "\n".join(f"| {swatch(r['colour'])} {robot_label(r)} | {r['state']} | "
-                     f"{r.get('detail') or ''} |" for r in w["runs"])
-    return f"{head}\n\n{_draw(w)}\n\n| robot | state | |\n|---|---|---|\n{rows}"
-
-
-def _fmt(value: Any, digits: int) -> str:
-    return "-" if value is None else f"{value:.{digits}f}"
-
-
-def watch_table(w: dict[str, Any], episodes: list[Episode], frame: int) -> str:
-    """Side by side: the draw, then per robot its outcome, steps, return and power."""
-    rows = []
-    for r, ep in zip(w["runs"], episodes, strict=False):
-        at = min(frame, ep.frames - 1)
-        outcome = ep.outcome() if at == ep.frames - 1 else f"playing (step {at})"
-        rows.append(f"| {swatch(r['colour'])} {robot_label(r)} | {outcome} | {r.get('length')} "
-                    f"| {_fmt(r.get('return'), 2)} | {_fmt(r.get('power'), 1)} |")
-    dt = episodes[0].dt if episodes else 0.05
-    frames = max((e.frames for e in episodes), default=1)
-    return (f"**Side by side** · {_draw(w)}\n\n"
-            "| robot | outcome | steps | return | power |\n|---|---|---|---|---|\n"
-            + "\n".join(rows) + f"\n\nt = {frame * dt:.2f} s · step {frame} / {frames - 1}")
-
-
 class Session:
     """The state and GUI of one connected browser."""
 
-    def __init__(self, viewer: Viewer, client: viser.ClientHandle) -> None:
-        self.viewer = viewer
+    def __init__(self, host: SessionHost, client: viser.ClientHandle) -> None:
+        self.host = host
         self.client = client
         self.lock = threading.RLock()
         self.episode: Episode | None = None
         self.scene: EpisodeScene | None = None
         self.frame = 0
-        self.clock = 0.0
-        """Playback position in frames (fractional while playing)."""
-        self.playing = False
-        self.last_tick = time.monotonic()
-        self.last_plot = 0.0
         self.run_id: int | None = None
         self.replays: list[dict[str, Any]] = []
         self.next_poll = 0.0
@@ -185,7 +74,6 @@ class Session:
         """The watch shown or waited for (``GET /api/watch/{id}``)."""
         self.watch_start: Query | None = None
         """Set while the watch's episodes are being rolled out: where to start once ready."""
-        self.power_series = 1
         # Chooser labels -> what they stand for.
         self._runs: dict[str, dict[str, Any]] = {}
         self._sources: dict[str, str] = {}
@@ -231,35 +119,26 @@ class Session:
                                             hint="Show the newest live episode of this run "
                                                  "and switch when the next one arrives")
             self.refresh_btn = gui.add_button("Refresh lists", icon=viser.Icon.REFRESH)
-        with gui.add_folder("Playback"):
-            self.play_btn = gui.add_button("Play", icon=viser.Icon.PLAYER_PLAY)
-            self.slider = gui.add_slider("Step", min=0, max=1, step=1, initial_value=0)
-            self.speed_dd = gui.add_dropdown("Speed", options=tuple(SPEEDS), initial_value="1x")
-            self.follow_cb = gui.add_checkbox("Follow camera", initial_value=True)
-            self.loop_cb = gui.add_checkbox("Loop", initial_value=False)
-            self.ghost_cb = gui.add_checkbox("Ghosts", initial_value=False,
-                                             hint="Side by side: draw the robots see-through")
-        self.info = gui.add_markdown("Loading ...")
-        self.power_plot = self._plot("Power per step", ({"label": "power", "stroke": "#d62728",
-                                                         "width": 1.5},))
-        self.latent_plot = self._plot("High-level latent", tuple(
-            {"label": f"z{i}", "stroke": c, "width": 1.0} for i, c in enumerate(LATENT_COLORS)))
+        self.playback = Playback(gui)
+        self.panels = Panels(gui)
         self.run_dd.on_update(self._user(self._on_run))
         self.source_dd.on_update(self._user(self._on_source))
         self.terrain_dd.on_update(self._user(self._on_terrain))
         self.episode_dd.on_update(self._user(self._on_episode))
         self.live_cb.on_update(self._user(self._on_live))
         self.refresh_btn.on_click(self._user(self._on_refresh))
-        self.play_btn.on_click(self._user(self._on_play))
-        self.slider.on_update(self._user(self._on_scrub))
-        self.ghost_cb.on_update(self._user(self._on_ghosts))
+        self.playback.play_btn.on_click(self._user(self._on_play))
+        self.playback.slider.on_update(self._user(self._on_scrub))
+        self.playback.ghost_cb.on_update(self._user(self._on_ghosts))
 
-    def _plot(self, title: str, series: tuple[dict[str, Any], ...]) -> viser.GuiUplotHandle:
-        empty = np.zeros(1)
-        return self.client.gui.add_uplot(
-            data=(empty, *(empty for _ in series)),
-            series=({"label": "t (s)"}, *series),  # type: ignore[arg-type]
-            title=title, scales={"x": {"time": False}}, aspect=2.0, visible=False)
+    @property
+    def info(self) -> viser.GuiMarkdownHandle:
+        """The episode's text (or what the viewer waits for)."""
+        return self.panels.info
+
+    @property
+    def playing(self) -> bool:
+        return self.playback.playing
 
     # ------------------------------------------------------------------ opening
     def require_token(self, query: Query) -> None:
@@ -276,7 +155,7 @@ class Session:
                 return
             with self.lock:
                 try:
-                    ok = self.viewer.authorized(token_in.value.strip())
+                    ok = self.host.authorized(token_in.value.strip())
                 except ViewerError as exc:
                     self.notify("Viewer", str(exc))
                     return
@@ -299,12 +178,12 @@ class Session:
         if query.watch is not None:
             self._open_watch(query)
             return
-        runs = self.viewer.api.runs()
+        runs = self.host.api.runs()
         self.run_dd.options = tuple(self._run_label(r) for r in runs) or (NONE,)
         self._runs = {self._run_label(r): r for r in runs}
         run_id = query.run
         if query.replay is not None and run_id is None:
-            run_id = self.viewer.prepare(query.replay)
+            run_id = self.host.prepare(query.replay)
         if run_id is None and runs:
             run_id = int(runs[0]["id"])
         if run_id is None:
@@ -344,10 +223,10 @@ class Session:
     # ------------------------------------------------------------------ choosers
     def _select_run(self, run_id: int) -> None:
         self.run_id = run_id
-        self.replays = self.viewer.api.replays(run_id)
+        self.replays = self.host.api.replays(run_id)
         label = next((k for k, r in self._runs.items() if r["id"] == run_id), None)
         if label is None:  # older than the listed runs
-            run = self.viewer.api.run(run_id)
+            run = self.host.api.run(run_id)
             label = self._run_label(run)
             self._runs[label] = run
             self.run_dd.options = (*self.run_dd.options, label)
@@ -430,7 +309,7 @@ class Session:
         self.watch = None
         self.watch_start = None
         self.choosers.visible = True
-        self._load([self.viewer.episode(replay)], start, play)
+        self._load([self.host.episode(replay)], start, play)
 
     def _load(self, episodes: list[Episode], start: int, play: bool,
               colours: list[str] | None = None, labels: list[str] | None = None) -> None:
@@ -440,13 +319,11 @@ class Session:
         self.live_next = None
         with self.client.atomic():
             self.scene = EpisodeScene(self.client.scene, episodes, colours, labels)
-            self.scene.set_ghosts(bool(self.ghost_cb.value) and len(episodes) > 1)
-        self._power_plot(episodes, colours)
+            self.scene.set_ghosts(bool(self.playback.ghost_cb.value) and len(episodes) > 1)
+        self.panels.for_episodes(episodes, colours)
         frames = self.scene.frames
-        self.slider.max = max(1, frames - 1)
         self.frame = min(start, frames - 1)
-        self.clock = float(self.frame)
-        self._set_playing(play and self.frame < frames - 1)
+        self.playback.start(self.frame, frames, play)
         self.camera_at = self.scene.centre(self.frame).copy()
         self._show(self.frame, force=True)
 
@@ -461,7 +338,7 @@ class Session:
         then the rollouts' progress, polled like live episodes."""
         assert query.watch is not None
         self.choosers.visible = False  # a watch is chosen on the dashboard
-        self.watch = self.viewer.api.watch(query.watch)
+        self.watch = self.host.api.watch(query.watch)
         self.watch_start = query
         self._watch_progress()
 
@@ -472,77 +349,64 @@ class Session:
         if w["state"] == "ready":
             self.watch_start = None
             runs = w["runs"]
-            episodes = self.viewer.group([int(r["replay_id"]) for r in runs])
+            episodes = self.host.group([int(r["replay_id"]) for r in runs])
             self._load(episodes, start.frame, start.play, [r["colour"] for r in runs],
                        [robot_label(r) for r in runs])
             self.watch = w
             return
         if w["state"] == "failed":
             self.watch_start = None  # nothing more will come: the dashboard asks again
-        self.next_poll = time.monotonic() + self.viewer.settings.poll_s
+        self.next_poll = time.monotonic() + self.host.settings.poll_s
         self.info.content = watch_progress(w)
 
     def _poll_watch(self) -> None:
         if self.watch is not None and self.watch_start is not None:
-            self.watch = self.viewer.api.watch(int(self.watch["id"]))
+            self.watch = self.host.api.watch(int(self.watch["id"]))
             self._watch_progress()
 
     def _on_ghosts(self) -> None:
         if self.scene is not None:
-            self.scene.set_ghosts(bool(self.ghost_cb.value) and len(self.scene.episodes) > 1)
-
-    def _set_playing(self, playing: bool) -> None:
-        self.playing = playing
-        self.last_tick = time.monotonic()
-        self.play_btn.label = "Pause" if playing else "Play"
-        self.play_btn.icon = viser.Icon.PLAYER_PAUSE if playing else viser.Icon.PLAYER_PLAY
+            self.scene.set_ghosts(bool(self.playback.ghost_cb.value)
+                                  and len(self.scene.episodes) > 1)
 
     def _on_play(self) -> None:
-        if self.episode is None:
-            return
-        if not self.playing and self.frame >= self.frames - 1:
-            self.clock = 0.0  # play again from the start
-        self._set_playing(not self.playing)
+        if self.episode is not None:
+            self.playback.toggle(self.frame, self.frames)
 
     def _on_scrub(self) -> None:
         if self.episode is not None:
-            self.clock = float(self.slider.value)
-            self._show(int(self.slider.value), force=True)
+            self.playback.clock = float(self.playback.slider.value)
+            self._show(int(self.playback.slider.value), force=True)
 
     def tick(self, now: float) -> None:
         """Advance playback (called by the viewer's clock thread); never waits for the lock."""
         if not self.lock.acquire(blocking=False):
             return
         try:
-            elapsed, self.last_tick = now - self.last_tick, now
+            elapsed = self.playback.elapsed(now)
             ep = self.episode
             waiting = self.watch_start is not None
             if (self.live_cb.value or waiting) and now >= self.next_poll and not self.polling:
                 # HTTP off the clock thread: a slow API must not stall every browser.
                 self.polling = True
-                self.viewer.submit(self._poll_in_background)
+                self.host.submit(self._poll_in_background)
             if ep is not None and self.camera_at is not None:
                 self._camera(np.zeros(3))
-            if ep is None or not self.playing:
+            if ep is None or not self.playback.playing:
                 return
-            self.clock += elapsed * SPEEDS.get(self.speed_dd.value, 1.0) / ep.dt
-            if self.clock >= self.frames - 1:
-                self._at_end(ep)
-            self._show(int(self.clock))
+            self.playback.advance(elapsed, ep.dt)
+            if self.playback.clock >= self.frames - 1:
+                self._at_end()
+            self._show(int(self.playback.clock))
         finally:
             self.lock.release()
 
-    def _at_end(self, ep: Episode) -> None:
-        if self.live_cb.value and self.live_next is not None:
-            nxt, self.live_next = self.live_next, None
-            self.clock = float(self.frames - 1)
-            self._set_playing(False)
-            self.viewer.submit(lambda: self._locked(lambda: self._switch(nxt)))
-        elif self.loop_cb.value and not self.live_cb.value:
-            self.clock = 0.0
-        else:
-            self.clock = float(self.frames - 1)
-            self._set_playing(False)
+    def _at_end(self) -> None:
+        nxt = self.live_next
+        if self.playback.at_end(self.frames, nxt is not None,
+                                bool(self.live_cb.value)) is AtEnd.NEXT and nxt is not None:
+            self.live_next = None
+            self.host.submit(lambda: self._locked(lambda: self._switch(nxt)))
 
     def _poll_in_background(self) -> None:
         try:
@@ -560,10 +424,10 @@ class Session:
 
     def _poll_live(self, force: bool = False) -> None:
         """Load the newest live episode, or queue it until the current one has played."""
-        self.next_poll = time.monotonic() + self.viewer.settings.poll_s
+        self.next_poll = time.monotonic() + self.host.settings.poll_s
         if self.run_id is None:
             return
-        newest = self.viewer.api.replays(self.run_id, source=LIVE, limit=1)
+        newest = self.host.api.replays(self.run_id, source=LIVE, limit=1)
         if not newest:
             if force:
                 self.info.content = f"Run #{self.run_id} has no live episode yet; waiting."
@@ -573,7 +437,7 @@ class Session:
         if current == (latest["id"], latest["sha256"]):
             return
         showing_live = self.episode is not None and self.episode.summary["source"] == LIVE
-        if force or not showing_live or not self.playing:
+        if force or not showing_live or not self.playback.playing:
             self._switch(latest)
         else:
             self.live_next = latest
@@ -598,12 +462,10 @@ class Session:
             scene.show(frame)
             self._camera(scene.centre(frame) - before)
         self.frame = frame
-        _assign(self.slider, frame)
-        now = time.monotonic()
-        if force or frame == scene.frames - 1 or now - self.last_plot >= PLOT_EVERY_S:
-            self.last_plot = now
-            self._update_plots(frame)
-            self.info.content = self._info(frame)
+        _assign(self.playback.slider, frame)
+        if self.panels.due(force or frame == scene.frames - 1):
+            self.panels.plot(scene.episodes, scene.frames, frame)
+            self.panels.describe(scene.episodes, frame, self.watch)
 
     def _camera(self, delta: np.ndarray) -> None:
         """Aim at a new episode's robot; then follow the torso, keeping the person's angle."""
@@ -616,75 +478,5 @@ class Session:
             cam.position = self.camera_at + (MAZE_CAMERA_OFFSET if maze else CAMERA_OFFSET)
             cam.look_at = self.camera_at
             self.camera_at = None
-        elif self.follow_cb.value and np.any(delta):
+        elif self.playback.follow_cb.value and np.any(delta):
             cam.position = np.asarray(cam.position) + delta
-
-    def _power_plot(self, episodes: list[Episode], colours: list[str] | None) -> None:
-        """One power series, or one per robot in its colour (a watch)."""
-        if len(episodes) == 1 and self.power_series == 1:
-            return
-        self.power_plot.remove()
-        if len(episodes) == 1:
-            series: tuple[dict[str, Any], ...] = ({"label": "power", "stroke": "#d62728",
-                                                   "width": 1.5},)
-        else:
-            series = tuple({"label": f"{e.summary.get('arch') or '?'} #{e.summary['run_id']}",
-                            "stroke": colours[i] if colours else LATENT_COLORS[i % 8],
-                            "width": 1.5} for i, e in enumerate(episodes))
-        self.power_plot = self._plot("Power per step", series)
-        self.power_series = len(episodes)
-
-    def _update_plots(self, frame: int) -> None:
-        ep, scene = self.episode, self.scene
-        assert ep is not None and scene is not None
-        if len(scene.episodes) > 1:
-            # One clock: a robot whose episode has ended draws no more power.
-            n = max(1, min(frame, scene.frames - 1))
-            t = (np.arange(1, n + 1) * ep.dt).astype(np.float64)
-            cols = []
-            for e in scene.episodes:
-                col = np.zeros(n)
-                k = min(n, e.power.size)
-                col[:k] = e.power[:k]
-                cols.append(col)
-            self.power_plot.data = (t, *cols)
-            x_span = {"x": {"time": False, "auto": False,
-                            "range": (0.0, max(1, scene.frames - 1) * ep.dt)}}
-            self.power_plot.scales = x_span  # type: ignore[assignment]
-            self.power_plot.visible = any(e.power.size for e in scene.episodes)
-            self.latent_plot.visible = False
-            return
-        n = max(1, min(frame, ep.power.size))
-        t = (np.arange(1, n + 1) * ep.dt).astype(np.float64)
-        x_range = {"x": {"time": False, "auto": False, "range": (0.0, max(1, ep.frames - 1)
-                                                                  * ep.dt)}}
-        if ep.power.size:
-            self.power_plot.data = (t, ep.power[:n])
-            self.power_plot.scales = x_range  # type: ignore[assignment]
-        self.power_plot.visible = bool(ep.power.size)
-        if ep.latents.shape[0]:
-            # Each decision holds until the next one: one value per environment step.
-            which = np.clip(np.searchsorted(ep.latent_t, np.arange(n), side="right") - 1, 0,
-                            ep.latents.shape[0] - 1)
-            held = ep.latents[which]
-            self.latent_plot.data = (t, *(held[:, i] for i in range(held.shape[1])))
-            self.latent_plot.scales = x_range  # type: ignore[assignment]
-        self.latent_plot.visible = bool(ep.latents.shape[0])
-
-    def _info(self, frame: int) -> str:
-        ep = self.episode
-        assert ep is not None
-        if self.watch is not None and self.scene is not None and len(self.scene.episodes) > 1:
-            return watch_table(self.watch, self.scene.episodes, frame)
-        s = ep.summary
-        where = (f"live, policy at step {s['step']:,}" if s["source"] == LIVE
-                 and s.get("step") is not None else
-                 f"evaluation #{s.get('evaluation_id')}, episode {s.get('episode')}")
-        power = f"{ep.power[frame - 1]:.2f}" if 0 < frame <= ep.power.size else "-"
-        latent = "" if ep.latents.shape[0] else "\n\nFlat architecture: no high-level latent."
-        ret = s.get("return")
-        return (f"**Run #{s['run_id']}** · Task {ep.task} · {s.get('arch') or '?'} · {where} · "
-                f"terrain {terrain_label(s.get('smoothness'))}\n\n"
-                f"**{ep.outcome()}**" + (f" · return {ret:.2f}" if ret is not None else "") +
-                f"\n\nt = {frame * ep.dt:.2f} s · step {frame} / {ep.frames - 1} · "
-                f"power {power}{latent}")

@@ -20,8 +20,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
-from worker.render.spec import GIF_NAME, VideoConfig, VideoError, actors_of
-from worker.render.stage import MP4_NAME, Stage
+from worker.render.spec import GIF_NAME, MP4_NAME, VideoConfig, VideoError, actors_of
+from worker.render.stage import Stage
 from worker.sim import constants as C
 
 if TYPE_CHECKING:

@@ -23,6 +23,7 @@ MAX_FRAMES: Final = 20_000
 """Most frames one video renders (Task 3's 1600 steps fit many times over)."""
 DEFAULT_COLORS: Final[tuple[str, ...]] = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd")
 """Robot colours of a video of several replays when the caller names none."""
+MP4_NAME: Final = "video.mp4"
 GIF_NAME: Final = "preview.gif"
 
 

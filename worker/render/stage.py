@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 import numpy.typing as npt
 
-from worker.render.scene import Patch, crop
+from worker.render.scene import Patch, crop, height_grid, sink_frames, task_env
 from worker.render.spec import Actor, Draw, VideoConfig
 from worker.sim import constants as C
 
@@ -34,7 +34,6 @@ GRID_LINE_M: Final = 0.03
 """Width of the grid lines baked into the terrain texture."""
 MAZE_ELEVATION_DEG: Final = -70.0
 MAZE_EXTRA_DISTANCE_M: Final = 3.0
-MP4_NAME: Final = "video.mp4"
 
 
 def terrain_texture(patch: Patch, texels_per_m: int, grid_m: float) -> npt.NDArray[np.uint8]:
@@ -77,22 +76,13 @@ class Stage:
         import mujoco
 
         from worker.sim import model as M
-        from worker.sim import terrain as T
-        from worker.sim.envs import TASKS, AntTaskEnv
+        from worker.sim.envs import TASKS
 
         self.cfg = cfg
         self.actors = list(actors)
         self.frames = max(a.qpos.shape[0] for a in actors)
-        env = AntTaskEnv(task=draw.task, smoothness=draw.smoothness)
-        env.reset(seed=draw.seed if draw.seed is not None else 0)
-        hid = mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_HFIELD, C.HFIELD_NAME)
-        adr = int(env.model.hfield_adr[hid])
-        grid = env.model.hfield_data[adr: adr + T.NROW * T.NCOL].reshape(T.NROW, T.NCOL)
-        z_offset = env.terrain_offset
-        if draw.seed is None and draw.smoothness != 1.0:
-            # Without the seed the terrain is unknown: flat, not a wrong one (as the viewer).
-            grid = np.zeros_like(grid)
-            z_offset = 0.0
+        env = task_env(draw.task, draw.smoothness, draw.seed)
+        grid, z_offset = height_grid(env), env.terrain_offset
         torso = [a.qpos[:, :2] for a in actors]
         targets = np.array([a.target_xy for a in actors], dtype=np.float64)
         self.patch = crop(grid, z_offset, np.vstack([*torso, targets]), cfg.margin_m,
@@ -118,7 +108,7 @@ class Stage:
         self.target = np.array([*actors[0].target_xy,
                                 float(self.patch.ground(*actors[0].target_xy)[0])])
         self.datas = [mujoco.MjData(self.model) for _ in actors]
-        self.sinks = self._sinks(draw, TASKS) if len(actors) == 1 else {}
+        self.sinks = self._sinks(draw) if len(actors) == 1 else {}
         self.marker_z = {b: float(self.model.body_pos[b, 2]) for b in self.sinks}
         self.path_z = [self.patch.ground(a.qpos[:, 0], a.qpos[:, 1]) + 0.02 for a in actors]
         self.lookat, self.distance, self.azimuth = self._camera_track()
@@ -163,21 +153,15 @@ class Stage:
         floor.material = "terrain_shade"
         floor.rgba = [1.0, 1.0, 1.0, 1.0]
 
-    def _sinks(self, draw: Draw, tasks: Mapping[int, Any]) -> dict[int, int]:
-        """Marker body -> first frame its subgoal cell was entered (Task 3: the env sinks
-        the next marker once the torso enters a subgoal region)."""
+    def _sinks(self, draw: Draw) -> dict[int, int]:
+        """Marker body -> first frame its subgoal cell was entered (:func:`sink_frames`)."""
         import mujoco
 
-        cfg = tasks[draw.task]
-        if not cfg.maze:
-            return {}
-        q = self.actors[0].qpos
         out: dict[int, int] = {}
-        for region, marker in zip(cfg.subgoal_regions, C.MAZE_MARKER_BODIES[1:], strict=False):
-            inside = [i for i in range(1, q.shape[0]) if region.contains(q[i, 0], q[i, 1])]
+        for marker, frame in sink_frames(draw.task, self.actors[0].qpos[:, :2]).items():
             body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, marker)
-            if inside and body >= 0:
-                out[body] = inside[0]
+            if body >= 0:
+                out[body] = frame
         return out
 
     def _camera_track(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], float]:
