@@ -5,6 +5,8 @@ still ties the two), ``if TYPE_CHECKING:`` blocks left out (they never run)."""
 from __future__ import annotations
 
 import ast
+import posixpath
+import re
 from pathlib import Path
 
 PACKAGES = ("worker", "backend", "hddrl")
@@ -114,3 +116,26 @@ def cycles(graph: Graph) -> list[list[str]]:
         if v not in index:
             visit(v)
     return sorted(found)
+
+
+_TS_IMPORT = re.compile(r'^\s*(?:import|export)\s+(?!type\b)[^;]*?from\s+"(\.[^"]+)"', re.M)
+_TS_SIDE = re.compile(r'^\s*import\s+"(\.[^"]+)"', re.M)
+
+
+def ts_edges(src: Path) -> Graph:
+    """The dashboard's graph: module (path under ``src``, no extension) -> the modules its
+    relative imports load (``import type`` is erased by the compiler: left out)."""
+    files = {p.relative_to(src).with_suffix("").as_posix(): p
+             for p in src.rglob("*") if p.suffix in (".ts", ".tsx") and ".d." not in p.name}
+    out: Graph = {}
+    for name, path in files.items():
+        text = path.read_text(encoding="utf-8")
+        deps = set()
+        for spec in [*_TS_IMPORT.findall(text), *_TS_SIDE.findall(text)]:
+            target = posixpath.normpath(posixpath.join(posixpath.dirname(name), spec))
+            for cand in (target, posixpath.join(target, "index")):
+                if cand in files:
+                    deps.add(cand)
+                    break
+        out[name] = deps
+    return out

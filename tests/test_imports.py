@@ -8,7 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from tests.import_graph import cycles, edges, packages
+from tests.import_graph import cycles, edges, packages, ts_edges
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -56,3 +56,9 @@ def test_no_package_imports_itself_back() -> None:
     graph = edges(ROOT)
     assert cycles(packages(graph, 2)) == []
     assert cycles(packages(graph, 3)) == []
+
+
+def test_no_dashboard_module_imports_itself_back() -> None:
+    graph = ts_edges(ROOT / "frontend" / "src")
+    assert {"auth", "components/ui", "App"} <= set(graph)  # the scan sees the modules
+    assert cycles(graph) == []

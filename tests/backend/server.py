@@ -60,19 +60,15 @@ class ServerProcess:
         self.proc = subprocess.Popen([sys.executable, "-c", code], stdout=log, stderr=log,
                                      env={**os.environ, **self.env},
                                      preexec_fn=self._limits if self.max_file_bytes else None)
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"server exited with {self.proc.returncode}")
-            try:
-                if httpx.get(f"{self.url}/api/health", timeout=1).status_code == 200:
-                    return self
-            except httpx.TransportError:
-                pass
-            time.sleep(0.1)
-        self.proc.kill()  # not left behind, serving nobody
-        self.proc.wait()
-        raise RuntimeError("server did not start")
+        try:
+            wait_healthy(self.url, timeout, "the server to start", self.proc)
+        except BaseException:
+            # A server that did not come up must not outlive its test.
+            self.proc.kill()
+            self.proc.wait()
+            self.proc = None
+            raise
+        return self
 
     def _limits(self) -> None:
         assert self.max_file_bytes is not None
@@ -111,6 +107,26 @@ def wait_for(predicate: Any, timeout: float, what: str, interval: float = 0.2) -
             return value
         time.sleep(interval)
     raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+
+
+def healthy(url: str) -> bool:
+    """Whether the service at ``url`` answers its health check now."""
+    try:
+        return httpx.get(f"{url}/api/health", timeout=1).status_code == 200
+    except httpx.TransportError:
+        return False
+
+
+def wait_healthy(url: str, timeout: float, what: str = "the API",
+                 proc: subprocess.Popen[bytes] | None = None) -> None:
+    """Wait until the service at ``url`` is healthy; fail at once if ``proc`` (the process
+    that serves it) has exited."""
+    def up() -> bool:
+        if proc is not None and proc.poll() is not None:
+            raise RuntimeError(f"{what}: the process exited with {proc.returncode}")
+        return healthy(url)
+
+    wait_for(up, timeout, what, interval=0.1)
 
 
 class ProtocolWorker:

@@ -12,9 +12,7 @@ import sys
 import time
 from pathlib import Path
 
-import httpx
-
-from tests.backend.server import free_port, wait_for
+from tests.backend.server import free_port, wait_for, wait_healthy
 
 
 def _up(tmp_path: Path, stdout: int, stderr: int) -> tuple[subprocess.Popen[bytes], str]:
@@ -24,14 +22,12 @@ def _up(tmp_path: Path, stdout: int, stderr: int) -> tuple[subprocess.Popen[byte
          str(tmp_path / "data"), "--workers", "0"], stdout=stdout, stderr=stderr,
         env={**os.environ, "HDDRL_VIEWER_ENABLED": "false"})
     url = f"http://127.0.0.1:{port}"
-
-    def healthy() -> bool:
-        try:
-            return httpx.get(f"{url}/api/health", timeout=1).status_code == 200
-        except httpx.TransportError:
-            return False
-
-    wait_for(healthy, 60, "the API")
+    try:
+        wait_healthy(url, 60, "the API", proc)
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
     return proc, url
 
 

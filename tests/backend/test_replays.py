@@ -4,7 +4,6 @@ episodes recorded by a real worker while it trains."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -14,23 +13,10 @@ import pytest
 
 from backend.viewer.episode import build_episode
 from tests.backend.replay_fixtures import Recorded, claim_own, live_run, record_episode
-from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
+from tests.backend.server import ProtocolWorker, ServerProcess, create_run
 from worker.engine.evaluate import episode_seed
 from worker.service.loop import Worker
 from worker.service.options import WorkerOptions
-
-
-@pytest.fixture(scope="module")
-def svc(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ServerProcess]:
-    """A server of its own: the live test's worker takes the oldest queued job."""
-    with running_server(tmp_path_factory.mktemp("replays") / "data") as s:
-        yield s
-
-
-@pytest.fixture
-def c(svc: ServerProcess) -> Iterator[httpx.Client]:
-    with svc.client() as client:
-        yield client
 
 
 def evaluated(c: httpx.Client, rec: Recorded) -> tuple[dict[str, Any], int]:
@@ -53,16 +39,17 @@ def evaluated(c: httpx.Client, rec: Recorded) -> tuple[dict[str, Any], int]:
 
 @pytest.mark.parametrize(("task", "smoothness"), [(1, 0.8), (3, 0.6)])
 def test_round_trip_reproduces_the_recorded_body_positions(
-        c: httpx.Client, svc: ServerProcess, tmp_path: Path, task: int, smoothness: float) -> None:
+        own_client: httpx.Client, own_server: ServerProcess, tmp_path: Path, task: int,
+        smoothness: float) -> None:
     rec = record_episode(tmp_path, task, smoothness, seed=31 + task, steps=60)
-    run, ev_id = evaluated(c, rec)
-    (item,) = c.get(f"/api/runs/{run['id']}/replays").json()
+    run, ev_id = evaluated(own_client, rec)
+    (item,) = own_client.get(f"/api/runs/{run['id']}/replays").json()
     assert item["source"] == "evaluation" and item["evaluation_id"] == ev_id
     assert item["smoothness"] == smoothness and item["episode"] == 0 and item["task"] == task
-    assert item["viewer_url"] == (f"http://127.0.0.1:{svc.port + 1}/?replay={item['id']}"
+    assert item["viewer_url"] == (f"http://127.0.0.1:{own_server.port + 1}/?replay={item['id']}"
                                   f"&run={run['id']}")
 
-    replay = c.get(f"/api/replays/{item['id']}").json()
+    replay = own_client.get(f"/api/replays/{item['id']}").json()
     frames = len(rec.xpos)
     assert np.asarray(replay["qpos"]).shape == (frames, 15)
     assert len(replay["power"]) == len(replay["actions"]) == frames - 1
@@ -82,30 +69,31 @@ def test_round_trip_reproduces_the_recorded_body_positions(
     assert np.ptp(v[:, 2]) > 0.01  # not flat
 
 
-def test_lists_put_live_first_and_survive_unreadable_files(c: httpx.Client,
+def test_lists_put_live_first_and_survive_unreadable_files(own_client: httpx.Client,
                                                            tmp_path: Path) -> None:
     recs = [record_episode(tmp_path, 1, 1.0, seed=s, steps=10) for s in (1, 2)]
-    run, _ = live_run(c, 1, recs)
-    job = claim_own(c, create_run(c, seed=77))  # a second run, to check the filter
-    w = ProtocolWorker(c)
+    run, _ = live_run(own_client, 1, recs)
+    # A second run, to check the filter.
+    job = claim_own(own_client, create_run(own_client, seed=77))
+    w = ProtocolWorker(own_client)
     assert w.upload(job, "live/00.npz", b"not a zip", kind="replay").status_code == 201
 
-    items = c.get(f"/api/runs/{run['id']}/replays").json()
+    items = own_client.get(f"/api/runs/{run['id']}/replays").json()
     assert [i["name"] for i in items] == ["live/01.npz", "live/00.npz"]  # newest first
     assert [i["step"] for i in items] == [800, 400] and items[0]["seed"] == 2
-    assert c.get(f"/api/runs/{run['id']}/replays",
+    assert own_client.get(f"/api/runs/{run['id']}/replays",
                  params={"source": "evaluation"}).json() == []
-    assert len(c.get(f"/api/runs/{run['id']}/replays", params={"limit": 1}).json()) == 1
+    assert len(own_client.get(f"/api/runs/{run['id']}/replays", params={"limit": 1}).json()) == 1
 
-    (bad,) = c.get(f"/api/runs/{job['run']['id']}/replays").json()
+    (bad,) = own_client.get(f"/api/runs/{job['run']['id']}/replays").json()
     assert bad["source"] == "live" and bad["success"] is None and bad["task"] is None
-    r = c.get(f"/api/replays/{bad['id']}")
+    r = own_client.get(f"/api/replays/{bad['id']}")
     assert r.status_code == 409 and "not a readable replay" in r.json()["detail"]
-    assert c.get("/api/replays/999999").status_code == 404
-    assert c.get(f"/api/runs/{run['id'] + 1000}/replays").status_code == 404
+    assert own_client.get("/api/replays/999999").status_code == 404
+    assert own_client.get(f"/api/runs/{run['id'] + 1000}/replays").status_code == 404
 
 
-def test_a_replay_that_unpacks_to_too_much_is_refused_unread(c: httpx.Client,
+def test_a_replay_that_unpacks_to_too_much_is_refused_unread(own_client: httpx.Client,
                                                                tmp_path: Path) -> None:
     rec = record_episode(tmp_path, 1, 1.0, seed=5, steps=10)
     with np.load(rec.path, allow_pickle=False) as z:
@@ -114,41 +102,43 @@ def test_a_replay_that_unpacks_to_too_much_is_refused_unread(c: httpx.Client,
     bomb = tmp_path / "bomb.npz"
     np.savez_compressed(bomb, **arrays)
     assert bomb.stat().st_size < 1_000_000
-    job = claim_own(c, create_run(c, seed=78))
-    w = ProtocolWorker(c)
+    job = claim_own(own_client, create_run(own_client, seed=78))
+    w = ProtocolWorker(own_client)
     assert w.upload(job, "live/00.npz", bomb.read_bytes(), kind="replay").status_code == 201
-    (item,) = c.get(f"/api/runs/{job['run']['id']}/replays").json()
+    (item,) = own_client.get(f"/api/runs/{job['run']['id']}/replays").json()
     assert item["task"] == 1  # the small meta is still read for the list
-    r = c.get(f"/api/replays/{item['id']}")
+    r = own_client.get(f"/api/replays/{item['id']}")
     assert r.status_code == 409 and "HDDRL_MAX_REPLAY_BYTES" in r.json()["detail"]
     assert len(r.content) < 1000
 
 
-def test_watch_redirects_to_the_viewer(svc: ServerProcess) -> None:
-    with svc.client(auth=False) as anon:
+def test_watch_redirects_to_the_viewer(own_server: ServerProcess) -> None:
+    with own_server.client(auth=False) as anon:
         r = anon.get("/api/viewer", params={"run": 3, "evaluation": 5, "terrain": 0.8,
                                             "episode": 2})
         assert r.status_code == 307
-        assert r.headers["location"] == (f"http://127.0.0.1:{svc.port + 1}/?run=3"
+        assert r.headers["location"] == (f"http://127.0.0.1:{own_server.port + 1}/?run=3"
                                          "&evaluation=5&terrain=0.8&episode=2")
         assert anon.get("/api/viewer", params={"terrain": 2}).status_code == 422
         r = anon.get("/api/viewer", params={"watch": 4, "play": 0, "frame": 9})
-        assert r.headers["location"] == (f"http://127.0.0.1:{svc.port + 1}/?watch=4"
+        assert r.headers["location"] == (f"http://127.0.0.1:{own_server.port + 1}/?watch=4"
                                          "&frame=9&play=0")
 
 
-def test_a_training_worker_uploads_live_episodes(c: httpx.Client, svc: ServerProcess,
+def test_a_training_worker_uploads_live_episodes(own_client: httpx.Client,
+                                                 own_server: ServerProcess,
                                                  tmp_path: Path) -> None:
-    run = create_run(c, seed=5, total_steps=400)  # two iterations of the tiny config
-    opts = WorkerOptions(server=svc.url, token=svc.token, name="live", work_dir=tmp_path,
+    run = create_run(own_client, seed=5, total_steps=400)  # two iterations of the tiny config
+    opts = WorkerOptions(server=own_server.url, token=own_server.token, name="live",
+                         work_dir=tmp_path,
                          checkpoint_interval_s=0.0, poll_s=0.2, live_every=1)
     assert Worker(opts).run(max_jobs=1) == 0  # the real job loop, in this process
-    assert c.get(f"/api/runs/{run['id']}").json()["status"] == "succeeded"
+    assert own_client.get(f"/api/runs/{run['id']}").json()["status"] == "succeeded"
 
-    live = c.get(f"/api/runs/{run['id']}/replays", params={"source": "live"}).json()
+    live = own_client.get(f"/api/runs/{run['id']}/replays", params={"source": "live"}).json()
     assert [i["name"] for i in live] == ["live/02.npz", "live/01.npz"]
     assert live[0]["step"] > live[1]["step"] > 0
-    newest = c.get(f"/api/replays/{live[0]['id']}").json()
+    newest = own_client.get(f"/api/replays/{live[0]['id']}").json()
     assert newest["task"] == 1 and newest["arch"] == "cen"
     assert np.asarray(newest["qpos"]).shape == (newest["length"] + 1, 15)
     # Seeded by the iteration: a new terrain, start and target each time.

@@ -6,7 +6,8 @@ import { terrainLabel } from "../lib/archs";
 import { compactSteps, fixed } from "../lib/format";
 import { digitsFor, formatCell } from "../lib/table";
 import { Link } from "../router";
-import { EmptyState, ErrorBanner, SkeletonRows, StatusBadge, Time } from "./ui";
+import { EmptyState, SkeletonRows, StatusBadge, Time } from "./ui";
+import { ErrorBanner } from "./ErrorBanner";
 
 type Cell = Record<string, number | null | undefined>;
 

@@ -9,7 +9,8 @@ import { groupMetricKeys, LEG_COLORS, LINE_COLORS, unusedRewardKeys, type ChartG
 import { alignSeries } from "../lib/series";
 import { smooth } from "../lib/smoothing";
 import { Chart, type LineSpec, type XKind } from "./Chart";
-import { EmptyState, ErrorBanner, Segmented, Spinner } from "./ui";
+import { EmptyState, Segmented, Spinner } from "./ui";
+import { ErrorBanner } from "./ErrorBanner";
 
 const MAX_POINTS = 1000;
 

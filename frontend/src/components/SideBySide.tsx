@@ -13,7 +13,8 @@ import { fixed } from "../lib/format";
 import { watchViewerUrl } from "../lib/viewer";
 import { navigate, useLocation, withQuery } from "../router";
 import { CONDITION_CHOICES } from "./EvaluateDialog";
-import { ErrorBanner, ProgressBar, StatusBadge } from "./ui";
+import { ProgressBar, StatusBadge } from "./ui";
+import { ErrorBanner } from "./ErrorBanner";
 import { VideoExport } from "./VideoExport";
 import { ViewerFrame } from "./ViewerEmbed";
 

@@ -9,7 +9,8 @@ import { useAuth } from "../auth";
 import { terrainLabel } from "../lib/archs";
 import { fixed } from "../lib/format";
 import { videoActive, videoStatusText } from "../lib/video";
-import { EmptyState, ErrorBanner, Spinner } from "./ui";
+import { EmptyState, Spinner } from "./ui";
+import { ErrorBanner } from "./ErrorBanner";
 
 function VideoState({ video, onRetry }: { video: VideoPublic; onRetry: () => void }) {
   const frac = video.progress ?? 0;

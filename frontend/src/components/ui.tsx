@@ -1,7 +1,5 @@
 // Small building blocks shared by the pages.
 import { useEffect, useRef, type ReactNode } from "react";
-import type { ApiError } from "../api/client";
-import { useAuth } from "../auth";
 import type { JobState } from "../api/types";
 import { archColor, archLabel } from "../lib/archs";
 import { compactSteps, dateTime } from "../lib/format";
@@ -63,24 +61,6 @@ export function EmptyState({ title, children, action }: { title: string; childre
       <h3>{title}</h3>
       {children && <div className="empty-text">{children}</div>}
       {action && <div className="empty-action">{action}</div>}
-    </div>
-  );
-}
-
-/** An error with what happened, when the shown data is from, and a way to retry. */
-export function ErrorBanner({ error, at, onRetry }: { error: ApiError; at?: number | null; onRetry?: () => void }) {
-  const { ask } = useAuth();
-  const offline = error.status === 0;
-  return (
-    <div className="banner banner-error" role="alert">
-      <strong>{offline ? "The service does not answer." : `Error ${error.status}.`}</strong> {error.message}
-      {at ? <span className="banner-note"> Showing data from {new Date(at).toLocaleTimeString()}.</span> : null}
-      {error.status === 401 && (
-        <button type="button" className="primary" onClick={() => void ask("This service needs the token for reads too (it is not on this machine).").then((ok) => ok && onRetry?.())}>
-          Set token
-        </button>
-      )}
-      {onRetry && <button type="button" className="link-button" onClick={onRetry}>Retry now</button>}
     </div>
   );
 }

@@ -9,7 +9,8 @@ import { Chart, download, type LineSpec } from "../components/Chart";
 import { CompareWatch } from "../components/CompareWatch";
 import { SideBySide } from "../components/SideBySide";
 import { CONDITION_CHOICES, EvaluateDialog } from "../components/EvaluateDialog";
-import { EmptyState, ErrorBanner, Segmented, Spinner } from "../components/ui";
+import { EmptyState, Segmented, Spinner } from "../components/ui";
+import { ErrorBanner } from "../components/ErrorBanner";
 import { ARCHS, TASKS, TASK_NAME, archColor, archLabel, catalog, terrainLabel } from "../lib/archs";
 import { compactSteps, fixed, parseSteps } from "../lib/format";
 import {

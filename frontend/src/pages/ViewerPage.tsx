@@ -2,7 +2,8 @@
 // its replay files, so that nothing dead-ends.
 import { api, unwrap } from "../api/client";
 import { useApi } from "../api/hooks";
-import { EmptyState, ErrorBanner, Spinner } from "../components/ui";
+import { EmptyState, Spinner } from "../components/ui";
+import { ErrorBanner } from "../components/ErrorBanner";
 import { ReplayVideos } from "../components/VideoExport";
 import { terrainLabel } from "../lib/archs";
 import { bytes, fixed } from "../lib/format";

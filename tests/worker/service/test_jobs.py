@@ -30,9 +30,11 @@ from tests.backend.server import (
     create_run,
     free_port,
     gone,
+    healthy,
     is_worker_process,
     running_server,
     wait_for,
+    wait_healthy,
 )
 from worker.service.client import Api
 from worker.service.options import WorkerOptions
@@ -194,13 +196,7 @@ def test_up_with_four_workers_racing_for_twenty_jobs(tmp_path: Path) -> None:
         env={**os.environ, **FAST_WORKER, "HDDRL_POLL_S": "0.1"})
     url = f"http://127.0.0.1:{port}"
     try:
-        def healthy() -> bool:
-            try:
-                return httpx.get(f"{url}/api/health", timeout=1).status_code == 200
-            except httpx.TransportError:
-                return False
-
-        wait_for(healthy, 60, "the API")
+        wait_healthy(url, 60, "the API", proc)
         token = data / "token"
         assert stat.S_IMODE(token.stat().st_mode) == 0o600
         assert str(token.resolve()) in (tmp_path / "up.log").read_text()  # the path is shown
@@ -242,7 +238,7 @@ def test_up_with_four_workers_racing_for_twenty_jobs(tmp_path: Path) -> None:
         assert proc.wait(25) == 0
         assert time.monotonic() - started < 20
         assert all(gone(p) for p in replaced)
-        assert not healthy()
+        assert not healthy(url)
     finally:
         if proc.poll() is None:
             proc.kill()
