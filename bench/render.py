@@ -22,13 +22,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Any
-
-import numpy as np
 
 from worker.render.child import RenderRequest, gl_backends, render_in_subprocess
 from worker.render.spec import VideoConfig
-from worker.run.replay import REPLAY_VERSION, Recording
+from worker.run.replay import record_random
 
 _BASELINE = """
 import json, sys, time
@@ -47,30 +44,6 @@ print(json.dumps({{"per_frame_s": min(times)}}))
 """
 
 
-def record(path: Path, steps: int, *, task: int = 1, smoothness: float = 0.6, seed: int = 3,
-           action_seed: int = 0) -> dict[str, Any]:
-    """An episode of exactly ``steps`` environment steps of the draw (task, smoothness, seed)
-    under random actions (``action_seed``), saved with the engine's replay writer. Returns its
-    meta. The video tests record their episodes with it too."""
-    from worker.sim.envs import AntTaskEnv
-
-    env = AntTaskEnv(task=task, smoothness=smoothness)
-    env.reset(seed=seed)
-    rng = np.random.default_rng(action_seed)
-    rec = Recording(qpos=[env.data.qpos.copy()])
-    for _ in range(steps):
-        action = rng.uniform(-1, 1, 8)
-        *_, info = env.step(action)
-        rec.qpos.append(env.data.qpos.copy())
-        rec.actions.append(action)
-        rec.power.append(info["power"])
-    meta = {"version": REPLAY_VERSION, "task": task, "arch": "cen", "smoothness": smoothness,
-            "seed": seed, "index": 0, "length": steps, "return": 0.0, "success": False,
-            "fell": False, "target_xy": [float(v) for v in env.target_xy]}
-    rec.save(path, meta)
-    return meta
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=300)
@@ -86,7 +59,8 @@ def main() -> None:
         for i in range(args.robots):
             p = Path(tmp) / f"ep{i}.npz"
             # One episode seed (terrain, start, target); the robots differ by their actions.
-            record(p, args.steps - 10 * i, smoothness=args.smoothness, seed=3, action_seed=i)
+            record_random(p, args.steps - 10 * i, smoothness=args.smoothness, seed=3,
+                          action_seed=i)
             paths.append(str(p))
         t0 = time.perf_counter()
         files = render_in_subprocess(RenderRequest(

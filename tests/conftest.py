@@ -12,6 +12,15 @@ import pytest
 from tests.backend.postgres import Postgres, postgres_or_fail
 from tests.backend.server import ServerProcess, running_server
 
+IMPLY_SLOW = ("browser", "postgres", "gpu")
+"""Markers whose tests also count as slow: ``-m "not slow"`` leaves them out too."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        if any(item.get_closest_marker(m) for m in IMPLY_SLOW):
+            item.add_marker(pytest.mark.slow)
+
 
 @pytest.fixture(scope="session")
 def postgres() -> Iterator[Postgres]:

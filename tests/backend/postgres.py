@@ -122,7 +122,7 @@ def postgres_or_fail() -> Iterator[Postgres]:
                     "skip these tests deliberately)", pytrace=False)
 
 
-DATABASES = ["sqlite", "postgres"]
+DATABASES = ["sqlite", pytest.param("postgres", marks=pytest.mark.postgres)]
 """Parameters of a fixture that runs its tests on both databases."""
 
 

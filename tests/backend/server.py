@@ -53,6 +53,7 @@ class ServerProcess:
         return {"Authorization": f"Bearer {self.token}"}
 
     def start(self, timeout: float = 180.0) -> ServerProcess:
+        # Patience, not a check: on a busy machine the service takes a minute to import.
         code = ("import sys; from backend.cli import serve; "
                 f"sys.exit(serve('127.0.0.1', {self.port}, {str(self.data_dir)!r}))")
         self.data_dir.parent.mkdir(parents=True, exist_ok=True)

@@ -12,7 +12,11 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from tests.backend.server import free_port, wait_for, wait_healthy
+
+pytestmark = pytest.mark.slow
 
 
 def _up(tmp_path: Path, stdout: int, stderr: int) -> tuple[subprocess.Popen[bytes], str]:
@@ -23,7 +27,7 @@ def _up(tmp_path: Path, stdout: int, stderr: int) -> tuple[subprocess.Popen[byte
         env={**os.environ, "HDDRL_VIEWER_ENABLED": "false"})
     url = f"http://127.0.0.1:{port}"
     try:
-        wait_healthy(url, 60, "the API", proc)
+        wait_healthy(url, 180, "the API", proc)
     except BaseException:
         proc.kill()
         proc.wait()

@@ -13,6 +13,8 @@ import yaml
 from backend.errors import without_paths
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.mark.parametrize(("text", "shown"), [
     ("checkpoint /srv/data/work/worker-0/run-3/checkpoints/latest.pt refused: x",

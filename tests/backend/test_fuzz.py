@@ -14,6 +14,8 @@ from tests.backend.server import ProtocolWorker, ServerProcess, create_run
 # (the service must refuse them cleanly, never with a 5xx).
 schemathesis.serializer.alias("application/x-tar", "application/octet-stream")
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def api_schema(server: ServerProcess) -> schemathesis.BaseSchema:

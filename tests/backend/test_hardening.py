@@ -9,6 +9,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
+import pytest
 
 from tests.backend.server import (
     TINY,
@@ -18,6 +19,8 @@ from tests.backend.server import (
     running_server,
     wait_for,
 )
+
+pytestmark = pytest.mark.slow
 
 
 def _rss_kib(pid: int) -> int:

@@ -16,6 +16,8 @@ import pytest
 from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
+pytestmark = pytest.mark.slow
+
 RACY = {"HDDRL_HEARTBEAT_TIMEOUT_S": "0.4", "HDDRL_RECOVERY_INTERVAL_S": "0.05",
         "HDDRL_MAX_ATTEMPTS": "100"}
 

@@ -6,7 +6,11 @@ import signal
 import time
 from pathlib import Path
 
+import pytest
+
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, wait_for
+
+pytestmark = pytest.mark.slow
 
 FAST = {"HDDRL_HEARTBEAT_TIMEOUT_S": "1.0", "HDDRL_RECOVERY_INTERVAL_S": "0.2",
         "HDDRL_MAX_ATTEMPTS": "2"}

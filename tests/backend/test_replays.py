@@ -18,6 +18,8 @@ from worker.engine.evaluate import episode_seed
 from worker.service.loop import Worker
 from worker.service.options import WorkerOptions
 
+pytestmark = pytest.mark.slow
+
 
 def evaluated(c: httpx.Client, rec: Recorded) -> tuple[dict[str, Any], int]:
     """A run evaluated by a (protocol) worker that uploaded ``rec`` as its one episode."""

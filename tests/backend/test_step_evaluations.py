@@ -19,6 +19,8 @@ from backend import migrate
 from tests.backend.postgres import DATABASES, database_env
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
+pytestmark = pytest.mark.slow
+
 BODY = {"episodes": 2, "smoothness": [1.0], "seed": 7}
 
 

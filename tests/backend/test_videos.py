@@ -14,11 +14,13 @@ from PIL import Image
 
 from tests.backend.replay_fixtures import claim_own
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run
-from tests.worker.render.video_fixtures import record
 from worker.engine.evaluate import episode_seed
 from worker.render.encode import probe_mp4
+from worker.run.replay import record_random as record
 from worker.service.loop import Worker
 from worker.service.options import WorkerOptions
+
+pytestmark = pytest.mark.slow
 
 SIZE = {"width": 192, "height": 144}
 

@@ -37,6 +37,8 @@ from tests.backend.server import ServerProcess, wait_for
 from worker.sim import constants as C
 from worker.sim.model import ROBOT_GEOMS
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = Path(__file__).with_name("viewer_browser.mjs")
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
@@ -155,6 +157,7 @@ def _session_on(viewer: Viewer, replay_id: int) -> Session | None:
     return None
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(240)
 def test_two_browsers_each_keep_their_own_position(viewer: Viewer, uploaded: Uploaded,
                                                    server: ServerProcess,
@@ -328,6 +331,7 @@ def test_a_watch_draws_its_robots_on_one_terrain(viewer: Viewer, server: ServerP
         scene.remove()
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(240)
 def test_a_browser_watches_two_runs_side_by_side(viewer: Viewer, server: ServerProcess,
                                                 tmp_path: Path) -> None:

@@ -28,6 +28,8 @@ from tests.backend.server import (
 )
 from worker.engine.evaluate import episode_seed
 
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture
 def worker(own_server: ServerProcess, tmp_path: Path) -> Iterator[subprocess.Popen[bytes]]:

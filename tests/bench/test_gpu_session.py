@@ -22,6 +22,8 @@ import pytest
 
 from worker.sim.warp_env import TESTED_VERSIONS
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 SESSION = ROOT / "bench" / "gpu_session"
 

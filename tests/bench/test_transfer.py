@@ -1,23 +1,34 @@
 """bench/transfer.py end to end at a tiny budget: a Task-1 source, its Task-2 transfer and
-scratch runs, paired evaluation, curves and movement statistics."""
+scratch runs, paired evaluation, curves and movement statistics. Run as a user runs it (a
+script in a process of its own; its last line is the JSON summary): tests import no bench."""
 
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from bench import transfer
+pytestmark = pytest.mark.slow
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_transfer_bench_tiny(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_transfer_bench_tiny(tmp_path: Path) -> None:
     out = tmp_path / "t"
-    summary = transfer.main([
+    done = subprocess.run([
+        sys.executable, "bench/transfer.py",
         "--steps", "2400", "--source-steps", "400", "--batch-size", "400",
         "--minibatch-size", "64", "--epochs", "1", "--n-envs", "2", "--episodes", "2",
-        "--smoothness", "1.0", "--window", "1200", "--jobs", "1", "--out", str(out)])
+        "--smoothness", "1.0", "--window", "1200", "--jobs", "1", "--out", str(out)],
+        cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True, text=True,
+        timeout=540)
+    assert done.returncode == 0, done.stderr[-4000:]
+    summary = json.loads(done.stdout.strip().splitlines()[-1])
     # The transfer run loaded the source's low level; the scratch run did not.
     cfg = json.loads((out / "transfer" / "config.json").read_text())
     assert cfg["llc_from"] == str(out / "source")
@@ -45,5 +56,4 @@ def test_transfer_bench_tiny(tmp_path: Path, capsys: pytest.CaptureFixture[str])
               json.loads((out / f"{n}_eval.json").read_text())["episodes"]]
              for n in ("transfer", "scratch")]
     assert draws[0] == draws[1]
-    last = capsys.readouterr().out.strip().splitlines()[-1]
-    assert json.loads(last)["steps"] == 2400
+    assert summary["steps"] == 2400

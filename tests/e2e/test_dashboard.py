@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 FRONTEND = ROOT / "frontend"
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
@@ -47,6 +49,7 @@ def test_vitest_unit_tests() -> None:
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(900)
 def test_end_to_end_in_chromium() -> None:
     if os.environ.get("HDDRL_E2E") == "0":

@@ -98,3 +98,27 @@ def load_replay(path: Path) -> dict[str, Any]:
         out: dict[str, Any] = {k: z[k] for k in z.files if k != META_KEY}
         out[META_KEY] = decode_meta(z[META_KEY])
     return out
+
+
+def record_random(path: Path, steps: int, *, task: int = 1, smoothness: float = 0.6,
+                  seed: int = 3, action_seed: int = 0) -> dict[str, Any]:
+    """An episode of exactly ``steps`` environment steps of the draw (task, smoothness, seed)
+    under random actions (``action_seed``), saved with the engine's replay writer. Returns its
+    meta: a replay to draw without a trained policy (the video benchmark and tests)."""
+    from worker.sim.envs import AntTaskEnv
+
+    env = AntTaskEnv(task=task, smoothness=smoothness)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(action_seed)
+    rec = Recording(qpos=[env.data.qpos.copy()])
+    for _ in range(steps):
+        action = rng.uniform(-1, 1, 8)
+        *_, info = env.step(action)
+        rec.qpos.append(env.data.qpos.copy())
+        rec.actions.append(action)
+        rec.power.append(info["power"])
+    meta = {"version": REPLAY_VERSION, "task": task, "arch": "cen", "smoothness": smoothness,
+            "seed": seed, "index": 0, "length": steps, "return": 0.0, "success": False,
+            "fell": False, "target_xy": [float(v) for v in env.target_xy]}
+    rec.save(path, meta)
+    return meta

@@ -22,11 +22,14 @@ from worker.engine.trainer import Trainer
 from worker.sim import warp_env as W
 from worker.sim.backends import make_env_batch
 
+pytestmark = pytest.mark.slow
+
 DEVICES = [("mujoco", "cpu", 1, "dec", "host"), ("mujoco", "cpu", 3, "dd", "host"),
            ("mujoco", "cpu", 1, "cd", "device"), ("mujoco", "cpu", 3, "dd", "device")]
 if th.cuda.is_available():  # the GPU session: the same checks on CUDA
-    DEVICES += [("warp", "cuda", 1, "dec", "host"), ("warp", "cuda", 3, "dd", "host"),
-                ("warp", "cuda", 1, "dec", "device"), ("warp", "cuda", 1, "cd", "device")]
+    DEVICES += [pytest.param(*case, marks=pytest.mark.gpu) for case in (
+        ("warp", "cuda", 1, "dec", "host"), ("warp", "cuda", 3, "dd", "host"),
+        ("warp", "cuda", 1, "dec", "device"), ("warp", "cuda", 1, "cd", "device"))]
 
 
 def _tensors(obj: Any) -> list[th.Tensor]:

@@ -30,6 +30,8 @@ from worker.sim import rewards as R
 from worker.sim import warp_env as W
 from worker.sim.backends import make_env_batch
 
+pytestmark = pytest.mark.slow
+
 E = 2
 
 

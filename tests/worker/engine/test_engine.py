@@ -25,6 +25,8 @@ from worker.run.rundir import load_run_config
 from worker.sim import constants as C
 from worker.sim import rewards as R
 
+pytestmark = pytest.mark.slow
+
 TINY = {"batch_size": 120, "minibatch_size": 32, "epochs": 1, "n_envs": 2}
 
 

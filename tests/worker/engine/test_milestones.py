@@ -26,6 +26,8 @@ from worker.run.rundir import (
     read_checkpoint_file,
 )
 
+pytestmark = pytest.mark.slow
+
 TINY = {"batch_size": 120, "minibatch_size": 32, "epochs": 1, "n_envs": 2}
 EVAL = EvalConfig(episodes=2, smoothness=(1.0,), n_envs=2, record=False, seed=3)
 

@@ -15,6 +15,8 @@ from worker.engine.pack import train, train_pack
 from worker.errors import TrainingError
 from worker.run.rundir import CHECKPOINT, load_checkpoint
 
+pytestmark = pytest.mark.slow
+
 TINY = {"batch_size": 120, "minibatch_size": 32, "epochs": 2, "n_envs": 3,
         "bootstrap_timeouts": True}
 

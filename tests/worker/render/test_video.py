@@ -9,14 +9,16 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from tests.worker.render.video_fixtures import record
 from worker.render.child import RenderRequest, gl_backends, render_in_subprocess
 from worker.render.encode import iter_frames_mp4, probe_mp4
 from worker.render.scene import Patch
 from worker.render.spec import RendererUnavailableError, VideoConfig, VideoError, actors_of
 from worker.render.stage import terrain_texture
 from worker.run.replay import load_replay
+from worker.run.replay import record_random as record
 from worker.sim import terrain as T
+
+pytestmark = pytest.mark.slow
 
 ARTIFACTS = Path(__file__).resolve().parents[3] / "test-artifacts" / "video"
 SMALL = {"width": 192, "height": 144, "gif_width": 96}

@@ -7,9 +7,12 @@ from pathlib import Path
 from typing import Any
 
 import httpx
+import pytest
 
 from tests.backend.server import create_run, running_server, wait_for
 from tests.worker.service.test_jobs import Workers, wait_status
+
+pytestmark = pytest.mark.slow
 
 
 def _evaluated(c: httpx.Client, ev_id: int) -> dict[str, Any]:

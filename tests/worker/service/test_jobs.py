@@ -41,6 +41,8 @@ from worker.service.options import WorkerOptions
 from worker.service.protocol import ArtifactPublic
 from worker.service.workdir import WorkDir
 
+pytestmark = pytest.mark.slow
+
 FAST_WORKER = {"HDDRL_CHECKPOINT_INTERVAL_S": "0", "HDDRL_POLL_S": "0.3",
                "HDDRL_RETRY_MAX_S": "0.5"}
 
@@ -196,7 +198,7 @@ def test_up_with_four_workers_racing_for_twenty_jobs(tmp_path: Path) -> None:
         env={**os.environ, **FAST_WORKER, "HDDRL_POLL_S": "0.1"})
     url = f"http://127.0.0.1:{port}"
     try:
-        wait_healthy(url, 60, "the API", proc)
+        wait_healthy(url, 180, "the API", proc)
         token = data / "token"
         assert stat.S_IMODE(token.stat().st_mode) == 0o600
         assert str(token.resolve()) in (tmp_path / "up.log").read_text()  # the path is shown

@@ -32,6 +32,8 @@ from hddrl.cli import build_parser
 from tests.backend.server import TINY, ServerProcess, create_run, running_server, wait_for
 from worker.service.ray import RayWorkerPool, connect, worker_name
 
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[3]
 
 FAST_WORKER = {"HDDRL_CHECKPOINT_INTERVAL_S": "0", "HDDRL_POLL_S": "0.3",

@@ -15,6 +15,8 @@ import pytest
 from tests.backend.server import ServerProcess, create_run, running_server, wait_for
 from tests.worker.service.test_jobs import Workers, run_state, wait_status
 
+pytestmark = pytest.mark.slow
+
 BODY = {"episodes": 2, "smoothness": [1.0], "seed": 7}
 # Iterations of 200 physics steps; a milestone every 400 and at the end.
 OVERRIDES = {"batch_size": 200, "minibatch_size": 64, "epochs": 1, "n_envs": 2,

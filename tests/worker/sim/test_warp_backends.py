@@ -12,6 +12,8 @@ from worker.sim.backends import make_env_batch, validate_backend
 from worker.sim.envs import AntTaskEnv
 from worker.sim.vector import SerialVectorEnv
 
+pytestmark = pytest.mark.slow
+
 
 def test_backend_and_device_are_validated() -> None:
     assert validate_backend("warp", "cuda:1") == ("warp", "cuda:1")

@@ -17,7 +17,8 @@ from worker.sim import warp_env as W
 from worker.sim.envs import TASKS, AntTaskEnv
 from worker.sim.vector import SerialVectorEnv, StepBatch
 
-pytestmark = pytest.mark.skipif(W.available() is not None, reason=str(W.available()))
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(W.available() is not None, reason=str(W.available()))]
 
 FLAGS = ("terminated", "truncated", "success", "fell", "hl_decision", "length")
 

@@ -14,6 +14,8 @@ from worker.engine.pack import train_pack
 from worker.errors import ConfigError, TrainingError
 from worker.sim import warp_env as W
 
+pytestmark = pytest.mark.slow
+
 TINY = {"task": 1, "arch": "dec", "batch_size": 12, "minibatch_size": 6, "epochs": 1,
         "n_envs": 2, "bootstrap_timeouts": True}
 
