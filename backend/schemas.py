@@ -1,4 +1,8 @@
-"""Request and response types of the HTTP API (input, storage and output are separate types)."""
+"""Request and response types of the HTTP API (input, storage and output are separate types).
+
+Why one module: every type of the HTTP API in one place, the one the OpenAPI schema and
+the dashboard's generated client are read from.
+"""
 
 from __future__ import annotations
 

@@ -10,6 +10,9 @@ and 95% percentile bootstrap intervals of the pooled values, resampling whole se
 
 Both come from aggregates stored with the data (``backend.services.aggregates``): per
 evaluation and terrain, counts, sums and squared deviations; per run and curve, bin sums.
+
+Why one module: the table and the curves share their selection and pooling; the
+statistics themselves live in ``backend.services.rl_stats`` and ``aggregates``.
 """
 
 from __future__ import annotations

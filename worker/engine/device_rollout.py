@@ -27,6 +27,9 @@ their learners' buffers cut sequences from numpy arrays, so a recurrent level's 
 copied to the host once at the end of the collect (``GroupedRolloutBuffer.load``) and its
 GAE is computed there. No deployments (evaluation and the live feed act through the host
 loop).
+
+Why one module: the batched loop mirrors :mod:`worker.engine.rollout` step by step, and
+keeping the mirror in one file keeps the two comparable line by line.
 """
 
 from __future__ import annotations

@@ -14,6 +14,9 @@ The same loop deploys a frozen policy (evaluation and the live viewer feed): a r
 :class:`Deployment` acts without learning, the deployment chooses each env's episodes
 (seeded resets), sees what is decided and stepped, and may act on what the policy observes
 and the controls it sends (robustness conditions).
+
+Why one module: the loop and the per-run state it advances (episode tracker, deployment,
+stacked levels) change together; split, every step would cross modules.
 """
 
 from __future__ import annotations

@@ -152,7 +152,10 @@ def to_plain(value: Any) -> Any:
 
 def save_checkpoint(run_dir: Path, state: Mapping[str, Any]) -> None:
     """Write ``state`` (tensors and plain data) atomically and durably as the checkpoint."""
-    path = run_dir / CHECKPOINT
+    _save_atomic(run_dir / CHECKPOINT, state)
+
+
+def _save_atomic(path: Path, state: Mapping[str, Any]) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     import torch as th
@@ -188,14 +191,7 @@ def milestones(run_dir: Path) -> list[int]:
 def save_milestone(run_dir: Path, state: Mapping[str, Any]) -> Path:
     """Write a milestone (``state`` holds ``physics_steps``) atomically; return its path."""
     path = run_dir / milestone_name(int(state["physics_steps"]))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    import torch as th
-
-    th.save({**to_plain(state), "version": CHECKPOINT_VERSION}, tmp)
-    with tmp.open("rb") as fh:
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    _save_atomic(path, state)
     return path
 
 

@@ -26,6 +26,9 @@ model holds one height-field slot per world (6.4 MB each; one for flat ground) a
 world's floor geom points at its own slot (``geom_dataid`` batched per world). World-body
 geom poses are only computed by ``make_data``, so the per-world floor offset is written
 into ``geom_xpos`` directly.
+
+Why one module: one class whose Warp arrays, RNG streams and captured graph are one
+state; its task logic already lives in :mod:`worker.sim.task_batch`.
 """
 
 from __future__ import annotations
