@@ -10,6 +10,9 @@ same training imported before, or this service's own run) is not stored again.
 
 :func:`export_bundle` writes ended runs (or a whole study) with the same content, so
 another service imports them as they are here.
+
+Why one module: import and export are the two directions of one format and check the
+same things; the format itself is :mod:`worker.run.bundle`.
 """
 
 from __future__ import annotations

@@ -11,6 +11,9 @@ state. Locks are always taken in one order: the job's row, then its run, then ev
 Each claim hands out a fresh lease; every later request of the worker names it, and a
 worker whose job was requeued meanwhile is told so (409, ``LeaseLostError``) instead of
 writing over the new attempt.
+
+Why one module: every transition and every claim share one locking order and the one
+writer of a job's state; split, the order would be spread over files.
 """
 
 from __future__ import annotations
