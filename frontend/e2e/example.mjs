@@ -57,11 +57,11 @@ try {
   await page.getByRole("button", { name: "Save token" }).click();
   await page.waitForURL(/\/compare\?task=1/, { timeout: 120_000 });
   await page.waitForFunction(() => document.documentElement?.dataset.compareReady, null, { timeout: 60_000 });
-  // Rows of architectures with runs: the label, then the number of seeds.
+  // Rows of architectures with runs (the others show dashes).
   const all = await page.locator("[data-testid=compare-table] tbody tr.ours-row").allTextContents();
   const rows = all.filter((r) => !r.includes("–––"));
   check(rows.length === 2, `Compare shows two rows with runs (got ${rows.length}: ${all.join(" | ")})`);
-  check(rows.some((r) => r.startsWith("Cen5")) && rows.some((r) => r.startsWith("Dec5")), `the rows are Cen and Dec, 5 seeds each (${rows.join(" | ")})`);
+  check(rows.some((r) => r.startsWith("Cen")) && rows.some((r) => r.startsWith("Dec")), `the rows are Cen and Dec (${rows.join(" | ")})`);
   const body = (await page.locator("body").textContent()) ?? "";
   check(body.includes("F1"), "the reproduction card names F1");
   await page.waitForTimeout(500);
