@@ -29,6 +29,7 @@ from backend.api.routes import (
     watch,
     worker,
 )
+from backend.api.routes import jobs as job_routes
 from backend.auth import ensure_token
 from backend.db import Database
 from backend.services import artifacts, jobs
@@ -117,8 +118,8 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, meta, runs, studies, evaluations, compare, worker, replays,
-                   videos, watch, bundles, examples):
+    for module in (health, meta, runs, studies, job_routes, evaluations, compare, worker,
+                   replays, videos, watch, bundles, examples):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

@@ -234,3 +234,31 @@ def up(host: str, port: int, data_dir: str | None, workers: int) -> int:
         pool.stop(STOP_WORKERS_S)
         _stop_server(server, thread)
     return code
+
+
+def gc(data_dir: str | None, dry_run: bool, min_age_s: float) -> int:
+    """``hddrl gc``: the store's files no record refers to, with their size; removed
+    unless ``dry_run``. Talks to the database directly (run it on the service's machine)."""
+    from backend.db import Database
+    from backend.services.artifacts import ArtifactStore
+    from backend.services.deletion import collect
+
+    _configure_logging()
+    try:
+        settings = load_settings(data_dir=data_dir)
+    except ValidationError as exc:
+        log.error("settings: %s", exc.errors()[0]["msg"])
+        return 2
+    db = Database(settings)
+    try:
+        found = collect(db, ArtifactStore(settings.artifact_dir), min_age_s, dry_run)
+    finally:
+        db.dispose()
+    root = settings.artifact_dir
+    for o in found:
+        sys.stdout.write(f"{o.size:>14,}  {o.path.relative_to(root)}\n")
+    total = sum(o.size for o in found)
+    verb = "would free" if dry_run else "freed"
+    sys.stdout.write(f"{len(found)} orphaned file(s) under {root}; {verb} "
+                     f"{total:,} bytes ({total / 2**20:.1f} MiB)\n")
+    return 0

@@ -1,4 +1,4 @@
-"""The service's commands of the ``hddrl`` command line (``up``, ``serve``), declared here
+"""The service's commands of the ``hddrl`` command line (``up``, ``serve``, ``gc``), declared here
 without importing the web stack: ``backend.cli`` loads when one of them runs."""
 
 from __future__ import annotations
@@ -20,6 +20,12 @@ def add_commands(sub: Any) -> None:
         s.add_argument("--data-dir", default=None)
         if name == "up":
             s.add_argument("--workers", type=nonneg_int, default=1)
+    g = sub.add_parser("gc", help="report (--dry-run) or remove artifact files no record "
+                                  "refers to")
+    g.add_argument("--data-dir", default=None)
+    g.add_argument("--dry-run", action="store_true", help="list them and their size only")
+    g.add_argument("--min-age-s", type=nonneg_int, default=3600,
+                   help="leave files younger than this (an upload may still be committing)")
 
 
 def _up(args: argparse.Namespace) -> int:
@@ -34,4 +40,11 @@ def _serve(args: argparse.Namespace) -> int:
     return serve(args.host, args.port, args.data_dir)
 
 
-COMMANDS: Final[dict[str, Callable[[argparse.Namespace], int]]] = {"up": _up, "serve": _serve}
+def _gc(args: argparse.Namespace) -> int:
+    from backend.cli import gc
+
+    return gc(args.data_dir, args.dry_run, args.min_age_s)
+
+
+COMMANDS: Final[dict[str, Callable[[argparse.Namespace], int]]] = {
+    "up": _up, "serve": _serve, "gc": _gc}

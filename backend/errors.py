@@ -58,6 +58,13 @@ class LeaseLostError(ConflictError):
     """This worker no longer holds the job (it was requeued, finished or cancelled)."""
 
 
+class QueueFullError(ServiceError):
+    """The queue holds as many jobs of this kind as the service allows; wait for some to
+    finish or cancel some."""
+
+    status_code = 429
+
+
 class UnauthorizedError(ServiceError):
     """A valid 'Authorization: Bearer <token>' header is required."""
 

@@ -62,6 +62,11 @@ class Study(Base):
     name: Mapped[str] = mapped_column(sa.String(200))
     spec: Mapped[dict[str, Any]]
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    tags: Mapped[list[str] | None] = mapped_column(sa.JSON)
+    """Labels to find it by (None: none; stored before tags)."""
+    notes: Mapped[str | None] = mapped_column(sa.Text)
+    archived_at: Mapped[datetime | None]
+    """Set while archived: hidden from the default lists, restorable."""
 
 
 class Run(Base):
@@ -95,6 +100,20 @@ class Run(Base):
     import_key: Mapped[str | None] = mapped_column(sa.String(64))
     """What was trained (``worker.run.bundle.run_key``): set on import and on export, so the
     same run imported twice is found."""
+    name: Mapped[str | None] = mapped_column(sa.String(200))
+    """A name the user gave it (None: shown as its architecture and seed)."""
+    notes: Mapped[str | None] = mapped_column(sa.Text)
+    archived_at: Mapped[datetime | None]
+    """Set while archived: hidden from the default lists, restorable."""
+
+
+class RunTag(Base):
+    """One label of one run (a table, not a JSON list: ``?tag=`` filters use the index)."""
+
+    __tablename__ = "run_tags"
+
+    run_id: Mapped[int] = mapped_column(sa.ForeignKey("runs.id"), primary_key=True)
+    tag: Mapped[str] = mapped_column(sa.String(64), primary_key=True, index=True)
 
 
 class Job(Base):
@@ -103,6 +122,7 @@ class Job(Base):
         sa.Index("ix_jobs_state_id", "state", "id"),
         sa.Index("ix_jobs_state_heartbeat", "state", "heartbeat_at"),
         sa.Index("ix_jobs_state_pack_key", "state", "pack_key", "id"),
+        sa.Index("ix_jobs_kind_started_at", "kind", "started_at"),
     )
 
     id: Mapped[int] = mapped_column(primary_key=True)
@@ -130,6 +150,8 @@ class Job(Base):
     wait_step: Mapped[int | None] = mapped_column(sa.BigInteger)
     """An evaluation job that waits for its run's checkpoint nearest this step (not reached
     yet); cleared when that checkpoint is known (``checkpoint_id``)."""
+    priority: Mapped[int] = mapped_column(default=0, server_default="0")
+    """Higher is claimed first (the Queue page's reorder); 0 by default."""
     error: Mapped[str | None] = mapped_column(sa.Text)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     started_at: Mapped[datetime | None]

@@ -9,7 +9,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Generic, Literal, TypeVar
 
-from pydantic import AfterValidator, BaseModel, Field
+from pydantic import AfterValidator, BaseModel, Field, StringConstraints
 
 from backend.models import Variant
 from worker.agents.architectures import ARCH_CODES, TASKS, validate_arch
@@ -87,6 +87,14 @@ TaskId = Annotated[StrictInt, AfterValidator(_task), Field(json_schema_extra={"e
 
 Id = Annotated[int, Field(ge=1, le=MAX_ID, strict=True)]
 
+MAX_TAGS = 32
+TAG_PATTERN = r"^[^,\s\x00-\x1f\x7f]([^,\x00-\x1f\x7f]{0,62}[^,\s\x00-\x1f\x7f])?$"
+Tag = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=TAG_PATTERN)]
+"""A label: 1-64 characters, no commas (``?tag=a,b`` lists several), no control characters,
+no space at either end."""
+Name = Annotated[str, StringConstraints(max_length=200, strip_whitespace=True)]
+Notes = Annotated[str, StringConstraints(max_length=20_000)]
+
 
 # ---------------------------------------------------------------------------- runs
 
@@ -101,6 +109,14 @@ class RunCreate(Input):
     """Any other TrainConfig field, e.g. batch_size, minibatch_size, epochs, n_envs, lr."""
     llc_from: Id | None = None
     """A succeeded Task-1 run of the same hierarchical architecture whose low level is reused."""
+
+
+class ResumeInfo(BaseModel):
+    from_step: int | None
+    """The physics steps of the checkpoint it would resume from (None: none stored, it
+    starts over)."""
+    detail: str
+    """What a resume (retry) does, in words."""
 
 
 class RunPublic(BaseModel):
@@ -137,6 +153,16 @@ class RunPublic(BaseModel):
     origin: dict[str, Any] | None = None
     """An imported run: where it came from (service and run id, or host and directory),
     when it was imported. None: trained through this service."""
+    name: str | None = None
+    """The name given to it (None: none; the dashboard shows architecture and seed)."""
+    tags: list[str] = Field(default_factory=list)
+    notes: str | None = None
+    archived: bool = False
+    """Archived runs are left out of the lists unless asked for (``archived=include``)."""
+    archived_at: datetime | None = None
+    resume: ResumeInfo | None = None
+    """On a failed, cancelled or succeeded run: what ``POST /api/runs/{id}/resume`` would
+    do (None while queued or running)."""
 
 
 class ImportedRun(BaseModel):
@@ -169,6 +195,46 @@ class ExamplePublic(BaseModel):
     """The study its loaded runs belong to, once loaded."""
 
 
+class RunPatch(Input):
+    """Fields to change; those left out stay as they are."""
+
+    name: Name | None = None
+    """"" clears the name."""
+    tags: list[Tag] | None = Field(default=None, max_length=MAX_TAGS)
+    """The whole list (replaces the old one); duplicates are dropped."""
+    notes: Notes | None = None
+
+
+class TagChange(Input):
+    """Tag or untag several runs at once (the Runs table's multi-select)."""
+
+    run_ids: list[Id] = Field(min_length=1, max_length=500)
+    add: list[Tag] = Field(default_factory=list, max_length=MAX_TAGS)
+    remove: list[Tag] = Field(default_factory=list, max_length=MAX_TAGS)
+
+
+class ResumeRequest(Input):
+    total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)
+    """Extend to this many physics steps (more than it has trained); omitted: its own."""
+
+
+class DeleteReport(BaseModel):
+    """What a delete removes (or, with ``dry_run``, would remove)."""
+
+    deleted: bool
+    """False for a dry run."""
+    runs: list[int]
+    studies: list[int]
+    evaluations: int
+    videos: int
+    artifacts: int
+    metric_points: int
+    bytes_freed: int
+    """Bytes of stored files no other record refers to (shared content is kept)."""
+    bytes_kept: int
+    """Bytes of the deleted records' files that other runs still refer to (kept)."""
+
+
 T = TypeVar("T")
 
 
@@ -198,6 +264,53 @@ class StudyPublic(BaseModel):
     created_at: datetime
     run_ids: list[int]
     status_counts: dict[str, int]
+    tags: list[str] = Field(default_factory=list)
+    notes: str | None = None
+    archived: bool = False
+
+
+class StudyPatch(Input):
+    name: Annotated[str, StringConstraints(min_length=1, max_length=200,
+                                           strip_whitespace=True)] | None = None
+    tags: list[Tag] | None = Field(default=None, max_length=MAX_TAGS)
+    notes: Notes | None = None
+
+
+class QueueJob(BaseModel):
+    """One job as the Queue page shows it."""
+
+    id: int
+    kind: JobKind
+    purpose: Literal["train", "evaluate", "watch", "video"]
+    """``watch``: an evaluation a watch queued (one short episode)."""
+    run_id: int
+    run_name: str | None
+    label: str
+    """The run's architecture label and seed, e.g. "Dec s0"."""
+    evaluation_id: int | None
+    video_id: int | None
+    state: JobState
+    priority: int
+    position: int | None
+    """Queued: its place in the order workers will claim the queued jobs (1: next)."""
+    waiting: str | None
+    """Queued but not claimable yet: why (its run trains, a cap is reached)."""
+    worker: str | None
+    attempts: int
+    max_attempts: int
+    cancel_requested: bool
+    progress: float | None
+    """Training: steps done of the total; a video: frames rendered; else None."""
+    error: str | None
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+    heartbeat_at: datetime | None
+
+
+class JobPatch(Input):
+    priority: StrictInt = Field(ge=-100, le=100)
+    """Higher first; 0 is every job's default."""
 
 
 # ---------------------------------------------------------------------------- metrics

@@ -85,6 +85,23 @@ class Settings(BaseSettings):
     """Most environment processes of one run (``env_workers``)."""
     max_env_threads: int = Field(default=16, ge=1, le=256)
     """Most environment threads of one run (``env_threads``)."""
+    # The queue's limits (docs/choices.md, "Fair claiming"): jobs of a kind that are queued
+    # or running, in all and per run; a request past one gets 429 naming the field.
+    max_active_training: int = Field(default=5_000, ge=1, le=1_000_000)
+    """Training jobs queued or running at once (a study adds one per run)."""
+    max_active_evaluations: int = Field(default=2_000, ge=1, le=1_000_000)
+    """Evaluation jobs queued or running at once (watch rollouts not counted)."""
+    max_active_evaluations_per_run: int = Field(default=60, ge=1, le=10_000)
+    max_active_videos: int = Field(default=16, ge=1, le=10_000)
+    """Video jobs queued or rendering at once."""
+    max_active_videos_per_run: int = Field(default=4, ge=1, le=10_000)
+    max_active_watch_rollouts: int = Field(default=16, ge=1, le=10_000)
+    """Evaluation jobs that watches queued (one short episode each) at once."""
+    max_active_watch_rollouts_per_run: int = Field(default=2, ge=1, le=10_000)
+    max_running_videos: int = Field(default=2, ge=1, le=10_000)
+    """Workers that may render videos at the same time (the others train and evaluate)."""
+    max_running_evaluations: int | None = Field(default=None, ge=1, le=10_000)
+    """Workers that may evaluate at the same time (watch rollouts included); None: any."""
 
     @field_validator("database_url")
     @classmethod

@@ -28,7 +28,7 @@ from backend.schemas import (
     EvaluationPublic,
     EvaluationResult,
 )
-from backend.services import aggregates
+from backend.services import aggregates, caps
 from backend.services.runs import get_run
 from backend.settings import Settings
 from worker.config.eval import EvalConfig, evaluation_seed
@@ -169,6 +169,7 @@ def create(
         )
     with db.write() as s:
         run = lock_run(s, run_id)
+        caps.check_evaluations(s, settings, run_id, len(body.conditions))
         ckpt: Artifact | None = None
         if body.step is None:
             if run.status in (JobState.FAILED, JobState.CANCELLED):

@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import json
 import secrets
-from collections.abc import Collection, Sequence
-from datetime import datetime, timedelta
+from collections.abc import Collection, Mapping, Sequence
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Session
@@ -73,22 +73,65 @@ def public(job: Job) -> JobPublic:
     )
 
 
-def _candidates() -> sa.Select[int, JobKind, str | None]:
-    # An evaluation runs once its checkpoint is stored (a milestone: while its run still
-    # trains), or, of the final checkpoint, once its run has succeeded; videos draw replays
-    # that are stored already (live ones too, while the run trains).
+def claimable() -> sa.ColumnElement[bool]:
+    """Queued jobs a worker may start now. An evaluation runs once its checkpoint is
+    stored (a milestone: while its run still trains), or, of the final checkpoint, once
+    its run has succeeded; videos draw replays that are stored already (live ones too)."""
     run_done = sa.exists().where(Run.id == Job.run_id, Run.status == JobState.SUCCEEDED)
     evaluable = sa.and_(Job.wait_step.is_(None),
                         sa.or_(Job.checkpoint_id.is_not(None), run_done))
-    return (
-        sa.select(Job.id, Job.kind, Job.pack_key)
-        .where(Job.state == JobState.QUEUED,
-               sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), evaluable))
-        # Someone waits for a video, and it takes seconds: before the older jobs.
-        .order_by(sa.case((Job.kind == JobKind.VIDEO, 0), else_=1), Job.id)
-        .limit(1)
-        .with_for_update(skip_locked=True, of=Job)
-    )
+    return sa.and_(Job.state == JobState.QUEUED,
+                   sa.or_(Job.kind.in_([JobKind.TRAIN, JobKind.VIDEO]), evaluable))
+
+
+KIND_ORDER: Final = (JobKind.TRAIN, JobKind.EVALUATE, JobKind.VIDEO)
+"""Ties between kinds never served yet go in this order."""
+
+
+def kind_order(tops: Mapping[JobKind, int], last_served: Mapping[JobKind, datetime | None]
+               ) -> list[JobKind]:
+    """The order in which kinds with claimable jobs are served: highest priority first,
+    then the kind least recently claimed (round-robin: a flood of one kind cannot starve
+    another), then ``KIND_ORDER``. ``tops``: each kind's highest queued priority."""
+    never = datetime.min.replace(tzinfo=UTC)
+
+    def key(kind: JobKind) -> tuple[int, datetime, int]:
+        return (-tops[kind], last_served.get(kind) or never, KIND_ORDER.index(kind))
+
+    return sorted(tops, key=key)
+
+
+def last_served(session: Session) -> dict[JobKind, datetime | None]:
+    """When a job of each kind was last claimed."""
+    return {JobKind(k): t for k, t in session.execute(
+        sa.select(Job.kind, sa.func.max(Job.started_at)).group_by(Job.kind)).tuples()}
+
+
+def full_kinds(session: Session, settings: Settings) -> dict[JobKind, str]:
+    """Kinds at their cap of running jobs, with the reason."""
+    caps = {JobKind.VIDEO: settings.max_running_videos,
+            JobKind.EVALUATE: settings.max_running_evaluations}
+    running = dict(session.execute(sa.select(Job.kind, sa.func.count()).where(
+        Job.state == JobState.RUNNING).group_by(Job.kind)).tuples().all())
+    return {kind: f"{cap} {kind.value} job(s) already run (the service's limit)"
+            for kind, cap in caps.items()
+            if cap is not None and running.get(kind, 0) >= cap}
+
+
+def _first_claimable(s: Session, settings: Settings) -> Any:
+    """The job the next claim takes (locked), or None."""
+    full = full_kinds(s, settings)
+    tops = {JobKind(k): int(p) for k, p in s.execute(
+        sa.select(Job.kind, sa.func.max(Job.priority)).where(claimable())
+        .group_by(Job.kind)).tuples() if JobKind(k) not in full}
+    for kind in kind_order(tops, last_served(s)):
+        row = s.execute(
+            sa.select(Job.id, Job.kind, Job.pack_key).where(claimable(), Job.kind == kind)
+            .order_by(Job.priority.desc(), Job.id).limit(1)
+            .with_for_update(skip_locked=True, of=Job)).one_or_none()
+        if row is not None:
+            return row
+    return None
 
 
 def _pack_mates(first: int, key: str, n: int) -> sa.Select[Any]:
@@ -97,7 +140,7 @@ def _pack_mates(first: int, key: str, n: int) -> sa.Select[Any]:
         sa.select(Job.id)
         .where(Job.state == JobState.QUEUED, Job.kind == JobKind.TRAIN, Job.pack_key == key,
                Job.id != first)
-        .order_by(Job.id)
+        .order_by(Job.priority.desc(), Job.id)
         .limit(n)
         .with_for_update(skip_locked=True, of=Job)
     )
@@ -105,7 +148,8 @@ def _pack_mates(first: int, key: str, n: int) -> sa.Select[Any]:
 
 def claim(db: Database, settings: Settings, worker: str,
           max_jobs: int = 1, *, recover: bool = True) -> list[ClaimedJob]:
-    """Give the oldest claimable job to ``worker``; with ``max_jobs`` > 1, also up to
+    """Give the next claimable job (``kind_order``, then priority, then age) to
+    ``worker``; with ``max_jobs`` > 1, also up to
     ``max_jobs - 1`` more train jobs of the same pack key (a pack: runs that differ only
     in their seeds). Empty when there is none. All in one transaction: atomic.
 
@@ -118,7 +162,7 @@ def claim(db: Database, settings: Settings, worker: str,
         if s.scalar(sa.select(Job.id).where(Job.state == JobState.QUEUED).limit(1)) is None:
             return []
     with db.write() as s:
-        first = s.execute(_candidates()).one_or_none()
+        first = _first_claimable(s, settings)
         if first is None:
             return []
         ids = [int(first.id)]
@@ -398,20 +442,25 @@ def cancel_run(db: Database, run_id: int) -> RunPublic:
         if job_id is None:
             get_run(s, run_id)  # raises 404
             raise NotFoundError(f"run {run_id} has no training job", field="run_id")
-        job = lock_job(s, job_id)
-        run = get_run(s, run_id)
-        if run.status == JobState.CANCELLED:
-            return runs.public(run)
-        if run.status.terminal:
-            raise ConflictError(f"run {run_id} already {run.status.value}; nothing to cancel",
-                                field="run_id")
-        if job.state == JobState.QUEUED:
-            transition(s, job, JobState.CANCELLED, expect={JobState.QUEUED},
-                       error="cancelled before it started")
-        else:
-            job.cancel_requested = True
-        s.flush()
+        run = cancel_train(s, lock_job(s, job_id))
         return runs.public(run)
+
+
+def cancel_train(s: Session, job: Job) -> Run:
+    """Cancel a held training job and its run (see :func:`cancel_run`)."""
+    run = get_run(s, job.run_id)
+    if run.status == JobState.CANCELLED:
+        return run
+    if run.status.terminal:
+        raise ConflictError(f"run {run.id} already {run.status.value}; nothing to cancel",
+                            field="run_id")
+    if job.state == JobState.QUEUED:
+        transition(s, job, JobState.CANCELLED, expect={JobState.QUEUED},
+                   error="cancelled before it started")
+    else:
+        job.cancel_requested = True
+    s.flush()
+    return run
 
 
 def _evaluation(session: Session, job: Job) -> Evaluation:

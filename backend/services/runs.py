@@ -5,7 +5,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 from collections.abc import Mapping
-from typing import Any, Final, TypeVar
+from typing import Any, Final, Literal, TypeVar
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Session
@@ -13,10 +13,12 @@ from sqlalchemy.orm import Session
 from backend.db import Database
 from backend.errors import InvalidInputError, NotFoundError
 from backend.models import (
+    Artifact,
     Job,
     JobKind,
     JobState,
     Run,
+    RunTag,
     Study,
     Variant,
     utcnow,
@@ -24,17 +26,19 @@ from backend.models import (
 from backend.schemas import (
     MAX_STUDY_RUNS,
     Page,
+    ResumeInfo,
     RunCreate,
     RunPublic,
     StudyCreate,
     StudyPublic,
 )
-from backend.services import aggregates, meta
+from backend.services import aggregates, caps, filters, meta
 from backend.settings import Settings
 from worker.agents.architectures import ARCH_LABELS
 from worker.config.catalog import IDENTITY_FIELDS
 from worker.config.train import CONFIG_KEYS, TrainConfig, TransferSource, check_transfer, pack_key
 from worker.errors import ConfigError
+from worker.run.rundir import CHECKPOINT_NAME
 
 CONFIG_FIELDS: Final = CONFIG_KEYS
 """Keys a config override may set: TrainConfig fields and the flat PPO keys (lr, epochs, ...)."""
@@ -53,7 +57,8 @@ def shown_config(run: Run) -> dict[str, Any]:
     return config
 
 
-def public(run: Run, latest: dict[str, float] | None = None) -> RunPublic:
+def public(run: Run, latest: dict[str, float] | None = None,
+           tags: list[str] | None = None) -> RunPublic:
     return RunPublic(
         id=run.id, study_id=run.study_id, task=run.task, arch=run.arch,
         label=ARCH_LABELS.get(run.arch, run.arch), seed=run.seed, total_steps=run.total_steps,
@@ -62,8 +67,24 @@ def public(run: Run, latest: dict[str, float] | None = None) -> RunPublic:
         progress=min(1.0, run.steps_done / run.total_steps) if run.total_steps else 0.0,
         error=run.error, created_at=run.created_at, started_at=run.started_at,
         finished_at=run.finished_at, latest=latest or {}, provenance=run.provenance,
-        origin=run.origin,
+        origin=run.origin, name=run.name,
+        tags=tags or [], notes=run.notes, archived=run.archived_at is not None,
+        archived_at=run.archived_at,
     )
+
+
+def tags_of(session: Session, run_ids: list[int]) -> dict[int, list[str]]:
+    """Each run's tags, sorted."""
+    out: dict[int, list[str]] = {}
+    for chunk in _chunks(run_ids):
+        for run_id, tag in session.execute(sa.select(RunTag.run_id, RunTag.tag).where(
+                RunTag.run_id.in_(chunk)).order_by(RunTag.run_id, RunTag.tag)).tuples():
+            out.setdefault(int(run_id), []).append(tag)
+    return out
+
+
+def _chunks(ids: list[int], n: int = 500) -> list[list[int]]:
+    return [ids[i:i + n] for i in range(0, len(ids), n)]
 
 
 def get_run(session: Session, run_id: int) -> Run:
@@ -169,6 +190,7 @@ def pack_hash(cfg: TrainConfig) -> str:
 
 def create_run(db: Database, settings: Settings, body: RunCreate) -> RunPublic:
     with db.write() as s:
+        caps.check_training(s, settings, 1, "task")
         run = _new_run(s, settings, body.task, body.arch, body.seed, body.total_steps,
                        body.overrides, body.llc_from)
         s.flush()
@@ -190,6 +212,7 @@ def create_study(db: Database, settings: Settings, body: StudyCreate) -> StudyPu
             raise InvalidInputError(f"llc_from.{arch}: {arch} is not among archs",
                                field=f"llc_from.{arch}")
     with db.write() as s:
+        caps.check_training(s, settings, n, "seeds")
         study = Study(name=body.name or f"study {utcnow():%Y-%m-%d %H:%M}",
                       spec=body.model_dump(mode="json"))
         s.add(study)
@@ -220,7 +243,8 @@ def _study_public(study: Study, runs: list[Run]) -> StudyPublic:
         counts[r.status.value] = counts.get(r.status.value, 0) + 1
     return StudyPublic(id=study.id, name=study.name, spec=study.spec,
                        created_at=study.created_at, run_ids=[r.id for r in runs],
-                       status_counts=counts)
+                       status_counts=counts, tags=list(study.tags or []), notes=study.notes,
+                       archived=study.archived_at is not None)
 
 
 def get_study(db: Database, study_id: int) -> StudyPublic:
@@ -232,10 +256,12 @@ def get_study(db: Database, study_id: int) -> StudyPublic:
         return _study_public(study, list(runs))
 
 
-def list_studies(db: Database, offset: int, limit: int) -> Page[StudyPublic]:
+def list_studies(db: Database, offset: int, limit: int,
+                 archived: ArchivedFilter = "exclude") -> Page[StudyPublic]:
+    conds = _archived_conds(Study.archived_at, archived)
     with db.read() as s:
-        total = s.scalar(sa.select(sa.func.count()).select_from(Study)) or 0
-        studies = s.scalars(sa.select(Study).order_by(Study.id.desc())
+        total = s.scalar(sa.select(sa.func.count()).select_from(Study).where(*conds)) or 0
+        studies = s.scalars(sa.select(Study).where(*conds).order_by(Study.id.desc())
                             .offset(offset).limit(limit)).all()
         items = []
         for study in studies:
@@ -250,14 +276,55 @@ def list_studies(db: Database, offset: int, limit: int) -> Page[StudyPublic]:
 def read_run(db: Database, run_id: int) -> RunPublic:
     with db.read() as s:
         run = get_run(s, run_id)
-        return public(run, aggregates.latest_values(s, [run.id]).get(run.id))
+        out = public(run, aggregates.latest_values(s, [run.id]).get(run.id),
+                     tags_of(s, [run.id]).get(run.id))
+        out.resume = resume_info(s, run)
+        return out
+
+
+def resume_info(session: Session, run: Run) -> ResumeInfo | None:
+    """What resuming this run would do (None while it is queued or running)."""
+    if not run.status.terminal:
+        return None
+    step = session.scalar(sa.select(Artifact.step).where(
+        Artifact.run_id == run.id, Artifact.name == CHECKPOINT_NAME))
+    if step is None:
+        detail = "no checkpoint stored: a retry trains from the start"
+    else:
+        detail = (f"continues from its checkpoint at {int(step):,} physics steps, keeping "
+                  "its metrics")
+    if run.status == JobState.SUCCEEDED:
+        detail += "; it has finished, so give a larger total_steps to extend it"
+    if run.archived_at is not None:
+        detail += " (restore it first: it is archived)"
+    return ResumeInfo(from_step=None if step is None else int(step), detail=detail)
+
+
+ArchivedFilter = Literal["exclude", "include", "only"]
+
+
+def _archived_conds(column: Any, archived: ArchivedFilter) -> list[sa.ColumnElement[bool]]:
+    if archived == "exclude":
+        return [column.is_(None)]
+    if archived == "only":
+        return [column.is_not(None)]
+    return []
+
+
+MAX_FILTERED_RUNS: Final = 100_000
+"""Most runs a config filter reads (they are matched in Python)."""
 
 
 def list_runs(
     db: Database, *, task: int | None = None, arch: str | None = None,
     status: JobState | None = None, study: int | None = None, offset: int = 0, limit: int = 50,
+    tags: list[str] | None = None, q: str | None = None,
+    config: list[filters.ConfigFilter] | None = None, archived: ArchivedFilter = "exclude",
+    run_ids: list[int] | None = None,
 ) -> Page[RunPublic]:
-    conds: list[sa.ColumnElement[bool]] = []
+    """Newest first. ``tags``: runs with every one of them; ``q``: in the name or notes
+    (any case); ``config``: every filter holds; ``archived``: left out by default."""
+    conds: list[sa.ColumnElement[bool]] = _archived_conds(Run.archived_at, archived)
     if task is not None:
         conds.append(Run.task == task)
     if arch is not None:
@@ -266,10 +333,27 @@ def list_runs(
         conds.append(Run.status == status)
     if study is not None:
         conds.append(Run.study_id == study)
+    if run_ids is not None:
+        conds.append(Run.id.in_(run_ids))
+    for tag in dict.fromkeys(tags or []):
+        conds.append(sa.exists().where(RunTag.run_id == Run.id, RunTag.tag == tag))
+    if q:
+        escaped = q.lower().replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
+        pattern = f"%{escaped}%"
+        conds.append(sa.or_(sa.func.lower(Run.name).like(pattern, escape="\\"),
+                            sa.func.lower(Run.notes).like(pattern, escape="\\")))
     with db.read() as s:
-        total = s.scalar(sa.select(sa.func.count()).select_from(Run).where(*conds)) or 0
-        rows = s.scalars(sa.select(Run).where(*conds).order_by(Run.id.desc())
-                         .offset(offset).limit(limit)).all()
-        latest = aggregates.latest_values(s, [r.id for r in rows])
-        return Page[RunPublic](items=[public(r, latest.get(r.id)) for r in rows], total=total,
-                               offset=offset, limit=limit)
+        if config:
+            matched = [r for r in s.scalars(sa.select(Run).where(*conds)
+                                            .order_by(Run.id.desc()).limit(MAX_FILTERED_RUNS))
+                       if all(f.matches(shown_config(r)) for f in config)]
+            total, rows = len(matched), matched[offset:offset + limit]
+        else:
+            total = s.scalar(sa.select(sa.func.count()).select_from(Run).where(*conds)) or 0
+            rows = list(s.scalars(sa.select(Run).where(*conds).order_by(Run.id.desc())
+                                  .offset(offset).limit(limit)))
+        ids = [r.id for r in rows]
+        latest = aggregates.latest_values(s, ids)
+        tagged = tags_of(s, ids)
+        return Page[RunPublic](items=[public(r, latest.get(r.id), tagged.get(r.id))
+                                      for r in rows], total=total, offset=offset, limit=limit)

@@ -27,7 +27,7 @@ from backend.db import Database
 from backend.errors import ConflictError, InvalidInputError, NotFoundError
 from backend.models import Artifact, ArtifactKind, Job, JobKind, JobState, Video
 from backend.schemas import MAX_ID, Input
-from backend.services import artifacts
+from backend.services import artifacts, caps
 from backend.services.artifacts import ArtifactStore
 from backend.services.replay_files import ReplayUnreadableError, meta_of
 from backend.settings import Settings
@@ -190,6 +190,7 @@ def _queue(db: Database, store: ArtifactStore, settings: Settings, key: str,
         video = s.scalars(sa.select(Video).where(Video.key == key)).one_or_none()
         if video is not None and video.status in ACTIVE and _files_there(s, store, video):
             return public(video), False
+        caps.check_video(s, settings, arts[0].run_id)
         if video is None:
             video = Video(run_id=arts[0].run_id, key=key, replays_key=replays_key,
                           replay_ids=[a.id for a in arts], settings=look)

@@ -46,6 +46,9 @@ from backend.models import (
     Watch,
 )
 from backend.schemas import MAX_SEED, ConditionName, Id, Input, Smoothness, StrictInt
+from backend.services import caps
+from backend.services.caps import WATCH_PURPOSE
+from backend.services.caps import is_watch_rollout as is_watch_rollout  # where compare looks
 from backend.services.evaluations import smoothness_key
 from backend.settings import Settings
 from backend.viewer.config import viewer_link
@@ -57,13 +60,8 @@ from worker.run.replay import episode_file, evaluation_name
 MAX_RUNS: Final = 4
 MAX_EPISODE: Final = 19
 """Highest episode index a watch may ask for: a rollout plays episodes 0 .. index."""
-PURPOSE: Final = "watch"
+PURPOSE: Final = WATCH_PURPOSE
 """``Evaluation.config["purpose"]`` of the rollouts a watch queued."""
-
-
-def is_watch_rollout(config: dict[str, Any] | None) -> bool:
-    """An evaluation a watch queued: one episode or a few, not a result to compare."""
-    return (config or {}).get("purpose") == PURPOSE
 
 
 class WatchCreate(Input):
@@ -225,6 +223,7 @@ def create(db: Database, settings: Settings, body: WatchCreate, viewer_base: str
                 raise ConflictError(f"runs: run {run.id} {run.status.value} and has no "
                                     "episode on this draw; there is nothing to roll out",
                                     field="runs")
+            caps.check_watch_rollout(s, settings, run.id)
             _queue(s, settings, run, cfg)
         s.flush()
         return _public(s, watch, viewer_base), created

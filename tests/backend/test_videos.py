@@ -164,14 +164,16 @@ def test_bad_requests_name_the_problem(own_client: httpx.Client, own_server: Ser
     with own_server.client(auth=False) as anon:
         assert anon.post(f"/api/replays/{a}/video").status_code == 401
 
-    # A video not rendered yet has no file; it is claimed before older jobs (someone waits
-    # for it); progress reports go to video jobs only.
+    # A video not rendered yet has no file. Kinds take turns (docs/choices.md, "Fair
+    # claiming"): of a queued training and a video, two claims take both, in either order;
+    # progress reports go to video jobs only.
     older = create_run(own_client, seed=78)
     video = own_client.post(f"/api/replays/{b}/video").json()
     refused("GET", f"/api/videos/{video['id']}/video.mp4", 409, "queued")
     w = ProtocolWorker(own_client, "manual")
-    job = w.claim()
-    assert job is not None and job["kind"] == "video"
+    both = {j["kind"]: j for j in (w.claim(), w.claim()) if j is not None}
+    job, train = both["video"], both["train"]
+    assert train["run"]["id"] == older["id"]
     assert job["video"]["video_id"] == video["id"]
     assert [x["id"] for x in job["video"]["replays"]] == [b]
     r = own_client.post(f"/api/worker/jobs/{job['job_id']}/progress",
@@ -190,7 +192,6 @@ def test_bad_requests_name_the_problem(own_client: httpx.Client, own_server: Ser
     assert again["id"] == video["id"] and again["status"] == "queued"
     job = w.claim()
     assert job is not None and job["kind"] == "video"
-    train = claim_own(own_client, older)
     refused("POST", f"/api/worker/jobs/{train['job_id']}/progress", 422, "not a video job",
             json={"lease": train["lease"], "frames_done": 1, "frames_total": 2})
     for j in (job, train):

@@ -12,17 +12,34 @@ from backend.api.params import Limit, Offset, PathId, QueryId
 from backend.errors import InvalidInputError
 from backend.models import ArtifactKind, JobState
 from backend.schemas import (
+    MAX_ID,
+    MAX_TAGS,
     ArchCode,
     ArtifactPublic,
+    DeleteReport,
     EvaluationCreate,
     EvaluationPublic,
     JobPublic,
     Page,
+    ResumeRequest,
     RunCreate,
+    RunPatch,
     RunPublic,
     Series,
+    TagChange,
 )
-from backend.services import artifacts, evaluations, jobs, metrics, runs
+from backend.services import (
+    artifacts,
+    deletion,
+    evaluations,
+    filters,
+    jobs,
+    metrics,
+    organise,
+    queue,
+    runs,
+)
+from backend.services.runs import ArchivedFilter
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 
@@ -44,9 +61,31 @@ def list_runs(
     study: QueryId = None,
     offset: Offset = 0,
     limit: Limit = 50,
+    tag: Annotated[list[str] | None, Query(
+        max_length=MAX_TAGS, description="runs with every one of these tags (repeat or "
+                                         "comma-separate)")] = None,
+    q: Annotated[str | None, Query(max_length=200,
+                                   description="text in the name or the notes")] = None,
+    config: Annotated[list[str] | None, Query(
+        max_length=filters.MAX_FILTERS,
+        description="config filters such as 'lr < 1e-4' or 'n_envs = 8' (repeat; all hold)",
+    )] = None,
+    archived: Annotated[ArchivedFilter, Query(
+        description="exclude (default): archived runs are left out; include; only")
+    ] = "exclude",
+    ids: Annotated[list[int] | None, Query(max_length=500,
+                                           description="only these runs")] = None,
 ) -> Page[RunPublic]:
+    tags = [t.strip() for raw in (tag or []) for t in raw.split(",") if t.strip()]
+    if any(len(t) > 64 for t in tags) or len(tags) > MAX_TAGS:
+        raise InvalidInputError(f"tag: at most {MAX_TAGS} tags of at most 64 characters",
+                                field="tag")
+    if ids is not None and any(not 1 <= i <= MAX_ID for i in ids):
+        raise InvalidInputError("ids: run ids are positive integers", field="ids")
     page = runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
-                          offset=offset, limit=limit)
+                          offset=offset, limit=limit, tags=tags, q=q,
+                          config=filters.parse(config or []), archived=archived,
+                          run_ids=ids)
     jobs.stalled(services.db, services.settings, page.items, _trouble(services))
     return page
 
@@ -62,9 +101,47 @@ def read_run(run_id: RunId, services: ServicesDep) -> RunPublic:
     return run
 
 
+@router.post("/tags", dependencies=[Authorized])
+def change_tags(body: TagChange, services: ServicesDep) -> list[RunPublic]:
+    """Add and remove tags on several runs at once."""
+    return organise.change_tags(services.db, body)
+
+
+@router.patch("/{run_id}", dependencies=[Authorized])
+def patch_run(run_id: RunId, body: RunPatch, services: ServicesDep) -> RunPublic:
+    """Change the name, tags or notes (fields left out stay as they are)."""
+    return organise.patch_run(services.db, run_id, body)
+
+
+@router.delete("/{run_id}", dependencies=[Authorized])
+def delete_run(run_id: RunId, services: ServicesDep,
+               dry_run: Annotated[bool, Query(description="say what would go; delete "
+                                                          "nothing")] = False) -> DeleteReport:
+    """Delete an ended run with its metrics, evaluations, replays, videos and artifacts."""
+    return deletion.delete_run(services.db, services.store, run_id, dry_run)
+
+
 @router.post("/{run_id}/cancel", dependencies=[Authorized])
 def cancel_run(run_id: RunId, services: ServicesDep) -> RunPublic:
     return jobs.cancel_run(services.db, run_id)
+
+
+@router.post("/{run_id}/resume", dependencies=[Authorized])
+def resume_run(run_id: RunId, services: ServicesDep,
+               body: ResumeRequest | None = None) -> RunPublic:
+    """Train a failed, cancelled or finished run again from its last checkpoint (a
+    finished one needs a larger ``total_steps``)."""
+    return queue.resume_run(services.db, services.settings, run_id, body or ResumeRequest())
+
+
+@router.post("/{run_id}/archive", dependencies=[Authorized])
+def archive_run(run_id: RunId, services: ServicesDep) -> RunPublic:
+    return organise.archive_run(services.db, run_id, archived=True)
+
+
+@router.post("/{run_id}/restore", dependencies=[Authorized])
+def restore_run(run_id: RunId, services: ServicesDep) -> RunPublic:
+    return organise.archive_run(services.db, run_id, archived=False)
 
 
 @router.get("/{run_id}/jobs", dependencies=[CanRead])

@@ -195,6 +195,69 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/jobs": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Jobs
+         * @description Running jobs first, then the queued ones in the order workers will claim them
+         *     (``position``), then ended ones, newest first.
+         */
+        get: operations["list_jobs_api_jobs_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/jobs/{job_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Read Job */
+        get: operations["read_job_api_jobs__job_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        /**
+         * Patch Job
+         * @description A queued job's priority (higher is claimed first).
+         */
+        patch: operations["patch_job_api_jobs__job_id__patch"];
+        trace?: never;
+    };
+    "/api/jobs/{job_id}/cancel": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Cancel Job
+         * @description Cancel any queued or running job (training keeps its last checkpoint; an evaluation
+         *     or video leaves nothing half-written).
+         */
+        post: operations["cancel_job_api_jobs__job_id__cancel_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/meta": {
         parameters: {
             query?: never;
@@ -323,6 +386,31 @@ export interface paths {
         get: operations["read_run_api_runs__run_id__get"];
         put?: never;
         post?: never;
+        /**
+         * Delete Run
+         * @description Delete an ended run with its metrics, evaluations, replays, videos and artifacts.
+         */
+        delete: operations["delete_run_api_runs__run_id__delete"];
+        options?: never;
+        head?: never;
+        /**
+         * Patch Run
+         * @description Change the name, tags or notes (fields left out stay as they are).
+         */
+        patch: operations["patch_run_api_runs__run_id__patch"];
+        trace?: never;
+    };
+    "/api/runs/{run_id}/archive": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Archive Run */
+        post: operations["archive_run_api_runs__run_id__archive_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -475,6 +563,64 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/runs/{run_id}/restore": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Restore Run */
+        post: operations["restore_run_api_runs__run_id__restore_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/runs/{run_id}/resume": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Resume Run
+         * @description Train a failed, cancelled or finished run again from its last checkpoint (a
+         *     finished one needs a larger ``total_steps``).
+         */
+        post: operations["resume_run_api_runs__run_id__resume_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/runs/tags": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Change Tags
+         * @description Add and remove tags on several runs at once.
+         */
+        post: operations["change_tags_api_runs_tags_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/studies": {
         parameters: {
             query?: never;
@@ -504,6 +650,28 @@ export interface paths {
         get: operations["read_study_api_studies__study_id__get"];
         put?: never;
         post?: never;
+        /**
+         * Delete Study
+         * @description Delete a study with all its runs (none may be queued or running).
+         */
+        delete: operations["delete_study_api_studies__study_id__delete"];
+        options?: never;
+        head?: never;
+        /** Patch Study */
+        patch: operations["patch_study_api_studies__study_id__patch"];
+        trace?: never;
+    };
+    "/api/studies/{study_id}/archive": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Archive Study */
+        post: operations["archive_study_api_studies__study_id__archive_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -524,6 +692,23 @@ export interface paths {
         get: operations["export_study_api_studies__study_id__bundle_get"];
         put?: never;
         post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/restore": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Restore Study */
+        post: operations["restore_study_api_studies__study_id__restore_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -967,9 +1152,6 @@ export interface components {
             performance_profile: components["schemas"]["PerformanceProfile"];
             /** Probability Of Improvement */
             probability_of_improvement: components["schemas"]["Improvement"][];
-            protocol: components["schemas"]["ProtocolInfo"] | null;
-            /** Protocols */
-            protocols: components["schemas"]["ProtocolInfo"][];
             /** Reference Source */
             reference_source: string;
             /** Rows */
@@ -985,21 +1167,11 @@ export interface components {
             task: number;
             /** Tasks */
             tasks: number[];
-            /** Unevaluated */
-            unevaluated: number[];
         };
-        /**
-         * CompareRow
-         * @description One row of like runs: an architecture, variant, transfer source and the training
-         *     settings that differ from the spec's (``backend.services.rows``).
-         */
+        /** CompareRow */
         CompareRow: {
             /** Arch */
             arch: string;
-            /** Duplicates */
-            duplicates: number[];
-            /** Key */
-            key: string;
             /** Label */
             label: string;
             /** Missing At Budget */
@@ -1022,28 +1194,18 @@ export interface components {
             runs: number[];
             /** Seeds */
             seeds: number[];
-            /** Settings */
-            settings: string[];
-            /** Source */
-            source: string | null;
-            /** Spec */
-            spec: boolean;
             /** Steps */
             steps: number[];
             /** Terrains */
             terrains: {
                 [key: string]: components["schemas"]["TerrainStats"];
             };
-            /** Unevaluated */
-            unevaluated: number[];
             variant: components["schemas"]["Variant"];
         };
         /** Curve */
         Curve: {
             /** Arch */
             arch: string;
-            /** Key */
-            key: string;
             /** Label */
             label: string;
             /** Mean */
@@ -1064,6 +1226,30 @@ export interface components {
             key: string;
             /** Label */
             label: string;
+        };
+        /**
+         * DeleteReport
+         * @description What a delete removes (or, with ``dry_run``, would remove).
+         */
+        DeleteReport: {
+            /** Artifacts */
+            artifacts: number;
+            /** Bytes Freed */
+            bytes_freed: number;
+            /** Bytes Kept */
+            bytes_kept: number;
+            /** Deleted */
+            deleted: boolean;
+            /** Evaluations */
+            evaluations: number;
+            /** Metric Points */
+            metric_points: number;
+            /** Runs */
+            runs: number[];
+            /** Studies */
+            studies: number[];
+            /** Videos */
+            videos: number;
         };
         /** EpisodePublic */
         EpisodePublic: {
@@ -1107,8 +1293,6 @@ export interface components {
             high: number | null;
             /** Low */
             low: number | null;
-            /** Reliable */
-            reliable: boolean;
             /** Runs */
             runs: number;
             /** Value */
@@ -1284,18 +1468,6 @@ export interface components {
             low: number | null;
             /** Null */
             null: number;
-            /** P Adjusted */
-            p_adjusted: number | null;
-            /** P Value */
-            p_value: number | null;
-            /** Parts */
-            parts: components["schemas"]["FindingPart"][];
-            /** Reliable */
-            reliable: boolean;
-            /** Rows */
-            rows: string;
-            /** Runs Needed */
-            runs_needed: number | null;
             /** Statistic */
             statistic: string;
             /** Task */
@@ -1306,7 +1478,7 @@ export interface components {
              * Verdict
              * @enum {string}
              */
-            verdict: "supported" | "contradicted" | "inconclusive";
+            verdict: "supported" | "contradicted" | "not enough runs yet";
         };
         /** FindingGroup */
         FindingGroup: {
@@ -1320,36 +1492,6 @@ export interface components {
             steps_max: number | null;
             /** Steps Min */
             steps_min: number | null;
-            /** Without Score */
-            without_score: number[];
-        };
-        /**
-         * FindingPart
-         * @description One comparison of a finding (F2: a decentralised low level against its central
-         *     counterpart; F3: an architecture's transfer row against its scratch row; F4: C_D_TL
-         *     against one other row).
-         */
-        FindingPart: {
-            /** A */
-            a: string;
-            /** B */
-            b: string;
-            /** High */
-            high: number | null;
-            /** Low */
-            low: number | null;
-            /** P Value */
-            p_value: number | null;
-            /** Reliable */
-            reliable: boolean;
-            /** Runs A */
-            runs_a: number[];
-            /** Runs B */
-            runs_b: number[];
-            /** Tested */
-            tested: boolean;
-            /** Value */
-            value: number | null;
         };
         /** Finish */
         Finish: {
@@ -1433,14 +1575,6 @@ export interface components {
              * @enum {string}
              */
             metric: "success_ratio" | "return_mean";
-            /** P Value */
-            p_value: number | null;
-            /** Reliable */
-            reliable: boolean;
-            /** Runs A */
-            runs_a: number;
-            /** Runs B */
-            runs_b: number;
             /** Terrain */
             terrain: string;
             /** Value */
@@ -1463,6 +1597,11 @@ export interface components {
          * @enum {string}
          */
         JobKind: "train" | "evaluate" | "video";
+        /** JobPatch */
+        JobPatch: {
+            /** Priority */
+            priority: number;
+        };
         /** JobPublic */
         JobPublic: {
             /** Attempts */
@@ -1565,6 +1704,17 @@ export interface components {
          * @enum {string}
          */
         Outcome: "succeeded" | "failed" | "cancelled" | "released" | "retry";
+        /** Page[QueueJob] */
+        Page_QueueJob_: {
+            /** Items */
+            items: components["schemas"]["QueueJob"][];
+            /** Limit */
+            limit: number;
+            /** Offset */
+            offset: number;
+            /** Total */
+            total: number;
+        };
         /** Page[RunPublic] */
         Page_RunPublic_: {
             /** Items */
@@ -1603,27 +1753,63 @@ export interface components {
             /** Fraction */
             fraction: number[];
             /** High */
-            high: number[] | null;
+            high: number[];
             /** Low */
-            low: number[] | null;
-            /** Reliable */
-            reliable: boolean;
-            /** Runs */
-            runs: number;
+            low: number[];
         };
         /**
-         * ProtocolInfo
-         * @description An evaluation protocol (``backend.services.protocols``).
+         * QueueJob
+         * @description One job as the Queue page shows it.
          */
-        ProtocolInfo: {
-            /** Key */
-            key: string;
+        QueueJob: {
+            /** Attempts */
+            attempts: number;
+            /** Cancel Requested */
+            cancel_requested: boolean;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Error */
+            error: string | null;
+            /** Evaluation Id */
+            evaluation_id: number | null;
+            /** Finished At */
+            finished_at: string | null;
+            /** Heartbeat At */
+            heartbeat_at: string | null;
+            /** Id */
+            id: number;
+            kind: components["schemas"]["JobKind"];
             /** Label */
             label: string;
-            /** Paper */
-            paper: boolean;
-            /** Runs */
-            runs: number;
+            /** Max Attempts */
+            max_attempts: number;
+            /** Position */
+            position: number | null;
+            /** Priority */
+            priority: number;
+            /** Progress */
+            progress: number | null;
+            /**
+             * Purpose
+             * @enum {string}
+             */
+            purpose: "train" | "evaluate" | "watch" | "video";
+            /** Run Id */
+            run_id: number;
+            /** Run Name */
+            run_name: string | null;
+            /** Started At */
+            started_at: string | null;
+            state: components["schemas"]["JobState"];
+            /** Video Id */
+            video_id: number | null;
+            /** Waiting */
+            waiting: string | null;
+            /** Worker */
+            worker: string | null;
         };
         /**
          * ReplayPublic
@@ -1762,16 +1948,22 @@ export interface components {
             budget_tolerance: number;
             /** Findings */
             findings: components["schemas"]["Finding"][];
-            /** Level */
-            level: number;
-            /** Method */
-            method: string;
+            /** Min Runs */
+            min_runs: number;
             /** Missing At Budget */
             missing_at_budget: number[];
-            /** Protocol */
-            protocol: {
-                [key: string]: components["schemas"]["ProtocolInfo"] | null;
-            };
+        };
+        /** ResumeInfo */
+        ResumeInfo: {
+            /** Detail */
+            detail: string;
+            /** From Step */
+            from_step: number | null;
+        };
+        /** ResumeRequest */
+        ResumeRequest: {
+            /** Total Steps */
+            total_steps?: number | null;
         };
         /** RunCreate */
         RunCreate: {
@@ -1799,10 +1991,29 @@ export interface components {
             /** Total Steps */
             total_steps?: number | null;
         };
+        /**
+         * RunPatch
+         * @description Fields to change; those left out stay as they are.
+         */
+        RunPatch: {
+            /** Name */
+            name?: string | null;
+            /** Notes */
+            notes?: string | null;
+            /** Tags */
+            tags?: string[] | null;
+        };
         /** RunPublic */
         RunPublic: {
             /** Arch */
             arch: string;
+            /**
+             * Archived
+             * @default false
+             */
+            archived?: boolean;
+            /** Archived At */
+            archived_at?: string | null;
             /** Attempts */
             attempts: number;
             /** Config */
@@ -1828,6 +2039,10 @@ export interface components {
             };
             /** Llc From */
             llc_from: number | null;
+            /** Name */
+            name?: string | null;
+            /** Notes */
+            notes?: string | null;
             /** Origin */
             origin?: {
                 [key: string]: unknown;
@@ -1840,6 +2055,7 @@ export interface components {
             provenance?: {
                 [key: string]: unknown;
             } | null;
+            resume?: components["schemas"]["ResumeInfo"] | null;
             /** Seed */
             seed: number;
             /** Stalled */
@@ -1851,6 +2067,8 @@ export interface components {
             steps_done: number;
             /** Study Id */
             study_id: number | null;
+            /** Tags */
+            tags?: string[];
             /** Task */
             task: number;
             /** Total Steps */
@@ -1901,8 +2119,22 @@ export interface components {
             /** Total Steps */
             total_steps?: number | null;
         };
+        /** StudyPatch */
+        StudyPatch: {
+            /** Name */
+            name?: string | null;
+            /** Notes */
+            notes?: string | null;
+            /** Tags */
+            tags?: string[] | null;
+        };
         /** StudyPublic */
         StudyPublic: {
+            /**
+             * Archived
+             * @default false
+             */
+            archived?: boolean;
             /**
              * Created At
              * Format: date-time
@@ -1912,6 +2144,8 @@ export interface components {
             id: number;
             /** Name */
             name: string;
+            /** Notes */
+            notes?: string | null;
             /** Run Ids */
             run_ids: number[];
             /** Spec */
@@ -1922,6 +2156,20 @@ export interface components {
             status_counts: {
                 [key: string]: number;
             };
+            /** Tags */
+            tags?: string[];
+        };
+        /**
+         * TagChange
+         * @description Tag or untag several runs at once (the Runs table's multi-select).
+         */
+        TagChange: {
+            /** Add */
+            add?: string[];
+            /** Remove */
+            remove?: string[];
+            /** Run Ids */
+            run_ids: number[];
         };
         /** TaskMeta */
         TaskMeta: {
@@ -1987,11 +2235,6 @@ export interface components {
          * @description One cell of the paper's table, pooled over all episodes of all seeds (spec section 9).
          */
         TerrainStats: {
-            /**
-             * Ci Over
-             * @enum {string}
-             */
-            ci_over: "seeds" | "episodes";
             /** Ci95 */
             ci95: {
                 [key: string]: components["schemas"]["Interval"];
@@ -2279,6 +2522,7 @@ export type SchemaCompareResponse = components['schemas']['CompareResponse'];
 export type SchemaCompareRow = components['schemas']['CompareRow'];
 export type SchemaCurve = components['schemas']['Curve'];
 export type SchemaCurveMeta = components['schemas']['CurveMeta'];
+export type SchemaDeleteReport = components['schemas']['DeleteReport'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
 export type SchemaEstimate = components['schemas']['Estimate'];
@@ -2289,7 +2533,6 @@ export type SchemaExamplePublic = components['schemas']['ExamplePublic'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
 export type SchemaFinding = components['schemas']['Finding'];
 export type SchemaFindingGroup = components['schemas']['FindingGroup'];
-export type SchemaFindingPart = components['schemas']['FindingPart'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -2301,6 +2544,7 @@ export type SchemaImprovement = components['schemas']['Improvement'];
 export type SchemaInterval = components['schemas']['Interval'];
 export type SchemaIqmCell = components['schemas']['IqmCell'];
 export type SchemaJobKind = components['schemas']['JobKind'];
+export type SchemaJobPatch = components['schemas']['JobPatch'];
 export type SchemaJobPublic = components['schemas']['JobPublic'];
 export type SchemaJobState = components['schemas']['JobState'];
 export type SchemaMeta = components['schemas']['Meta'];
@@ -2308,21 +2552,27 @@ export type SchemaMetricAppendResult = components['schemas']['MetricAppendResult
 export type SchemaMetricBatch = components['schemas']['MetricBatch'];
 export type SchemaMetricRecord = components['schemas']['MetricRecord'];
 export type SchemaOutcome = components['schemas']['Outcome'];
+export type SchemaPageQueueJob = components['schemas']['Page_QueueJob_'];
 export type SchemaPageRunPublic = components['schemas']['Page_RunPublic_'];
 export type SchemaPageStudyPublic = components['schemas']['Page_StudyPublic_'];
 export type SchemaPerformanceProfile = components['schemas']['PerformanceProfile'];
 export type SchemaProfileCurve = components['schemas']['ProfileCurve'];
-export type SchemaProtocolInfo = components['schemas']['ProtocolInfo'];
+export type SchemaQueueJob = components['schemas']['QueueJob'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
 export type SchemaReplaySummary = components['schemas']['ReplaySummary'];
 export type SchemaReproductionResponse = components['schemas']['ReproductionResponse'];
+export type SchemaResumeInfo = components['schemas']['ResumeInfo'];
+export type SchemaResumeRequest = components['schemas']['ResumeRequest'];
 export type SchemaRunCreate = components['schemas']['RunCreate'];
+export type SchemaRunPatch = components['schemas']['RunPatch'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaSeedSpread = components['schemas']['SeedSpread'];
 export type SchemaSeries = components['schemas']['Series'];
 export type SchemaStudyCreate = components['schemas']['StudyCreate'];
+export type SchemaStudyPatch = components['schemas']['StudyPatch'];
 export type SchemaStudyPublic = components['schemas']['StudyPublic'];
+export type SchemaTagChange = components['schemas']['TagChange'];
 export type SchemaTaskMeta = components['schemas']['TaskMeta'];
 export type SchemaTerrainMeta = components['schemas']['TerrainMeta'];
 export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
@@ -2433,8 +2683,6 @@ export interface operations {
                 curve_keys?: string[] | null;
                 /** @description points per curve: 10, 25, 50, 100, 250, 500 */
                 grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
-                /** @description the evaluation protocol the cells pool (a key from the response's protocols); absent: the paper's (100 sampled episodes on 1.0 / 0.8 / 0.6, nominal) where any run has it, else the one most runs have */
-                protocol?: string | null;
                 /** @description comma-separated run ids */
                 runs?: string | null;
                 /** @description 1, 2 or 3 */
@@ -2632,6 +2880,139 @@ export interface operations {
             };
         };
     };
+    list_jobs_api_jobs_get: {
+        parameters: {
+            query?: {
+                kind?: components["schemas"]["JobKind"] | null;
+                limit?: number;
+                offset?: number;
+                run?: number | null;
+                /** @description default: queued and running */
+                state?: components["schemas"]["JobState"][] | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Page_QueueJob_"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_job_api_jobs__job_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueJob"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    patch_job_api_jobs__job_id__patch: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["JobPatch"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueJob"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    cancel_job_api_jobs__job_id__cancel_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueJob"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     read_meta_api_meta_get: {
         parameters: {
             query?: never;
@@ -2796,10 +3177,20 @@ export interface operations {
         parameters: {
             query?: {
                 arch?: ("cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj") | null;
+                /** @description exclude (default): archived runs are left out; include; only */
+                archived?: "exclude" | "include" | "only";
+                /** @description config filters such as 'lr < 1e-4' or 'n_envs = 8' (repeat; all hold) */
+                config?: string[] | null;
+                /** @description only these runs */
+                ids?: number[] | null;
                 limit?: number;
                 offset?: number;
+                /** @description text in the name or the notes */
+                q?: string | null;
                 status?: components["schemas"]["JobState"] | null;
                 study?: number | null;
+                /** @description runs with every one of these tags (repeat or comma-separate) */
+                tag?: string[] | null;
                 task?: number | null;
             };
             header?: never;
@@ -2862,6 +3253,106 @@ export interface operations {
         };
     };
     read_run_api_runs__run_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RunPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    delete_run_api_runs__run_id__delete: {
+        parameters: {
+            query?: {
+                /** @description say what would go; delete nothing */
+                dry_run?: boolean;
+            };
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DeleteReport"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    patch_run_api_runs__run_id__patch: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RunPatch"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RunPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    archive_run_api_runs__run_id__archive_post: {
         parameters: {
             query?: never;
             header?: never;
@@ -3188,9 +3679,109 @@ export interface operations {
             };
         };
     };
+    restore_run_api_runs__run_id__restore_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RunPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    resume_run_api_runs__run_id__resume_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: {
+            content: {
+                "application/json": components["schemas"]["ResumeRequest"] | null;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RunPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    change_tags_api_runs_tags_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TagChange"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RunPublic"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     list_studies_api_studies_get: {
         parameters: {
             query?: {
+                archived?: "exclude" | "include" | "only";
                 limit?: number;
                 offset?: number;
             };
@@ -3284,6 +3875,105 @@ export interface operations {
             };
         };
     };
+    delete_study_api_studies__study_id__delete: {
+        parameters: {
+            query?: {
+                dry_run?: boolean;
+            };
+            header?: never;
+            path: {
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DeleteReport"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    patch_study_api_studies__study_id__patch: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["StudyPatch"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    archive_study_api_studies__study_id__archive_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     export_study_api_studies__study_id__bundle_get: {
         parameters: {
             query?: never;
@@ -3302,6 +3992,37 @@ export interface operations {
                 };
                 content: {
                     "application/x-tar": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    restore_study_api_studies__study_id__restore_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"];
                 };
             };
             /** @description Validation Error */
