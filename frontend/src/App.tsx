@@ -3,6 +3,7 @@ import { useApi } from "./api/hooks";
 import { AuthProvider, useAuth } from "./auth";
 import { ComparePage } from "./pages/ComparePage";
 import { LaunchPage } from "./pages/LaunchPage";
+import { QueuePage } from "./pages/QueuePage";
 import { RunPage } from "./pages/RunPage";
 import { RunsPage } from "./pages/RunsPage";
 import { ViewerPage } from "./pages/ViewerPage";
@@ -17,6 +18,7 @@ const NAV = [
   { to: "/runs", label: "Runs", active: (p: string) => p === "/" || p.startsWith("/runs") },
   { to: "/launch", label: "Launch", active: (p: string) => p.startsWith("/launch") },
   { to: "/compare", label: "Compare", active: (p: string) => p.startsWith("/compare") },
+  { to: "/queue", label: "Queue", active: (p: string) => p.startsWith("/queue") },
 ];
 
 function Health() {
@@ -24,9 +26,9 @@ function Health() {
   if (h.error) return <span className="health health-down" title={h.error.message}>service unreachable</span>;
   if (!h.data) return <span className="health">…</span>;
   return (
-    <span className="health health-ok" title={`database ${h.data.database}, schema ${h.data.schema_revision ?? "?"}`}>
+    <Link to="/queue" className="health health-ok" title={`The queue (database ${h.data.database}, schema ${h.data.schema_revision ?? "?"})`}>
       <i /> {h.data.running_jobs} running · {h.data.queued_jobs} queued
-    </span>
+    </Link>
   );
 }
 
@@ -77,6 +79,7 @@ function Page() {
   if ((run = match("/runs/:id", path))) return <RunPage id={Number(run.id)} />;
   if (path === "/launch") return <LaunchPage />;
   if (path === "/compare") return <ComparePage />;
+  if (path === "/queue") return <QueuePage />;
   if (path === "/viewer") return <ViewerPage />;
   return (
     <EmptyState title="No such page" action={<Link className="button" to="/runs">Go to the runs</Link>}>

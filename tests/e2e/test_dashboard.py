@@ -3,7 +3,9 @@
 * the generated API client matches the backend's OpenAPI schema (``npm run gen:api:check``);
 * Vitest unit tests of the data shaping (``npm test``);
 * the end-to-end test in Debian's Chromium against ``hddrl up`` (``npm run e2e``; screenshots
-  in ``test-artifacts/e2e/``).
+  in ``test-artifacts/e2e/``);
+* the tracker's pages and controls (Queue, tags, filters, columns, config diff, resume,
+  archive, delete) against ``hddrl up --workers 0`` (``npm run e2e:tracker``).
 
 Each is skipped, with the reason, when its tools are missing (Node, ``frontend/node_modules``,
 a build, ``/usr/bin/chromium``). ``HDDRL_E2E=0`` skips the browser test.
@@ -74,4 +76,17 @@ def test_the_example_study_from_the_empty_runs_page() -> None:
     if not (FRONTEND / "dist" / "index.html").is_file():
         pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
     r = _npm("e2e:example", timeout=540)
+    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+
+
+@pytest.mark.timeout(600)
+def test_tracker_pages_in_chromium() -> None:
+    if os.environ.get("HDDRL_E2E") == "0":
+        pytest.skip("HDDRL_E2E=0")
+    _need_node()
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
+    if not (FRONTEND / "dist" / "index.html").is_file():
+        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
+    r = _npm("e2e:tracker", timeout=540)
     assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]

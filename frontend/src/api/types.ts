@@ -29,6 +29,8 @@ export type Meta = S["Meta"];
 export type ArchCode = S["RunCreate"]["arch"];
 export type TaskId = S["RunCreate"]["task"];
 export type FieldMeta = S["FieldMeta"];
+export type QueueJob = S["QueueJob"];
+export type DeleteReport = S["DeleteReport"];
 
 /** Terminal states: a run in one of them never changes again. */
 export const TERMINAL: ReadonlySet<JobState> = new Set(["succeeded", "failed", "cancelled"]);

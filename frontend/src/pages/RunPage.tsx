@@ -6,6 +6,7 @@ import { latestOf, speedOf } from "../api/latest";
 import { TERMINAL, type RunPublic } from "../api/types";
 import { useAuth } from "../auth";
 import { EvaluateDialog } from "../components/EvaluateDialog";
+import { ConfigDiff, DeleteDialog, InlineText, ResumeDialog, Tags, patchRun } from "../components/Tracker";
 import { EvaluationList } from "../components/EvaluationList";
 import { RunCurves } from "../components/RunCurves";
 import { SideBySide } from "../components/SideBySide";
@@ -107,6 +108,8 @@ function ProvenanceTable({ run }: { run: RunPublic }) {
 }
 
 function ConfigTable({ run }: { run: RunPublic }) {
+  const [others, setOthers] = useState("");
+  const [diff, setDiff] = useState<number[] | null>(null);
   const cfg = flatten(run.config as Record<string, unknown>);
   // The engine's defaults, from the catalogue, by the field's place in the config.
   const defaults: Record<string, unknown> = { total_steps: defaultSteps(run.arch) };
@@ -120,6 +123,14 @@ function ConfigTable({ run }: { run: RunPublic }) {
       <div className="row gap">
         <Link className="button" to={`/launch?from=${run.id}`}>Launch similar…</Link>
         <button type="button" onClick={() => void navigator.clipboard?.writeText(JSON.stringify(cfg, null, 2))}>Copy as JSON</button>
+        <form className="row gap" onSubmit={(e) => {
+          e.preventDefault();
+          const ids = others.split(/[\s,#]+/).map(Number).filter((n) => Number.isInteger(n) && n > 0 && n !== run.id);
+          if (ids.length) setDiff([run.id, ...ids]);
+        }}>
+          <input aria-label="Compare config with runs" placeholder="compare config with #…" size={18} value={others} onChange={(e) => setOthers(e.target.value)} />
+          <button type="submit">Compare config</button>
+        </form>
         <span className="muted small">Values that differ from the spec's defaults are marked.</span>
       </div>
       <table className="data-table config-table">
@@ -137,6 +148,7 @@ function ConfigTable({ run }: { run: RunPublic }) {
         </tbody>
       </table>
       <ProvenanceTable run={run} />
+      {diff && <ConfigDiff runIds={diff} onClose={() => setDiff(null)} />}
     </div>
   );
 }
@@ -167,7 +179,7 @@ export function RunPage({ id }: { id: number }) {
   const { path, query } = useLocation();
   const { withToken } = useAuth();
   const tab = (query.get("tab") as Tab | null) ?? "curves";
-  const [dialog, setDialog] = useState<"cancel" | "evaluate" | null>(null);
+  const [dialog, setDialog] = useState<"cancel" | "evaluate" | "resume" | "delete" | null>(null);
   // The checkpoint the Evaluate dialog preselects (from the Checkpoints tab).
   const [evaluateStep, setEvaluateStep] = useState<number | null>(null);
   const [actionError, setActionError] = useState<string | null>(null);
@@ -192,6 +204,21 @@ export function RunPage({ id }: { id: number }) {
   // A full evaluation before the few episodes a side-by-side watch rolled out.
   const done = (evals.data ?? []).filter((e) => e.status === "succeeded");
   const watchable = done.filter((e) => (e.config as { purpose?: string }).purpose !== "watch").at(-1) ?? done.at(-1);
+
+  const archive = async (on: boolean) => {
+    setActionError(null);
+    try {
+      await withToken(() => unwrap(on ? api.POST("/api/runs/{run_id}/archive", { params: { path: { run_id: run.id } } })
+        : api.POST("/api/runs/{run_id}/restore", { params: { path: { run_id: run.id } } })));
+      runQ.reload();
+    } catch (exc) {
+      setActionError((exc as ApiError).message);
+    }
+  };
+  const edit = async (body: { name?: string; tags?: string[]; notes?: string }) => {
+    await withToken(() => patchRun(run.id, body));
+    runQ.reload();
+  };
 
   const cancel = async () => {
     setActionError(null);
@@ -225,6 +252,19 @@ export function RunPage({ id }: { id: number }) {
         {!live && <a className="button" href={`/api/runs/${run.id}/bundle`} download={`run-${run.id}.tar`}
           title="The run with its metrics, checkpoints, evaluations and replays, for hddrl import into another service">Download bundle</a>}
         {live && <button type="button" className="danger-ghost" onClick={() => setDialog("cancel")}>Cancel run</button>}
+        {!live && !run.archived && (
+          <button type="button" onClick={() => setDialog("resume")} title={run.resume?.detail}>
+            {run.status === "succeeded" ? "Extend…" : "Resume…"}
+          </button>
+        )}
+        {!live && <button type="button" onClick={() => void archive(!run.archived)}>{run.archived ? "Restore" : "Archive"}</button>}
+        {!live && <button type="button" className="danger-ghost" onClick={() => setDialog("delete")}>Delete…</button>}
+      </div>
+      <div className="card stack" data-testid="run-notes">
+        <div className="row gap"><strong>Name</strong><InlineText value={run.name} placeholder="no name" label="run name" onSave={(name) => edit({ name })} />
+          {run.archived && <span className="tag">archived</span>}</div>
+        <div className="row gap"><strong>Tags</strong><Tags tags={run.tags ?? []} onFilter={(t) => navigate(`/runs?tag=${encodeURIComponent(t)}`)} onChange={(tags) => edit({ tags })} /></div>
+        <div className="row gap"><strong>Notes</strong><InlineText value={run.notes} placeholder="no notes" label="run notes" multiline onSave={(notes) => edit({ notes })} /></div>
       </div>
       {actionError && <div className="banner banner-error" role="alert">{actionError}</div>}
       {run.origin && (
@@ -254,6 +294,7 @@ export function RunPage({ id }: { id: number }) {
         <div className={`banner ${run.status === "failed" ? "banner-error" : "banner-warn"}`} role="alert" data-testid="run-error">
           <strong>{run.status === "failed" ? "The run failed." : run.status === "cancelled" ? "Cancelled." : "Note:"}</strong>
           <pre>{run.error}</pre>
+          {run.resume && <p className="small">Resume: {run.resume.detail}.</p>}
         </div>
       )}
 
@@ -286,6 +327,13 @@ export function RunPage({ id }: { id: number }) {
             <button type="button" onClick={() => setDialog(null)}>Keep it</button>
           </div>
         </Modal>
+      )}
+      {dialog === "resume" && <ResumeDialog run={run} onClose={(r) => { setDialog(null); if (r) runQ.reload(); }} />}
+      {dialog === "delete" && (
+        <DeleteDialog what={`run #${run.id}`}
+          preview={() => unwrap(api.DELETE("/api/runs/{run_id}", { params: { path: { run_id: run.id }, query: { dry_run: true } } }))}
+          perform={() => unwrap(api.DELETE("/api/runs/{run_id}", { params: { path: { run_id: run.id } } }))}
+          onClose={(report) => { setDialog(null); if (report) navigate("/runs"); }} />
       )}
       {dialog === "evaluate" && (
         <EvaluateDialog runs={[run]} step={evaluateStep} onClose={(notice) => {

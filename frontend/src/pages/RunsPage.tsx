@@ -10,6 +10,8 @@ import { EvaluateDialog } from "../components/EvaluateDialog";
 import { ExampleOffer } from "../components/ExampleOffer";
 import { ArchTag, EmptyState, Modal, ProgressBar, SkeletonRows, StatusBadge } from "../components/ui";
 import { ErrorBanner } from "../components/ErrorBanner";
+import { ColumnChooser, ConfigDiff, InlineText, TagDialog, Tags, patchRun } from "../components/Tracker";
+import { splitFilters } from "../lib/tracker";
 import { ARCHS, ARCH_LABEL, TASKS, TASK_NAME, isArch } from "../lib/archs";
 import { duration, etaSeconds, fixed, num, relativeTime } from "../lib/format";
 import { Link, navigate, useLocation, withQuery } from "../router";
@@ -19,6 +21,24 @@ const PAGE = 50;
 const SERVER_LIMIT = 500;
 
 type SortKey = "id" | "task" | "arch" | "seed" | "status" | "progress" | "speed" | "eta" | "success" | "created";
+type Column = "task" | "arch" | "seed" | "status" | "progress" | "speed" | "eta" | "success" | "created" | "tags" | "notes";
+const COLUMNS: { key: Column; label: string }[] = [
+  { key: "task", label: "Task" }, { key: "arch", label: "Arch" }, { key: "seed", label: "Seed" },
+  { key: "status", label: "Status" }, { key: "progress", label: "Progress" }, { key: "speed", label: "Steps/s" },
+  { key: "eta", label: "ETA" }, { key: "success", label: "Success" }, { key: "created", label: "Created" },
+  { key: "tags", label: "Tags" }, { key: "notes", label: "Notes" },
+];
+const COLUMNS_KEY = "hddrl.runs.columns";
+
+function loadColumns(): Set<Column> {
+  try {
+    const raw = localStorage.getItem(COLUMNS_KEY);
+    if (raw) return new Set((JSON.parse(raw) as Column[]).filter((c) => COLUMNS.some((x) => x.key === c)));
+  } catch {
+    /* a broken setting is dropped */
+  }
+  return new Set(COLUMNS.map((c) => c.key).filter((c) => c !== "notes"));
+}
 
 interface Row {
   run: RunPublic;
@@ -29,7 +49,7 @@ interface Row {
 
 function haystack(r: RunPublic): string {
   return [
-    `#${r.id}`, r.id, r.label, r.arch, `task${r.task}`, `t${r.task}`, TASK_NAME[r.task as 1 | 2 | 3] ?? "", r.status,
+    `#${r.id}`, r.id, r.label, r.arch, r.name ?? "", ...(r.tags ?? []), `task${r.task}`, `t${r.task}`, TASK_NAME[r.task as 1 | 2 | 3] ?? "", r.status,
     `seed${r.seed}`, r.worker ?? "", r.study_id ? `study${r.study_id}` : "", r.variant === "transfer" ? "tl transfer" : "",
   ].join(" ").toLowerCase();
 }
@@ -72,25 +92,34 @@ export function RunsPage() {
   const arch = query.get("arch");
   const status = query.get("status");
   const study = query.get("study");
+  const tag = query.get("tag");
+  const config = query.get("config");
+  const archived = query.get("archived");
   const q = query.get("q") ?? "";
   const sort = (query.get("sort") as SortKey | null) ?? "id";
   const dir = query.get("dir") === "asc" ? 1 : -1;
   const page = Math.max(0, Number(query.get("page") ?? 0) || 0);
   const offset = Math.max(0, Number(query.get("offset") ?? 0) || 0);
   const [selected, setSelected] = useState<Set<number>>(new Set());
-  const [dialog, setDialog] = useState<"cancel" | "evaluate" | null>(null);
+  const [dialog, setDialog] = useState<"cancel" | "evaluate" | "tag" | "diff" | null>(null);
+  const [columns, setColumns] = useState<Set<Column>>(loadColumns);
+  const [configText, setConfigText] = useState(config ?? "");
+  const show = (c: Column) => columns.has(c);
   const [notice, setNotice] = useState<{ kind: "ok" | "error"; text: string } | null>(null);
 
   const set = (changes: Record<string, string | null>) =>
     navigate(withQuery(path, query, { page: null, ...changes }), { replace: true });
 
-  const key = JSON.stringify({ task, arch, status, study, offset });
+  const key = JSON.stringify({ task, arch, status, study, offset, tag, config, archived });
   const runs = useApi(key, () => unwrap(api.GET("/api/runs", {
     params: { query: {
       task: task ? (Number(task) as 1 | 2 | 3) : undefined,
       arch: arch && isArch(arch) ? (arch as ArchCode) : undefined,
       status: (status as RunPublic["status"]) || undefined,
       study: study ? Number(study) : undefined,
+      tag: tag ? [tag] : undefined,
+      config: config ? splitFilters(config) : undefined,
+      archived: archived === "include" || archived === "only" ? archived : undefined,
       offset, limit: SERVER_LIMIT,
     } },
   })), 2000);
@@ -107,7 +136,30 @@ export function RunsPage() {
   const pages = Math.max(1, Math.ceil(sorted.length / PAGE));
   const visible = sorted.slice(page * PAGE, (page + 1) * PAGE);
   const selectedRuns = (items ?? []).filter((r) => selected.has(r.id));
-  const filtersOn = Boolean(task || arch || status || study || q);
+  const filtersOn = Boolean(task || arch || status || study || q || tag || config || archived);
+  const chooseColumns = (next: Set<Column>) => {
+    setColumns(next);
+    try {
+      localStorage.setItem(COLUMNS_KEY, JSON.stringify([...next]));
+    } catch {
+      /* storage disabled */
+    }
+  };
+  const archiveSelected = async () => {
+    const done = selectedRuns.filter((r) => TERMINAL.has(r.status) && !r.archived);
+    const errors: string[] = [];
+    for (const r of done) {
+      try {
+        await withToken(() => unwrap(api.POST("/api/runs/{run_id}/archive", { params: { path: { run_id: r.id } } })));
+      } catch (exc) {
+        errors.push(`#${r.id}: ${(exc as ApiError).message}`);
+      }
+    }
+    setNotice(errors.length ? { kind: "error", text: errors.join("; ") }
+      : { kind: "ok", text: `Archived ${done.length} run${done.length === 1 ? "" : "s"} (Archived: show, in the filters, to see them).` });
+    setSelected(new Set());
+    runs.reload();
+  };
 
   const toggle = (id: number) => setSelected((prev) => {
     const next = new Set(prev);
@@ -179,11 +231,24 @@ export function RunsPage() {
           <option value="">All statuses</option>
           {STATUSES.map((s) => <option key={s} value={s}>{s}</option>)}
         </select>
+        <select value={archived ?? ""} onChange={(e) => set({ archived: e.target.value })} aria-label="Archived">
+          <option value="">Not archived</option>
+          <option value="include">With archived</option>
+          <option value="only">Archived only</option>
+        </select>
+        <form onSubmit={(e) => { e.preventDefault(); set({ config: configText.trim() || null }); }}>
+          <input type="search" className="search" placeholder="Config: lr < 1e-4; n_envs = 8" value={configText}
+            onChange={(e) => setConfigText(e.target.value)} aria-label="Config filter" title="Config filters (key, = != < <= > >=, value), separated by ; (Enter applies)" />
+        </form>
         {study && (
           <span className="chip">study {study} <button type="button" aria-label="Remove study filter" onClick={() => set({ study: null })}>×</button></span>
         )}
         {study && <a className="button" href={`/api/studies/${study}/bundle`} download={`study-${study}.tar`}
           title="Every run of the study with its evaluations and replays, for hddrl import into another service">Download study bundle</a>}
+        {tag && (
+          <span className="chip">tag {tag} <button type="button" aria-label="Remove tag filter" onClick={() => set({ tag: null })}>×</button></span>
+        )}
+        <ColumnChooser columns={COLUMNS} shown={columns} onChange={chooseColumns} />
         {filtersOn && <button type="button" className="link-button" onClick={() => navigate("/runs", { replace: true })}>Clear filters</button>}
       </div>
 
@@ -192,6 +257,9 @@ export function RunsPage() {
           <strong>{selected.size} selected</strong>
           <button type="button" className="primary" onClick={() => navigate(`/compare?runs=${[...selected].sort((a, b) => a - b).join(",")}`)}>Compare</button>
           <button type="button" onClick={() => setDialog("evaluate")}>Evaluate…</button>
+          <button type="button" onClick={() => setDialog("tag")}>Tag…</button>
+          <button type="button" disabled={selected.size < 2} title="The settings that differ" onClick={() => setDialog("diff")}>Config diff</button>
+          <button type="button" disabled={!selectedRuns.some((r) => TERMINAL.has(r.status) && !r.archived)} onClick={() => void archiveSelected()}>Archive</button>
           <button type="button" className="danger-ghost" disabled={!selectedRuns.some((r) => !TERMINAL.has(r.status))} onClick={() => setDialog("cancel")}>Cancel runs…</button>
           <button type="button" className="link-button" onClick={() => setSelected(new Set())}>Clear selection</button>
         </div>
@@ -219,34 +287,43 @@ export function RunsPage() {
               <tr>
                 <th className="check"><input type="checkbox" aria-label="Select all shown" checked={allVisible} onChange={toggleAll} /></th>
                 {header("id", "Run")}
-                {header("task", "Task")}
-                {header("arch", "Arch")}
-                {header("seed", "Seed", "num")}
-                {header("status", "Status")}
-                {header("progress", "Progress")}
-                {header("speed", "Steps/s", "num")}
-                {header("eta", "ETA", "num")}
-                {header("success", "Success", "num")}
-                {header("created", "Created")}
+                {show("task") && header("task", "Task")}
+                {show("arch") && header("arch", "Arch")}
+                {show("seed") && header("seed", "Seed", "num")}
+                {show("status") && header("status", "Status")}
+                {show("progress") && header("progress", "Progress")}
+                {show("speed") && header("speed", "Steps/s", "num")}
+                {show("eta") && header("eta", "ETA", "num")}
+                {show("success") && header("success", "Success", "num")}
+                {show("created") && header("created", "Created")}
+                {show("tags") && <th>Tags</th>}
+                {show("notes") && <th>Notes</th>}
               </tr>
             </thead>
             <tbody>
-              {runs.loading && !items ? <SkeletonRows rows={6} cols={11} /> : visible.map(({ run, latest: l, speed, eta }) => (
+              {runs.loading && !items ? <SkeletonRows rows={6} cols={2 + columns.size} /> : visible.map(({ run, latest: l, speed, eta }) => (
                 <tr key={run.id} className={selected.has(run.id) ? "selected" : ""} onClick={(e) => {
                   if ((e.target as HTMLElement).closest("input, a, button")) return;
                   navigate(`/runs/${run.id}`);
                 }}>
                   <td className="check"><input type="checkbox" aria-label={`Select run ${run.id}`} checked={selected.has(run.id)} onChange={() => toggle(run.id)} /></td>
-                  <td><Link to={`/runs/${run.id}`} className="run-id">#{run.id}</Link>{run.study_id ? <span className="muted small"> · s{run.study_id}</span> : null}</td>
-                  <td title={TASK_NAME[run.task as 1 | 2 | 3]}>{run.task}</td>
-                  <td><ArchTag arch={run.arch} variant={run.variant} /></td>
-                  <td className="num">{run.seed}</td>
-                  <td><StatusBadge status={run.status} />{run.error && run.status !== "failed" && run.status !== "cancelled" ? <span className="warn-dot" title={run.error}>!</span> : null}</td>
-                  <td className="progress-cell"><ProgressBar done={run.steps_done} total={run.total_steps} status={run.status} /></td>
-                  <td className="num">{speed != null ? num(Math.round(speed)) : "–"}</td>
-                  <td className="num">{run.status === "running" ? duration(eta) : "–"}</td>
-                  <td className="num">{fixed(l?.successRatio, 3)}</td>
-                  <td className="muted" title={run.created_at}>{relativeTime(run.created_at, now)}</td>
+                  <td>
+                    <Link to={`/runs/${run.id}`} className="run-id">#{run.id}</Link>{run.study_id ? <span className="muted small"> · s{run.study_id}</span> : null}
+                    {run.archived ? <span className="tag">archived</span> : null}
+                    <div className="small"><InlineText value={run.name} placeholder="no name" label={`name of run ${run.id}`}
+                      onSave={async (name) => { await withToken(() => patchRun(run.id, { name })); runs.reload(); }} /></div>
+                  </td>
+                  {show("task") && <td title={TASK_NAME[run.task as 1 | 2 | 3]}>{run.task}</td>}
+                  {show("arch") && <td><ArchTag arch={run.arch} variant={run.variant} /></td>}
+                  {show("seed") && <td className="num">{run.seed}</td>}
+                  {show("status") && <td><StatusBadge status={run.status} />{run.error && run.status !== "failed" && run.status !== "cancelled" ? <span className="warn-dot" title={run.error}>!</span> : null}</td>}
+                  {show("progress") && <td className="progress-cell"><ProgressBar done={run.steps_done} total={run.total_steps} status={run.status} /></td>}
+                  {show("speed") && <td className="num">{speed != null ? num(Math.round(speed)) : "–"}</td>}
+                  {show("eta") && <td className="num">{run.status === "running" ? duration(eta) : "–"}</td>}
+                  {show("success") && <td className="num">{fixed(l?.successRatio, 3)}</td>}
+                  {show("created") && <td className="muted" title={run.created_at}>{relativeTime(run.created_at, now)}</td>}
+                  {show("tags") && <td><Tags tags={run.tags ?? []} onFilter={(t) => set({ tag: t })} /></td>}
+                  {show("notes") && <td className="muted small notes-view">{run.notes ?? ""}</td>}
                 </tr>
               ))}
             </tbody>
@@ -281,6 +358,14 @@ export function RunsPage() {
           </div>
         </Modal>
       )}
+      {dialog === "tag" && (
+        <TagDialog runIds={[...selected]} onClose={(text) => {
+          setDialog(null);
+          if (text) setNotice({ kind: "ok", text });
+          runs.reload();
+        }} />
+      )}
+      {dialog === "diff" && <ConfigDiff runIds={[...selected].sort((a, b) => a - b)} onClose={() => setDialog(null)} />}
       {dialog === "evaluate" && (
         <EvaluateDialog runs={selectedRuns} onClose={(text) => {
           setDialog(null);
