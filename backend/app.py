@@ -18,6 +18,7 @@ from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
 from backend.api.routes import (
     bundles,
     compare,
+    estimate,
     evaluations,
     examples,
     health,
@@ -118,8 +119,8 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
-    for module in (health, meta, runs, studies, job_routes, evaluations, compare, worker,
-                   replays, videos, watch, bundles, examples):
+    for module in (health, meta, runs, studies, job_routes, estimate, evaluations, compare,
+                   worker, replays, videos, watch, bundles, examples):
         app.include_router(module.router)
     app.state.trouble = services.trouble
     app.add_middleware(Gate, token=services.token, hosts=settings.host_names,

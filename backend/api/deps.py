@@ -14,6 +14,7 @@ from backend.db import Database
 from backend.errors import UnauthorizedError
 from backend.services.artifacts import ArtifactStore
 from backend.services.compare import CompareCache
+from backend.services.estimate import WorkersSeen
 from backend.services.metrics import KeyCache
 from backend.settings import Settings
 
@@ -34,6 +35,8 @@ class Services:
     schema_revision: str | None = None
     trouble: Trouble = field(default_factory=Trouble)
     """When the service last could not write, and why (see ``Trouble``)."""
+    workers: WorkersSeen = field(default_factory=WorkersSeen)
+    """Workers that asked for work lately (the Launch form's estimate)."""
 
 
 def _services(request: Request) -> Services:

@@ -32,7 +32,8 @@ COMPARE_CURVES: Final = {"episode/success_ratio": "Success ratio", "episode/retu
 """Curves the comparison offers, with their labels."""
 ROLLUP_KEYS: Final = tuple(COMPARE_CURVES)
 """Their rollups are kept as points arrive."""
-LATEST_KEYS: Final = ("episode/success_ratio", "steps_per_second")
+LATEST_KEYS: Final = ("episode/success_ratio", "steps_per_second", "system/rss_peak_mb",
+                      "system/cpu_percent", "system/cores", "system/gpu_memory_peak_mb")
 """Metrics whose last value the runs list carries (the runs table's columns)."""
 
 FArray = npt.NDArray[np.float64]

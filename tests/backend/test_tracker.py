@@ -368,3 +368,29 @@ def test_gc_reports_then_removes_orphaned_files(svc: ServerProcess, c: httpx.Cli
     sha = hashlib.sha256(b"kept-91").hexdigest()
     assert (svc.data_dir / "artifacts" / "blobs" / sha[:2] / sha).is_file()
     assert c.get(f"/api/runs/{kept['id']}").status_code == 200
+
+
+def test_the_launch_estimate_uses_recent_throughput_and_connected_workers(
+        c: httpx.Client) -> None:
+    import time
+
+    got = err(c.get("/api/estimate", params={"task": 3, "arch": "dc", "total_steps": 1000}), 200)
+    assert got["seconds"] is None and "no measurement" in got["detail"]
+    run = create_run(c, arch="cc", seed=95)
+    job = claim_own(c, run)  # the protocol worker asked for work: it is connected
+    time.sleep(1.5)
+    w = ProtocolWorker(c)
+    assert w.upload(job, "checkpoints/latest.pt", b"cc-95", step=400).status_code == 201
+    assert w.finish(job, "succeeded", steps=400).status_code == 200
+    got = err(c.get("/api/estimate", params={"task": 1, "arch": "cc", "total_steps": 4000,
+                                             "runs": 3}), 200)
+    assert got["measured_runs"] == [run["id"]] and got["workers"] >= 1
+    speed = got["steps_per_second"]
+    assert 0 < speed < 400 / 1.5 * 1.01
+    rounds = -(-3 // got["workers"])
+    assert got["seconds"] == pytest.approx(rounds * 4000 / speed)
+    assert "steps/s" in got["detail"]
+    for params, field in (({"task": 1, "arch": "nope", "total_steps": 1}, "arch"),
+                          ({"task": 1, "arch": "cc", "total_steps": 0}, "total_steps"),
+                          ({"task": 1, "arch": "cc"}, "total_steps")):
+        assert err(c.get("/api/estimate", params=params), 422)["field"] == field

@@ -45,6 +45,7 @@ from worker.service.protocol import (
     HeartbeatReply,
     VideoProgress,
 )
+from worker.service.system import SystemSampler
 
 if TYPE_CHECKING:
     pass
@@ -136,6 +137,7 @@ class ServiceSink:
         self.error: BaseException | None = None
         self.live = live
         self.live_pending: LiveReplay | None = None
+        self.system = SystemSampler()
         self.thread = threading.Thread(target=self._send_loop, name=f"sender-{job.id}",
                                        daemon=True)
         self.thread.start()
@@ -144,6 +146,7 @@ class ServiceSink:
     def log(self, step: int, metrics: Mapping[str, float], wall_time: float) -> None:
         values = {metric_name(k): float(v) for k, v in metrics.items()
                   if isinstance(v, int | float) and math.isfinite(v)}
+        values.update(self.system.sample(step))
         milestone = self.out_dir / milestone_name(step)
         now = time.monotonic()
         snap = None

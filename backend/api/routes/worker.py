@@ -40,6 +40,7 @@ JobId = Annotated[int, PathParam(ge=1, le=MAX_ID)]
 @router.post("/claim", response_model=None,
              responses={200: {"model": ClaimedJob}, 204: {"description": "no job"}})
 def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
+    services.workers.saw(body.worker)
     trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
     got = jobs.claim(services.db, services.settings, body.worker, recover=trouble is None)
     return got[0] if got else Response(status_code=204)
@@ -50,6 +51,7 @@ def claim(body: ClaimRequest, services: ServicesDep) -> ClaimedJob | Response:
 def claim_pack(body: ClaimPackRequest, services: ServicesDep) -> ClaimedPack | Response:
     """The oldest claimable job and up to ``max_jobs - 1`` queued train jobs whose runs
     differ from its run only in their seeds, each with its own lease."""
+    services.workers.saw(body.worker)
     trouble = services.trouble.recent(services.settings.heartbeat_timeout_s)
     got = jobs.claim(services.db, services.settings, body.worker, body.max_jobs,
                      recover=trouble is None)

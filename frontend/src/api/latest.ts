@@ -5,6 +5,8 @@ import type { RunPublic } from "./types";
 export interface Latest {
   stepsPerSecond: number | null;
   successRatio: number | null;
+  /** Peak resident memory of the training process (MiB; ``system/rss_peak_mb``). */
+  peakMemoryMb: number | null;
 }
 
 function finite(v: number | undefined): number | null {
@@ -13,7 +15,8 @@ function finite(v: number | undefined): number | null {
 
 export function latestOf(run: RunPublic): Latest {
   const l = run.latest ?? {};
-  return { stepsPerSecond: finite(l["steps_per_second"]), successRatio: finite(l["episode/success_ratio"]) };
+  return { stepsPerSecond: finite(l["steps_per_second"]), successRatio: finite(l["episode/success_ratio"]),
+    peakMemoryMb: finite(l["system/rss_peak_mb"]) };
 }
 
 /** Steps per second: the engine's own figure, else the average since the run started. */

@@ -83,6 +83,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/estimate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Estimate Launch
+         * @description Wall time of ``runs`` runs of ``total_steps`` each, from recent runs' throughput.
+         */
+        get: operations["estimate_launch_api_estimate_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/evaluations/{evaluation_id}": {
         parameters: {
             query?: never;
@@ -1058,6 +1078,30 @@ export interface components {
             /** Step */
             step: number | null;
         };
+        /** Estimate */
+        backend__schemas__Estimate: {
+            /** High */
+            high: number | null;
+            /** Low */
+            low: number | null;
+            /** Runs */
+            runs: number;
+            /** Value */
+            value: number | null;
+        };
+        /** Estimate */
+        backend__services__estimate__Estimate: {
+            /** Detail */
+            detail: string;
+            /** Measured Runs */
+            measured_runs: number[];
+            /** Seconds */
+            seconds: number | null;
+            /** Steps Per Second */
+            steps_per_second: number | null;
+            /** Workers */
+            workers: number;
+        };
         /** ClaimedJob */
         ClaimedJob: {
             /** Attempt */
@@ -1286,17 +1330,6 @@ export interface components {
             success: boolean;
         } & {
             [key: string]: unknown;
-        };
-        /** Estimate */
-        Estimate: {
-            /** High */
-            high: number | null;
-            /** Low */
-            low: number | null;
-            /** Runs */
-            runs: number;
-            /** Value */
-            value: number | null;
         };
         /** EvaluationCreate */
         EvaluationCreate: {
@@ -1589,8 +1622,8 @@ export interface components {
         };
         /** IqmCell */
         IqmCell: {
-            return_mean: components["schemas"]["Estimate"];
-            success_ratio: components["schemas"]["Estimate"];
+            return_mean: components["schemas"]["backend__schemas__Estimate"];
+            success_ratio: components["schemas"]["backend__schemas__Estimate"];
         };
         /**
          * JobKind
@@ -2513,6 +2546,8 @@ export interface components {
 export type SchemaArchMeta = components['schemas']['ArchMeta'];
 export type SchemaArtifactKind = components['schemas']['ArtifactKind'];
 export type SchemaArtifactPublic = components['schemas']['ArtifactPublic'];
+export type SchemaBackendSchemasEstimate = components['schemas']['backend__schemas__Estimate'];
+export type SchemaBackendServicesEstimateEstimate = components['schemas']['backend__services__estimate__Estimate'];
 export type SchemaClaimedJob = components['schemas']['ClaimedJob'];
 export type SchemaClaimedPack = components['schemas']['ClaimedPack'];
 export type SchemaClaimedRun = components['schemas']['ClaimedRun'];
@@ -2525,7 +2560,6 @@ export type SchemaCurveMeta = components['schemas']['CurveMeta'];
 export type SchemaDeleteReport = components['schemas']['DeleteReport'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
-export type SchemaEstimate = components['schemas']['Estimate'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
@@ -2701,6 +2735,41 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["CompareResponse"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    estimate_launch_api_estimate_get: {
+        parameters: {
+            query: {
+                arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj";
+                runs?: number;
+                task: number;
+                /** @description per run */
+                total_steps: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["backend__services__estimate__Estimate"];
                 };
             };
             /** @description Validation Error */

@@ -7,12 +7,13 @@ describe("groupMetricKeys", () => {
     const groups = groupMetricKeys([
       "physics_steps", "steps_per_second", "episode/length", "episode/return", "reward/ctrl_cost_FL",
       "reward/ctrl_cost_HR", "reward/velocity", "policy_FL/value_loss", "policy_FL/policy_loss",
-      "policy_HR/policy_loss", "time/train_s", "weird",
+      "policy_HR/policy_loss", "time/train_s", "weird", "pack/runs", "system/rss_mb", "system/cpu_percent",
     ]);
     expect(groups.map((g) => `${g.section}:${g.title}`)).toEqual([
       "Episode:episode/return", "Episode:episode/length", "Reward terms:reward/ctrl_cost",
       "Reward terms:reward/velocity", "Learning:policy_loss", "Learning:value_loss",
-      "Speed:steps_per_second", "Speed:time/train_s", "Other:weird",
+      "Speed:steps_per_second", "Speed:time/train_s", "System:system/cpu_percent", "System:system/rss_mb",
+      "Other:weird",
     ]);
     expect(groups[2]?.lines.map((l) => l.label)).toEqual(["FL", "HR"]);
     expect(groups[4]?.lines.map((l) => l.label)).toEqual(["policy_FL", "policy_HR"]);

@@ -2,7 +2,7 @@
 // learning statistics (one chart per statistic, one line per controller), speed.
 
 export interface ChartGroup {
-  section: "Episode" | "Reward terms" | "Learning" | "Speed" | "Other";
+  section: "Episode" | "Reward terms" | "Learning" | "Speed" | "System" | "Other";
   title: string;
   /** Metric keys drawn in this chart, with the label of each line. */
   lines: { key: string; label: string }[];
@@ -14,13 +14,14 @@ const EPISODE_ORDER = [
 ];
 const SPEED = new Set(["steps_per_second", "time/collect_s", "time/train_s"]);
 const LEG = /^(.*)_(FL|FR|HL|HR)$/;
-const SECTIONS: ChartGroup["section"][] = ["Episode", "Reward terms", "Learning", "Speed", "Other"];
+const SECTIONS: ChartGroup["section"][] = ["Episode", "Reward terms", "Learning", "Speed", "System", "Other"];
 const LEARNING_ORDER = [
   "policy_loss", "value_loss", "entropy", "kl", "kl_coeff", "clip_fraction", "explained_variance", "grad_norm",
 ];
 
-/** Keys the x axis or the chart machinery uses, not drawn on their own. */
-export const HIDDEN_KEYS = new Set(["physics_steps", "iteration"]);
+/** Keys the x axis or the chart machinery uses, not drawn on their own; ``pack/runs`` (how
+ * many runs share the process) is the run page's Pack fact, a constant 1 for most runs. */
+export const HIDDEN_KEYS = new Set(["physics_steps", "iteration", "pack/runs"]);
 
 export function groupMetricKeys(keys: readonly string[]): ChartGroup[] {
   const groups = new Map<string, ChartGroup>();
@@ -38,6 +39,7 @@ export function groupMetricKeys(keys: readonly string[]): ChartGroup[] {
       if (m?.[1] && m[2]) add("Reward terms", m[1], key, m[2]);
       else add("Reward terms", key, key, key.slice(7));
     } else if (SPEED.has(key)) add("Speed", key, key, key);
+    else if (key.startsWith("system/")) add("System", key, key, key.slice(7));
     else if (key.includes("/")) {
       const i = key.lastIndexOf("/");
       add("Learning", key.slice(i + 1), key, key.slice(0, i));

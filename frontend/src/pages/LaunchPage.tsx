@@ -7,6 +7,8 @@ import { useApi } from "../api/hooks";
 import type { ArchCode, RunPublic, TaskId } from "../api/types";
 import { useAuth } from "../auth";
 import { Field } from "../components/ui";
+import { LaunchEstimate } from "../components/LaunchEstimate";
+import { rstInline } from "../lib/rst";
 import { ARCHS, ARCH_COLOR, ARCH_HINT, ARCH_LABEL, HIERARCHICAL, TASKS, TASK_HINT, TASK_NAME, isArch, type Arch, type Task } from "../lib/archs";
 import { compactSteps, dateTime, parseSteps, relativeTime, withThousands } from "../lib/format";
 import { errorsByField } from "../lib/fields";
@@ -276,7 +278,7 @@ export function LaunchPage() {
           <legend>Hyperparameters <span className="muted small">empty: the spec's default</span></legend>
           <div className="field-row five">
             {HYPERPARAMS.map((hp) => (
-              <Field key={hp.key} label={hp.label} htmlFor={`f-${hp.key}`} error={err(`hp.${hp.key}`)} hint={<span title={bounds(hp.field)}>{hp.hint}</span>}>
+              <Field key={hp.key} label={hp.label} htmlFor={`f-${hp.key}`} error={err(`hp.${hp.key}`)} hint={<span className="help-text" title={bounds(hp.field)}>{rstInline(hp.hint)}</span>}>
                 <input id={`f-${hp.key}`} name={hp.key} inputMode={hp.integer ? "numeric" : "decimal"} value={draft.hp[hp.key] ?? ""}
                   placeholder={hp.integer ? String(hp.defaultFor(draft.task)) : hp.defaultFor(draft.task).toExponential(0).replace("e-", "e-")}
                   onChange={(e) => update("hp", { ...draft.hp, [hp.key]: e.target.value })} />
@@ -325,6 +327,8 @@ export function LaunchPage() {
             {nRuns > 0
               ? <>{isStudy ? "A study of " : ""}<strong>{nRuns} run{nRuns === 1 ? "" : "s"}</strong>{draft.archs.length > 1 || nSeeds > 1 ? ` (${draft.archs.length} architecture${draft.archs.length === 1 ? "" : "s"} × ${nSeeds} seed${nSeeds === 1 ? "" : "s"})` : ""}, {compactSteps(totalSteps)} physics steps in all</>
               : "Choose at least one architecture."}
+            <LaunchEstimate task={draft.task} archs={draft.archs} seeds={seedsOk ? nSeeds : 0}
+              stepsOf={(arch) => parsedSteps ?? defaultSteps(arch)} />
           </div>
           <button type="submit" className="primary big" disabled={busy} data-testid="launch-submit">
             {busy ? "Launching…" : isStudy ? `Launch study (${nRuns})` : "Launch run"}

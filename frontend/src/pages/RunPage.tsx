@@ -175,6 +175,27 @@ function Jobs({ run }: { run: RunPublic }) {
   );
 }
 
+/** The machine the run trained on: its worker (host-pid), cores, CPU, memory, GPU, as the
+ * worker sampled them (``system/*`` metrics; their curves are in the System charts). */
+function SystemFacts({ run }: { run: RunPublic }) {
+  const l = run.latest ?? {};
+  const v = (k: string) => (l[k] != null && Number.isFinite(l[k]) ? (l[k] as number) : null);
+  if (v("system/cores") == null) return null;
+  const mb = (x: number | null) => (x == null ? "–" : `${Math.round(x).toLocaleString("en-US")} MiB`);
+  return (
+    <div className="card" data-testid="system-facts">
+      <h3 className="chart-section">System</h3>
+      <dl className="facts">
+        <div><dt>Worker (host-pid)</dt><dd>{run.worker ?? "–"}</dd></div>
+        <div><dt>Cores</dt><dd>{v("system/cores") ?? "–"}</dd></div>
+        <div><dt>CPU (last)</dt><dd>{v("system/cpu_percent") != null ? `${Math.round(v("system/cpu_percent") as number)} %` : "–"}</dd></div>
+        <div><dt>Peak memory</dt><dd>{mb(v("system/rss_peak_mb"))}</dd></div>
+        {v("system/gpu_memory_peak_mb") != null && <div><dt>Peak GPU memory</dt><dd>{mb(v("system/gpu_memory_peak_mb"))}</dd></div>}
+      </dl>
+    </div>
+  );
+}
+
 export function RunPage({ id }: { id: number }) {
   const { path, query } = useLocation();
   const { withToken } = useAuth();
@@ -290,6 +311,7 @@ export function RunPage({ id }: { id: number }) {
           {run.study_id && <div><dt>Study</dt><dd><Link to={`/runs?study=${run.study_id}`}>#{run.study_id}</Link></dd></div>}
         </dl>
       </div>
+      <SystemFacts run={run} />
       {run.error && (
         <div className={`banner ${run.status === "failed" ? "banner-error" : "banner-warn"}`} role="alert" data-testid="run-error">
           <strong>{run.status === "failed" ? "The run failed." : run.status === "cancelled" ? "Cancelled." : "Note:"}</strong>

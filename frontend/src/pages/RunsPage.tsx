@@ -21,11 +21,12 @@ const PAGE = 50;
 const SERVER_LIMIT = 500;
 
 type SortKey = "id" | "task" | "arch" | "seed" | "status" | "progress" | "speed" | "eta" | "success" | "created";
-type Column = "task" | "arch" | "seed" | "status" | "progress" | "speed" | "eta" | "success" | "created" | "tags" | "notes";
+type Column = "task" | "arch" | "seed" | "status" | "progress" | "speed" | "eta" | "success" | "memory" | "created" | "tags" | "notes";
 const COLUMNS: { key: Column; label: string }[] = [
   { key: "task", label: "Task" }, { key: "arch", label: "Arch" }, { key: "seed", label: "Seed" },
   { key: "status", label: "Status" }, { key: "progress", label: "Progress" }, { key: "speed", label: "Steps/s" },
-  { key: "eta", label: "ETA" }, { key: "success", label: "Success" }, { key: "created", label: "Created" },
+  { key: "eta", label: "ETA" }, { key: "success", label: "Success" }, { key: "memory", label: "Peak memory" },
+  { key: "created", label: "Created" },
   { key: "tags", label: "Tags" }, { key: "notes", label: "Notes" },
 ];
 const COLUMNS_KEY = "hddrl.runs.columns";
@@ -37,7 +38,7 @@ function loadColumns(): Set<Column> {
   } catch {
     /* a broken setting is dropped */
   }
-  return new Set(COLUMNS.map((c) => c.key).filter((c) => c !== "notes"));
+  return new Set(COLUMNS.map((c) => c.key).filter((c) => c !== "notes" && c !== "memory"));
 }
 
 interface Row {
@@ -295,6 +296,7 @@ export function RunsPage() {
                 {show("speed") && header("speed", "Steps/s", "num")}
                 {show("eta") && header("eta", "ETA", "num")}
                 {show("success") && header("success", "Success", "num")}
+                {show("memory") && <th className="num" title="Peak resident memory of the training process">Peak memory</th>}
                 {show("created") && header("created", "Created")}
                 {show("tags") && <th>Tags</th>}
                 {show("notes") && <th>Notes</th>}
@@ -321,6 +323,7 @@ export function RunsPage() {
                   {show("speed") && <td className="num">{speed != null ? num(Math.round(speed)) : "–"}</td>}
                   {show("eta") && <td className="num">{run.status === "running" ? duration(eta) : "–"}</td>}
                   {show("success") && <td className="num">{fixed(l?.successRatio, 3)}</td>}
+                  {show("memory") && <td className="num">{l?.peakMemoryMb != null ? `${Math.round(l.peakMemoryMb)} MiB` : "–"}</td>}
                   {show("created") && <td className="muted" title={run.created_at}>{relativeTime(run.created_at, now)}</td>}
                   {show("tags") && <td><Tags tags={run.tags ?? []} onFilter={(t) => set({ tag: t })} /></td>}
                   {show("notes") && <td className="muted small notes-view">{run.notes ?? ""}</td>}
