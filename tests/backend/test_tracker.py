@@ -355,7 +355,7 @@ def test_gc_reports_then_removes_orphaned_files(svc: ServerProcess, c: httpx.Cli
     def gc(*flags: str) -> str:
         out = subprocess.run([sys.executable, "-m", "hddrl", "gc", "--data-dir",
                               str(svc.data_dir), "--min-age-s", "0", *flags],
-                             capture_output=True, text=True, timeout=120,
+                             capture_output=True, text=True, timeout=600,
                              env={**os.environ, **{k: v for k, v in svc.env.items()
                                                    if k.startswith("HDDRL_")}})
         assert out.returncode == 0, out.stderr

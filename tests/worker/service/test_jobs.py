@@ -133,6 +133,11 @@ def test_queue_train_transfer_evaluate_compare(service: ServerProcess, workers: 
         assert steps_of(c, src["id"]) == [200, 400]
         names = {a["name"] for a in c.get(f"/api/runs/{src['id']}/artifacts").json()}
         assert {"checkpoints/latest.pt", "config.json", "run.json", "metrics.jsonl"} <= names
+        # The worker's system metrics go with every batch; the runs list carries the peak.
+        keys = set(c.get(f"/api/runs/{src['id']}/metric-keys").json())
+        assert {"system/cpu_percent", "system/rss_mb", "system/rss_peak_mb",
+                "system/cores"} <= keys
+        assert done["latest"]["system/rss_peak_mb"] > 0 and done["latest"]["system/cores"] >= 1
         # A Task-2 run on top of the finished Task-1 low level (fetched over HTTP).
         t2 = create_run(c, task=2, arch="cd", total_steps=400, llc_from=src["id"])
         wait_for(lambda: c.get(f"/api/evaluations/{ev['id']}").json()["status"] == "succeeded",
