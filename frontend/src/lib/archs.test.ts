@@ -28,8 +28,8 @@ describe("the catalogue from /api/meta", () => {
   });
 
   it("reads a run's latest values from the list, not from a request per row", () => {
-    const run = { latest: { "episode/success_ratio": 0.5, steps_per_second: 1200 } } as unknown as RunPublic;
-    expect(latestOf(run)).toEqual({ successRatio: 0.5, stepsPerSecond: 1200 });
-    expect(latestOf({ latest: {} } as unknown as RunPublic)).toEqual({ successRatio: null, stepsPerSecond: null });
+    const run = { latest: { "episode/success_ratio": 0.5, steps_per_second: 1200, "system/rss_peak_mb": 812.5 } } as unknown as RunPublic;
+    expect(latestOf(run)).toEqual({ successRatio: 0.5, stepsPerSecond: 1200, peakMemoryMb: 812.5 });
+    expect(latestOf({ latest: {} } as unknown as RunPublic)).toEqual({ successRatio: null, stepsPerSecond: null, peakMemoryMb: null });
   });
 });
