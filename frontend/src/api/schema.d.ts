@@ -1084,6 +1084,8 @@ export interface components {
             high: number | null;
             /** Low */
             low: number | null;
+            /** Reliable */
+            reliable: boolean;
             /** Runs */
             runs: number;
             /** Value */
@@ -1196,6 +1198,9 @@ export interface components {
             performance_profile: components["schemas"]["PerformanceProfile"];
             /** Probability Of Improvement */
             probability_of_improvement: components["schemas"]["Improvement"][];
+            protocol: components["schemas"]["ProtocolInfo"] | null;
+            /** Protocols */
+            protocols: components["schemas"]["ProtocolInfo"][];
             /** Reference Source */
             reference_source: string;
             /** Rows */
@@ -1211,11 +1216,21 @@ export interface components {
             task: number;
             /** Tasks */
             tasks: number[];
+            /** Unevaluated */
+            unevaluated: number[];
         };
-        /** CompareRow */
+        /**
+         * CompareRow
+         * @description One row of like runs: an architecture, variant, transfer source and the training
+         *     settings that differ from the spec's (``backend.services.rows``).
+         */
         CompareRow: {
             /** Arch */
             arch: string;
+            /** Duplicates */
+            duplicates: number[];
+            /** Key */
+            key: string;
             /** Label */
             label: string;
             /** Missing At Budget */
@@ -1238,18 +1253,28 @@ export interface components {
             runs: number[];
             /** Seeds */
             seeds: number[];
+            /** Settings */
+            settings: string[];
+            /** Source */
+            source: string | null;
+            /** Spec */
+            spec: boolean;
             /** Steps */
             steps: number[];
             /** Terrains */
             terrains: {
                 [key: string]: components["schemas"]["TerrainStats"];
             };
+            /** Unevaluated */
+            unevaluated: number[];
             variant: components["schemas"]["Variant"];
         };
         /** Curve */
         Curve: {
             /** Arch */
             arch: string;
+            /** Key */
+            key: string;
             /** Label */
             label: string;
             /** Mean */
@@ -1501,6 +1526,18 @@ export interface components {
             low: number | null;
             /** Null */
             null: number;
+            /** P Adjusted */
+            p_adjusted: number | null;
+            /** P Value */
+            p_value: number | null;
+            /** Parts */
+            parts: components["schemas"]["FindingPart"][];
+            /** Reliable */
+            reliable: boolean;
+            /** Rows */
+            rows: string;
+            /** Runs Needed */
+            runs_needed: number | null;
             /** Statistic */
             statistic: string;
             /** Task */
@@ -1511,7 +1548,7 @@ export interface components {
              * Verdict
              * @enum {string}
              */
-            verdict: "supported" | "contradicted" | "not enough runs yet";
+            verdict: "supported" | "contradicted" | "inconclusive";
         };
         /** FindingGroup */
         FindingGroup: {
@@ -1525,6 +1562,36 @@ export interface components {
             steps_max: number | null;
             /** Steps Min */
             steps_min: number | null;
+            /** Without Score */
+            without_score: number[];
+        };
+        /**
+         * FindingPart
+         * @description One comparison of a finding (F2: a decentralised low level against its central
+         *     counterpart; F3: an architecture's transfer row against its scratch row; F4: C_D_TL
+         *     against one other row).
+         */
+        FindingPart: {
+            /** A */
+            a: string;
+            /** B */
+            b: string;
+            /** High */
+            high: number | null;
+            /** Low */
+            low: number | null;
+            /** P Value */
+            p_value: number | null;
+            /** Reliable */
+            reliable: boolean;
+            /** Runs A */
+            runs_a: number[];
+            /** Runs B */
+            runs_b: number[];
+            /** Tested */
+            tested: boolean;
+            /** Value */
+            value: number | null;
         };
         /** Finish */
         Finish: {
@@ -1608,6 +1675,14 @@ export interface components {
              * @enum {string}
              */
             metric: "success_ratio" | "return_mean";
+            /** P Value */
+            p_value: number | null;
+            /** Reliable */
+            reliable: boolean;
+            /** Runs A */
+            runs_a: number;
+            /** Runs B */
+            runs_b: number;
             /** Terrain */
             terrain: string;
             /** Value */
@@ -1786,9 +1861,27 @@ export interface components {
             /** Fraction */
             fraction: number[];
             /** High */
-            high: number[];
+            high: number[] | null;
             /** Low */
-            low: number[];
+            low: number[] | null;
+            /** Reliable */
+            reliable: boolean;
+            /** Runs */
+            runs: number;
+        };
+        /**
+         * ProtocolInfo
+         * @description An evaluation protocol (``backend.services.protocols``).
+         */
+        ProtocolInfo: {
+            /** Key */
+            key: string;
+            /** Label */
+            label: string;
+            /** Paper */
+            paper: boolean;
+            /** Runs */
+            runs: number;
         };
         /**
          * QueueJob
@@ -1981,10 +2074,16 @@ export interface components {
             budget_tolerance: number;
             /** Findings */
             findings: components["schemas"]["Finding"][];
-            /** Min Runs */
-            min_runs: number;
+            /** Level */
+            level: number;
+            /** Method */
+            method: string;
             /** Missing At Budget */
             missing_at_budget: number[];
+            /** Protocol */
+            protocol: {
+                [key: string]: components["schemas"]["ProtocolInfo"] | null;
+            };
         };
         /** ResumeInfo */
         ResumeInfo: {
@@ -2268,6 +2367,11 @@ export interface components {
          * @description One cell of the paper's table, pooled over all episodes of all seeds (spec section 9).
          */
         TerrainStats: {
+            /**
+             * Ci Over
+             * @enum {string}
+             */
+            ci_over: "seeds" | "episodes";
             /** Ci95 */
             ci95: {
                 [key: string]: components["schemas"]["Interval"];
@@ -2567,6 +2671,7 @@ export type SchemaExamplePublic = components['schemas']['ExamplePublic'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
 export type SchemaFinding = components['schemas']['Finding'];
 export type SchemaFindingGroup = components['schemas']['FindingGroup'];
+export type SchemaFindingPart = components['schemas']['FindingPart'];
 export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
@@ -2591,6 +2696,7 @@ export type SchemaPageRunPublic = components['schemas']['Page_RunPublic_'];
 export type SchemaPageStudyPublic = components['schemas']['Page_StudyPublic_'];
 export type SchemaPerformanceProfile = components['schemas']['PerformanceProfile'];
 export type SchemaProfileCurve = components['schemas']['ProfileCurve'];
+export type SchemaProtocolInfo = components['schemas']['ProtocolInfo'];
 export type SchemaQueueJob = components['schemas']['QueueJob'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
@@ -2717,6 +2823,8 @@ export interface operations {
                 curve_keys?: string[] | null;
                 /** @description points per curve: 10, 25, 50, 100, 250, 500 */
                 grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
+                /** @description the evaluation protocol the cells pool (a key from the response's protocols); absent: the paper's (100 sampled episodes on 1.0 / 0.8 / 0.6, nominal) where any run has it, else the one most runs have */
+                protocol?: string | null;
                 /** @description comma-separated run ids */
                 runs?: string | null;
                 /** @description 1, 2 or 3 */
