@@ -458,8 +458,9 @@ def _export_run(s: Session, store: ArtifactStore, run: Run, k: int, index: Mappi
         files[f"{base}/config.json"] = path
         sums["config.json"] = sha256_file(path)
     metrics_path = work / f"{k}-metrics.jsonl"
-    # The worker's own file when it uploaded one (the same bytes), else from the points.
-    if "metrics.jsonl" not in sums and _write_metrics(s, run.id, metrics_path):
+    # The service's points when it holds any: the worker's file plus what its job loop adds
+    # (the system/ metrics), i.e. what the dashboard shows; else the worker's own file.
+    if _write_metrics(s, run.id, metrics_path):
         files[f"{base}/metrics.jsonl"] = metrics_path
     if run.import_key is None:
         run.import_key = run_key({n: v for n, v in sums.items()

@@ -192,7 +192,11 @@ def test_a_study_exported_from_one_service_imports_into_another(
         theirs = {x["name"]: x["sha256"]
                   for x in ca.get(f"/api/runs/{src}/artifacts").json()
                   if not x["name"].startswith("evaluations/")}
-        assert {k: v for k, v in mine.items() if not k.startswith("evaluations/")} == theirs
+        # metrics.jsonl is written from the service's points (the worker's file plus the
+        # system/ metrics its job loop adds): compared as metrics below, not as bytes.
+        assert {k: v for k, v in mine.items()
+                if not k.startswith("evaluations/") and k != "metrics.jsonl"} == {
+            k: v for k, v in theirs.items() if k != "metrics.jsonl"}
         keys = ca.get(f"/api/runs/{src}/metric-keys").json()
         assert cb.get(f"/api/runs/{run['id']}/metric-keys").json() == keys
         assert cb.get(f"/api/runs/{run['id']}/metrics", params={"keys": keys[:5]}).json() == \
