@@ -236,7 +236,7 @@ def _ckpt(c: httpx.Client, run_id: int) -> int:
 
 def test_queue_lists_positions_that_claims_follow_and_training_is_not_starved(
         c: httpx.Client, tmp_path: Path) -> None:
-    from tests.worker.render.video_fixtures import record
+    from worker.run.replay import record_random as record
 
     record(tmp_path / "a.npz", 12, seed=3)
     src = create_run(c, seed=51)
