@@ -86,13 +86,18 @@ async function main() {
     await runs.getByRole("button", { name: "sweep", exact: true }).first().click();
     await page.waitForURL(/tag=sweep/);
     await runs.locator(`a[href="/runs/${c.id}"]`).waitFor({ state: "detached" });
-    check((await runs.locator("tbody tr").count()) === 2, "the tag filter keeps the two tagged runs");
+    // The refetch shows skeleton rows first: wait for the tagged runs themselves.
+    await runs.locator(`a[href="/runs/${a.id}"]`).waitFor();
+    await runs.locator(`a[href="/runs/${b.id}"]`).waitFor();
+    const tagged = await runs.locator("tbody tr").allTextContents();
+    check(tagged.length === 2, `the tag filter keeps the two tagged runs (got ${tagged.join(" | ")})`);
     await shot("03-runs-tag-filter");
     // The config filter, in the address too.
     await page.getByLabel("Config filter").fill("lr < 1e-4");
     await page.getByLabel("Config filter").press("Enter");
     await page.waitForURL(/config=lr/);
     await runs.locator(`a[href="/runs/${a.id}"]`).waitFor({ state: "detached" });
+    await runs.locator(`a[href="/runs/${b.id}"]`).waitFor();
     check((await runs.locator("tbody tr").count()) === 1, "lr < 1e-4 keeps run b");
     await page.reload();
     await runs.locator(`a[href="/runs/${b.id}"]`).waitFor();
