@@ -51,42 +51,33 @@ def test_vitest_unit_tests() -> None:
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
 
 
+def _browser(script: str, timeout: float) -> None:
+    """Run ``npm run <script>`` (a Chromium test against ``hddrl up``); skip without its tools."""
+    if os.environ.get("HDDRL_E2E") == "0":
+        pytest.skip("HDDRL_E2E=0")
+    _need_node()
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
+    if not (FRONTEND / "dist" / "index.html").is_file():
+        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
+    r = _npm(script, timeout=timeout)
+    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+
+
 @pytest.mark.browser
 @pytest.mark.timeout(900)
 def test_end_to_end_in_chromium() -> None:
-    if os.environ.get("HDDRL_E2E") == "0":
-        pytest.skip("HDDRL_E2E=0")
-    _need_node()
-    if not CHROMIUM.exists():
-        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
-    if not (FRONTEND / "dist" / "index.html").is_file():
-        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
-    r = _npm("e2e", timeout=840)
-    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+    _browser("e2e", timeout=840)
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(600)
 def test_the_example_study_from_the_empty_runs_page() -> None:
     """The empty Runs page loads the shipped example on a click; Compare then shows it."""
-    if os.environ.get("HDDRL_E2E") == "0":
-        pytest.skip("HDDRL_E2E=0")
-    _need_node()
-    if not CHROMIUM.exists():
-        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
-    if not (FRONTEND / "dist" / "index.html").is_file():
-        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
-    r = _npm("e2e:example", timeout=540)
-    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+    _browser("e2e:example", timeout=540)
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(600)
 def test_tracker_pages_in_chromium() -> None:
-    if os.environ.get("HDDRL_E2E") == "0":
-        pytest.skip("HDDRL_E2E=0")
-    _need_node()
-    if not CHROMIUM.exists():
-        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium)")
-    if not (FRONTEND / "dist" / "index.html").is_file():
-        pytest.skip("frontend/dist is missing: run 'npm run build' in frontend/")
-    r = _npm("e2e:tracker", timeout=540)
-    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-3000:]
+    _browser("e2e:tracker", timeout=540)
