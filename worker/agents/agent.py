@@ -34,8 +34,8 @@ def reward_matrix(spec: LevelSpec, task: int) -> F64:
     for g, ctrl in enumerate(spec.controllers):
         for name in R.ROUTES[(task, spec.level)]:
             k = R.TERM_NAMES.index(name)
-            if name.startswith("ctrl_cost_"):
-                w[g, k] = 1.0 if name[len("ctrl_cost_") :] in ctrl.legs else 0.0
+            if name in R.CTRL_ACTUATOR:
+                w[g, k] = 1.0 if R.pays(name, ctrl.out) else 0.0
             else:
                 w[g, k] = 1.0 / n
     return w

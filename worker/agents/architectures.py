@@ -5,8 +5,8 @@ flat controller per joint; ``cj``: a central high level over per-joint low level
 An architecture is one or two levels; a level is G controllers of identical shape
 (so one grouped learner trains them all). Each controller says which entries of the
 environment observation (and of the latent, for a low level) it reads, which slice of
-the action (or of the latent, for a high level) it writes, and which legs it drives,
-which routes the per-leg control-cost terms to it. Nothing here is a class per variant.
+the action (or of the latent, for a high level) it writes; the motors it writes are the
+ones whose control-cost terms it pays. Nothing here is a class per variant.
 """
 
 from __future__ import annotations
@@ -27,14 +27,15 @@ class ControllerSpec:
         obs: indices into the environment observation, in input order.
         latent: indices into the latent vector appended after ``obs`` (low levels only).
         out: slice of the 8-d action (flat / low) or of the latent (high) it writes.
-        legs: legs whose control cost goes to this controller.
+
+    A controller pays the control cost of exactly the motors in ``out`` (flat and low
+    levels; :func:`worker.sim.rewards.pays`), so nothing about costs is spelled here.
     """
 
     name: str
     obs: tuple[int, ...]
     latent: tuple[int, ...]
     out: slice
-    legs: tuple[str, ...]
 
     @property
     def obs_dim(self) -> int:
@@ -166,7 +167,7 @@ def _leg_latent(leg: str) -> tuple[int, ...]:
 def _central_flat(task: int) -> LevelSpec:
     return LevelSpec(
         R.FLAT,
-        (ControllerSpec("central_policy", _global(task) + C.ALL_LEGS_OBS, (), _ALL, C.LEGS),),
+        (ControllerSpec("central_policy", _global(task) + C.ALL_LEGS_OBS, (), _ALL),),
     )
 
 
@@ -175,7 +176,7 @@ def _leg_flat(task: int) -> LevelSpec:
         R.FLAT,
         tuple(
             ControllerSpec(
-                f"policy_{leg}", _global(task) + C.LEG_OBS[leg], (), C.LEG_ACTION_SLICE[leg], (leg,)
+                f"policy_{leg}", _global(task) + C.LEG_OBS[leg], (), C.LEG_ACTION_SLICE[leg]
             )
             for leg in C.LEGS
         ),
@@ -185,7 +186,7 @@ def _leg_flat(task: int) -> LevelSpec:
 def _central_high(task: int) -> LevelSpec:
     return LevelSpec(
         R.HIGH,
-        (ControllerSpec("high_level_policy", _global(task), (), slice(0, C.LATENT_DIM), ()),),
+        (ControllerSpec("high_level_policy", _global(task), (), slice(0, C.LATENT_DIM)),),
     )
 
 
@@ -194,7 +195,7 @@ def _leg_high(task: int) -> LevelSpec:
         R.HIGH,
         tuple(
             ControllerSpec(
-                f"high_level_{leg}_policy", _global(task), (), C.LEG_LATENT_SLICE[leg], ()
+                f"high_level_{leg}_policy", _global(task), (), C.LEG_LATENT_SLICE[leg]
             )
             for leg in C.LEGS
         ),
@@ -203,7 +204,7 @@ def _leg_high(task: int) -> LevelSpec:
 
 def _central_low() -> LevelSpec:
     return LevelSpec(
-        R.LOW, (ControllerSpec("low_level_policy", C.CENTRAL_LLC_OBS, _LATENT_ALL, _ALL, C.LEGS),)
+        R.LOW, (ControllerSpec("low_level_policy", C.CENTRAL_LLC_OBS, _LATENT_ALL, _ALL),)
     )
 
 
@@ -216,14 +217,13 @@ def _leg_low() -> LevelSpec:
                 C.LEG_OBS[leg],
                 _leg_latent(leg),
                 C.LEG_ACTION_SLICE[leg],
-                (leg,),
             )
             for leg in C.LEGS
         ),
     )
 
 
-JOINT_KINDS: Final = ("hip", "ankle")
+JOINT_KINDS: Final = C.JOINT_KINDS
 
 
 def _joint_block(leg: str, k: int) -> tuple[int, ...]:
@@ -249,17 +249,17 @@ def _joint_out(leg: str, k: int) -> slice:
 
 
 def _joint_flat(task: int) -> LevelSpec:
-    # A joint's controller pays its whole leg's control cost (the cost terms are per leg).
+    # Each joint's controller pays its own motor's control cost (issue 20.8).
     return LevelSpec(R.FLAT, tuple(
         ControllerSpec(f"policy_{leg}_{kind}", _global(task) + _joint_inputs(leg, k), (),
-                       _joint_out(leg, k), (leg,))
+                       _joint_out(leg, k))
         for leg in C.LEGS for k, kind in enumerate(JOINT_KINDS)))
 
 
 def _joint_low() -> LevelSpec:
     return LevelSpec(R.LOW, tuple(
         ControllerSpec(f"low_level_{leg}_{kind}_policy", _joint_inputs(leg, k),
-                       _leg_latent(leg), _joint_out(leg, k), (leg,))
+                       _leg_latent(leg), _joint_out(leg, k))
         for leg in C.LEGS for k, kind in enumerate(JOINT_KINDS)))
 
 

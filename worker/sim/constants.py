@@ -80,6 +80,18 @@ LEG_ACTION_SLICE: Final[dict[str, slice]] = {
 }
 """Slice of an 8-d action (actuator order) that drives each leg."""
 
+JOINT_KINDS: Final[tuple[str, str]] = ("hip", "ankle")
+"""The two hinges of a leg, in the order of LEG_JOINTS and of a leg's action slice."""
+JOINT_LABELS: Final[tuple[str, ...]] = tuple(
+    f"{leg}_{kind}" for leg in LEGS for kind in JOINT_KINDS
+)
+"""``FL_hip``, ``FL_ankle``, ... for the 8 hinges in joint order."""
+LABEL_ACTUATOR: Final[dict[str, int]] = {
+    f"{leg}_{kind}": LEG_ACTION_SLICE[leg].start + k
+    for leg in LEGS for k, kind in enumerate(JOINT_KINDS)
+}
+"""Index in the 8-d action (actuator order) of each labelled hinge's motor."""
+
 # ---------------------------------------------------------------------------
 # Observation layout (spec 5.1). Offsets of each block in the full vector.
 OBS_POS: Final = slice(0, 3)

@@ -341,12 +341,10 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
                                                 cfg.hl_bonus_weight, cfg.sparse),
             R.WINDOW_PROGRESS: progress,
             R.SUBGOAL: subgoal,
-            R.CTRL_COST["FL"]: R.ctrl_cost(al[2:4], w),
-            R.CTRL_COST["HL"]: R.ctrl_cost(al[4:6], w),
-            R.CTRL_COST["HR"]: R.ctrl_cost(al[6:8], w),
-            R.CTRL_COST["FR"]: R.ctrl_cost(al[0:2], w),
         }
-        reward = R.level_reward(terms, cfg.task, R.FLAT, C.LEGS, 1)
+        for name, i in R.CTRL_ACTUATOR.items():
+            terms[name] = R.ctrl_cost(al[i], w)
+        reward = R.level_reward(terms, cfg.task, R.FLAT, slice(0, C.NU), 1)
         obs = self._observe()
         terminated = success or fell or (timeout and not self.bootstrap_timeouts)
         truncated = timeout and not terminated

@@ -3,7 +3,8 @@
 The environment reports every term each step in ``info["reward_terms"]``; each
 architecture builds its controllers' rewards from them with :data:`ROUTES`:
 ``shared`` terms are divided by the number of controllers at that level, the
-``ctrl_cost_<leg>`` terms go to the controller that drives that leg.
+``ctrl_cost_<leg>_<hip|ankle>`` terms go to the controller that drives that motor (a leg
+controller pays its leg's two, a joint controller only its own: issue 20.8).
 """
 
 from __future__ import annotations
@@ -29,8 +30,12 @@ WINDOW_PROGRESS: Final = "window_progress"
 """High-level window displacement projected on the start-of-window target direction (m)."""
 SUBGOAL: Final = "subgoal"
 """Task 3: 1 on first entry into each of first subgoal, second subgoal and goal."""
-CTRL_COST: Final[dict[str, str]] = {leg: f"ctrl_cost_{leg}" for leg in C.LEGS}
-"""Per-leg control cost, already weighted and negative: -w ||a_leg||^2."""
+CTRL_COST: Final[dict[str, str]] = {j: f"ctrl_cost_{j}" for j in C.JOINT_LABELS}
+"""Per-motor control cost by hinge label (``FL_hip``), weighted and negative: -w a_i^2."""
+CTRL_ACTUATOR: Final[dict[str, int]] = {
+    CTRL_COST[j]: C.LABEL_ACTUATOR[j] for j in C.JOINT_LABELS
+}
+"""The action index (actuator order) each control-cost term is paid for."""
 
 TERM_NAMES: Final[tuple[str, ...]] = (
     VELOCITY,
@@ -76,9 +81,9 @@ def velocity_to_target(xy_before: Vec2, xy_after: Vec2, target: Vec2, dt: float)
     return float((vx * dx + vy * dy) / norm)
 
 
-def ctrl_cost(action_leg: Vec2, weight: float) -> float:
-    """-weight * ||a_leg||^2 over one leg's (clipped) actions."""
-    return -weight * float(action_leg[0] * action_leg[0] + action_leg[1] * action_leg[1])
+def ctrl_cost(action: float, weight: float) -> float:
+    """-weight * a^2 for one motor's (clipped) action."""
+    return -weight * action * action
 
 
 def success_bonus(success: bool, t: int, t_max: int, weight: float, sparse: bool) -> float:
@@ -103,17 +108,22 @@ def power(ctrl_joint_order: np.ndarray, hinge_qvel: np.ndarray) -> float:
     return float(np.abs(ctrl_joint_order * hinge_qvel).sum())  # both (8,) arrays
 
 
-def level_reward(terms: dict[str, float], task: int, level: str, legs: tuple[str, ...],
-                 n_controllers: int) -> float:
-    """Reward of one controller at ``level`` that drives ``legs`` (spec 7).
+def pays(name: str, actions: slice) -> bool:
+    """Whether a controller writing ``actions`` (of the 8-d action) pays term ``name``."""
+    return bool(actions.start <= CTRL_ACTUATOR[name] < actions.stop)
 
-    Shared terms are divided by ``n_controllers``; control costs are summed over the
-    controller's own legs (a high-level controller drives no legs).
+
+def level_reward(terms: dict[str, float], task: int, level: str, actions: slice,
+                 n_controllers: int) -> float:
+    """Reward of one controller at ``level`` that writes ``actions`` (spec 7).
+
+    Shared terms are divided by ``n_controllers``; a controller pays the control cost of
+    the motors it drives (a high-level controller drives none: its routes have no cost).
     """
     total = 0.0
     for name in ROUTES[(task, level)]:
-        if name.startswith("ctrl_cost_"):
-            if name[len("ctrl_cost_") :] in legs:
+        if name in CTRL_ACTUATOR:
+            if pays(name, actions):
                 total += terms[name]
         else:
             total += terms[name] / n_controllers

@@ -24,8 +24,6 @@ from worker.sim.envs import SUCCESS_RADIUS, TaskConfig
 F64 = th.float64
 _ACT_TO_JOINT = list(C.ACTUATOR_TO_JOINT)
 _TERM = {name: k for k, name in enumerate(R.TERM_NAMES)}
-_LEG_COLS = {"FL": slice(2, 4), "HL": slice(4, 6), "HR": slice(6, 8), "FR": slice(0, 2)}
-"""Action columns (actuator order) of each leg's control cost, as AntTaskEnv.step."""
 
 
 def observe(cfg: TaskConfig, qpos: th.Tensor, qvel: th.Tensor, joint_force: th.Tensor,
@@ -170,9 +168,8 @@ class TaskState:
         cols[_TERM[R.WINDOW_PROGRESS]] = progress
         cols[_TERM[R.SUBGOAL]] = subgoal
         w = cfg.ctrl_cost_weight
-        for leg, c in _LEG_COLS.items():
-            al = a[:, c]
-            cols[_TERM[R.CTRL_COST[leg]]] = -w * (al[:, 0] * al[:, 0] + al[:, 1] * al[:, 1])
+        for name, i in R.CTRL_ACTUATOR.items():
+            cols[_TERM[name]] = -w * (a[:, i] * a[:, i])
         power = (a[:, _ACT_TO_JOINT] * qvel[:, 6:14]).abs().sum(dim=1)
         terminated = success | fell | (timeout & (not self.bootstrap_timeouts))
         return Outcome(

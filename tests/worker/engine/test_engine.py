@@ -169,8 +169,8 @@ def test_leg_controller_ignores_other_legs(task1_runs: dict[str, Path]) -> None:
 def test_reward_routing_matches_spec() -> None:
     terms = np.zeros(len(R.TERM_NAMES))
     for name, value in (("velocity", 2.0), ("success_bonus", 40.0), ("window_progress", 0.3),
-                        ("hl_success_bonus", 4.0), ("ctrl_cost_FL", -0.1),
-                        ("ctrl_cost_FR", -0.2)):
+                        ("hl_success_bonus", 4.0), ("ctrl_cost_FL_hip", -0.04),
+                        ("ctrl_cost_FL_ankle", -0.06), ("ctrl_cost_FR_ankle", -0.2)):
         terms[R.TERM_NAMES.index(name)] = value
     dec = reward_matrix(architecture("dec", 1).level("flat"), 1) @ terms
     assert dec.tolist() == pytest.approx([(42) / 4 - 0.1, 42 / 4, 42 / 4, 42 / 4 - 0.2])
@@ -181,6 +181,19 @@ def test_reward_routing_matches_spec() -> None:
     cd_high = reward_matrix(architecture("cd", 2).level("high"), 2) @ terms
     assert cd_high.tolist() == pytest.approx([4.0])
     assert not reward_matrix(architecture("cd", 2).level("low"), 2).any()
+    # Joint and C_J: each joint pays its own motor's cost only, so the team pays every cost
+    # once, as Dec and Cen do (issue 20.8).
+    own = {"FL_hip": -0.04, "FL_ankle": -0.06, "FR_ankle": -0.2}
+    for code, level in (("joint", "flat"), ("cj", "low")):
+        spec = architecture(code, 1).level(level)
+        got = dict(zip((c.name for c in spec.controllers),
+                       (reward_matrix(spec, 1) @ terms).tolist(), strict=True))
+        for leg in C.LEGS:
+            for kind in C.JOINT_KINDS:
+                name = (f"policy_{leg}_{kind}" if code == "joint"
+                        else f"low_level_{leg}_{kind}_policy")
+                assert got[name] == pytest.approx(42 / 8 + own.get(f"{leg}_{kind}", 0.0))
+        assert sum(got.values()) == pytest.approx(42 - 0.3)
 
 
 def test_evaluation_statistics_by_hand(task1_runs: dict[str, Path], tmp_path: Path) -> None:
@@ -399,7 +412,7 @@ def test_per_joint_controllers_see_their_neighbours(arch: str) -> None:
     assert own[4] == C.OBS_JOINT_POS.start + 2 * j + 1  # the FL ankle
     neighbours = {own[8], own[12]}  # the hips of HL and FR, FL's neighbours in the ring
     assert neighbours == {C.OBS_JOINT_POS.start + 2 * C.LEGS.index(x) for x in ("HL", "FR")}
-    assert fl_hip.out == slice(2 * a, 2 * a + 1) and fl_hip.legs == ("FL",)
+    assert fl_hip.out == slice(2 * a, 2 * a + 1)
     if arch == "cj":
         assert spec.hierarchical and spec.level("high").n_groups == 1
         assert fl_hip.latent == (0, 1) and len(fl_hip.obs) == 16

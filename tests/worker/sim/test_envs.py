@@ -13,6 +13,7 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import worker.sim  # noqa: F401  (registers the ids)
+from worker.sim import constants as C
 from worker.sim import rewards as R
 from worker.sim.constants import TASK_IDS
 from worker.sim.envs import AntTaskEnv
@@ -116,16 +117,19 @@ def test_reward_terms_and_power_by_hand() -> None:
     direction = (g - xy1) / np.linalg.norm(g - xy1)
     terms = info["reward_terms"]
     assert terms["velocity"] == pytest.approx(float(v @ direction))
-    assert terms["ctrl_cost_FR"] == pytest.approx(-0.05 * (a[0] ** 2 + a[1] ** 2))
-    assert terms["ctrl_cost_FL"] == pytest.approx(-0.05 * (a[2] ** 2 + a[3] ** 2))
-    assert terms["ctrl_cost_HL"] == pytest.approx(-0.05 * (a[4] ** 2 + a[5] ** 2))
-    assert terms["ctrl_cost_HR"] == pytest.approx(-0.05 * (a[6] ** 2 + a[7] ** 2))
+    # Actuator order is FR, FL, HL, HR, hip then ankle: one term per motor.
+    for i, label in enumerate(("FR_hip", "FR_ankle", "FL_hip", "FL_ankle", "HL_hip",
+                               "HL_ankle", "HR_hip", "HR_ankle")):
+        assert terms[f"ctrl_cost_{label}"] == pytest.approx(-0.05 * a[i] ** 2)
     assert reward == pytest.approx(float(v @ direction) - 0.05 * float(a @ a))
     ctrl_joint = np.roll(a, -2)
     assert info["power"] == pytest.approx(float(np.abs(ctrl_joint * env.data.qvel[6:14]).sum()))
     # Per-leg routing: (v + B) / 4 - own cost.
-    leg = R.level_reward(terms, 1, R.LOW, ("HL",), 4)
+    leg = R.level_reward(terms, 1, R.LOW, C.LEG_ACTION_SLICE["HL"], 4)
     assert leg == pytest.approx(float(v @ direction) / 4 - 0.05 * (a[4] ** 2 + a[5] ** 2))
+    # Per-joint routing (issue 20.8): the HL ankle pays its own motor's cost only.
+    ankle = R.level_reward(terms, 1, R.FLAT, slice(5, 6), 8)
+    assert ankle == pytest.approx(float(v @ direction) / 8 - 0.05 * a[5] ** 2)
 
 
 def _place(env: AntTaskEnv, x: float, y: float, z: float = 0.6) -> None:
