@@ -4,7 +4,10 @@ anyone's numbers, without the service.
 The CSV has columns ``comparison,row,run,stratum,score``: one run-level score per run and
 stratum (a run's score on a terrain, a task, ...), ``comparison`` naming independent
 comparisons in one file. Per comparison one JSON line on stdout; Holm's correction runs
-across the comparisons of the file (``--separate``: each at the full level).
+across the comparisons of the file (``--separate``: each at the full level). ``p_value`` is
+the exact one-sided p for "A better"; ``p_adjusted`` is two-sided (2 x the smaller one-sided
+p, each direction at level / 2) times Holm's factor, so in a file of two comparisons the
+smaller one's ``p_adjusted`` is 4 x its one-sided p; it is compared with the level.
 """
 
 from __future__ import annotations

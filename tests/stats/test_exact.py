@@ -168,3 +168,16 @@ def test_paired_drop() -> None:
     assert judge([t])[0].verdict == "supported"
     same = paired("none", flat, {**flat, 9: 0.1})  # run 9 lacks a flat score: not counted
     assert (same.n_a, same.p_value) == (6, 1.0)
+
+
+def test_p_adjusted_is_two_sided_then_holm() -> None:
+    # Two comparisons, both with a clear effect: the smaller one-sided p is doubled for the
+    # two directions and doubled again by Holm's first step (4 x); the other is doubled and
+    # then held at least as large as the first (step-down).
+    a = {f"a{i}": {"s": 10.0 + i} for i in range(5)}
+    b = {f"b{i}": {"s": float(i)} for i in range(5)}
+    c = {f"c{i}": {"s": 3.0 + i} for i in range(5)}
+    first, second = judge([unpaired("x", a, b), unpaired("y", a, c)])
+    assert first.test.p_value == pytest.approx(1 / math.comb(10, 5))
+    assert first.p_adjusted == pytest.approx(4 * first.test.p_value)
+    assert second.p_adjusted == pytest.approx(max(first.p_adjusted, 2 * second.test.p_value))
