@@ -17,3 +17,12 @@ class CheckpointError(TrainingError):
 
 class ConfigError(ValueError):
     """A configuration value is invalid; the message names the field."""
+
+
+class EvaluationStopped(RuntimeError):  # noqa: N818  (a request, not a fault)
+    """The evaluation was asked to stop (cancelled, or its worker shuts down) before its last
+    episode; nothing of it is kept."""
+
+    def __init__(self, done: int, total: int) -> None:
+        super().__init__(f"evaluation stopped after {done} of {total} episodes")
+        self.done, self.total = done, total

@@ -30,7 +30,7 @@ from worker.config.eval import EvalConfig, evaluation_seed
 from worker.config.train import TrainConfig
 from worker.engine.build import make_env, make_learners, restore_weights
 from worker.engine.rollout import F64, Deployment, Ints, PackRollout, RunRollout, StackedLevel
-from worker.errors import ConfigError, TrainingError
+from worker.errors import ConfigError, EvaluationStopped, TrainingError
 from worker.run.replay import REPLAY_VERSION, Recording, episode_file
 from worker.run.rundir import (
     RUN_FILE,
@@ -249,9 +249,11 @@ class _Cell(Deployment):
 
 
 def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float,
-              replay_dir: Path | None, tick: Callable[[], None]) -> list[dict[str, Any]]:
+              replay_dir: Path | None, tick: Callable[[], None],
+              stop: Callable[[], None]) -> list[dict[str, Any]]:
     """The episodes of one smoothness value, ``cfg.n_envs`` at a time through the shared
-    rollout loop (:class:`worker.engine.rollout.PackRollout`), physics in threads."""
+    rollout loop (:class:`worker.engine.rollout.PackRollout`), physics in threads;
+    ``stop`` raises :class:`EvaluationStopped` when asked to (checked every step)."""
     n = min(cfg.n_envs, cfg.episodes)
     rows = -(-n // EVAL_ROWS) * EVAL_ROWS  # envs n.. are padding, never stepped
     factory = partial(make_env, policy.cfg, smoothness=smoothness)
@@ -268,6 +270,7 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
         seeds = [cell.next_seed(i) for i in range(n)]
         loop.restart(0, range(n), [s for s in seeds if s is not None])
         while run.live.any():
+            stop()
             loop.step()
     finally:
         vec.close()
@@ -275,10 +278,13 @@ def _run_cell(policy: Policy, cfg: EvalConfig, seed_base: int, smoothness: float
 
 
 def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
-             replay_dir: Path | None = None, checkpoint: Path | None = None) -> dict[str, Any]:
+             replay_dir: Path | None = None, checkpoint: Path | None = None,
+             should_stop: Callable[[], bool] | None = None) -> dict[str, Any]:
     """Evaluate the latest checkpoint of ``run_dir``, or the one nearest ``config.step``,
     or exactly the file ``checkpoint`` of it (a milestone the service named); see the
-    module docstring."""
+    module docstring. ``should_stop`` is asked before every step: once it says True the
+    evaluation raises :class:`~worker.errors.EvaluationStopped` (a cancelled job's worker
+    stops within the episodes it is playing, not at the end)."""
     try:
         cfg = config.resolve()
     except ConfigError as exc:
@@ -289,21 +295,29 @@ def evaluate(run_dir: Path, config: EvalConfig, progress: bool = False,
     seed = run_evaluation_seed(policy.cfg) if cfg.seed is None else cfg.seed
     # A run still training has no run.json on the service yet (it is not finished).
     run = read_json(run_dir / RUN_FILE) if (run_dir / RUN_FILE).exists() else {}
+    done = 0
+    total = cfg.episodes * len(cfg.smoothness)
     bar: Any = None
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=cfg.episodes * len(cfg.smoothness), unit="episode")
+        bar = tqdm(total=total, unit="episode")
 
     def tick() -> None:
+        nonlocal done
+        done += 1
         if bar is not None:
             bar.update(1)
+
+    def stop() -> None:
+        if should_stop is not None and should_stop():
+            raise EvaluationStopped(done, total)
 
     terrains: dict[str, Any] = {}
     episodes: list[dict[str, Any]] = []
     try:
         for s in cfg.smoothness:
-            eps = _run_cell(policy, cfg, seed, s, replay_dir, tick)
+            eps = _run_cell(policy, cfg, seed, s, replay_dir, tick, stop)
             terrains[f"{s:.1f}" if math.isclose(s * 10, round(s * 10)) else str(s)] = _cell(eps)
             episodes += eps
     finally:

@@ -276,6 +276,42 @@ def test_cancel_and_shutdown_stop_a_running_job(service: ServerProcess, workers:
         c.post(f"/api/runs/{second['id']}/cancel")  # leave the module's queue empty
 
 
+def test_a_cancelled_evaluation_stops_its_worker_within_a_few_episodes(
+        service: ServerProcess, workers: Any, tmp_path: Path) -> None:
+    episodes = 2000
+    with service.client() as c:
+        pool = workers(service)
+        pool.start("judge")
+        run = create_run(c, total_steps=400, seed=7)
+        wait_status(c, run["id"], "succeeded", 90)
+        ev = c.post(f"/api/runs/{run['id']}/evaluations",
+                    json={"episodes": episodes, "smoothness": [1.0]}).json()
+        # Its worker has recorded episodes (it plays them ten at a time): it is mid-way.
+        recorded = tmp_path / "workers" / "judge"
+        wait_for(lambda: list(recorded.glob(f"worker-*/evaluations/evaluation-{ev['id']}/*.npz")),
+                 120, "the first recorded episodes", 0.2)
+        job = next(j for j in c.get("/api/jobs", params={"run": run["id"]}).json()["items"]
+                   if j["evaluation_id"] == ev["id"])
+        assert job["state"] == "running"
+        assert c.post(f"/api/jobs/{job['id']}/cancel").json()["state"] == "cancelled"
+        line = wait_for(lambda: next((ln for ln in pool.log("judge").splitlines()
+                                      if f"evaluation {ev['id']} stopped after" in ln), None),
+                        60, "the worker to stop the evaluation", 0.2)
+        played = int(line.split("stopped after ")[1].split(" of ")[0])
+        assert played < episodes // 10, line  # a few rounds of ten, not the whole evaluation
+        assert not list(recorded.glob(f"worker-*/evaluations/evaluation-{ev['id']}"))
+        assert c.get(f"/api/evaluations/{ev['id']}").json()["status"] == "cancelled"
+        assert c.get(f"/api/jobs/{job['id']}").json()["state"] == "cancelled"
+        assert [a for a in c.get(f"/api/runs/{run['id']}/artifacts").json()
+                if a["evaluation_id"] == ev["id"]] == []
+        assert c.get(f"/api/evaluations/{ev['id']}/episodes").json() == []
+        # The worker is free again: the next evaluation runs to its end.
+        again = c.post(f"/api/runs/{run['id']}/evaluations",
+                       json={"episodes": 1, "smoothness": [1.0]}).json()
+        wait_for(lambda: c.get(f"/api/evaluations/{again['id']}").json()["status"]
+                 == "succeeded", 120, "the next evaluation", 0.3)
+
+
 def test_service_restart_mid_run_loses_no_point(service: ServerProcess, workers: Any) -> None:
     """Runs after the other tests that use ``service``: it stops and restarts it."""
     pool = workers(service)
