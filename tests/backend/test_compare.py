@@ -3,6 +3,7 @@ intervals, the paper's numbers alongside, and curves averaged across seeds."""
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -52,6 +53,12 @@ def study(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFacto
                     # Half, then all of it again (a retried, overlapping batch).
                     assert w.metrics(job, recs[:5]).status_code == 200
                     assert w.metrics(job, recs).json()["inserted"] == 10
+                    # What made each run (config.json's provenance): the two C_D seeds
+                    # were trained on different MuJoCo versions.
+                    mj = "3.3.0" if runs[rid]["seed"] == 1 else "4.0.1"
+                    cfg = {"provenance": {"versions": {"mujoco": mj}, "backend": "mujoco"}}
+                    assert w.upload(job, "config.json", json.dumps(cfg).encode(),
+                                    kind="file").status_code == 201
                     w.complete_training(job)
                     ev = c.post(f"/api/runs/{rid}/evaluations",
                                 json={"episodes": 40, "smoothness": [1.0, 0.6]}).json()
@@ -77,6 +84,9 @@ def test_table_cells_pool_episodes_like_the_paper(study: tuple[ServerProcess, An
     # A row of like runs, named by how its settings differ from the spec's.
     assert cd["label"].startswith("C_D · ") and not cd["spec"] and cd["duplicates"] == []
     assert "batch_size 200" in cd["settings"] and "400 steps" in cd["settings"]
+    # Its seeds ran on different physics: the row says so (the dashboard tags it).
+    assert cd["physics"] == ["mujoco 3.3.0, mujoco", "mujoco 4.0.1, mujoco"]
+    assert rows[("cen", "scratch")]["physics"] == ["mujoco 4.0.1, mujoco"]
     eps = [e for r in runs.values() if r["arch"] == "cd" for e in r["episodes"]
            if e["smoothness"] == 1.0]
     ret = np.array([e["return"] for e in eps])
