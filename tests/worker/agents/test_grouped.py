@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import gymnasium
 import numpy as np
 import pytest
 import torch as th
@@ -12,7 +13,9 @@ from torch.distributions import Normal, kl_divergence
 from worker.agents.ppo.buffers import GroupedRolloutBuffer
 from worker.agents.ppo.core import (
     GroupedRunningMeanStd,
+    adam_step,
     adapt_kl_coeff,
+    clip_grad_per_group,
     gaussian_entropy,
     gaussian_log_prob,
 )
@@ -671,3 +674,37 @@ def test_pack_update_equals_separate_updates(name: str, groups: int) -> None:
             assert run.minibatch_rng.bit_generator.state == twin.minibatch_rng.bit_generator.state
     assert not np.allclose(dict(runs[0].policy.named_parameters())["actor.head.weight"].detach(),
                            dict(runs[1].policy.named_parameters())["actor.head.weight"].detach())
+
+
+def test_adam_step_and_clip_are_bit_identical_to_torch() -> None:
+    """The fast update step (fused Adam kernels called directly, clipping by foreach) gives
+    the very bits of ``optimizer.step()`` and a per-tensor clipping loop."""
+    settings = PPOSettings()
+    pols = []
+    for _ in range(2):
+        th.manual_seed(0)
+        pols.append(GroupedActorCriticPolicy(
+            gymnasium.spaces.Box(-np.inf, np.inf, (3, 5), np.float32),
+            gymnasium.spaces.Box(-1.0, 1.0, (3, 2), np.float32), lambda _: 3e-4, settings))
+    obs = th.randn(3, 64, 5)
+    for _ in range(4):
+        for k, pol in enumerate(pols):
+            mean, log_std, values = pol.evaluate_group_major(obs)
+            pol.optimizer.zero_grad(set_to_none=True)
+            (mean.square().sum() + values.sum() + log_std.sum()).backward()
+            params = list(pol.parameters())
+            if k == 0:
+                grads = [p.grad for p in params if p.grad is not None]
+                norms = th.linalg.vector_norm(th.cat([x.reshape(3, -1) for x in grads], 1), dim=1)
+                coef = (0.5 / (norms + 1e-6)).clamp(max=1.0)
+                for x in grads:
+                    x.mul_(coef.view(3, *([1] * (x.dim() - 1))))
+                pol.optimizer.step()
+            else:
+                clip_grad_per_group(params, 3, 0.5)
+                adam_step(pol.optimizer)
+    for a, b in zip(pols[0].parameters(), pols[1].parameters(), strict=True):
+        assert th.equal(a, b)
+    for a, b in zip(pols[0].optimizer.state.values(), pols[1].optimizer.state.values(),
+                    strict=True):
+        assert all(th.equal(a[k], b[k]) for k in ("step", "exp_avg", "exp_avg_sq"))

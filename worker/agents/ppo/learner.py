@@ -12,17 +12,17 @@ from gymnasium import spaces
 from stable_baselines3 import PPO
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.utils import FloatSchedule, update_learning_rate
-from torch import nn
 
 from worker.agents.ppo.buffers import GroupedRolloutBuffer, GroupedRolloutSamples
 from worker.agents.ppo.core import (
-    CLIP_EPS,
     LOG_2PI,
     STAT_NAMES,
     BoolArray,
     GroupedRunningMeanStd,
     IntArray,
+    adam_step,
     adapt_kl_coeff,
+    clip_grad_per_group,
     explained_variance_per_group,
     standardize_per_group,
 )
@@ -179,18 +179,6 @@ class GroupedPPO(PPO):
             )
         )
 
-    def _clip_grad_per_group(self, params: list[nn.Parameter]) -> th.Tensor:
-        """Scale each group's gradients to a global norm <= max_grad_norm; returns norms (G,)."""
-        grads = [p.grad for p in params if p.grad is not None]
-        g = self.n_groups
-        norms: th.Tensor = th.linalg.vector_norm(
-            th.cat([x.reshape(g, -1) for x in grads], 1), dim=1
-        )
-        coef = (self.max_grad_norm / (norms + CLIP_EPS)).clamp(max=1.0)
-        for x in grads:
-            x.mul_(coef.view(g, *([1] * (x.dim() - 1))))
-        return norms
-
     def _group_snapshot(self, groups: IntArray) -> list[tuple[th.Tensor, dict[str, th.Tensor]]]:
         """Copies of the given groups' slices of every parameter and its Adam moments."""
         idx = th.as_tensor(groups, dtype=th.long, device=self.device)
@@ -252,8 +240,8 @@ class GroupedPPO(PPO):
                 for p in params:
                     p.grad = None
                 th.autograd.backward((terms * weights).sum())
-                norms = self._clip_grad_per_group(params)
-                self.policy.optimizer.step()
+                norms = clip_grad_per_group(params, self.n_groups, self.max_grad_norm)
+                adam_step(self.policy.optimizer)
                 epoch_stats.append(th.cat([terms.detach(), clip_fraction[None], norms[None]]))
             per_epoch.append(epoch_stats)
             self._n_updates += 1

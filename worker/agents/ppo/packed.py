@@ -21,7 +21,7 @@ import numpy.typing as npt
 import torch as th
 from gymnasium import spaces
 
-from worker.agents.ppo.core import CLIP_EPS
+from worker.agents.ppo.core import adam_step, clip_grad_per_group
 from worker.agents.ppo.learner import GroupedPPO
 from worker.agents.ppo.loss import LossInputs, ppo_terms
 from worker.agents.ppo.policies import GroupedActorCriticPolicy
@@ -141,8 +141,8 @@ class StackedTrainer:
                 for p in params:
                     p.grad = None
                 th.autograd.backward((terms * weights).sum())
-                norms = _clip_grad_per_group(params, g * len(runs), first.max_grad_norm)
-                self.policy.optimizer.step()
+                norms = clip_grad_per_group(params, g * len(runs), first.max_grad_norm)
+                adam_step(self.policy.optimizer)
                 epoch_stats.append(th.cat([terms.detach(), clip_fraction[None], norms[None]]))
             per_epoch.append(epoch_stats)
         self._store()
@@ -161,16 +161,3 @@ def _split(template: object, rows: th.Tensor) -> LossInputs:
     gg, b = rows.shape[:2]
     parts = th.split(rows, widths, dim=-1)
     return LossInputs(*(p.reshape(gg, b, *shape) for p, shape in zip(parts, shapes, strict=True)))
-
-
-def _clip_grad_per_group(params: list[th.nn.Parameter], groups: int,
-                         max_norm: float) -> th.Tensor:
-    """As :meth:`GroupedPPO._clip_grad_per_group`: each group's global norm <= max_norm."""
-    grads = [p.grad for p in params if p.grad is not None]
-    norms: th.Tensor = th.linalg.vector_norm(
-        th.cat([x.reshape(groups, -1) for x in grads], 1), dim=1
-    )
-    coef = (max_norm / (norms + CLIP_EPS)).clamp(max=1.0)
-    for x in grads:
-        x.mul_(coef.view(groups, *([1] * (x.dim() - 1))))
-    return norms
