@@ -317,12 +317,13 @@ class StackedLevel:
                ids: Ints, noise: th.Generator) -> tuple[F32, F32, F32]:
         """Run ``r``'s actions (k, G, A) unclipped, values and log-probs (k, G) for envs
         ``ids``, with noise from the run's own generator."""
-        m, s = mean[r][:, ids], log_std[r][:, ids]
+        every = ids.size == mean.shape[2]  # all envs (ids ascending): no gather
+        m, s = (mean[r], log_std[r]) if every else (mean[r][:, ids], log_std[r][:, ids])
         eps = th.randn(m.shape, generator=noise)
         actions = m + th.exp(s) * eps
         logp = gaussian_log_prob(actions, m, s)
-        return (actions.transpose(0, 1).numpy(), values[r][:, ids].T.numpy(),
-                logp.T.numpy())
+        v = values[r] if every else values[r][:, ids]
+        return actions.transpose(0, 1).numpy(), v.T.numpy(), logp.T.numpy()
 
     @staticmethod
     def deploy(r: int, mean: th.Tensor, log_std: th.Tensor, ids: Ints,

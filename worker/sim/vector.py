@@ -118,8 +118,9 @@ class ThreadedVectorEnv(SerialVectorEnv):
     """Environments of this process stepped by a persistent pool of threads.
 
     Each thread (the caller and ``threads - 1`` pool threads) steps a contiguous block of
-    the requested envs; the physics (``mj_step``) runs without the GIL, so blocks overlap. Every env keeps its own model, data and RNG, so
-    the trajectories are bit-identical to :class:`SerialVectorEnv`'s.
+    the requested envs; the physics (``mj_step``) runs without the GIL, so blocks overlap.
+    Every env keeps its own model, data and RNG, so the trajectories are bit-identical to
+    :class:`SerialVectorEnv`'s.
     """
 
     def __init__(self, factories: Sequence[EnvFactory], threads: int) -> None:

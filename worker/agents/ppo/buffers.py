@@ -73,6 +73,7 @@ class GroupedRolloutBuffer(BaseBuffer):
         self.returns = np.zeros((cap, e, g), dtype=np.float32)
         self.episode_starts = np.zeros((cap, e), dtype=bool)
         self.dones = np.zeros((cap, e), dtype=bool)
+        self._every = np.arange(e)
         self.opened = np.zeros(e, dtype=np.int64)
         """Transitions opened per env (closed ones plus the pending one, if any)."""
         self.pending = np.zeros(e, dtype=bool)
@@ -130,14 +131,23 @@ class GroupedRolloutBuffer(BaseBuffer):
         t = self.opened[env_ids]
         if np.any(t >= self.buffer_size):
             raise RuntimeError(f"buffer full for envs {env_ids[t >= self.buffer_size]}")
-        self.observations[t, env_ids] = obs
-        self.actions[t, env_ids] = actions
-        self.values[t, env_ids] = values
-        self.log_probs[t, env_ids] = log_probs
-        self.episode_starts[t, env_ids] = episode_start
+        at = self._rows(t, env_ids)
+        self.observations[at] = obs
+        self.actions[at] = actions
+        self.values[at] = values
+        self.log_probs[at] = log_probs
+        self.episode_starts[at] = episode_start
         self.opened[env_ids] += 1
         self.pending[env_ids] = True
         self._batch = None
+
+    def _rows(self, t: IntArray, env_ids: IntArray) -> Any:
+        """Index of slots ``t`` of envs ``env_ids``: a plain row where every env is at the
+        same slot (the usual case; advanced indexing costs several times more)."""
+        if env_ids.size == self.n_envs and t.size and (t == t[0]).all() and np.array_equal(
+                env_ids, self._every):
+            return int(t[0])
+        return t, env_ids
 
     def set_outcome(self, env_ids: IntArray, rewards: FloatArray, dones: BoolArray) -> None:
         """Close the pending transition of each env in ``env_ids`` (k,).
@@ -149,9 +159,9 @@ class GroupedRolloutBuffer(BaseBuffer):
         env_ids = np.asarray(env_ids, dtype=np.int64)
         if not np.all(self.pending[env_ids]):
             raise RuntimeError(f"envs {env_ids[~self.pending[env_ids]]} have no pending transition")
-        t = self.opened[env_ids] - 1
-        self.rewards[t, env_ids] = rewards
-        self.dones[t, env_ids] = dones
+        at = self._rows(self.opened[env_ids] - 1, env_ids)
+        self.rewards[at] = rewards
+        self.dones[at] = dones
         self.pending[env_ids] = False
         self._batch = None
 

@@ -141,7 +141,7 @@ def clip_grad_per_group(params: list[nn.Parameter], groups: int, max_norm: float
     return norms
 
 
-def adam_step(optimizer: th.optim.Adam) -> None:
+def adam_step(optimizer: th.optim.Optimizer) -> None:
     """``optimizer.step()`` of a fused single-group Adam, without its per-call Python.
 
     The same two kernels its step runs (step counters + 1, then ``_fused_adam_``), called
@@ -229,13 +229,16 @@ class GroupedMLP(nn.Module):
     def features(self, x: th.Tensor) -> th.Tensor:
         """(G, B, in) -> (G, B, hidden[-1]) (the body alone)."""
         for layer in self.body:
-            x = th.tanh(layer(x))
+            assert isinstance(layer, GroupedLinear)
+            x = th.tanh(grouped_affine(x, layer.weight, layer.bias))
         return x
 
     def forward(self, x: th.Tensor) -> th.Tensor:
         """(G, B, in) -> (G, B, out)."""
-        out: th.Tensor = self.head(self.features(x))
-        return out
+        # The layers' tensors straight into the kernels: nn.Module calls would cost more
+        # than the arithmetic at these sizes (~10 us each).
+        head = self.head
+        return grouped_affine(self.features(x), head.weight, head.bias)
 
     def reset_parameters(self, glorot: bool, head_gain: float) -> None:
         """Glorot gain 1 (or orthogonal sqrt 2) body; ``head_gain`` head; zero biases."""

@@ -134,8 +134,9 @@ class GroupedActorCriticPolicy(GroupedPolicyBase):
         """Mean, log-std (G, B, A) and values (G, B) for observations (G, B, obs_dim)."""
         if sequences is not None:
             raise ValueError("the feed-forward policy takes no sequences")
-        mean, log_std = self._split_head(self.actor(obs))
-        values: th.Tensor = self.critic(obs)
+        # forward() itself: no hooks are used, and Module calls cost ~10 us each
+        mean, log_std = self._split_head(self.actor.forward(obs))
+        values = self.critic.forward(obs)
         return mean, log_std, values.squeeze(-1)
 
     def act_group_major(
