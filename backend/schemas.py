@@ -448,6 +448,9 @@ class CompareRow(BaseModel):
     """A transfer row's source row."""
     seeds: list[int]
     runs: list[int]
+    """The evaluated runs the row pools (one per seed)."""
+    members: list[int] = Field(default_factory=list)
+    """Every compared run of the row, evaluated or not."""
     duplicates: list[int]
     """Evaluated runs left out because another run of the row has their seed (the latest
     run of a seed counts, once)."""
@@ -552,6 +555,13 @@ class ProtocolInfo(BaseModel):
     """Runs with an evaluation of it (the response's protocol: the runs it pools)."""
 
 
+class RunLabel(BaseModel):
+    """What a user called a compared run: its name and tags (Compare's legends show them)."""
+
+    name: str | None
+    tags: list[str]
+
+
 class CompareResponse(BaseModel):
     task: int
     source: Literal["task", "selection"]
@@ -589,6 +599,8 @@ class CompareResponse(BaseModel):
     ``protocol=<key>`` picks one."""
     unevaluated: list[int]
     """Runs without an evaluation of ``protocol`` (each row's ``unevaluated``)."""
+    run_labels: dict[int, RunLabel] = Field(default_factory=dict)
+    """The compared runs that have a name or tags, by id."""
 
 
 class FindingGroup(BaseModel):

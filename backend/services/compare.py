@@ -42,6 +42,7 @@ from backend.schemas import (
     PerformanceProfile,
     ProfileCurve,
     ProtocolInfo,
+    RunLabel,
     SeedSpread,
     TerrainStats,
 )
@@ -57,6 +58,7 @@ from backend.services.evaluations import condition_of, evaluated_step
 from backend.services.metrics import KeyCache
 from backend.services.protocols import PAPER, Protocol, parse_key, protocol_of
 from backend.services.rows import RowKey, deduplicated, row_keys
+from backend.services.runs import tags_of
 from backend.services.watch import is_watch_rollout
 from hddrl.stats import verdict
 from worker.agents.architectures import ARCH_CODES, ARCH_LABELS, HIERARCHICAL
@@ -261,6 +263,7 @@ def compare(
                       + 64 * 2**10 * (1 + len(scores)) ** 2 // 8)
         tables, stats = hit
         curves = {k: _curves(s, keys, cache, runs, k, grid_points, rows_of) for k in curve_keys}
+        labels = run_labels(s, [int(r.id) for r in runs])
     groups: dict[RowKey, list[Any]] = {}
     for r in runs:
         groups.setdefault(rows_of[int(r.id)], []).append(r)
@@ -283,6 +286,7 @@ def compare(
             spec=key.spec, settings=[f"{k} {v}".strip() for k, v in key.settings],
             source=key.source or None,
             seeds=sorted({r.seed for r in evaluated}), runs=[r.id for r in evaluated],
+            members=[int(r.id) for r in members],
             duplicates=sorted(i for i in duplicates if rows_of[i] == key),
             steps=[sel.steps.get(r.id, r.steps_done) for r in evaluated],
             missing_at_budget=[] if budget is None else sorted(
@@ -307,13 +311,25 @@ def compare(
             r.id for r in runs if r.id not in sel.evaluation),
         protocol=_protocol_info(sel.protocol, len(latest)),
         protocols=[ProtocolInfo(key=p.key, label=p.label, paper=p.paper, runs=n)
-                   for p, n in sel.protocols],
+                   for p, n in sel.protocols], run_labels=labels,
         unevaluated=sel.unevaluated)
 
 
 RUN_COLUMNS: Final = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
                       Run.metrics_version, Run.config, Run.llc_from_run_id, Run.provenance)
 """What a comparison reads of each run."""
+
+
+def run_labels(s: Session, run_ids: list[int]) -> dict[int, RunLabel]:
+    """The names and tags of those of ``run_ids`` that have any."""
+    names: dict[int, str] = {}
+    for i in range(0, len(run_ids), 500):
+        for run_id, name in s.execute(sa.select(Run.id, Run.name).where(
+                Run.id.in_(run_ids[i:i + 500]), Run.name.is_not(None))).tuples():
+            names[int(run_id)] = str(name)
+    tags = tags_of(s, run_ids)
+    return {i: RunLabel(name=names.get(i), tags=tags.get(i, []))
+            for i in sorted(set(names) | set(tags))}
 
 
 def transfer_sources(s: Session, runs: Sequence[Any]) -> dict[int, Any]:

@@ -317,20 +317,22 @@ MAX_FILTERED_RUNS: Final = 100_000
 
 def list_runs(
     db: Database, *, task: int | None = None, arch: str | None = None,
-    status: JobState | None = None, study: int | None = None, offset: int = 0, limit: int = 50,
+    statuses: list[JobState] | None = None, study: int | None = None, offset: int = 0,
+    limit: int = 50,
     tags: list[str] | None = None, q: str | None = None,
     config: list[filters.ConfigFilter] | None = None, archived: ArchivedFilter = "exclude",
     run_ids: list[int] | None = None,
 ) -> Page[RunPublic]:
-    """Newest first. ``tags``: runs with every one of them; ``q``: in the name or notes
-    (any case); ``config``: every filter holds; ``archived``: left out by default."""
+    """Newest first. ``statuses``: runs in any of them; ``tags``: runs with every one of
+    them; ``q``: in the name or notes (any case); ``config``: every filter holds;
+    ``archived``: left out by default."""
     conds: list[sa.ColumnElement[bool]] = _archived_conds(Run.archived_at, archived)
     if task is not None:
         conds.append(Run.task == task)
     if arch is not None:
         conds.append(Run.arch == arch)
-    if status is not None:
-        conds.append(Run.status == status)
+    if statuses:
+        conds.append(Run.status.in_(sorted(set(statuses))))
     if study is not None:
         conds.append(Run.study_id == study)
     if run_ids is not None:

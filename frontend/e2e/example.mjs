@@ -14,6 +14,7 @@ import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { parseArgs } from "node:util";
 import { CHROMIUM, launch } from "./browser.mjs";
+import { check } from "./report.mjs";
 import { freePort, stopServer, waitHealthy } from "./service.mjs";
 
 const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
@@ -22,9 +23,6 @@ const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e-example");
 const HDDRL = process.env.HDDRL_BIN ?? join(ROOT, ".venv", "bin", "hddrl");
 const { values } = parseArgs({ options: { screenshot: { type: "string" } } });
 
-function check(cond, msg) {
-  if (!cond) throw new Error(`check failed: ${msg}`);
-}
 
 check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);
 check(existsSync(join(FRONTEND, "dist", "index.html")), "frontend/dist is missing: run `npm run build` first");

@@ -14,6 +14,7 @@ import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { CHROMIUM, launch } from "./browser.mjs";
+import { check, log, started } from "./report.mjs";
 import { freePort, stopServer, waitHealthy } from "./service.mjs";
 
 const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
@@ -22,15 +23,7 @@ const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e");
 const HDDRL = process.env.HDDRL_BIN ?? join(ROOT, ".venv", "bin", "hddrl");
 const TRAIN_TIMEOUT_MS = Number(process.env.HDDRL_E2E_TRAIN_TIMEOUT_MS ?? 300_000);
 
-const started = Date.now();
 const steps = [];
-function log(msg) {
-  const t = ((Date.now() - started) / 1000).toFixed(1).padStart(6);
-  console.log(`[${t}s] ${msg}`);
-}
-function check(cond, msg) {
-  if (!cond) throw new Error(`check failed: ${msg}`);
-}
 
 async function main() {
   check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);

@@ -1,19 +1,18 @@
 // The tracker's pages and controls in Debian's Chromium against `hddrl up --workers 0`
 // (runs stay queued, so nothing trains): the Queue page from the header's count (priority,
-// cancel), inline names, multi-select tagging, the tag and config filters in the address,
-// the column chooser, the config diff, and a run's notes, resume, archive, restore and
-// delete with the storage it frees. Screenshots go to test-artifacts/e2e-tracker/.
+// cancel), inline names, multi-select tagging, the tag, config and state filters in the
+// address, the column chooser, the config diff, names and tags in Compare's table and
+// legends (a protocol worker reports two iterations), "Launch like this" from a study, and a
+// run's notes, resume, archive, restore and delete with the storage it frees. Screenshots go to test-artifacts/e2e-tracker/.
 //
 //   npm run e2e:tracker      (needs `npm run build` and /usr/bin/chromium)
 import { existsSync, mkdirSync, rmSync, writeFileSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { CHROMIUM, launch } from "./browser.mjs";
+import { check, log, started } from "./report.mjs";
 import { FRONTEND, HDDRL, ROOT, startService, stopServer } from "./serve.mjs";
 
 const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e-tracker");
-const started = Date.now();
-const log = (msg) => console.log(`[${((Date.now() - started) / 1000).toFixed(1).padStart(6)}s] ${msg}`);
-const check = (cond, msg) => { if (!cond) throw new Error(`check failed: ${msg}`); };
 const TINY = { batch_size: 200, minibatch_size: 64, epochs: 1, n_envs: 2 };
 
 async function main() {
@@ -112,7 +111,71 @@ async function main() {
     check((await runs.locator("th", { hasText: /^Tags/ }).count()) === 1, "the Tags column shows");
     await shot("04-runs-columns");
 
-    // 3. The cancelled run's page: notes, resume, archive, restore, delete.
+    // 3. Several states at once, in the address: cancelled, then queued as well.
+    await page.goto(`${base}/runs`);
+    await runs.locator(`a[href="/runs/${c.id}"]`).waitFor();
+    await page.getByRole("button", { name: "Filter by status" }).click();
+    await page.getByRole("group", { name: "Status" }).getByLabel("cancelled").check();
+    await page.waitForURL(/status=cancelled/);
+    await runs.locator(`a[href="/runs/${c.id}"]`).waitFor({ state: "detached" });
+    await runs.locator(`a[href="/runs/${a.id}"]`).waitFor();
+    check((await runs.locator("tbody tr").count()) === 1, "cancelled alone keeps run a");
+    await page.getByRole("group", { name: "Status" }).getByLabel("queued").check();
+    await page.waitForURL(/status=queued(%2C|,)cancelled/);
+    await runs.locator(`a[href="/runs/${c.id}"]`).waitFor();
+    await page.reload();
+    await runs.locator(`a[href="/runs/${b.id}"]`).waitFor();
+    await runs.locator(`a[href="/runs/${a.id}"]`).waitFor();
+    check((await runs.locator("tbody tr").count()) === 3, "queued and cancelled keep the three runs, after a reload too");
+    check((await page.getByRole("button", { name: "Filter by status" }).textContent())?.includes("queued, cancelled"), "the menu says which states");
+    await shot("05-runs-states");
+
+    // 4. Compare labels rows and curves with the runs' names and tags. A protocol worker
+    // takes run c (raised to the front above) and reports two iterations of it.
+    await fetch(`${base}/api/runs/${c.id}`, { method: "PATCH", headers: auth, body: JSON.stringify({ name: "dec try", tags: ["legend"] }) });
+    const claimed = await post("/api/worker/claim", { worker: "e2e-protocol" });
+    check(claimed.run?.id === c.id, `the protocol worker takes run c (got ${JSON.stringify(claimed).slice(0, 200)})`);
+    const records = [200, 400].map((step) => ({ step, wall_time: step / 100, values: { "episode/success_ratio": step / 1000, "episode/return": step / 10 } }));
+    const sent = await fetch(`${base}/api/worker/jobs/${claimed.job_id}/metrics`, { method: "POST", headers: auth, body: JSON.stringify({ lease: claimed.lease, records }) });
+    check(sent.ok, `the metrics are taken (${sent.status})`);
+    await page.goto(`${base}/compare?runs=${b.id},${c.id}`);
+    const table = page.getByTestId("compare-table");
+    await table.getByTestId("row-note").first().waitFor();
+    const notesText = (await table.getByTestId("row-note").allTextContents()).join(" | ");
+    check(notesText.includes("low lr") && notesText.includes("sweep") && notesText.includes("dec try"), `the table's rows name their runs and tags (got ${notesText})`);
+    const legend = page.getByTestId("compare-chart-episode/success_ratio").locator(".chart-legend li");
+    await legend.first().waitFor();
+    const legendText = (await legend.allTextContents()).join(" | ");
+    check(legendText.includes("dec try · #legend"), `the curve's legend names run c and its tag (got ${legendText})`);
+    await shot("06-compare-names");
+
+    // 5. Launch like this, from a study: the form prefilled with its settings, seeds after its own.
+    const study = await post("/api/studies", { name: "e2e study", tasks: [1], archs: ["cen", "dec"], seeds: [3, 4], total_steps: 400,
+      overrides: { ...TINY, lr: 5e-5, gamma: 0.98 } });
+    check(Number.isInteger(study.id), `the study is made (${JSON.stringify(study).slice(0, 200)})`);
+    await page.goto(`${base}/runs?study=${study.id}`);
+    await page.getByRole("link", { name: "Launch like this…" }).click();
+    await page.waitForURL(new RegExp(`/launch\\?study=${study.id}$`));
+    await page.getByTestId("prefilled-study").waitFor();
+    const form = page.getByTestId("launch-form");
+    await form.locator("#f-first-seed[value='5']").waitFor();
+    check(await form.locator("input[name=arch][value=cen]").isChecked() && await form.locator("input[name=arch][value=dec]").isChecked(), "both architectures are chosen");
+    check(await form.locator("#f-seeds").inputValue() === "2", "as many seeds as the study has");
+    check(await form.locator("#f-steps").inputValue() === "400", "the study's steps");
+    check(Number(await form.locator("#f-lr").inputValue()) === 5e-5, "the study's learning rate");
+    check(JSON.parse(await form.locator("#f-extra").inputValue()).gamma === 0.98, "the other overrides as JSON");
+    check(await form.locator("#f-name").inputValue() === "e2e study (again)", "the study's name, again");
+    await shot("07-launch-like-study");
+    await page.getByTestId("launch-submit").click();
+    await page.waitForURL(/\/runs\?study=\d+/);
+    const again = Number(new URL(page.url()).searchParams.get("study"));
+    check(again !== study.id, "a new study is launched");
+    const spec = (await fetch(`${base}/api/studies/${again}`).then((r) => r.json())).spec;
+    check(JSON.stringify(spec.archs) === JSON.stringify(["cen", "dec"]) && JSON.stringify(spec.seeds) === JSON.stringify([5, 6])
+      && spec.total_steps === 400 && spec.overrides.gamma === 0.98 && spec.overrides.lr === 5e-5 && spec.overrides.n_envs === 2,
+      `the new study has the old one's settings (got ${JSON.stringify(spec)})`);
+
+    // 6. The cancelled run's page: notes, resume, archive, restore, delete.
     await page.goto(`${base}/runs/${a.id}`);
     const notes = page.getByTestId("run-notes");
     await notes.getByRole("button", { name: "Edit run notes" }).click();
@@ -129,12 +192,12 @@ async function main() {
     await notes.getByText("archived").waitFor();
     await page.getByRole("button", { name: "Restore" }).click();
     await page.getByRole("button", { name: "Archive" }).waitFor();
-    await shot("05-run-notes");
+    await shot("08-run-notes");
     await page.getByRole("button", { name: "Delete…" }).click();
     const freed = page.getByTestId("bytes-freed");
     await freed.waitFor();
     check(/B$/.test((await freed.textContent()) ?? ""), `the dialog says what it frees (${await freed.textContent()})`);
-    await shot("06-delete-dialog");
+    await shot("09-delete-dialog");
     await page.getByTestId("delete-dialog").getByRole("button", { name: "Delete" }).click();
     await page.waitForURL(/\/runs$/);
     check((await fetch(`${base}/api/runs/${a.id}`)).status === 404, "the run is gone");

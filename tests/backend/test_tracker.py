@@ -109,6 +109,38 @@ def test_name_tags_notes_and_the_filters_that_find_them(c: httpx.Client) -> None
     anon.close()
 
 
+def test_compare_carries_the_names_and_tags_of_its_runs(c: httpx.Client) -> None:
+    a, b, d = create_run(c, seed=13), create_run(c, seed=14), create_run(c, seed=15)
+    err(c.patch(f"/api/runs/{a['id']}", json={"name": "first try", "tags": ["legend"]}), 200)
+    err(c.patch(f"/api/runs/{b['id']}", json={"tags": ["legend", "b"]}), 200)
+    ids = ",".join(str(r["id"]) for r in (a, b, d))
+    got = err(c.get("/api/compare", params={"runs": ids}), 200)
+    # Only the runs with a name or tags; keys are run ids (strings in JSON).
+    assert got["run_labels"] == {str(a["id"]): {"name": "first try", "tags": ["legend"]},
+                                 str(b["id"]): {"name": None, "tags": ["b", "legend"]}}
+    # A row names every run it holds, evaluated or not (the legends label it by them).
+    assert sorted(m for r in got["rows"] for m in r["members"]) == sorted(
+        r["id"] for r in (a, b, d))
+
+
+def test_runs_filter_by_several_states_at_once(c: httpx.Client) -> None:
+    done = finished_run(c, seed=18)  # first: its claim takes the oldest queued job
+    queued, cancelled = create_run(c, seed=16), create_run(c, seed=17)
+    err(c.post(f"/api/runs/{cancelled['id']}/cancel"), 200)
+
+    def ids(*states: str) -> set[int]:
+        page = err(c.get("/api/runs", params={"status": list(states), "limit": 500}), 200)
+        assert {r["status"] for r in page["items"]} <= set(states)
+        return {r["id"] for r in page["items"]}
+
+    mine = {queued["id"], cancelled["id"], done["id"]}
+    assert ids("queued", "cancelled") & mine == {queued["id"], cancelled["id"]}
+    assert ids("succeeded") & mine == {done["id"]}
+    assert ids("queued", "succeeded", "queued") & mine == {queued["id"], done["id"]}
+    assert err(c.get("/api/runs", params={"status": ["queued", "paused"]}),
+               422)["field"].split(".")[0] == "status"
+
+
 def test_archive_hides_and_restore_shows_again(c: httpx.Client) -> None:
     run = create_run(c, seed=21)
     assert err(c.post(f"/api/runs/{run['id']}/archive"), 409)["field"] == "run_id"

@@ -57,7 +57,8 @@ def list_runs(
     services: ServicesDep,
     task: Annotated[int | None, Query(ge=1, le=3)] = None,
     arch: ArchCode | None = None,
-    status: JobState | None = None,
+    status: Annotated[list[JobState] | None, Query(
+        max_length=len(JobState), description="runs in any of these states (repeat)")] = None,
     study: QueryId = None,
     offset: Offset = 0,
     limit: Limit = 50,
@@ -82,7 +83,7 @@ def list_runs(
                                 field="tag")
     if ids is not None and any(not 1 <= i <= MAX_ID for i in ids):
         raise InvalidInputError("ids: run ids are positive integers", field="ids")
-    page = runs.list_runs(services.db, task=task, arch=arch, status=status, study=study,
+    page = runs.list_runs(services.db, task=task, arch=arch, statuses=status, study=study,
                           offset=offset, limit=limit, tags=tags, q=q,
                           config=filters.parse(config or []), archived=archived,
                           run_ids=ids)

@@ -1207,6 +1207,10 @@ export interface components {
             rows: components["schemas"]["CompareRow"][];
             /** Run Ids */
             run_ids: number[];
+            /** Run Labels */
+            run_labels?: {
+                [key: string]: components["schemas"]["RunLabel"];
+            };
             /**
              * Source
              * @enum {string}
@@ -1233,6 +1237,8 @@ export interface components {
             key: string;
             /** Label */
             label: string;
+            /** Members */
+            members?: number[];
             /** Missing At Budget */
             missing_at_budget: number[];
             /** Paper */
@@ -2124,6 +2130,16 @@ export interface components {
             total_steps?: number | null;
         };
         /**
+         * RunLabel
+         * @description What a user called a compared run: its name and tags (Compare's legends show them).
+         */
+        RunLabel: {
+            /** Name */
+            name: string | null;
+            /** Tags */
+            tags: string[];
+        };
+        /**
          * RunPatch
          * @description Fields to change; those left out stay as they are.
          */
@@ -2705,6 +2721,7 @@ export type SchemaReproductionResponse = components['schemas']['ReproductionResp
 export type SchemaResumeInfo = components['schemas']['ResumeInfo'];
 export type SchemaResumeRequest = components['schemas']['ResumeRequest'];
 export type SchemaRunCreate = components['schemas']['RunCreate'];
+export type SchemaRunLabel = components['schemas']['RunLabel'];
 export type SchemaRunPatch = components['schemas']['RunPatch'];
 export type SchemaRunPublic = components['schemas']['RunPublic'];
 export type SchemaSeedSpread = components['schemas']['SeedSpread'];
@@ -3364,7 +3381,8 @@ export interface operations {
                 offset?: number;
                 /** @description text in the name or the notes */
                 q?: string | null;
-                status?: components["schemas"]["JobState"] | null;
+                /** @description runs in any of these states (repeat) */
+                status?: components["schemas"]["JobState"][] | null;
                 study?: number | null;
                 /** @description runs with every one of these tags (repeat or comma-separate) */
                 tag?: string[] | null;

@@ -21,8 +21,9 @@ import { ViewerFrame } from "./ViewerEmbed";
 export const MAX_WATCH_RUNS = 4;
 const TERRAINS = [1.0, 0.8, 0.6];
 
-function runLabel(r: Pick<RunPublic, "id" | "label" | "seed">): string {
-  return `${r.label} #${r.id} · seed ${r.seed}`;
+function runLabel(r: Pick<RunPublic, "id" | "label" | "seed" | "name" | "tags">): string {
+  const note = [r.name, ...(r.tags ?? []).map((t) => `#${t}`)].filter(Boolean).join(" ");
+  return `${r.label} #${r.id} · seed ${r.seed}${note ? ` — ${note}` : ""}`;
 }
 
 /** The run picker and draw form, then the watch's progress and the viewer. */

@@ -233,3 +233,28 @@ export function ColumnChooser<K extends string>({ columns, shown, onChange }: {
     </span>
   );
 }
+
+/** A filter of several choices at once, as a menu of checkboxes (e.g. the Runs table's
+ * states); none chosen means all. */
+export function CheckMenu<K extends string>({ label, allLabel, options, chosen, onChange }: {
+  label: string; allLabel: string; options: readonly K[]; chosen: readonly K[]; onChange: (next: K[]) => void;
+}) {
+  const [open, setOpen] = useState(false);
+  return (
+    <span className="column-chooser check-menu">
+      <button type="button" aria-expanded={open} aria-label={`Filter by ${label.toLowerCase()}`} title={label}
+        onClick={() => setOpen(!open)}>
+        {chosen.length ? chosen.join(", ") : allLabel} ▾
+      </button>
+      {open && (
+        <div className="menu" role="group" aria-label={label}>
+          {options.map((o) => (
+            <label key={o}><input type="checkbox" checked={chosen.includes(o)} onChange={() =>
+              onChange(options.filter((x) => (x === o ? !chosen.includes(o) : chosen.includes(x))))} /> {o}</label>
+          ))}
+          {chosen.length > 0 && <button type="button" className="link-button" onClick={() => onChange([])}>{allLabel}</button>}
+        </div>
+      )}
+    </span>
+  );
+}

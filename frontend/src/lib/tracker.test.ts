@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { configDiff, splitFilters } from "./tracker";
+import { configDiff, runsNote, splitFilters, withNote } from "./tracker";
 
 describe("configDiff", () => {
   it("keeps only the settings that differ, seeds aside", () => {
@@ -17,5 +17,21 @@ describe("splitFilters", () => {
   it("splits on semicolons and drops blanks", () => {
     expect(splitFilters(" lr < 1e-4 ;; n_envs = 8 ")).toEqual(["lr < 1e-4", "n_envs = 8"]);
     expect(splitFilters(null)).toEqual([]);
+  });
+});
+
+describe("runsNote", () => {
+  const labels = { 1: { name: "fast-lr", tags: ["ablation", "lr"] }, 2: { name: null, tags: ["ablation"] },
+    3: { name: "slow", tags: [] }, 4: { name: "third", tags: [] } };
+  it("names the runs and keeps the tags all of them carry", () => {
+    expect(runsNote([1], labels).text).toBe("fast-lr · #ablation #lr");
+    expect(runsNote([1, 2], labels)).toEqual({ names: ["fast-lr"], tags: ["ablation"], namesText: "fast-lr", text: "fast-lr · #ablation" });
+    expect(runsNote([1, 2, 3, 4], labels).text).toBe("fast-lr, slow +1");
+    expect(runsNote([5], labels).text).toBe("");
+    expect(runsNote([], labels).text).toBe("");
+  });
+  it("adds the note to a label only when there is one", () => {
+    expect(withNote("Dec", runsNote([1], labels))).toBe("Dec — fast-lr · #ablation #lr");
+    expect(withNote("Dec", runsNote([5], labels))).toBe("Dec");
   });
 });

@@ -29,3 +29,29 @@ export function configDiff(runs: Pick<RunPublic, "config">[]): { key: string; va
 export function splitFilters(text: string | null): string[] {
   return (text ?? "").split(";").map((s) => s.trim()).filter(Boolean);
 }
+
+/** What Compare adds to a row's or series' label: the names its runs were given (two at
+ * most, then a count) and the tags every one of them carries. */
+export interface RunNote {
+  names: string[];
+  tags: string[];
+  /** "fast-lr, slow-lr +1": two names at most, then a count. */
+  namesText: string;
+  /** "fast-lr, slow-lr +1 · #ablation", or "" when the runs have neither. */
+  text: string;
+}
+
+export function runsNote(runIds: readonly number[], labels: Readonly<Record<string, { name?: string | null; tags: string[] }>>): RunNote {
+  const ids = [...new Set(runIds)];
+  const names = [...new Set(ids.map((id) => labels[String(id)]?.name).filter((n): n is string => Boolean(n)))];
+  const tagLists = ids.map((id) => labels[String(id)]?.tags ?? []);
+  const tags = (tagLists[0] ?? []).filter((t) => tagLists.every((l) => l.includes(t)));
+  const namesText = names.length > 2 ? `${names.slice(0, 2).join(", ")} +${names.length - 2}` : names.join(", ");
+  const text = [namesText, tags.map((t) => `#${t}`).join(" ")].filter(Boolean).join(" · ");
+  return { names, tags, namesText, text };
+}
+
+/** A label with its note: "Dec · lr 0.0001 — fast-lr · #ablation". */
+export function withNote(label: string, note: RunNote): string {
+  return note.text ? `${label} — ${note.text}` : label;
+}

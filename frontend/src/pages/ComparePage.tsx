@@ -20,12 +20,13 @@ import {
   ALL, aggregateTerrains, aggregatesCsv, aggregatesLatex, formatEst, improvementMatrix, terrainName, type Aggregates,
 } from "../lib/aggregates";
 import { alignSeries, band, smoothAggregate } from "../lib/series";
+import { runsNote, withNote, type RunNote } from "../lib/tracker";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
 const DEFAULT_CURVES = ["episode/success_ratio", "episode/return"];
 const GRID_CHOICES = [100, 250, 500] as const;
 
-function TableView({ table, showPaper, showCi }: { table: CompareTable; showPaper: boolean; showCi: boolean }) {
+function TableView({ table, showPaper, showCi, notes }: { table: CompareTable; showPaper: boolean; showCi: boolean; notes: ReadonlyMap<string, RunNote> }) {
   const best = useMemo(() => bestCells(table), [table]);
   return (
     <div className="table-wrap">
@@ -55,6 +56,7 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
                   {paper ? <span className="muted">paper{r.label !== archLabel(r.arch, r.variant) ? ` (${r.label})` : ""}</span> : (
                     <span className="arch-tag"><i style={{ background: archColor(r.arch) }} />{r.label}</span>
                   )}
+                  {!paper && <RowNote note={notes.get(r.key)} />}
                   {(r.physics?.length ?? 0) > 1 && <span className="tag warn" data-testid="mixed-physics"
                     title={`This row pools runs trained on different physics: ${r.physics?.join("; ")}. Their results are not directly comparable.`}>mixed physics</span>}
                 </th>
@@ -87,7 +89,18 @@ function TableView({ table, showPaper, showCi }: { table: CompareTable; showPape
   );
 }
 
-function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; archOf: ReadonlyMap<string, string> }) {
+/** The names and shared tags of a row's runs, under its label. */
+function RowNote({ note }: { note: RunNote | undefined }) {
+  if (!note || !note.text) return null;
+  return (
+    <span className="row-note" data-testid="row-note" title={note.names.length ? `named: ${note.names.join(", ")}` : undefined}>
+      {note.namesText && <span className="row-names">{note.namesText}</span>}
+      {note.tags.map((t) => <span key={t} className="tag">{t}</span>)}
+    </span>
+  );
+}
+
+function AggregatesView({ agg, stem, archOf, notes }: { agg: Aggregates; stem: string; archOf: ReadonlyMap<string, string>; notes: ReadonlyMap<string, RunNote> }) {
   const terrains = aggregateTerrains(agg);
   const [terrain, setTerrain] = useState(ALL);
   const rows = useMemo(() => Object.keys(agg.iqm), [agg]);
@@ -97,11 +110,11 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
       const c = agg.performance_profile.rows[label]?.[terrain];
       if (!c) return [];
       const arch = archOf.get(label);
-      return [{ label, color: arch ? archColor(arch) : "#888", dash: label.endsWith("_TL") ? [6, 3] : undefined,
+      return [{ label: withNote(label, notes.get(label) ?? runsNote([], {})), color: arch ? archColor(arch) : "#888", dash: label.endsWith("_TL") ? [6, 3] : undefined,
         values: c.fraction, band: c.low && c.high ? { lower: c.low, upper: c.high } : undefined, width: 2 }];
     });
     return lines;
-  }, [agg, rows, terrain, archOf]);
+  }, [agg, rows, terrain, archOf, notes]);
   if (!terrains.length) return <EmptyState title="No evaluated runs">The aggregates need at least one evaluated run.</EmptyState>;
   return (
     <div className="stack" data-testid="compare-aggregates">
@@ -117,7 +130,7 @@ function AggregatesView({ agg, stem, archOf }: { agg: Aggregates; stem: string; 
           <tbody>
             {rows.map((label) => (
               <tr key={label} className="ours-row" data-row={label} data-arch={archOf.get(label)}>
-                <th className="left">{label}</th>
+                <th className="left">{label}<RowNote note={notes.get(label)} /></th>
                 {terrains.map((t) => {
                   const e = agg.iqm[label]?.[t]?.success_ratio;
                   return <td key={t} className={`num${e && !e.reliable ? " unreliable" : ""}`} title={e ? reliability(e.runs, e.reliable, e.low != null) : undefined}>{formatEst(e)}</td>;
@@ -232,7 +245,7 @@ function ReproductionView({ findings, task, level, tolerance }: { findings: Find
   );
 }
 
-function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: LineSpec[] } {
+function curveLines(curves: Curve[], smoothing: number, labels: CompareResponse["run_labels"]): { x: number[]; lines: LineSpec[] } {
   const smoothed = curves.map((c) => smoothAggregate(c, "ema", smoothing));
   const series = smoothed.flatMap((c) => {
     const b = band(c);
@@ -242,7 +255,7 @@ function curveLines(curves: Curve[], smoothing: number): { x: number[]; lines: L
   const lines: LineSpec[] = smoothed.map((c, i) => {
     const seeds = Math.max(0, ...c.n);
     return {
-      label: `${c.label} (${seeds} seed${seeds === 1 ? "" : "s"})`,
+      label: `${withNote(c.label, runsNote(curves[i]?.runs ?? [], labels ?? {}))} (${seeds} seed${seeds === 1 ? "" : "s"})`,
       color: archColor(c.arch),
       dash: c.variant === "transfer" ? [6, 3] : undefined,
       values: ys[3 * i] ?? [],
@@ -347,7 +360,17 @@ export function ComparePage() {
   const table = useMemo(() => (d ? buildTable(d.task, d.rows) : null), [d]);
   const ours = d?.rows.filter((r) => r.seeds.length > 0) ?? [];
   const anyCurves = d ? Object.values(d.curves).some((l) => l.length > 0) : false;
-  const charts = useMemo(() => (d ? keys.map((k) => ({ key: k, ...curveLines(d.curves[k] ?? [], smoothing) })) : []), [d, keys, smoothing]);
+  const charts = useMemo(() => (d ? keys.map((k) => ({ key: k, ...curveLines(d.curves[k] ?? [], smoothing, d.run_labels) })) : []), [d, keys, smoothing]);
+  // Each row's note (its runs' names and shared tags), by row key and by label.
+  const notes = useMemo(() => {
+    const out = new Map<string, RunNote>();
+    for (const r of d?.rows ?? []) {
+      const note = runsNote(r.members ?? r.runs, d?.run_labels ?? {});
+      out.set(r.key, note);
+      out.set(r.label, note);
+    }
+    return out;
+  }, [d]);
 
   // Marks the moment the page shows its data (read by the render benchmark).
   useEffect(() => {
@@ -370,7 +393,7 @@ export function ComparePage() {
   const exportTex = () => table && d && download(new Blob([toLatex(table, { includePaper: showPaper, includeCi: showCi, caption: caption(d) }) + "\n" + aggregatesLatex(d, d.task)], { type: "text/x-tex" }), `${stem}.tex`);
 
   const findUnevaluated = async () => {
-    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, status: "succeeded", limit: 500 } } }));
+    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, status: ["succeeded"], limit: 500 } } }));
     const evaluated = new Set(d?.rows.flatMap((r) => r.runs) ?? []);
     const todo = page.items.filter((r) => !evaluated.has(r.id));
     setEvaluateStep(d?.budget ?? null);
@@ -382,7 +405,7 @@ export function ComparePage() {
   // Runs compared without an evaluation at the budget (or of the protocol): evaluate them.
   const evaluateMissing = async (ids: readonly number[] = d?.missing_at_budget ?? [], finished = false) => {
     const missing = new Set(ids);
-    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, limit: 500, status: finished ? "succeeded" : undefined } } }));
+    const page = await unwrap(api.GET("/api/runs", { params: { query: { task: activeTask as 1 | 2 | 3, limit: 500, status: finished ? ["succeeded"] : undefined } } }));
     const todo = page.items.filter((r) => missing.has(r.id));
     setEvaluateStep(d?.budget ?? null);
     if (todo.length) setEvaluate(todo);
@@ -468,7 +491,7 @@ export function ComparePage() {
                 )}
               </div>
             )}
-            <TableView table={table} showPaper={showPaper} showCi={showCi} />
+            <TableView table={table} showPaper={showPaper} showCi={showCi} notes={notes} />
             <p className="footnote muted small">
               Best of ours in bold (highest return and ratio, lowest P<sub>suc</sub>) only where its 95% interval across seeds clears every other row's{d.task === 1 ? "; Task 1 ranks flat and hierarchical returns apart, they are not comparable" : ""}.
               Rows hold like runs: a setting that differs from the spec's makes its own row, named by it; a second run of a seed counts once. A row of one seed has no interval across seeds (one over its episodes is marked "episodes").
@@ -486,7 +509,7 @@ export function ComparePage() {
             <div className="card-head">
               <h2>Aggregates over runs <span className="muted small">rliable: IQM, probability of improvement, performance profile</span></h2>
             </div>
-            <AggregatesView agg={d} stem={stem} archOf={new Map(d.rows.map((r) => [r.label, r.arch]))} />
+            <AggregatesView agg={d} stem={stem} archOf={new Map(d.rows.map((r) => [r.label, r.arch]))} notes={notes} />
             <p className="footnote muted small">{d.aggregate_method}.</p>
           </div>
 

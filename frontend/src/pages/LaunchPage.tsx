@@ -4,7 +4,7 @@
 import { useEffect, useMemo, useState } from "react";
 import { api, unwrap, ApiError } from "../api/client";
 import { useApi } from "../api/hooks";
-import type { ArchCode, RunPublic, TaskId } from "../api/types";
+import type { ArchCode, RunPublic, StudyPublic, TaskId } from "../api/types";
 import { useAuth } from "../auth";
 import { Field } from "../components/ui";
 import { LaunchEstimate } from "../components/LaunchEstimate";
@@ -63,6 +63,34 @@ function draftFromRun(run: RunPublic): Draft {
   return d;
 }
 
+/** A draft from a study's spec ("launch like this"): its task (the first, if it spans
+ * several), architectures, as many seeds numbered after its own, steps, overrides (the
+ * form's hyperparameters in their fields, the rest as JSON) and transfer sources. */
+export function draftFromStudy(study: Pick<StudyPublic, "id" | "name" | "spec">): Draft {
+  const d = emptyDraft();
+  const spec = study.spec as { tasks?: number[]; archs?: string[]; seeds?: number[]; total_steps?: number | null;
+    overrides?: Record<string, unknown>; llc_from?: Record<string, number> };
+  const task = (spec.tasks ?? []).find((t) => (TASKS as readonly number[]).includes(t));
+  if (task) d.task = task as Task;
+  d.archs = ARCHS.filter((a) => (spec.archs ?? []).includes(a));
+  const seeds = spec.seeds ?? [];
+  if (seeds.length) {
+    d.seeds = String(seeds.length);
+    d.firstSeed = String(Math.max(...seeds) + 1);
+  }
+  d.steps = spec.total_steps ? String(spec.total_steps) : "";
+  const extra: Record<string, unknown> = {};
+  const formKeys = new Set<string>(FORM_FIELDS.map((f) => f.key));
+  for (const [k, v] of Object.entries(spec.overrides ?? {})) {
+    if (formKeys.has(k) && (typeof v === "number" || typeof v === "string")) d.hp[k as HpKey] = String(v);
+    else extra[k] = v;
+  }
+  d.extra = Object.keys(extra).length ? JSON.stringify(extra) : "";
+  for (const [a, id] of Object.entries(spec.llc_from ?? {})) if (isArch(a)) d.llc[a] = String(id);
+  d.name = study.name ? `${study.name} (again)` : `like study ${study.id}`;
+  return d;
+}
+
 /** The value at a dotted path of a (nested) config. */
 export function valueAt(cfg: Record<string, unknown>, path: string): unknown {
   let v: unknown = cfg;
@@ -87,9 +115,21 @@ export function LaunchPage() {
   const [busy, setBusy] = useState(false);
   const [HYPERPARAMS] = useState(hyperParams);
   const fromRun = query.get("from");
+  const fromStudy = query.get("study");
+  const [studyTasks, setStudyTasks] = useState<number[]>([]);
 
-  // Prefill: ?from=<run id> copies a run; ?task=&archs=&seeds= comes from Compare's empty state.
+  // Prefill: ?from=<run id> copies a run, ?study=<id> a study; ?task=&archs=&seeds= comes
+  // from Compare's empty state.
   useEffect(() => {
+    if (fromStudy) {
+      void unwrap(api.GET("/api/studies/{study_id}", { params: { path: { study_id: Number(fromStudy) } } }))
+        .then((study) => {
+          setDraft(draftFromStudy(study));
+          setStudyTasks(((study.spec as { tasks?: number[] }).tasks ?? []));
+        })
+        .catch(() => undefined);
+      return;
+    }
     if (fromRun) {
       void unwrap(api.GET("/api/runs/{run_id}", { params: { path: { run_id: Number(fromRun) } } }))
         .then((run) => setDraft(draftFromRun(run)))
@@ -200,7 +240,7 @@ export function LaunchPage() {
   const sources = useApi(sourcesKey, async () => {
     const out: Partial<Record<Arch, RunPublic[]>> = {};
     await Promise.all(transferArchs.map(async (a) => {
-      const page = await unwrap(api.GET("/api/runs", { params: { query: { task: 1, arch: a as ArchCode, status: "succeeded", limit: 100 } } }));
+      const page = await unwrap(api.GET("/api/runs", { params: { query: { task: 1, arch: a as ArchCode, status: ["succeeded"], limit: 100 } } }));
       out[a] = page.items;
     }));
     return out;
@@ -221,7 +261,14 @@ export function LaunchPage() {
         <div className="grow" />
         <button type="button" className="link-button" onClick={() => { setDraft(emptyDraft()); setErrors({}); }}>Reset to defaults</button>
       </div>
-      {fromRun && <div className="banner banner-info">Prefilled from run #{fromRun} (next seed). Change anything before launching.</div>}
+      {fromRun && !fromStudy && <div className="banner banner-info">Prefilled from run #{fromRun} (next seed). Change anything before launching.</div>}
+      {fromStudy && (
+        <div className="banner banner-info" data-testid="prefilled-study">
+          Prefilled from study #{fromStudy}: its architectures, steps and overrides, as many seeds numbered after its own.
+          {studyTasks.length > 1 && <> It spans Tasks {studyTasks.join(", ")}; the form launches one task at a time: Task {draft.task} is chosen.</>}
+          {" "}Change anything before launching.
+        </div>
+      )}
 
       <form className="launch-form" noValidate onSubmit={(e) => { e.preventDefault(); void submit(); }} data-testid="launch-form">
         <fieldset className="card">

@@ -308,7 +308,7 @@ export function RunPage({ id }: { id: number }) {
           <div><dt>Finished</dt><dd><Time iso={run.finished_at} /></dd></div>
           {run.llc_from && <div><dt>Low level from</dt><dd><Link to={`/runs/${run.llc_from}`}>#{run.llc_from}</Link></dd></div>}
           {run.pack && run.pack.length > 1 && <div><dt>Pack</dt><dd>{run.pack.map((id, i) => <span key={id}>{i > 0 && ", "}{id === run.id ? `#${id}` : <Link to={`/runs/${id}`}>#{id}</Link>}</span>)}</dd></div>}
-          {run.study_id && <div><dt>Study</dt><dd><Link to={`/runs?study=${run.study_id}`}>#{run.study_id}</Link></dd></div>}
+          {run.study_id && <div><dt>Study</dt><dd><Link to={`/runs?study=${run.study_id}`}>#{run.study_id}</Link> · <Link to={`/launch?study=${run.study_id}`}>launch like this</Link></dd></div>}
         </dl>
       </div>
       <SystemFacts run={run} />

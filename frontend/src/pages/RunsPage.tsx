@@ -10,13 +10,14 @@ import { EvaluateDialog } from "../components/EvaluateDialog";
 import { ExampleOffer } from "../components/ExampleOffer";
 import { ArchTag, EmptyState, Modal, ProgressBar, SkeletonRows, StatusBadge } from "../components/ui";
 import { ErrorBanner } from "../components/ErrorBanner";
-import { ColumnChooser, ConfigDiff, InlineText, TagDialog, Tags, patchRun } from "../components/Tracker";
+import { CheckMenu, ColumnChooser, ConfigDiff, InlineText, TagDialog, Tags, patchRun } from "../components/Tracker";
 import { splitFilters } from "../lib/tracker";
 import { ARCHS, ARCH_LABEL, TASKS, TASK_NAME, isArch } from "../lib/archs";
 import { duration, etaSeconds, fixed, num, relativeTime } from "../lib/format";
 import { Link, navigate, useLocation, withQuery } from "../router";
 
 const STATUSES = ["queued", "running", "succeeded", "failed", "cancelled"] as const;
+type Status = (typeof STATUSES)[number];
 const PAGE = 50;
 const SERVER_LIMIT = 500;
 
@@ -92,6 +93,8 @@ export function RunsPage() {
   const task = query.get("task");
   const arch = query.get("arch");
   const status = query.get("status");
+  // Several states at once: ?status=queued,running (the API takes status repeated).
+  const states = useMemo(() => (status ?? "").split(",").filter((x): x is Status => (STATUSES as readonly string[]).includes(x)), [status]);
   const study = query.get("study");
   const tag = query.get("tag");
   const config = query.get("config");
@@ -116,7 +119,7 @@ export function RunsPage() {
     params: { query: {
       task: task ? (Number(task) as 1 | 2 | 3) : undefined,
       arch: arch && isArch(arch) ? (arch as ArchCode) : undefined,
-      status: (status as RunPublic["status"]) || undefined,
+      status: states.length ? states : undefined,
       study: study ? Number(study) : undefined,
       tag: tag ? [tag] : undefined,
       config: config ? splitFilters(config) : undefined,
@@ -228,10 +231,8 @@ export function RunsPage() {
           <option value="">All architectures</option>
           {ARCHS.map((a) => <option key={a} value={a}>{ARCH_LABEL[a]}</option>)}
         </select>
-        <select value={status ?? ""} onChange={(e) => set({ status: e.target.value })} aria-label="Status">
-          <option value="">All statuses</option>
-          {STATUSES.map((s) => <option key={s} value={s}>{s}</option>)}
-        </select>
+        <CheckMenu label="Status" allLabel="All statuses" options={STATUSES} chosen={states}
+          onChange={(next) => set({ status: next.length ? next.join(",") : null })} />
         <select value={archived ?? ""} onChange={(e) => set({ archived: e.target.value })} aria-label="Archived">
           <option value="">Not archived</option>
           <option value="include">With archived</option>
@@ -244,6 +245,8 @@ export function RunsPage() {
         {study && (
           <span className="chip">study {study} <button type="button" aria-label="Remove study filter" onClick={() => set({ study: null })}>×</button></span>
         )}
+        {study && <Link className="button" to={`/launch?study=${study}`}
+          title="The Launch form with this study's tasks, architectures, steps and overrides, seeds after its own">Launch like this…</Link>}
         {study && <a className="button" href={`/api/studies/${study}/bundle`} download={`study-${study}.tar`}
           title="Every run of the study with its evaluations and replays, for hddrl import into another service">Download study bundle</a>}
         {tag && (
