@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Any, Final
+from typing import Any, Final, NamedTuple
 
 import gymnasium
 import mujoco
@@ -35,6 +35,23 @@ class Region:
 
     def contains(self, px: float, py: float) -> bool:
         return self.x[0] <= px <= self.x[1] and self.y[0] <= py <= self.y[1]
+
+
+class StepOutcome(NamedTuple):
+    """One step of an env (:meth:`AntTaskEnv.advance`): ``step``'s values but the reward."""
+
+    obs: np.ndarray
+    terms: dict[str, float]
+    """The reward terms (``info["reward_terms"]``)."""
+    power: float
+    terminated: bool
+    truncated: bool
+    success: bool
+    fell: bool
+    timeout: bool
+    """Ended by the time limit alone."""
+    hl_decision: bool
+    t: int
 
 
 def _cell_region(symbol: str) -> Region:
@@ -304,6 +321,24 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         return reward, entered, goal
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        out = self.advance(action)
+        reward = R.level_reward(out.terms, self.cfg.task, R.FLAT, slice(0, C.NU), 1)
+        info = {
+            "target_xy": self.target_xy.copy(),
+            "distance": self._distance(),
+            "success": out.success,
+            "fell": out.fell,
+            "timeout": out.timeout,
+            "power": out.power,
+            "reward_terms": out.terms,
+            "hl_decision": out.hl_decision,
+            "t": out.t,
+        }
+        return out.obs, reward, out.terminated, out.truncated, info
+
+    def advance(self, action: np.ndarray) -> StepOutcome:
+        """One step, returning what a vector env uses (``step`` adds the flat reward and
+        the info dict: the per-step Python is what keeps two physics threads apart)."""
         a = self._check_action(action)
         m, d, cfg = self.model, self.data, self.cfg
         d.ctrl[:] = a
@@ -344,19 +379,10 @@ class AntTaskEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         }
         for name, i in R.CTRL_ACTUATOR.items():
             terms[name] = R.ctrl_cost(al[i], w)
-        reward = R.level_reward(terms, cfg.task, R.FLAT, slice(0, C.NU), 1)
         obs = self._observe()
         terminated = success or fell or (timeout and not self.bootstrap_timeouts)
-        truncated = timeout and not terminated
-        info = {
-            "target_xy": self.target_xy.copy(),
-            "distance": self._distance(),
-            "success": success,
-            "fell": fell,
-            "timeout": timeout and not success and not fell,
-            "power": R.power(a[self._act_to_joint], d.qvel[6:14]),
-            "reward_terms": terms,
-            "hl_decision": window_end and not ended,
-            "t": t,
-        }
-        return obs, reward, terminated, truncated, info
+        return StepOutcome(
+            obs=obs, terms=terms, power=R.power(a[self._act_to_joint], d.qvel[6:14]),
+            terminated=terminated, truncated=timeout and not terminated, success=success,
+            fell=fell, timeout=timeout and not success and not fell,
+            hl_decision=window_end and not ended, t=t)

@@ -8,6 +8,7 @@ Environments are seeded identically in both, so they give bit-identical trajecto
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing as mp
 import os
 import subprocess
@@ -59,15 +60,15 @@ def obs_dim(env: AntTaskEnv) -> int:
 
 
 def _step_one(env: AntTaskEnv, action: F64) -> tuple[Any, ...]:
-    obs, _, term, trunc, info = env.step(action)
-    t = info["reward_terms"]
+    out = env.advance(action)
+    t = out.terms
     terms = [t[n] for n in R.TERM_NAMES]
     qpos = env.data.qpos.copy()
-    final = obs
-    if term or trunc:
+    obs = final = out.obs
+    if out.terminated or out.truncated:
         obs, _ = env.reset()
-    return (obs, terms, info["power"], term, trunc, info["success"], info["fell"],
-            info["hl_decision"], info["t"], final, qpos)
+    return (obs, terms, out.power, out.terminated, out.truncated, out.success, out.fell,
+            out.hl_decision, out.t, final, qpos)
 
 
 def _pack(rows: Sequence[tuple[Any, ...]]) -> StepBatch:
@@ -117,8 +118,8 @@ def available_cpus() -> int:
 class ThreadedVectorEnv(SerialVectorEnv):
     """Environments of this process stepped by a persistent pool of threads.
 
-    Each thread (the caller and ``threads - 1`` pool threads) steps a contiguous block of
-    the requested envs; the physics (``mj_step``) runs without the GIL, so blocks overlap.
+    The caller and ``threads - 1`` pool threads share the requested envs (each takes the
+    next one left); the physics (``mj_step``) runs without the GIL, so they overlap.
     Every env keeps its own model, data and RNG, so the trajectories are bit-identical to
     :class:`SerialVectorEnv`'s.
     """
@@ -128,18 +129,22 @@ class ThreadedVectorEnv(SerialVectorEnv):
         self.threads = max(1, min(threads, self.n))
         self._pool = ThreadPoolExecutor(max(1, self.threads - 1), thread_name_prefix="hddrl-env")
 
-    def _blocks(self, count: int) -> list[range]:
-        bounds = np.linspace(0, count, min(self.threads, count) + 1).round().astype(int)
-        return [range(bounds[k], bounds[k + 1]) for k in range(len(bounds) - 1)]
+    def _map(self, one: Callable[[int], Any], count: int) -> list[Any]:
+        """``one(k)`` for k in range(count), results in order. The caller and the pool
+        threads take the next k from a shared counter until none is left: a thread the OS
+        wakes late (a loaded machine) takes fewer envs instead of holding the others up at
+        the end of the step. Which thread steps an env never changes its result."""
+        out: list[Any] = [None] * count
+        todo = itertools.count()  # next() is atomic under the GIL
 
-    def _map(self, run: Callable[[range], list[Any]], count: int) -> list[Any]:
-        """``run`` over the blocks of ``count`` envs, in order; the calling thread runs the
-        first block itself (one thread hand-off less per step: ~8 % more steps/s)."""
-        blocks = self._blocks(count)
-        futures = [self._pool.submit(run, b) for b in blocks[1:]]
-        out = run(blocks[0])
+        def work() -> None:
+            while (k := next(todo)) < count:
+                out[k] = one(k)
+
+        futures = [self._pool.submit(work) for _ in range(min(self.threads, count) - 1)]
+        work()
         for f in futures:
-            out += f.result()
+            f.result()
         return out
 
     def step(self, actions: F64, ids: Sequence[int] | None = None) -> StepBatch:
@@ -147,20 +152,12 @@ class ThreadedVectorEnv(SerialVectorEnv):
         if len(ids) <= 1 or self.threads == 1:
             return super().step(actions, ids)
         envs = self.envs
-
-        def run(block: range) -> list[tuple[Any, ...]]:
-            return [_step_one(envs[ids[k]], actions[k]) for k in block]
-
-        return _pack(self._map(run, len(ids)))
+        return _pack(self._map(lambda k: _step_one(envs[ids[k]], actions[k]), len(ids)))
 
     def reset(self, seeds: Sequence[int | None], ids: Sequence[int] | None = None) -> F64:
         ids = list(range(self.n)) if ids is None else list(ids)
         envs = self.envs
-
-        def run(block: range) -> list[Any]:
-            return [envs[ids[k]].reset(seed=seeds[k])[0] for k in block]
-
-        return np.stack(self._map(run, len(ids)))
+        return np.stack(self._map(lambda k: envs[ids[k]].reset(seed=seeds[k])[0], len(ids)))
 
     def close(self) -> None:
         self._pool.shutdown(wait=True)
