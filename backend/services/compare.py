@@ -325,7 +325,7 @@ def run_labels(s: Session, run_ids: list[int]) -> dict[int, RunLabel]:
     names: dict[int, str] = {}
     for i in range(0, len(run_ids), 500):
         for run_id, name in s.execute(sa.select(Run.id, Run.name).where(
-                Run.id.in_(run_ids[i:i + 500]), Run.name.is_not(None))).tuples():
+                Run.id.in_(run_ids[i:i + 500]), Run.name.is_not(None))):
             names[int(run_id)] = str(name)
     tags = tags_of(s, run_ids)
     return {i: RunLabel(name=names.get(i), tags=tags.get(i, []))

@@ -60,7 +60,7 @@ def _check(s: Session, runs: Sequence[Run]) -> None:
             raise ConflictError(f"run {run.id} is {run.status.value}: cancel it first; a "
                                 "queued or running run is never deleted", field="run_id")
     users = s.execute(sa.select(Run.id, Run.llc_from_run_id).where(
-        Run.llc_from_run_id.in_(ids), Run.id.not_in(ids)).order_by(Run.id)).tuples().all()
+        Run.llc_from_run_id.in_(ids), Run.id.not_in(ids)).order_by(Run.id)).all()
     if users:
         uses = ", ".join(f"run {u} takes its low level from run {src}" for u, src in users[:5])
         raise ConflictError(f"run_id: {uses}; delete those first (or keep this one)",
@@ -80,7 +80,7 @@ def _plan(s: Session, runs: Sequence[Run], studies: Sequence[int], dry_run: bool
     ids = [r.id for r in runs]
     plan = _Plan(runs=ids, studies=list(studies))
     arts = s.execute(sa.select(Artifact.sha256, Artifact.size).where(
-        Artifact.run_id.in_(ids))).tuples().all()
+        Artifact.run_id.in_(ids))).all()
     shas = {sha for sha, _ in arts}
     elsewhere = set(s.scalars(sa.select(Artifact.sha256).where(
         Artifact.sha256.in_(shas), Artifact.run_id.not_in(ids)).distinct())) if shas else set()

@@ -64,7 +64,7 @@ def estimate(db: Database, seen: WorkersSeen, task: int, arch: str, total_steps:
         rows = s.execute(sa.select(Run.id, Run.steps_done, Run.started_at, Run.finished_at)
                          .where(Run.task == task, Run.arch == arch, Run.steps_done > 0,
                                 Run.started_at.is_not(None))
-                         .order_by(Run.id.desc()).limit(RECENT)).tuples().all()
+                         .order_by(Run.id.desc()).limit(RECENT)).all()
         busy = set(s.scalars(sa.select(Job.worker).where(Job.state == JobState.RUNNING,
                                                         Job.worker.is_not(None))))
     workers = len(seen.recent() | {w for w in busy if w})

@@ -104,7 +104,7 @@ def kind_order(tops: Mapping[JobKind, int], last_served: Mapping[JobKind, dateti
 def last_served(session: Session) -> dict[JobKind, datetime | None]:
     """When a job of each kind was last claimed."""
     return {JobKind(k): t for k, t in session.execute(
-        sa.select(Job.kind, sa.func.max(Job.started_at)).group_by(Job.kind)).tuples()}
+        sa.select(Job.kind, sa.func.max(Job.started_at)).group_by(Job.kind))}
 
 
 def full_kinds(session: Session, settings: Settings) -> dict[JobKind, str]:
@@ -112,7 +112,7 @@ def full_kinds(session: Session, settings: Settings) -> dict[JobKind, str]:
     caps = {JobKind.VIDEO: settings.max_running_videos,
             JobKind.EVALUATE: settings.max_running_evaluations}
     running = dict(session.execute(sa.select(Job.kind, sa.func.count()).where(
-        Job.state == JobState.RUNNING).group_by(Job.kind)).tuples().all())
+        Job.state == JobState.RUNNING).group_by(Job.kind)).all())
     return {kind: f"{cap} {kind.value} job(s) already run (the service's limit)"
             for kind, cap in caps.items()
             if cap is not None and running.get(kind, 0) >= cap}
@@ -123,7 +123,7 @@ def _first_claimable(s: Session, settings: Settings) -> Any:
     full = full_kinds(s, settings)
     tops = {JobKind(k): int(p) for k, p in s.execute(
         sa.select(Job.kind, sa.func.max(Job.priority)).where(claimable())
-        .group_by(Job.kind)).tuples() if JobKind(k) not in full}
+        .group_by(Job.kind)) if JobKind(k) not in full}
     for kind in kind_order(tops, last_served(s)):
         row = s.execute(
             sa.select(Job.id, Job.kind, Job.pack_key).where(claimable(), Job.kind == kind)
@@ -527,7 +527,7 @@ def stalled(db: Database, settings: Settings, items: Sequence[RunPublic],
         if packs:
             for run_id, pack_id in s.execute(sa.select(Job.run_id, Job.pack_id).where(
                     Job.pack_id.in_(set(packs.values())), Job.state == JobState.RUNNING)
-                    .order_by(Job.run_id)).tuples():
+                    .order_by(Job.run_id)):
                 mates.setdefault(int(pack_id or 0), []).append(int(run_id))
     for run in running:
         if run.id in packs:

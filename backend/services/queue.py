@@ -64,7 +64,7 @@ def _positions(session: Session, settings: Settings) -> dict[int, int]:
     """The claim order of the claimable queued jobs (``jobs.kind_order`` applied in turn,
     as if each were claimed now; packs and running caps aside)."""
     rows = session.execute(sa.select(Job.id, Job.kind, Job.priority).where(jobs.claimable())
-                           .order_by(Job.priority.desc(), Job.id)).tuples().all()
+                           .order_by(Job.priority.desc(), Job.id)).all()
     lines: dict[JobKind, list[tuple[int, int]]] = {}
     for job_id, kind, priority in rows:
         lines.setdefault(JobKind(kind), []).append((int(job_id), int(priority)))
@@ -116,7 +116,7 @@ def list_queue(db: Database, settings: Settings, *, states: Sequence[JobState] |
         by_run = {r.id: r for r in s.scalars(sa.select(Run).where(Run.id.in_(run_ids)))}
         ev_ids = [j.evaluation_id for j in page if j.evaluation_id is not None]
         configs: dict[int, Any] = dict(s.execute(sa.select(Evaluation.id, Evaluation.config).where(
-            Evaluation.id.in_(ev_ids))).tuples().all()) if ev_ids else {}
+            Evaluation.id.in_(ev_ids))).all()) if ev_ids else {}
         vid_ids = [j.video_id for j in page if j.video_id is not None]
         vids = {v.id: v for v in s.scalars(sa.select(Video).where(Video.id.in_(vid_ids)))}
         items = [_public(j, by_run.get(j.run_id), configs, vids, positions, full)

@@ -78,7 +78,7 @@ def tags_of(session: Session, run_ids: list[int]) -> dict[int, list[str]]:
     out: dict[int, list[str]] = {}
     for chunk in _chunks(run_ids):
         for run_id, tag in session.execute(sa.select(RunTag.run_id, RunTag.tag).where(
-                RunTag.run_id.in_(chunk)).order_by(RunTag.run_id, RunTag.tag)).tuples():
+                RunTag.run_id.in_(chunk)).order_by(RunTag.run_id, RunTag.tag)):
             out.setdefault(int(run_id), []).append(tag)
     return out
 
