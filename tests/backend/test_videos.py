@@ -13,7 +13,7 @@ import pytest
 from PIL import Image
 
 from tests.backend.replay_fixtures import claim_own
-from tests.backend.server import ProtocolWorker, ServerProcess, create_run
+from tests.backend.server import ProtocolWorker, ServerProcess, create_run, wait_for
 from worker.engine.evaluate import episode_seed
 from worker.render.encode import probe_mp4
 from worker.run.replay import record_random as record
@@ -237,3 +237,30 @@ def test_a_side_by_side_watch_exports_in_its_colours(own_client: httpx.Client,
     assert done["status"] == "succeeded", done
     (tmp_path / "w.mp4").write_bytes(own_client.get(done["video_url"]).content)
     assert probe_mp4(tmp_path / "w.mp4") == (31, 192, 144)
+
+
+def test_a_cancelled_video_stops_its_worker_within_frames(
+        own_client: httpx.Client, own_server: ServerProcess, tmp_path: Path) -> None:
+    # A long replay (3001 frames); cancelled once the worker has reported frames.
+    record(tmp_path / "long.npz", 3000, seed=5)
+    run = create_run(own_client, seed=78)
+    job = claim_own(own_client, run)
+    w = ProtocolWorker(own_client)
+    assert w.upload(job, "live/00.npz", (tmp_path / "long.npz").read_bytes(), kind="replay",
+                    step=1).status_code == 201
+    w.complete_training(job)
+    rid = own_client.get(f"/api/runs/{run['id']}/replays").json()[0]["id"]
+    video = own_client.post(f"/api/replays/{rid}/video", json=SIZE).json()
+    thread = work(own_server, tmp_path / "work", 1)
+    wait_for(lambda: own_client.get(f"/api/videos/{video['id']}").json()["frames_done"] > 0,
+             120, "the first rendered frames", 0.1)
+    vjob = next(j for j in own_client.get("/api/jobs", params={"run": run["id"]}).json()[
+        "items"] if j["video_id"] == video["id"])
+    assert own_client.post(f"/api/jobs/{vjob['id']}/cancel").json()["state"] == "cancelled"
+    thread.join(60)
+    assert not thread.is_alive()  # the worker dropped the render, it did not finish it
+    got = own_client.get(f"/api/videos/{video['id']}").json()
+    assert got["status"] == "cancelled" and got["video_url"] is None
+    assert got["frames_done"] < got["frames_total"] // 2, got
+    names = {a["name"] for a in own_client.get(f"/api/runs/{run['id']}/artifacts").json()}
+    assert not any(n.startswith("videos/") for n in names), names
