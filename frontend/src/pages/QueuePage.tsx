@@ -116,7 +116,7 @@ export function QueuePage() {
           <p>
             {confirm.kind === "train"
               ? confirm.state === "running" ? "The training stops at its worker's next heartbeat, after a checkpoint; it can be resumed." : "The run has not started; it ends at once."
-              : `The ${PURPOSE[confirm.purpose]} ends at once; whatever its worker had uploaded for it is removed.`}
+              : `The ${PURPOSE[confirm.purpose]} ends at once; ${confirm.state === "running" ? "its worker stops within the episodes or frames at hand, and " : ""}whatever its worker had uploaded for it is removed.`}
           </p>
           <div className="row gap">
             <button type="button" className="danger" onClick={() => { const j = confirm; setConfirm(null); void cancel(j); }}>Cancel job</button>
