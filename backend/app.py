@@ -13,6 +13,7 @@ import sqlalchemy as sa
 from fastapi import FastAPI
 from starlette.concurrency import run_in_threadpool
 
+from backend.api import openapi
 from backend.api.deps import Services
 from backend.api.errors import Gate, SafeJSONResponse, install_error_handlers
 from backend.api.routes import (
@@ -119,6 +120,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.services = services
     app.state.viewer_settings = link_settings()  # the replays' viewer links
     install_error_handlers(app)
+    openapi.install(app)
     for module in (health, meta, runs, studies, job_routes, estimate, evaluations, compare,
                    worker, replays, videos, watch, bundles, examples):
         app.include_router(module.router)

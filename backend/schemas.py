@@ -7,12 +7,19 @@ the dashboard's generated client are read from.
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Annotated, Any, Generic, Literal, TypeVar
+from typing import Annotated, Any, Final, Generic, Literal, TypeVar
 
-from pydantic import AfterValidator, BaseModel, Field, StringConstraints
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    StringConstraints,
+)
 
 from backend.models import Variant
-from worker.agents.architectures import ARCH_CODES, TASKS, validate_arch
+from worker.agents.architectures import ARCH_CODES, HIERARCHICAL, TASKS, validate_arch
 from worker.service.protocol import (
     MAX_EPISODES,
     MAX_ID,
@@ -71,8 +78,17 @@ def _arch(code: str) -> str:
 ArchCode = Annotated[str, AfterValidator(_arch),
                      Field(json_schema_extra={"enum": list(ARCH_CODES)})]
 """An architecture of the catalogue (``worker.agents.architectures.ARCHITECTURES``)."""
-StrictInt = Annotated[int, Field(strict=True)]
-"""An integer in JSON: ``true`` or ``1.0`` is not one."""
+def _json_integer(value: Any) -> Any:
+    # JSON Schema's integer: a number with no fraction, written 3 or 3.0 (booleans and
+    # strings are still refused by the strict check after this).
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+StrictInt = Annotated[int, BeforeValidator(_json_integer), Field(strict=True)]
+"""An integer in JSON (JSON Schema's reading: ``4498`` or ``4498.0``); ``true``, ``"1"``
+and ``1.5`` are not one."""
 
 
 def _task(task: int) -> int:
@@ -85,7 +101,8 @@ def _task(task: int) -> int:
 TaskId = Annotated[StrictInt, AfterValidator(_task), Field(json_schema_extra={"enum": list(TASKS)})]
 
 
-Id = Annotated[int, Field(ge=1, le=MAX_ID, strict=True)]
+Id = Annotated[StrictInt, Field(ge=1, le=MAX_ID)]
+FLAT: Final = frozenset(ARCH_CODES) - HIERARCHICAL
 
 MAX_TAGS = 32
 TAG_PATTERN = r"^[^,\s\x00-\x1f\x7f]([^,\x00-\x1f\x7f]{0,62}[^,\s\x00-\x1f\x7f])?$"
@@ -99,7 +116,21 @@ Notes = Annotated[str, StringConstraints(max_length=20_000)]
 # ---------------------------------------------------------------------------- runs
 
 
+def _transfer_rules(schema: dict[str, Any]) -> None:
+    # What check_transfer refuses from the request alone, said in the schema: only a
+    # Task-2/3 run of a hierarchical architecture takes a low level (llc_from).
+    no_source = {"properties": {"llc_from": {"type": "null"}}}
+    schema["allOf"] = [
+        {"if": {"properties": {"task": {"const": 1}}, "required": ["task"]},
+         "then": no_source},
+        {"if": {"properties": {"arch": {"enum": sorted(FLAT)}}, "required": ["arch"]},
+         "then": no_source},
+    ]
+
+
 class RunCreate(Input):
+    model_config = ConfigDict(json_schema_extra=_transfer_rules)
+
     task: TaskId
     arch: ArchCode
     seed: StrictInt = Field(default=0, ge=0, le=MAX_SEED)
@@ -236,6 +267,7 @@ class DeleteReport(BaseModel):
 
 
 T = TypeVar("T")
+_Item = TypeVar("_Item")
 
 
 class Page(BaseModel, Generic[T]):
@@ -245,16 +277,50 @@ class Page(BaseModel, Generic[T]):
     limit: int
 
 
+def _distinct(items: list[_Item]) -> list[_Item]:
+    seen = set()
+    for item in items:
+        if item in seen:
+            raise ValueError(f"each at most once; {item!r} is given twice")
+        seen.add(item)
+    return items
+
+
+def _hierarchical(code: str) -> str:
+    if code not in HIERARCHICAL:
+        raise ValueError(f"{code} is a flat architecture and has no low level to load")
+    return code
+
+
+Unique = Field(json_schema_extra={"uniqueItems": True})
+HierarchicalArch = Annotated[ArchCode, AfterValidator(_hierarchical),
+                             Field(json_schema_extra={"enum": sorted(HIERARCHICAL)})]
+
+
+def _study_size(schema: dict[str, Any]) -> None:
+    # At most MAX_STUDY_RUNS runs (tasks x archs x seeds), said in the schema: one branch
+    # per count of tasks and architectures.
+    schema["anyOf"] = [{"properties": {
+        "tasks": {"maxItems": t}, "archs": {"maxItems": a},
+        "seeds": {"maxItems": min(100, MAX_STUDY_RUNS // (t * a))}}}
+        for t in range(1, len(TASKS) + 1) for a in range(1, len(ARCH_CODES) + 1)]
+
+
 class StudyCreate(Input):
+    model_config = ConfigDict(json_schema_extra=_study_size)
+
     name: Text = ""
-    tasks: list[TaskId] = Field(min_length=1, max_length=3)
-    archs: list[ArchCode] = Field(min_length=1, max_length=len(ARCH_CODES))
-    seeds: list[Annotated[StrictInt, Field(ge=0, le=MAX_SEED)]] = Field(min_length=1,
-                                                                         max_length=100)
+    tasks: Annotated[list[TaskId], AfterValidator(_distinct), Unique] = Field(
+        min_length=1, max_length=3)
+    archs: Annotated[list[ArchCode], AfterValidator(_distinct), Unique] = Field(
+        min_length=1, max_length=len(ARCH_CODES))
+    seeds: Annotated[list[Annotated[StrictInt, Field(ge=0, le=MAX_SEED)]],
+                     AfterValidator(_distinct), Unique] = Field(min_length=1, max_length=100)
     total_steps: StrictInt | None = Field(default=None, gt=0, le=MAX_STEPS)
     overrides: dict[Text, Any] = Field(default_factory=dict, max_length=64)
-    llc_from: dict[ArchCode, Id] = Field(default_factory=dict)
-    """Per hierarchical architecture, the Task-1 run its Task-2/3 runs take the low level from."""
+    llc_from: dict[HierarchicalArch, Id] = Field(default_factory=dict)
+    """Per hierarchical architecture, the Task-1 run its Task-2/3 runs take the low level
+    from (entries for architectures the study leaves out are kept in its spec, unused)."""
 
 
 class StudyPublic(BaseModel):
@@ -334,22 +400,34 @@ def _nominal() -> list[ConditionName]:
     return ["nominal"]
 
 
+MAX_TERRAINS: Final = 10
+MAX_CONDITIONS: Final = 5
+MAX_EPISODES_EACH: Final = MAX_EPISODES // (MAX_TERRAINS * MAX_CONDITIONS)
+"""Episodes per terrain and condition: so that no request asks for more than MAX_EPISODES
+in all, a bound the schema can state (the paper plays 100)."""
+
+
 class EvaluationCreate(Input):
-    episodes: StrictInt = Field(ge=1, le=MAX_EPISODES)
-    smoothness: list[Smoothness] = Field(min_length=1, max_length=10)
+    episodes: StrictInt = Field(ge=1, le=MAX_EPISODES_EACH)
+    """Per terrain and condition."""
+    smoothness: list[Annotated[Smoothness, Field(strict=True)]] = Field(
+        min_length=1, max_length=MAX_TERRAINS, json_schema_extra={"uniqueItems": True})
     deterministic: bool = Field(default=False, strict=True)
     seed: StrictInt | None = Field(default=None, ge=0, le=MAX_SEED)
     """None (the default): derived from the run, so every run faces its own draws
     (independent episodes). A value: those draws, the same for every run given it (paired,
     for head-to-head comparisons)."""
     conditions: list[ConditionName] = Field(default_factory=_nominal, min_length=1,
-                                            max_length=5)
+                                            max_length=MAX_CONDITIONS,
+                                            json_schema_extra={"uniqueItems": True})
     """Robustness conditions (``worker.config.eval.EvalConfig.condition``); one evaluation each,
     on the same draws."""
     leg: Literal["FL", "HL", "HR", "FR"] = "FL"
-    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)
-    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False)
-    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False)
+    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False, strict=True)
+    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False,
+                                  strict=True)
+    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False,
+                                 strict=True)
     step: StrictInt | None = Field(default=None, ge=1, le=MAX_STEPS)
     """Evaluate the run's checkpoint nearest this many physics steps (its milestones
     ``checkpoints/step-<N>.pt``, and the final checkpoint of a finished run); it must lie

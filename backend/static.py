@@ -24,8 +24,10 @@ from urllib.parse import quote
 from fastapi import FastAPI, Request
 from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, Response
+from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from backend.api.errors import allowed_methods
 from backend.errors import NotFoundError
 
 API_PREFIX: Final = "api"
@@ -115,6 +117,9 @@ def mount_dashboard(app: FastAPI, dist_dir: Path,
 
     async def dashboard(path: str, request: Request) -> Response:
         if path == API_PREFIX or path.startswith(API_PREFIX + "/"):
+            allowed = allowed_methods(request.app, request.scope)
+            if allowed:  # the path is an API route's, the method is not
+                raise HTTPException(405, headers={"Allow": ", ".join(allowed)})
             raise NotFoundError(f"no API route {request.method} /{path}")
         index = dist / "index.html"
         if not index.is_file():

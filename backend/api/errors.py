@@ -8,7 +8,7 @@ import logging
 import threading
 import time
 from collections.abc import MutableMapping
-from typing import Any
+from typing import Any, Final
 
 import orjson
 from fastapi import FastAPI, Request
@@ -16,6 +16,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import DBAPIError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from backend.auth import token_matches
@@ -107,6 +108,38 @@ def _loc(loc: tuple[int | str, ...]) -> str:
     return ".".join(parts)
 
 
+DOCUMENTED_METHODS: Final = ("GET", "POST", "PUT", "PATCH", "DELETE")
+"""What ``Allow`` lists (HEAD and OPTIONS are the framework's, never documented)."""
+
+
+def allowed_methods(app: Any, scope: MutableMapping[str, Any]) -> list[str]:
+    """The methods some API route answers at this request's path (the dashboard's
+    catch-all page route left out)."""
+    literal = literal_methods(app, str(scope.get("path", "")))
+    if literal:
+        return literal
+    allowed = []
+    for method in DOCUMENTED_METHODS:
+        probe = {**scope, "method": method}
+        if any(route.matches(probe)[0] == Match.FULL and getattr(route, "name", None) !=
+               "dashboard" for route in app.router.routes):
+            allowed.append(method)
+    return allowed
+
+
+def literal_methods(app: Any, path: str) -> list[str]:
+    """The methods of a path without parameters (``/api/runs/tags``) as the API document
+    lists them: that path is those routes', not a parametrised one's (``/api/runs/{run_id}``)
+    whose id it cannot be."""
+    item = app.openapi().get("paths", {}).get(path) if "{" not in path else None
+    return [m for m in DOCUMENTED_METHODS if item and m.lower() in item]
+
+
+def _method_not_allowed(req: Request, allowed: list[str]) -> JSONResponse:
+    return _error(405, "Method Not Allowed", None, "HTTPError",
+                  headers={"Allow": ", ".join(allowed)})
+
+
 def install_error_handlers(app: FastAPI) -> None:
     def storage(req: Request, exc: ServiceError) -> JSONResponse:
         trouble: Trouble = req.app.state.trouble
@@ -123,17 +156,30 @@ def install_error_handlers(app: FastAPI) -> None:
             log.error("%s", exc.message)
         return _error(exc.status_code, exc.message, exc.field, type(exc).__name__)
 
-    async def validation_error(_req: Request, exc: Exception) -> JSONResponse:
+    async def validation_error(req: Request, exc: Exception) -> JSONResponse:
         assert isinstance(exc, RequestValidationError)
+        if any(tuple(e.get("loc", ()))[:1] == ("path",) for e in exc.errors()):
+            # PATCH /api/runs/tags: no run id, and the route that path names has no PATCH.
+            literal = literal_methods(req.app, req.url.path)
+            if literal:
+                return _method_not_allowed(req, literal)
         errors = [{"field": _loc(tuple(e.get("loc", ()))), "message": str(e.get("msg", ""))}
                   for e in exc.errors()]
         detail = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:10])
         return _error(422, detail or "invalid request", errors[0]["field"] if errors else None,
                       "InvalidInputError", errors=errors[:50])
 
-    async def http_error(_req: Request, exc: Exception) -> JSONResponse:
+    async def http_error(req: Request, exc: Exception) -> JSONResponse:
         assert isinstance(exc, StarletteHTTPException)
-        return _error(exc.status_code, str(exc.detail), None, "HTTPError")
+        headers = dict(exc.headers) if exc.headers else None
+        if exc.status_code == 405 and req.url.path.startswith("/api/"):
+            # The framework names one route's methods; a path may have several routes.
+            allowed = allowed_methods(req.app, req.scope)
+            if not allowed:  # only the dashboard's pages matched: no such API route
+                return _error(404, f"no API route {req.method} {req.url.path}", None,
+                              "NotFoundError")
+            return _method_not_allowed(req, allowed)
+        return _error(exc.status_code, str(exc.detail), None, "HTTPError", headers=headers)
 
     async def unexpected(req: Request, exc: Exception) -> JSONResponse:
         mapped = storage_error(exc)

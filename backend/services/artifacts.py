@@ -38,6 +38,9 @@ from backend.services.runs import get_run
 
 _PART: Final = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}$")
 MAX_DEPTH: Final = 8
+ARTIFACT_NAME: Final = (r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}"
+                        rf"(/[A-Za-z0-9_][A-Za-z0-9_.-]{{0,127}}){{0,{MAX_DEPTH - 1}}}$")
+"""What :func:`check_name` accepts (at most 400 characters), as the API schema states it."""
 
 
 def public(a: Artifact) -> ArtifactPublic:

@@ -429,8 +429,9 @@ def _latest(s: Session, task: int, runs: Sequence[Any], run_ids: list[int] | Non
     if protocol is not None:
         try:
             chosen = parse_key(protocol)
-        except ValueError as exc:
-            raise InvalidInputError(f"protocol: {exc}", field="protocol") from None
+        except ValueError as exc:  # any string is one by the schema: none by that name
+            raise NotFoundError(f"protocol: {exc} (the keys are the answer's protocols)",
+                                field="protocol") from None
     elif PAPER in by_protocol:
         chosen = PAPER
     else:

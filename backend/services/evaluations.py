@@ -179,12 +179,12 @@ def create(
         else:
             last = run.total_steps * (1 + MILESTONE_TOLERANCE)
             if body.step > last and not run.status.terminal:
-                raise InvalidInputError(
+                raise ConflictError(  # the request is fine; this run cannot serve it
                     f"step: run {run_id} trains {run.total_steps:,} physics steps; "
                     f"{body.step:,} lies past its end", field="step")
             ckpt, why = resolve(s, run, body.step)
             if why is not None:
-                raise InvalidInputError(
+                raise ConflictError(
                     f"step: {why}" + (f"; run {run_id} {run.status.value}"
                                       if run.status.terminal else ""), field="step")
         step = None if ckpt is None else int(ckpt.step or 0)

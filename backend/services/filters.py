@@ -14,7 +14,9 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import cache
-from typing import Any, Final
+from typing import Annotated, Any, Final
+
+from pydantic import Field, StringConstraints
 
 from backend.errors import InvalidInputError
 
@@ -33,6 +35,24 @@ def _paths() -> dict[str, str]:
     from worker.config.train import TrainConfig
 
     return {f.key: f.path for f in walk_fields(TrainConfig)}
+
+
+NUMBER: Final = r"-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?"
+"""A JSON number: what an ordering (``<``, ``<=``, ...) compares with."""
+
+
+def filter_pattern() -> str:
+    """What :func:`parse` accepts, as a regular expression the API schema states: a known
+    key, then ``=``/``==``/``!=`` and any value, or an ordering and a number."""
+    keys = sorted({*_paths(), *_paths().values()}, key=lambda k: (-len(k), k))
+    key = "|".join(re.escape(k) for k in keys)
+    return (rf"^\s*({key})\s*((==|!=|=)\s*\S(.*\S)?|(<=|>=|<|>)\s*{NUMBER})\s*$")
+
+
+FilterText = Annotated[str, StringConstraints(max_length=1000),
+                       Field(json_schema_extra={"pattern": filter_pattern()})]
+"""One config filter of the runs list (``lr < 1e-4``): the schema states what :func:`parse`
+accepts; parse checks it, saying what is wrong in words (a pattern's mismatch would not)."""
 
 
 @dataclass(frozen=True)
@@ -78,6 +98,11 @@ def lookup(config: Mapping[str, Any], key: str) -> tuple[bool, Any]:
     return True, node
 
 
+def _no_constant(name: str) -> Any:
+    # NaN and Infinity are no JSON (Python's json reads them): the bare word, a string.
+    raise ValueError(name)
+
+
 def parse(raw: list[str]) -> list[ConfigFilter]:
     """``key op value`` filters; 422 naming ``config`` for one that is not one."""
     if len(raw) > MAX_FILTERS:
@@ -95,7 +120,7 @@ def parse(raw: list[str]) -> list[ConfigFilter]:
             raise InvalidInputError(f"config: unknown config field {key!r} (the keys of a "
                                     "run request's overrides, e.g. lr, n_envs)", field="config")
         try:
-            value = json.loads(value_text)
+            value = json.loads(value_text, parse_constant=_no_constant)
         except ValueError:
             value = value_text
         if op in ("<", "<=", ">", ">=") and (isinstance(value, bool)

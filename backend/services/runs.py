@@ -11,7 +11,7 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from backend.db import Database
-from backend.errors import InvalidInputError, NotFoundError
+from backend.errors import ConflictError, InvalidInputError, NotFoundError
 from backend.models import (
     Artifact,
     Job,
@@ -102,16 +102,38 @@ def check_llc_source(session: Session, src_id: int, task: int, arch: str) -> Run
     (the engine's :func:`check_transfer`, on the database's row)."""
     try:
         check_transfer("llc_from", task, arch)
-        src = session.get(Run, src_id)
-        if src is None:
-            raise InvalidInputError(f"llc_from: run {src_id} does not exist", field="llc_from")
+    except ConfigError as exc:  # the request alone is wrong (the schema says so too)
+        raise InvalidInputError(str(exc), field="llc_from") from None
+    src = session.get(Run, src_id)
+    if src is None:
+        raise NotFoundError(f"llc_from: run {src_id} does not exist", field="llc_from")
+    try:
         check_transfer("llc_from", task, arch, TransferSource(
             name=f"run {src_id}", task=src.task, arch=src.arch,
             succeeded=src.status == JobState.SUCCEEDED, state=src.status.value,
         ))
-    except ConfigError as exc:
-        raise InvalidInputError(str(exc), field="llc_from") from None
+    except ConfigError as exc:  # the run named is no source for it (yet): its state
+        raise ConflictError(str(exc), field="llc_from") from None
     return src
+
+
+def _integer_keys() -> frozenset[str]:
+    from worker.config import catalog
+
+    keys = {f.key for f in catalog.walk_fields(TrainConfig) if f.type.startswith("integer")}
+    return frozenset(keys | ({"n_epochs"} if "epochs" in keys else set()))
+
+
+def _json_integers(overrides: Mapping[str, Any]) -> dict[str, Any]:
+    """Integer fields written as JSON Schema allows (``400.0``) as the integers they are,
+    as at the top level of a request (a fraction stays, and the engine refuses it)."""
+    def whole(v: Any) -> Any:
+        if isinstance(v, float) and v.is_integer():
+            return int(v)
+        return [whole(x) for x in v] if isinstance(v, list) else v
+
+    ints = _integer_keys()
+    return {k: whole(v) if k in ints else v for k, v in overrides.items()}
 
 
 def resolve_config(
@@ -135,7 +157,8 @@ def resolve_config(
             f"overrides.{unknown[0]}: unknown config field(s) {', '.join(unknown)}; "
             f"known: {settable}", field=f"overrides.{unknown[0]}",
         )
-    data: dict[str, Any] = {**overrides, "task": task, "arch": arch, "seed": seed}
+    data: dict[str, Any] = {**_json_integers(overrides), "task": task, "arch": arch,
+                            "seed": seed}
     if total_steps is not None:
         data["total_steps"] = total_steps
     try:
@@ -207,10 +230,6 @@ def create_study(db: Database, settings: Settings, body: StudyCreate) -> StudyPu
             f"{len(tasks)} tasks x {len(archs)} archs x {len(seeds)} seeds = {n}",
             field="seeds",
         )
-    for arch in body.llc_from:
-        if arch not in archs:
-            raise InvalidInputError(f"llc_from.{arch}: {arch} is not among archs",
-                               field=f"llc_from.{arch}")
     with db.write() as s:
         caps.check_training(s, settings, n, "seeds")
         study = Study(name=body.name or f"study {utcnow():%Y-%m-%d %H:%M}",
@@ -223,12 +242,12 @@ def create_study(db: Database, settings: Settings, body: StudyCreate) -> StudyPu
             try:
                 runs.append(_new_run(s, settings, task, arch, seed, body.total_steps,
                                      body.overrides, src, study_id=study.id))
-            except InvalidInputError as exc:
+            except (InvalidInputError, NotFoundError, ConflictError) as exc:
                 field = exc.field or ""
                 if field == "llc_from":
                     field = f"llc_from.{arch}"
-                raise InvalidInputError(f"task {task}, {arch}, seed {seed}: {exc.message}",
-                                   field=field) from None
+                raise type(exc)(f"task {task}, {arch}, seed {seed}: {exc.message}",
+                                field=field) from None
         s.flush()
         return _study_public(study, runs)
 
@@ -337,8 +356,11 @@ def list_runs(
         conds.append(Run.study_id == study)
     if run_ids is not None:
         conds.append(Run.id.in_(run_ids))
-    for tag in dict.fromkeys(tags or []):
-        conds.append(sa.exists().where(RunTag.run_id == Run.id, RunTag.tag == tag))
+    wanted = list(dict.fromkeys(tags or []))
+    if wanted:  # runs with every one: one grouped query (one EXISTS each nests too deep)
+        conds.append(Run.id.in_(
+            sa.select(RunTag.run_id).where(RunTag.tag.in_(wanted)).group_by(RunTag.run_id)
+            .having(sa.func.count(sa.distinct(RunTag.tag)) == len(wanted))))
     if q:
         escaped = q.lower().replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
         pattern = f"%{escaped}%"

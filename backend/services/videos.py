@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Annotated, Any, Final
 
 import sqlalchemy as sa
-from pydantic import BaseModel, Field, StringConstraints
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 from sqlalchemy.orm import Session
 
 from backend.db import Database
@@ -53,11 +53,30 @@ class VideoOptions(Input):
     """Frame height (even; default 360)."""
 
 
+class ReplayVideoOptions(VideoOptions):
+    """How the video of one replay looks."""
+
+    colors: list[Color] | None = Field(default=None, min_length=1, max_length=1)
+    """The robot's ``#rrggbb`` (default: its model's colour)."""
+
+
+def _as_many_colours(schema: dict[str, Any]) -> None:
+    # One colour per replay, said in the schema (JSON Schema cannot compare two lengths:
+    # one branch per count).
+    schema["anyOf"] = [{"properties": {
+        "replay_ids": {"minItems": n, "maxItems": n},
+        "colors": {"anyOf": [{"type": "null"}, {"minItems": n, "maxItems": n}]}}}
+        for n in range(1, MAX_ACTORS + 1)]
+
+
 class VideoRequest(VideoOptions):
     """A video of one to four replays of the same draw (task, terrain, episode seed), drawn
     together in one scene: a side-by-side view."""
 
-    replay_ids: list[ReplayId] = Field(min_length=1, max_length=MAX_ACTORS)
+    model_config = ConfigDict(json_schema_extra=_as_many_colours)
+
+    replay_ids: list[ReplayId] = Field(min_length=1, max_length=MAX_ACTORS,
+                                       json_schema_extra={"uniqueItems": True})
 
 
 class VideoPublic(BaseModel):
@@ -170,6 +189,9 @@ def for_watch(db: Database, store: ArtifactStore, settings: Settings, watch_id: 
     from backend.services import watch as watches
 
     w = watches.read(db, watch_id)
+    if options.colors is not None and len(options.colors) != len(w.runs):
+        raise ConflictError(f"colors: {len(options.colors)} colours for the {len(w.runs)} "
+                            f"runs of watch {watch_id}", field="colors")
     for r in w.runs:
         if r.state != watches.WatchState.READY or r.replay_id is None:
             why = f": {r.detail}" if r.detail else ""

@@ -65,9 +65,10 @@ PURPOSE: Final = WATCH_PURPOSE
 
 
 class WatchCreate(Input):
-    runs: list[Id] = Field(min_length=2, max_length=MAX_RUNS)
+    runs: list[Id] = Field(min_length=2, max_length=MAX_RUNS,
+                           json_schema_extra={"uniqueItems": True})
     """Run ids, all of one task; the first leads (the camera starts on it)."""
-    smoothness: Smoothness = 1.0
+    smoothness: Smoothness = Field(default=1.0, strict=True)
     seed: StrictInt = Field(default=0, ge=0, le=MAX_SEED)
     """The evaluation seed of the draw: the same value gives every run the same terrain,
     start and target (as a paired evaluation with this seed)."""
@@ -75,9 +76,11 @@ class WatchCreate(Input):
     """The episode index under ``seed`` (0: the first draw)."""
     condition: ConditionName = "nominal"
     leg: Literal["FL", "HL", "HR", "FR"] = "FL"
-    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False)
-    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False)
-    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False)
+    weak_factor: float = Field(default=0.5, ge=0.0, le=1.0, allow_inf_nan=False, strict=True)
+    payload_factor: float = Field(default=1.5, gt=0.0, le=10.0, allow_inf_nan=False,
+                                  strict=True)
+    obs_noise_std: float = Field(default=0.1, ge=0.0, le=10.0, allow_inf_nan=False,
+                                 strict=True)
     deterministic: bool = Field(default=False, strict=True)
     """Mean actions instead of the evaluations' stochastic sampling."""
 
@@ -191,13 +194,13 @@ def _runs(s: Session, ids: list[int]) -> list[Run]:
                                         .order_by(Run.id).with_for_update())}
     missing = [i for i in ids if i not in found]
     if missing:
-        raise InvalidInputError(f"runs: run {missing[0]} does not exist", field="runs")
+        raise NotFoundError(f"runs: run {missing[0]} does not exist", field="runs")
     runs = [found[i] for i in ids]
     tasks = sorted({r.task for r in runs})
     if len(tasks) > 1:
         by_task = ", ".join(f"#{r.id} Task {r.task}" for r in runs)
-        raise InvalidInputError(f"runs: side by side needs runs of one task, got {by_task}",
-                                field="runs")
+        raise ConflictError(f"runs: side by side needs runs of one task, got {by_task}",
+                            field="runs")
     return runs
 
 

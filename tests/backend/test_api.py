@@ -57,7 +57,6 @@ def test_runs_are_paginated(client: httpx.Client) -> None:
     ({"colour": "red"}, "colour", "Extra inputs"),
     ({"llc_from": 1}, "llc_from", "flat architecture"),
     ({"arch": "cd", "llc_from": 1}, "llc_from", "Task 1 trains its low level"),
-    ({"arch": "cd", "task": 2, "llc_from": 999999}, "llc_from", "does not exist"),
 ])
 def test_bad_runs_are_4xx_naming_the_field(client: httpx.Client, body: dict[str, object],
                                            field: str, words: str) -> None:
@@ -128,8 +127,10 @@ def test_transfer_sources_are_checked(client: httpx.Client) -> None:
         return client.post("/api/runs", json={"task": 2, "arch": "cd", "total_steps": 400,
                                               "overrides": TINY, **body})
 
+    r = post(llc_from=999_999)  # no such run: 404; a run that is no source (yet): 409
+    assert r.status_code == 404 and r.json()["field"] == "llc_from", r.text
     r = post(llc_from=src["id"])
-    assert r.status_code == 422 and "only a succeeded run" in r.json()["detail"]
+    assert r.status_code == 409 and "only a succeeded run" in r.json()["detail"]
     # Finish the three Task-1 runs (in whatever order the queue hands them out).
     done: set[int] = set()
     while not {src["id"], other["id"], flat["id"]} <= done:
@@ -143,11 +144,11 @@ def test_transfer_sources_are_checked(client: httpx.Client) -> None:
     assert t2["variant"] == "transfer" and t2["llc_from"] == src["id"]
     assert t2["config"]["llc_from"] == f"run:{src['id']}" and t2["config"]["ppo"]["lr"] == 3e-5
     r = post(llc_from=other["id"])
-    assert r.status_code == 422 and "dd run; a cd run needs a cd source" in r.json()["detail"]
+    assert r.status_code == 409 and "dd run; a cd run needs a cd source" in r.json()["detail"]
     r = post(llc_from=flat["id"])
-    assert r.status_code == 422 and "cen run" in r.json()["detail"]
+    assert r.status_code == 409 and "cen run" in r.json()["detail"]
     r = post(llc_from=t2["id"])
-    assert r.status_code == 422 and "Task-2 run" in r.json()["detail"]
+    assert r.status_code == 409 and "Task-2 run" in r.json()["detail"]
     r = post(arch="dec", llc_from=src["id"])
     assert r.status_code == 422 and "flat architecture" in r.json()["detail"]
     # A sweep over Task 2 takes its source per architecture.
@@ -159,7 +160,7 @@ def test_transfer_sources_are_checked(client: httpx.Client) -> None:
     assert {x["llc_from"] for x in runs} == {src["id"]}
     r = client.post("/api/studies", json={"tasks": [2], "archs": ["cd"], "seeds": [0],
                                           "llc_from": {"cd": other["id"]}})
-    assert r.status_code == 422 and r.json()["field"] == "llc_from.cd"
+    assert r.status_code == 409 and r.json()["field"] == "llc_from.cd"
 
 
 def test_cancel_a_queued_run(client: httpx.Client) -> None:

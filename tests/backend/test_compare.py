@@ -169,7 +169,7 @@ def test_a_selection_is_compared_by_the_service(study: tuple[ServerProcess, Any]
     assert unknown.status_code == 404 and unknown.json()["field"] == "runs"
     assert "999999" in unknown.json()["detail"]
     assert bad.status_code == 422 and bad.json()["field"] == "runs"
-    assert neither.status_code == 422 and neither.json()["field"] == "task"
+    assert neither.status_code == 200 and neither.json()["task"] == 1  # neither: Task 1
 
 
 def test_grid_points_are_a_few_values(study: tuple[ServerProcess, Any]) -> None:

@@ -66,17 +66,17 @@ def test_the_bounds_in_meta_are_the_ones_enforced(anon: httpx.Client,
 
 @pytest.mark.parametrize(("body", "field"), [
     ({"total_steps": True}, "total_steps"),
-    ({"total_steps": 400.0}, "total_steps"),
+    ({"total_steps": 400.5}, "total_steps"),
     ({"seed": True}, "seed"),
     ({"task": True}, "task"),
     ({"overrides": {**TINY, "epochs": True}}, "overrides.epochs"),
-    ({"overrides": {**TINY, "n_envs": 2.0}}, "overrides.n_envs"),
+    ({"overrides": {**TINY, "n_envs": 2.5}}, "overrides.n_envs"),  # 2.0 is 2 (JSON Schema)
     ({"overrides": {**TINY, "n_envs": 65}}, "overrides.n_envs"),
     ({"overrides": {**TINY, "batch_size": 10**7}}, "overrides.batch_size"),
     ({"overrides": {**TINY, "epochs": 1000}}, "overrides.epochs"),
     ({"total_steps": 2 * 10**9}, "total_steps"),
     # What no worker can run (issue 24.1): each bounded by an operator's limit.
-    ({"total_steps": 1e9}, "total_steps"),
+    ({"total_steps": 1e10}, "total_steps"),  # an integer (JSON Schema), past the cap
     ({"overrides": {**TINY, "hidden": [4096] * 2000}}, "overrides.hidden"),
     ({"overrides": {**TINY, "hidden": [64] * 9}}, "overrides.hidden"),
     ({"overrides": {**TINY, "hidden": [64, 1025]}}, "overrides.hidden"),

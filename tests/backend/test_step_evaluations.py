@@ -87,7 +87,7 @@ def test_a_step_not_reached_waits_for_its_milestone(service: ServerProcess) -> N
         assert near["waiting_for"] == 790
         # A step past the run's end (more than 10%) can never come.
         past = _evaluate(c, run["id"], 1200)
-        assert past.status_code == 422 and past.json()["field"] == "step", past.text
+        assert past.status_code == 409 and past.json()["field"] == "step", past.text
         assert "trains 1,000 physics steps" in past.json()["detail"]
         assert w.claim() is None  # nothing to claim: the train job is running, the rest waits
         listed = c.get(f"/api/runs/{run['id']}/evaluations").json()
@@ -138,7 +138,7 @@ def test_a_run_that_ends_without_the_milestone_fails_its_waiting_evaluations(
         # A milestone of the cancelled run can still be asked for; its end cannot.
         assert _evaluate(c, run["id"], 400).status_code == 201
         again = _evaluate(c, run["id"], 900)
-        assert again.status_code == 422 and f"run {run['id']} cancelled" in again.json()["detail"]
+        assert again.status_code == 409 and f"run {run['id']} cancelled" in again.json()["detail"]
         assert c.post(f"/api/runs/{run['id']}/evaluations", json=BODY).status_code == 409
 
 

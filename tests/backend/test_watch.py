@@ -147,11 +147,11 @@ def three(own_server: ServerProcess) -> dict[str, int]:
 
 
 @pytest.mark.parametrize(("change", "status", "field", "words"), [
-    ({"runs": ["A", "TASK2"]}, 422, "runs", "one task"),
+    ({"runs": ["A", "TASK2"]}, 409, "runs", "one task"),
     ({"runs": [1, 2, 3, 4, 5]}, 422, "runs", "at most 4"),
     ({"runs": [1]}, 422, "runs", "at least 2"),
     ({"runs": ["A", "A"]}, 422, "runs", "at most once"),
-    ({"runs": ["A", 999_999]}, 422, "runs", "run 999999 does not exist"),
+    ({"runs": ["A", 999_999]}, 404, "runs", "run 999999 does not exist"),
     ({"seed": -1}, 422, "seed", "greater than or equal to 0"),
     ({"seed": 2**31}, 422, "seed", "less than or equal"),
     ({"seed": "7"}, 422, "seed", "integer"),

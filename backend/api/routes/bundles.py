@@ -8,6 +8,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Request
 from fastapi.responses import FileResponse
+from pydantic import Field
 from starlette.background import BackgroundTask
 from starlette.concurrency import run_in_threadpool
 
@@ -65,7 +66,7 @@ def export_study(study_id: PathId, request: Request, services: ServicesDep) -> F
 @router.get("/api/bundle", dependencies=[CanRead], response_class=FileResponse,
             responses=_TAR)
 def export_runs(request: Request, services: ServicesDep,
-                run: Annotated[list[int], Query(max_length=1000)]) -> FileResponse:
+                run: Annotated[list[Annotated[int, Field(ge=1, le=MAX_ID)]],
+                               Query(min_length=1, max_length=1000)]) -> FileResponse:
     """Several runs as one bundle (``?run=1&run=2``)."""
-    ids = [r for r in run if 1 <= r <= MAX_ID]
-    return _send(services, request, "runs.tar", ids, None)
+    return _send(services, request, "runs.tar", list(dict.fromkeys(run)), None)

@@ -14,6 +14,7 @@ from backend.schemas import (
     MAX_STUDY_RUNS,
     CompareResponse,
     ConditionName,
+    MetricName,
     ReproductionResponse,
 )
 from backend.services import compare as compare_service
@@ -21,15 +22,17 @@ from backend.services import reference
 from backend.services import reproduction as reproduction_service
 
 router = APIRouter(prefix="/api", tags=["compare"])
+RUN_LIST = rf"^ *[0-9]{{1,18}} *(, *[0-9]{{1,18}} *){{0,{MAX_STUDY_RUNS - 1}}},?$"
+"""1 to 500 comma-separated run ids (below ``MAX_ID``), as the schema states it."""
 
 
 @router.get("/compare", dependencies=[CanRead])
 def compare(
     services: ServicesDep,
     task: Annotated[int | None, Query(ge=1, le=3, description="1, 2 or 3")] = None,
-    runs: Annotated[str | None, Query(max_length=8000, pattern=r"^[0-9, ]*$",
-                                      description="comma-separated run ids")] = None,
-    curve_keys: Annotated[list[str] | None, Query(max_length=20)] = None,
+    runs: Annotated[str | None, Query(max_length=10_000, pattern=RUN_LIST,
+                                      description="comma-separated run ids (1 to 500)")] = None,
+    curve_keys: Annotated[list[MetricName] | None, Query(max_length=20)] = None,
     grid_points: Annotated[int, Query(
         description="points per curve: " + ", ".join(map(str, compare_service.GRID_POINTS)),
         json_schema_extra={"enum": list(compare_service.GRID_POINTS)})] = 100,
@@ -48,18 +51,15 @@ def compare(
 ) -> CompareResponse:
     """The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
     or for the selected ``runs`` of one task (``task`` if they have runs of it)."""
-    keys = [k for raw in curve_keys for k in raw.split(",") if k] if curve_keys else list(
+    keys = list(dict.fromkeys(curve_keys)) if curve_keys else list(
         compare_service.DEFAULT_CURVE_KEYS)
-    if len(keys) > 20 or any(len(k) > 200 for k in keys):
-        raise InvalidInputError("curve_keys: at most 20 names of at most 200 characters",
-                           field="curve_keys")
     run_ids = None
     if runs is not None:
         run_ids = sorted({int(x) for x in runs.replace(" ", "").split(",") if x})
         if not run_ids or len(run_ids) > MAX_STUDY_RUNS or run_ids[-1] > MAX_ID:
             raise InvalidInputError(f"runs: 1 to {MAX_STUDY_RUNS} run ids", field="runs")
     elif task is None:
-        raise InvalidInputError("task: give a task (1, 2 or 3) or runs", field="task")
+        task = 1  # neither: the first task's runs (the schema cannot require one of two)
     return compare_service.compare(services.db, services.keys, services.compare_cache, task,
                                    keys, grid_points, run_ids=run_ids, condition=condition,
                                    budget=budget, protocol=protocol)

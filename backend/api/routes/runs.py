@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, Query
+from pydantic import Field, StringConstraints
 
 from backend.api.deps import Authorized, CanRead, ServicesDep
 from backend.api.errors import SafeJSONResponse
@@ -45,6 +46,13 @@ router = APIRouter(prefix="/api/runs", tags=["runs"])
 
 RunId = PathId
 MAX_KEYS = 100
+_NAME = r"[A-Za-z0-9_./:<>\[\]-]{1,200}"
+TagList = Annotated[str, Field(json_schema_extra={
+    "pattern": rf"^[^,]{{0,64}}(,[^,]{{0,64}}){{0,{MAX_TAGS - 1}}}$"})]
+"""Up to MAX_TAGS tags of at most 64 characters each, comma-separated (checked by
+:func:`list_runs`, whose message says so in words)."""
+KeyList = Annotated[str, StringConstraints(pattern=rf"^{_NAME}(,{_NAME})*,?$")]
+"""Metric names (``MetricName``), comma-separated."""
 
 
 @router.post("", status_code=201, dependencies=[Authorized])
@@ -62,27 +70,28 @@ def list_runs(
     study: QueryId = None,
     offset: Offset = 0,
     limit: Limit = 50,
-    tag: Annotated[list[str] | None, Query(
+    tag: Annotated[list[TagList] | None, Query(
         max_length=MAX_TAGS, description="runs with every one of these tags (repeat or "
                                          "comma-separate)")] = None,
     q: Annotated[str | None, Query(max_length=200,
                                    description="text in the name or the notes")] = None,
-    config: Annotated[list[str] | None, Query(
+    config: Annotated[list[filters.FilterText] | None, Query(
         max_length=filters.MAX_FILTERS,
         description="config filters such as 'lr < 1e-4' or 'n_envs = 8' (repeat; all hold)",
     )] = None,
     archived: Annotated[ArchivedFilter, Query(
         description="exclude (default): archived runs are left out; include; only")
     ] = "exclude",
-    ids: Annotated[list[int] | None, Query(max_length=500,
-                                           description="only these runs")] = None,
+    ids: Annotated[list[Annotated[int, Field(ge=1, le=MAX_ID)]] | None, Query(
+        max_length=500, description="only these runs")] = None,
 ) -> Page[RunPublic]:
-    tags = [t.strip() for raw in (tag or []) for t in raw.split(",") if t.strip()]
-    if any(len(t) > 64 for t in tags) or len(tags) > MAX_TAGS:
-        raise InvalidInputError(f"tag: at most {MAX_TAGS} tags of at most 64 characters",
-                                field="tag")
-    if ids is not None and any(not 1 <= i <= MAX_ID for i in ids):
-        raise InvalidInputError("ids: run ids are positive integers", field="ids")
+    # Each value as TagList says; the tags are those values' parts, deduplicated.
+    if any(len(parts := raw.split(",")) > MAX_TAGS or any(len(p) > 64 for p in parts)
+           for raw in tag or []):
+        raise InvalidInputError(f"tag: at most {MAX_TAGS} tags of at most 64 characters "
+                                "in one value", field="tag")
+    tags = list(dict.fromkeys(t.strip() for raw in (tag or []) for t in raw.split(",")
+                              if t.strip()))
     page = runs.list_runs(services.db, task=task, arch=arch, statuses=status, study=study,
                           offset=offset, limit=limit, tags=tags, q=q,
                           config=filters.parse(config or []), archived=archived,
@@ -159,18 +168,16 @@ def metric_keys(run_id: RunId, services: ServicesDep) -> list[str]:
 def run_metrics(
     run_id: RunId,
     services: ServicesDep,
-    keys: Annotated[list[str] | None, Query(max_length=MAX_KEYS,
-                                            description="repeat or comma-separate")] = None,
+    keys: Annotated[list[KeyList] | None, Query(max_length=MAX_KEYS,
+                                                description="repeat or comma-separate")] = None,
     max_points: Annotated[int | None, Query(ge=3, le=100_000)] = None,
 ) -> SafeJSONResponse:
     """Curves in step order; ``max_points`` downsamples each, keeping its shape (LTTB)."""
     names = [k for raw in (keys or []) for k in raw.split(",") if k]
     if not names:
         names = metrics.list_keys(services.db, run_id)
-    if len(names) > MAX_KEYS:
-        raise InvalidInputError(f"keys: at most {MAX_KEYS} keys per request", field="keys")
-    if any(len(n) > 200 for n in names):
-        raise InvalidInputError("keys: a metric name has at most 200 characters", field="keys")
+    # A run has at most HDDRL_MAX_METRIC_KEYS_PER_RUN names: that bounds the answer, however
+    # many names the request lists (each at most 200 characters, as the schema says).
     # Serialized here, not validated again against the response model: curves are big.
     return SafeJSONResponse(metrics.curves(services.db, services.keys, run_id,
                                            list(dict.fromkeys(names)), max_points))

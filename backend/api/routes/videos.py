@@ -10,7 +10,7 @@ from fastapi.responses import FileResponse
 from backend.api.deps import Authorized, CanRead, ServicesDep
 from backend.api.params import PathId
 from backend.services import videos
-from backend.services.videos import VideoOptions, VideoPublic, VideoRequest
+from backend.services.videos import ReplayVideoOptions, VideoOptions, VideoPublic, VideoRequest
 
 router = APIRouter(tags=["videos"])
 
@@ -26,10 +26,10 @@ def _answer(response: Response, video: VideoPublic) -> VideoPublic:
 
 @router.post("/api/replays/{replay_id}/video", dependencies=[Authorized], responses=_QUEUED)
 def replay_video(replay_id: PathId, services: ServicesDep, response: Response,
-                 body: VideoOptions | None = None) -> VideoPublic:
+                 body: ReplayVideoOptions | None = None) -> VideoPublic:
     """Render the replay as an MP4 and a GIF preview (idempotent: the same request gets
     the same video, queued, rendering or done)."""
-    options = body or VideoOptions()
+    options = body or ReplayVideoOptions()
     request = VideoRequest(replay_ids=[replay_id], **options.model_dump())
     video, _ = videos.request(services.db, services.store, services.settings, request)
     return _answer(response, video)

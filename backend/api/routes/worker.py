@@ -77,7 +77,7 @@ def append_metrics(job_id: JobId, body: MetricBatch, services: ServicesDep) -> M
                                                         "format": "binary"}}}}})
 async def upload_artifact(
     job_id: JobId,
-    name: str,
+    name: Annotated[str, PathParam(max_length=400, pattern=artifacts.ARTIFACT_NAME)],
     request: Request,
     services: ServicesDep,
     x_lease: Annotated[Lease, Header()],

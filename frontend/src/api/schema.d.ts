@@ -11,7 +11,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Download Artifact */
+        /**
+         * Download Artifact
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["download_artifact_api_artifacts__artifact_id__get"];
         put?: never;
         post?: never;
@@ -52,6 +55,8 @@ export interface paths {
         /**
          * Export Runs
          * @description Several runs as one bundle (``?run=1&run=2``).
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["export_runs_api_bundle_get"];
         put?: never;
@@ -73,6 +78,8 @@ export interface paths {
          * Compare
          * @description The paper's table layout plus mean/std curves across seeds, for all runs of ``task``
          *     or for the selected ``runs`` of one task (``task`` if they have runs of it).
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["compare_api_compare_get"];
         put?: never;
@@ -93,6 +100,8 @@ export interface paths {
         /**
          * Estimate Launch
          * @description Wall time of ``runs`` runs of ``total_steps`` each, from recent runs' throughput.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["estimate_launch_api_estimate_get"];
         put?: never;
@@ -110,7 +119,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Evaluation */
+        /**
+         * Read Evaluation
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_evaluation_api_evaluations__evaluation_id__get"];
         put?: never;
         post?: never;
@@ -127,7 +139,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Evaluation Episodes */
+        /**
+         * Evaluation Episodes
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["evaluation_episodes_api_evaluations__evaluation_id__episodes_get"];
         put?: never;
         post?: never;
@@ -147,6 +162,8 @@ export interface paths {
         /**
          * List Examples
          * @description The example studies this service can load, and whether each is loaded.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["list_examples_api_examples_get"];
         put?: never;
@@ -226,6 +243,8 @@ export interface paths {
          * List Jobs
          * @description Running jobs first, then the queued ones in the order workers will claim them
          *     (``position``), then ended ones, newest first.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["list_jobs_api_jobs_get"];
         put?: never;
@@ -243,7 +262,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Job */
+        /**
+         * Read Job
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_job_api_jobs__job_id__get"];
         put?: never;
         post?: never;
@@ -289,6 +311,8 @@ export interface paths {
          * Read Meta
          * @description What the dashboard offers and how the service checks it, from the engine's own
          *     definitions and this service's limits.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["read_meta_api_meta_get"];
         put?: never;
@@ -309,6 +333,8 @@ export interface paths {
         /**
          * Paper Reference
          * @description Tables 1-3 of the paper (spec section 10), rows keyed by arch code and variant.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["paper_reference_api_reference_get"];
         put?: never;
@@ -326,7 +352,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Replay */
+        /**
+         * Read Replay
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_replay_api_replays__replay_id__get"];
         put?: never;
         post?: never;
@@ -367,6 +396,8 @@ export interface paths {
         /**
          * Reproduction
          * @description The paper's findings F1-F5 per task, with our runs' evidence and a verdict.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["reproduction_api_reproduction_get"];
         put?: never;
@@ -384,7 +415,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Runs */
+        /**
+         * List Runs
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["list_runs_api_runs_get"];
         put?: never;
         /** Create Run */
@@ -402,7 +436,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Run */
+        /**
+         * Read Run
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_run_api_runs__run_id__get"];
         put?: never;
         post?: never;
@@ -444,7 +481,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Artifacts */
+        /**
+         * List Artifacts
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["list_artifacts_api_runs__run_id__artifacts_get"];
         put?: never;
         post?: never;
@@ -464,6 +504,8 @@ export interface paths {
         /**
          * Export Run
          * @description The run (and the transfer source it loads) as a bundle.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["export_run_api_runs__run_id__bundle_get"];
         put?: never;
@@ -498,7 +540,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Evaluations */
+        /**
+         * List Evaluations
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["list_evaluations_api_runs__run_id__evaluations_get"];
         put?: never;
         /** Create Evaluation */
@@ -516,7 +561,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Run Jobs */
+        /**
+         * Run Jobs
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["run_jobs_api_runs__run_id__jobs_get"];
         put?: never;
         post?: never;
@@ -533,7 +581,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Metric Keys */
+        /**
+         * Metric Keys
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["metric_keys_api_runs__run_id__metric_keys_get"];
         put?: never;
         post?: never;
@@ -553,6 +604,8 @@ export interface paths {
         /**
          * Run Metrics
          * @description Curves in step order; ``max_points`` downsamples each, keeping its shape (LTTB).
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["run_metrics_api_runs__run_id__metrics_get"];
         put?: never;
@@ -573,6 +626,8 @@ export interface paths {
         /**
          * List Replays
          * @description Live rollouts first (newest first), then evaluation episodes; each links the viewer.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["list_replays_api_runs__run_id__replays_get"];
         put?: never;
@@ -648,7 +703,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Studies */
+        /**
+         * List Studies
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["list_studies_api_studies_get"];
         put?: never;
         /** Create Study */
@@ -666,7 +724,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Study */
+        /**
+         * Read Study
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_study_api_studies__study_id__get"];
         put?: never;
         post?: never;
@@ -708,6 +769,8 @@ export interface paths {
         /**
          * Export Study
          * @description Every run of the study, with evaluations and replays, as a bundle.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["export_study_api_studies__study_id__bundle_get"];
         put?: never;
@@ -763,7 +826,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Read Video */
+        /**
+         * Read Video
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["read_video_api_videos__video_id__get"];
         put?: never;
         post?: never;
@@ -780,7 +846,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Video Gif */
+        /**
+         * Video Gif
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["video_gif_api_videos__video_id__preview_gif_get"];
         put?: never;
         post?: never;
@@ -797,7 +866,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Video Mp4 */
+        /**
+         * Video Mp4
+         * @description Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
+         */
         get: operations["video_mp4_api_videos__video_id__video_mp4_get"];
         put?: never;
         post?: never;
@@ -863,6 +935,8 @@ export interface paths {
         /**
          * Read Watch
          * @description The watch's state and, per run, its colour and (once ready) replay and outcome.
+         *
+         *     Open without a token to clients on the service's own machine (loopback) while HDDRL_OPEN_LOCAL_READS is true (the default); everyone else needs a token (either). By design: see docs/service.md, Security.
          */
         get: operations["read_watch_api_watch__watch_id__get"];
         put?: never;
@@ -1362,6 +1436,32 @@ export interface components {
         } & {
             [key: string]: unknown;
         };
+        /**
+         * ErrorBody
+         * @description Every error answer of the service (``backend.api.errors``).
+         */
+        ErrorBody: {
+            /** Detail */
+            detail: string;
+            /** Error */
+            error: string;
+            /**
+             * Errors
+             * @default null
+             */
+            errors?: components["schemas"]["FieldProblem"][] | null;
+            /** Field */
+            field: string | null;
+            $defs: {
+                /** FieldProblem */
+                FieldProblem: {
+                    /** Field */
+                    field: string;
+                    /** Message */
+                    message: string;
+                };
+            };
+        };
         /** EvaluationCreate */
         EvaluationCreate: {
             /** Conditions */
@@ -1510,6 +1610,13 @@ export interface components {
              */
             type: "integer" | "number" | "boolean" | "string" | "integer[]" | "number[]" | "string[]" | "boolean[]";
         };
+        /** FieldProblem */
+        FieldProblem: {
+            /** Field */
+            field: string;
+            /** Message */
+            message: string;
+        };
         /**
          * Finding
          * @description One of the paper's findings (F1-F5) and what our runs say about it.
@@ -1637,11 +1744,6 @@ export interface components {
         HeartbeatReply: {
             /** Cancel */
             cancel: boolean;
-        };
-        /** HTTPValidationError */
-        HTTPValidationError: {
-            /** Detail */
-            detail?: components["schemas"]["ValidationError"][];
         };
         /** ImportedRun */
         ImportedRun: {
@@ -2072,6 +2174,18 @@ export interface components {
             /** Viewer Url */
             viewer_url: string;
         };
+        /**
+         * ReplayVideoOptions
+         * @description How the video of one replay looks.
+         */
+        ReplayVideoOptions: {
+            /** Colors */
+            colors?: string[] | null;
+            /** Height */
+            height?: number | null;
+            /** Width */
+            width?: number | null;
+        };
         /** ReproductionResponse */
         ReproductionResponse: {
             /** Budget */
@@ -2112,9 +2226,93 @@ export interface components {
             arch: "cen" | "dec" | "cc" | "cd" | "dd" | "dc" | "joint" | "cj";
             /** Llc From */
             llc_from?: number | null;
-            /** Overrides */
+            /**
+             * Overrides
+             * @description Each key's type and bounds are stated; the engine also checks the combinations (``batch_size`` at least ``n_envs``, the ``mujoco`` backend on the cpu only, ``total_steps / checkpoint_every`` within HDDRL_MAX_MILESTONES, ...): a combination it refuses is a 422 naming the field.
+             */
             overrides?: {
-                [key: string]: unknown;
+                /** @description Adam epsilon (TF1 default). */
+                adam_eps?: number;
+                /** @description After each iteration: coeff x1.5 if KL > 2 target, x0.5 if KL < target / 2. */
+                adaptive_kl?: boolean;
+                /**
+                 * @description Simulation backend: ``mujoco`` (C MuJoCo, exact) or ``warp`` (MuJoCo Warp, all envs of a pack as worlds of one batched simulation; the ``warp`` extra, docs/warp.md).
+                 * @enum {string}
+                 */
+                backend?: "mujoco" | "warp";
+                /** @description Physics steps collected per iteration (all environments together). */
+                batch_size?: number;
+                /** @description Bootstrap values at the time limit (the reference did not). */
+                bootstrap_timeouts?: boolean;
+                /** @description Physics steps between milestone checkpoints (``checkpoints/step-<N>.pt``, N the steps trained; weights and normalisers only, about a third of the resume checkpoint): one at the first iteration at or past each multiple, and one when training ends; evaluations and comparisons at a common budget use them. 0: only the final one. */
+                checkpoint_every?: number;
+                /** @description PPO ratio clip (RLlib ``clip_param``). */
+                clip_range?: number;
+                /** @description On a CUDA device, replay the 5 substeps as one captured CUDA graph (false: launch their kernels one by one); a capture that fails is an error, never a silent fallback. */
+                cuda_graph?: boolean;
+                /** @description Where the ``warp`` backend simulates: ``cpu``, ``cuda`` or ``cuda:N`` (``mujoco``: cpu only); the policy and PPO run on the same torch device. */
+                device?: string;
+                /** @description Entropy bonus weight (RLlib ``entropy_coeff``; 0 as in the reference). */
+                ent_coef?: number;
+                /** @description Threads stepping the environments in this process (``env_workers`` 1); None: one per CPU this process may use. Results do not depend on it. */
+                env_threads?: number | null;
+                /** @description Processes that step the environments (1: in this process); None picks one per core (at most n_envs / 2). Results do not depend on it. Default 1: on a 2-core machine the learner and the workers compete and it did not pay. */
+                env_workers?: number | null;
+                /** @description SGD passes over the train batch per iteration (RLlib ``num_sgd_iter``; flat key ``epochs``). */
+                epochs?: number;
+                /** @description Keep a transferred low level's normaliser fixed (recommendation 10). */
+                freeze_llc_normalizer?: boolean;
+                /** @description GAE lambda, per decision of this level. */
+                gae_lambda?: number;
+                /** @description Discount per decision of this level (a high level discounts per window). */
+                gamma?: number;
+                /** @description Hidden xavier_uniform gain 1, both heads gain 0.1 (RLlib's 0.01-scaled VarianceScaling), zero biases. False: SB3 orthogonal init (sqrt 2, 0.01, 1). */
+                glorot_init?: boolean;
+                /** @description Hidden layer widths of actor and critic (tanh). */
+                hidden?: number[];
+                /** @description High-level period tau, in physics steps. */
+                hl_period?: number;
+                /** @description Initial coefficient of the KL(old || new) penalty added to the loss. */
+                kl_coeff?: number;
+                /** @description KL target of the adaptive coefficient. */
+                kl_target?: number;
+                /** @description Model fidelity switch (spec 1.3): the reference's capsule masses. */
+                legacy_capsule_mass?: boolean;
+                /** @description Adam learning rate (constant); None: the task's (3e-4 in Task 1, 3e-5 in Tasks 2, 3). */
+                lr?: number | null;
+                /** @description LSTM cell size of the recurrent variant. */
+                lstm_size?: number;
+                /** @description Per-controller global gradient norm clip (RLlib ``grad_clip``). */
+                max_grad_norm?: number;
+                /** @description Transitions per minibatch, per controller (RLlib ``sgd_minibatch_size``); recurrent: time steps. */
+                minibatch_size?: number;
+                /** @description Parallel environments. */
+                n_envs?: number;
+                /** @description Another name of epochs. */
+                n_epochs?: number;
+                /** @description Standardise advantages per controller over the whole train batch. */
+                normalize_advantage?: boolean;
+                /** @description The PPO settings as the engine's nested mapping (each key at most once, flat or here). */
+                ppo?: Record<string, never>;
+                /**
+                 * @description The training rollout loop: ``host`` (numpy, run by run) or ``device`` (batched over the runs of a pack as torch tensors on the simulation's device). The two draw their action noise differently, so a run keeps its loop (docs/warp.md).
+                 * @enum {string}
+                 */
+                rollout?: "host" | "device";
+                /** @description Truncated BPTT sequence length of the recurrent variant (RLlib ``max_seq_len``). */
+                seq_len?: number;
+                /** @description Training terrain (the reference trained on flat ground only). */
+                smoothness?: number;
+                /** @description Model fidelity switch (spec 1.3): the reference's stale inverse weights. */
+                stale_invweight?: boolean;
+                /** @description Actor head outputs 2 * act_dim (mean, log-std); False: a free log-std per controller. */
+                state_dependent_std?: boolean;
+                /** @description Intra-op threads for PyTorch. */
+                torch_threads?: number;
+                /** @description Absolute clip of the value change around the old value; the loss is max(unclipped, clipped) squared error. None: unclipped squared error. */
+                vf_clip?: number | null;
+                /** @description Value loss weight (RLlib ``vf_loss_coeff``); the value loss has no 1/2 factor. */
+                vf_coef?: number;
             };
             /**
              * Seed
@@ -2128,7 +2326,7 @@ export interface components {
             task: 1 | 2 | 3;
             /** Total Steps */
             total_steps?: number | null;
-        };
+        } & (unknown & unknown);
         /**
          * RunLabel
          * @description What a user called a compared run: its name and tags (Compare's legends show them).
@@ -2256,9 +2454,93 @@ export interface components {
              * @default
              */
             name?: string;
-            /** Overrides */
+            /**
+             * Overrides
+             * @description Each key's type and bounds are stated; the engine also checks the combinations (``batch_size`` at least ``n_envs``, the ``mujoco`` backend on the cpu only, ``total_steps / checkpoint_every`` within HDDRL_MAX_MILESTONES, ...): a combination it refuses is a 422 naming the field.
+             */
             overrides?: {
-                [key: string]: unknown;
+                /** @description Adam epsilon (TF1 default). */
+                adam_eps?: number;
+                /** @description After each iteration: coeff x1.5 if KL > 2 target, x0.5 if KL < target / 2. */
+                adaptive_kl?: boolean;
+                /**
+                 * @description Simulation backend: ``mujoco`` (C MuJoCo, exact) or ``warp`` (MuJoCo Warp, all envs of a pack as worlds of one batched simulation; the ``warp`` extra, docs/warp.md).
+                 * @enum {string}
+                 */
+                backend?: "mujoco" | "warp";
+                /** @description Physics steps collected per iteration (all environments together). */
+                batch_size?: number;
+                /** @description Bootstrap values at the time limit (the reference did not). */
+                bootstrap_timeouts?: boolean;
+                /** @description Physics steps between milestone checkpoints (``checkpoints/step-<N>.pt``, N the steps trained; weights and normalisers only, about a third of the resume checkpoint): one at the first iteration at or past each multiple, and one when training ends; evaluations and comparisons at a common budget use them. 0: only the final one. */
+                checkpoint_every?: number;
+                /** @description PPO ratio clip (RLlib ``clip_param``). */
+                clip_range?: number;
+                /** @description On a CUDA device, replay the 5 substeps as one captured CUDA graph (false: launch their kernels one by one); a capture that fails is an error, never a silent fallback. */
+                cuda_graph?: boolean;
+                /** @description Where the ``warp`` backend simulates: ``cpu``, ``cuda`` or ``cuda:N`` (``mujoco``: cpu only); the policy and PPO run on the same torch device. */
+                device?: string;
+                /** @description Entropy bonus weight (RLlib ``entropy_coeff``; 0 as in the reference). */
+                ent_coef?: number;
+                /** @description Threads stepping the environments in this process (``env_workers`` 1); None: one per CPU this process may use. Results do not depend on it. */
+                env_threads?: number | null;
+                /** @description Processes that step the environments (1: in this process); None picks one per core (at most n_envs / 2). Results do not depend on it. Default 1: on a 2-core machine the learner and the workers compete and it did not pay. */
+                env_workers?: number | null;
+                /** @description SGD passes over the train batch per iteration (RLlib ``num_sgd_iter``; flat key ``epochs``). */
+                epochs?: number;
+                /** @description Keep a transferred low level's normaliser fixed (recommendation 10). */
+                freeze_llc_normalizer?: boolean;
+                /** @description GAE lambda, per decision of this level. */
+                gae_lambda?: number;
+                /** @description Discount per decision of this level (a high level discounts per window). */
+                gamma?: number;
+                /** @description Hidden xavier_uniform gain 1, both heads gain 0.1 (RLlib's 0.01-scaled VarianceScaling), zero biases. False: SB3 orthogonal init (sqrt 2, 0.01, 1). */
+                glorot_init?: boolean;
+                /** @description Hidden layer widths of actor and critic (tanh). */
+                hidden?: number[];
+                /** @description High-level period tau, in physics steps. */
+                hl_period?: number;
+                /** @description Initial coefficient of the KL(old || new) penalty added to the loss. */
+                kl_coeff?: number;
+                /** @description KL target of the adaptive coefficient. */
+                kl_target?: number;
+                /** @description Model fidelity switch (spec 1.3): the reference's capsule masses. */
+                legacy_capsule_mass?: boolean;
+                /** @description Adam learning rate (constant); None: the task's (3e-4 in Task 1, 3e-5 in Tasks 2, 3). */
+                lr?: number | null;
+                /** @description LSTM cell size of the recurrent variant. */
+                lstm_size?: number;
+                /** @description Per-controller global gradient norm clip (RLlib ``grad_clip``). */
+                max_grad_norm?: number;
+                /** @description Transitions per minibatch, per controller (RLlib ``sgd_minibatch_size``); recurrent: time steps. */
+                minibatch_size?: number;
+                /** @description Parallel environments. */
+                n_envs?: number;
+                /** @description Another name of epochs. */
+                n_epochs?: number;
+                /** @description Standardise advantages per controller over the whole train batch. */
+                normalize_advantage?: boolean;
+                /** @description The PPO settings as the engine's nested mapping (each key at most once, flat or here). */
+                ppo?: Record<string, never>;
+                /**
+                 * @description The training rollout loop: ``host`` (numpy, run by run) or ``device`` (batched over the runs of a pack as torch tensors on the simulation's device). The two draw their action noise differently, so a run keeps its loop (docs/warp.md).
+                 * @enum {string}
+                 */
+                rollout?: "host" | "device";
+                /** @description Truncated BPTT sequence length of the recurrent variant (RLlib ``max_seq_len``). */
+                seq_len?: number;
+                /** @description Training terrain (the reference trained on flat ground only). */
+                smoothness?: number;
+                /** @description Model fidelity switch (spec 1.3): the reference's stale inverse weights. */
+                stale_invweight?: boolean;
+                /** @description Actor head outputs 2 * act_dim (mean, log-std); False: a free log-std per controller. */
+                state_dependent_std?: boolean;
+                /** @description Intra-op threads for PyTorch. */
+                torch_threads?: number;
+                /** @description Absolute clip of the value change around the old value; the loss is max(unclipped, clipped) squared error. None: unclipped squared error. */
+                vf_clip?: number | null;
+                /** @description Value loss weight (RLlib ``vf_loss_coeff``); the value loss has no 1/2 factor. */
+                vf_coef?: number;
             };
             /** Seeds */
             seeds: number[];
@@ -2266,6 +2548,102 @@ export interface components {
             tasks: (1 | 2 | 3)[];
             /** Total Steps */
             total_steps?: number | null;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
+        } | {
+            archs?: unknown;
+            seeds?: unknown;
+            tasks?: unknown;
         };
         /** StudyPatch */
         StudyPatch: {
@@ -2421,19 +2799,6 @@ export interface components {
             /** Viewer Token */
             viewer_token: string;
         };
-        /** ValidationError */
-        ValidationError: {
-            /** Context */
-            ctx?: Record<string, never>;
-            /** Input */
-            input?: unknown;
-            /** Location */
-            loc: (string | number)[];
-            /** Message */
-            msg: string;
-            /** Error Type */
-            type: string;
-        };
         /**
          * Variant
          * @description How a run starts: from scratch, or from a Task-1 run's weights (the paper's TL).
@@ -2518,6 +2883,18 @@ export interface components {
             replay_ids: number[];
             /** Width */
             width?: number | null;
+        } | {
+            colors?: null | unknown;
+            replay_ids?: unknown;
+        } | {
+            colors?: null | unknown;
+            replay_ids?: unknown;
+        } | {
+            colors?: null | unknown;
+            replay_ids?: unknown;
+        } | {
+            colors?: null | unknown;
+            replay_ids?: unknown;
         };
         /**
          * VideoTask
@@ -2680,11 +3057,13 @@ export type SchemaCurveMeta = components['schemas']['CurveMeta'];
 export type SchemaDeleteReport = components['schemas']['DeleteReport'];
 export type SchemaEpisodePublic = components['schemas']['EpisodePublic'];
 export type SchemaEpisodeRecord = components['schemas']['EpisodeRecord'];
+export type SchemaErrorBody = components['schemas']['ErrorBody'];
 export type SchemaEvaluationCreate = components['schemas']['EvaluationCreate'];
 export type SchemaEvaluationPublic = components['schemas']['EvaluationPublic'];
 export type SchemaEvaluationResult = components['schemas']['EvaluationResult'];
 export type SchemaExamplePublic = components['schemas']['ExamplePublic'];
 export type SchemaFieldMeta = components['schemas']['FieldMeta'];
+export type SchemaFieldProblem = components['schemas']['FieldProblem'];
 export type SchemaFinding = components['schemas']['Finding'];
 export type SchemaFindingGroup = components['schemas']['FindingGroup'];
 export type SchemaFindingPart = components['schemas']['FindingPart'];
@@ -2692,7 +3071,6 @@ export type SchemaFinish = components['schemas']['Finish'];
 export type SchemaHealth = components['schemas']['Health'];
 export type SchemaHeartbeat = components['schemas']['Heartbeat'];
 export type SchemaHeartbeatReply = components['schemas']['HeartbeatReply'];
-export type SchemaHttpValidationError = components['schemas']['HTTPValidationError'];
 export type SchemaImportedRun = components['schemas']['ImportedRun'];
 export type SchemaImportResult = components['schemas']['ImportResult'];
 export type SchemaImprovement = components['schemas']['Improvement'];
@@ -2717,6 +3095,7 @@ export type SchemaQueueJob = components['schemas']['QueueJob'];
 export type SchemaReplayPublic = components['schemas']['ReplayPublic'];
 export type SchemaReplaySource = components['schemas']['ReplaySource'];
 export type SchemaReplaySummary = components['schemas']['ReplaySummary'];
+export type SchemaReplayVideoOptions = components['schemas']['ReplayVideoOptions'];
 export type SchemaReproductionResponse = components['schemas']['ReproductionResponse'];
 export type SchemaResumeInfo = components['schemas']['ResumeInfo'];
 export type SchemaResumeRequest = components['schemas']['ResumeRequest'];
@@ -2735,7 +3114,6 @@ export type SchemaTerrainMeta = components['schemas']['TerrainMeta'];
 export type SchemaTerrainPublic = components['schemas']['TerrainPublic'];
 export type SchemaTerrainStats = components['schemas']['TerrainStats'];
 export type SchemaTokenCheck = components['schemas']['TokenCheck'];
-export type SchemaValidationError = components['schemas']['ValidationError'];
 export type SchemaVariant = components['schemas']['Variant'];
 export type SchemaVideoOptions = components['schemas']['VideoOptions'];
 export type SchemaVideoProgress = components['schemas']['VideoProgress'];
@@ -2768,13 +3146,60 @@ export interface operations {
                     "application/octet-stream": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2795,6 +3220,35 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TokenCheck"];
+                };
+            };
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2819,13 +3273,60 @@ export interface operations {
                     "application/x-tar": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2842,7 +3343,7 @@ export interface operations {
                 grid_points?: 10 | 25 | 50 | 100 | 250 | 500;
                 /** @description the evaluation protocol the cells pool (a key from the response's protocols); absent: the paper's (100 sampled episodes on 1.0 / 0.8 / 0.6, nominal) where any run has it, else the one most runs have */
                 protocol?: string | null;
-                /** @description comma-separated run ids */
+                /** @description comma-separated run ids (1 to 500) */
                 runs?: string | null;
                 /** @description 1, 2 or 3 */
                 task?: number | null;
@@ -2862,13 +3363,51 @@ export interface operations {
                     "application/json": components["schemas"]["CompareResponse"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2897,13 +3436,42 @@ export interface operations {
                     "application/json": components["schemas"]["backend__services__estimate__Estimate"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2928,13 +3496,51 @@ export interface operations {
                     "application/json": components["schemas"]["EvaluationPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2959,13 +3565,51 @@ export interface operations {
                     "application/json": components["schemas"]["EpisodePublic"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -2986,6 +3630,35 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ExamplePublic"][];
+                };
+            };
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3019,13 +3692,87 @@ export interface operations {
                     "application/json": components["schemas"]["ImportResult"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3046,6 +3793,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3070,6 +3837,89 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ImportResult"];
+                };
+            };
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3099,13 +3949,42 @@ export interface operations {
                     "application/json": components["schemas"]["Page_QueueJob_"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3130,13 +4009,51 @@ export interface operations {
                     "application/json": components["schemas"]["QueueJob"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3165,13 +4082,87 @@ export interface operations {
                     "application/json": components["schemas"]["QueueJob"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3196,13 +4187,87 @@ export interface operations {
                     "application/json": components["schemas"]["QueueJob"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3223,6 +4288,35 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Meta"];
+                };
+            };
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3249,13 +4343,42 @@ export interface operations {
                     };
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3280,13 +4403,60 @@ export interface operations {
                     "application/json": components["schemas"]["ReplayPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3302,7 +4472,7 @@ export interface operations {
         };
         requestBody?: {
             content: {
-                "application/json": components["schemas"]["VideoOptions"] | null;
+                "application/json": components["schemas"]["ReplayVideoOptions"] | null;
             };
         };
         responses: {
@@ -3324,13 +4494,87 @@ export interface operations {
                     "application/json": components["schemas"]["VideoPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3356,13 +4600,42 @@ export interface operations {
                     "application/json": components["schemas"]["ReproductionResponse"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3403,13 +4676,42 @@ export interface operations {
                     "application/json": components["schemas"]["Page_RunPublic_"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3436,13 +4738,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3467,13 +4843,51 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3501,13 +4915,87 @@ export interface operations {
                     "application/json": components["schemas"]["DeleteReport"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3536,13 +5024,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3567,13 +5129,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3601,13 +5237,51 @@ export interface operations {
                     "application/json": components["schemas"]["ArtifactPublic"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3632,13 +5306,60 @@ export interface operations {
                     "application/x-tar": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3663,13 +5384,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3694,13 +5489,51 @@ export interface operations {
                     "application/json": components["schemas"]["EvaluationPublic"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3729,13 +5562,87 @@ export interface operations {
                     "application/json": components["schemas"]["EvaluationPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3760,13 +5667,51 @@ export interface operations {
                     "application/json": components["schemas"]["JobPublic"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3791,13 +5736,51 @@ export interface operations {
                     "application/json": string[];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3828,13 +5811,51 @@ export interface operations {
                     };
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3863,13 +5884,51 @@ export interface operations {
                     "application/json": components["schemas"]["ReplaySummary"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3894,13 +5953,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3929,13 +6062,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3962,13 +6169,87 @@ export interface operations {
                     "application/json": components["schemas"]["RunPublic"][];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -3995,13 +6276,42 @@ export interface operations {
                     "application/json": components["schemas"]["Page_StudyPublic_"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4028,13 +6338,87 @@ export interface operations {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4059,13 +6443,51 @@ export interface operations {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4092,13 +6514,87 @@ export interface operations {
                     "application/json": components["schemas"]["DeleteReport"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4127,13 +6623,87 @@ export interface operations {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4158,13 +6728,87 @@ export interface operations {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4189,13 +6833,60 @@ export interface operations {
                     "application/x-tar": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4220,13 +6911,87 @@ export interface operations {
                     "application/json": components["schemas"]["StudyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4262,13 +7027,87 @@ export interface operations {
                     "application/json": components["schemas"]["VideoPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4293,13 +7132,51 @@ export interface operations {
                     "application/json": components["schemas"]["VideoPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4324,13 +7201,60 @@ export interface operations {
                     "image/gif": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4355,13 +7279,60 @@ export interface operations {
                     "video/mp4": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4392,13 +7363,33 @@ export interface operations {
                 };
                 content?: never;
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4434,13 +7425,87 @@ export interface operations {
                     "application/json": components["schemas"]["WatchPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4465,13 +7530,51 @@ export interface operations {
                     "application/json": components["schemas"]["WatchPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4509,13 +7612,87 @@ export interface operations {
                     "application/json": components["schemas"]["VideoPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4549,13 +7726,87 @@ export interface operations {
                 };
                 content?: never;
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4589,13 +7840,87 @@ export interface operations {
                 };
                 content?: never;
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4630,13 +7955,87 @@ export interface operations {
                     "application/json": components["schemas"]["ArtifactPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4665,13 +8064,87 @@ export interface operations {
                     "application/json": components["schemas"]["JobPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4700,13 +8173,87 @@ export interface operations {
                     "application/json": components["schemas"]["HeartbeatReply"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4735,13 +8282,87 @@ export interface operations {
                     "application/json": components["schemas"]["MetricAppendResult"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
@@ -4768,13 +8389,87 @@ export interface operations {
                 };
                 content?: never;
             };
-            /** @description Validation Error */
+            /** @description Unknown Host header (only the service's own names are answered), or a bad request */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A valid 'Authorization: Bearer <token>' is needed */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No such resource */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The resource is not in a state that allows this (or the file is unreadable) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The request body is larger than the service accepts */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A value in the request is invalid (``field`` names it) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description A queue limit is reached (``field`` names what, the message the setting); retry once some jobs have ended */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The database is busy; retry after ``Retry-After`` seconds */
+            503: {
+                headers: {
+                    /** @description seconds */
+                    "Retry-After"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description The service's disk is full */
+            507: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };

@@ -40,11 +40,12 @@ def test_milestones_evaluations_at_a_step_and_compare_at_a_budget(tmp_path: Path
                              "checkpoints/step-600.pt": 600}, ckpts
 
             body = {"episodes": 2, "smoothness": [1.0], "seed": 7}
-            # No checkpoint near the step asked for, or a bad one: 422 naming the field.
+            # No checkpoint near the step asked for (409: the run's), or a bad one (422):
+            # either names the field.
             for bad, why in ((1000, "no checkpoint within 10% of 1,000"), (0, ""),
                              ("400", ""), (-5, "")):
                 r = c.post(f"/api/runs/{run['id']}/evaluations", json={**body, "step": bad})
-                assert r.status_code == 422, (bad, r.text)
+                assert r.status_code == (409 if bad == 1000 else 422), (bad, r.text)
                 assert r.json()["field"] == "step" and why in r.json()["detail"], r.text
             at = c.post(f"/api/runs/{run['id']}/evaluations", json={**body, "step": 390})
             assert at.status_code == 201, at.text
