@@ -13,7 +13,8 @@ const EPISODE_ORDER = [
   "episode/return_high", "episode/return_low",
 ];
 const SPEED = new Set(["steps_per_second", "time/collect_s", "time/train_s"]);
-const LEG = /^(.*)_(FL|FR|HL|HR)$/;
+// A per-leg term (``ctrl_cost_FL``, runs before issue 20.8) or a per-motor one (``ctrl_cost_FL_hip``).
+const LEG = /^(.*?)_((?:FL|FR|HL|HR)(?:_hip|_ankle)?)$/;
 const SECTIONS: ChartGroup["section"][] = ["Episode", "Reward terms", "Learning", "Speed", "System", "Other"];
 const LEARNING_ORDER = [
   "policy_loss", "value_loss", "entropy", "kl", "kl_coeff", "clip_fraction", "explained_variance", "grad_norm",
