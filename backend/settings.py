@@ -12,6 +12,9 @@ from typing import Annotated, Any
 from pydantic import Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from worker.render.spec import MAX_VIDEO_PIXELS
+from worker.run.replay import MAX_REPLAY_BYTES
+
 LOOPBACK_HOSTS = frozenset({"127.0.0.1", "::1", "localhost"})
 
 PositiveSeconds = Annotated[float, Field(gt=0, le=86_400)]
@@ -54,8 +57,12 @@ class Settings(BaseSettings):
     sqlite_busy_timeout_ms: int = Field(default=30_000, ge=0, le=600_000)
     max_metric_keys_per_run: int = Field(default=2_000, ge=1, le=1_000_000)
     """Distinct metric names one run may report (the engine logs a few dozen per level)."""
-    max_replay_bytes: int = Field(default=64 * 2**20, ge=1024, le=2**34)
-    """Largest decompressed replay the API reads (a small file can inflate to gigabytes)."""
+    max_replay_bytes: int = Field(default=MAX_REPLAY_BYTES, ge=1024, le=2**34)
+    """Largest decompressed replay the API and the video workers read (a small file can
+    inflate to gigabytes)."""
+    max_video_pixels: int = Field(default=MAX_VIDEO_PIXELS, ge=64 * 64, le=10**12)
+    """Most frames x width x height of one video (a whole Task-3 episode at 1920x1080 is
+    3.3 G; 20,000 frames at 1920x1080, 41 G, would hold a worker for an hour)."""
     # Limits of what one run may ask for on this service (the engine's own are wider);
     # a request beyond one gets 422 naming the field.
     max_n_envs: int = Field(default=64, ge=1, le=256)

@@ -192,7 +192,7 @@ def _claimed(s: Session, settings: Settings, job: Job, lease: str) -> ClaimedJob
                        llc_from=run.llc_from_run_id),
         evaluation_id=ev.id if ev else None, evaluation_config=ev.config if ev else None,
         checkpoint=artifacts.public(ckpt) if ckpt else None,
-        video=videos.task(s, job) if job.kind == JobKind.VIDEO else None,
+        video=videos.task(s, settings, job) if job.kind == JobKind.VIDEO else None,
     )
 
 

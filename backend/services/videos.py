@@ -29,9 +29,14 @@ from backend.models import Artifact, ArtifactKind, Job, JobKind, JobState, Video
 from backend.schemas import MAX_ID, Input
 from backend.services import artifacts, caps
 from backend.services.artifacts import ArtifactStore
-from backend.services.replay_files import ReplayUnreadableError, meta_of
+from backend.services.replay_files import (
+    ReplayTooLargeError,
+    ReplayUnreadableError,
+    meta_of,
+)
 from backend.settings import Settings
-from worker.render.spec import MAX_ACTORS, VideoConfig, VideoError, draw_of
+from worker.render.spec import MAX_ACTORS, VideoConfig, VideoError, draw_of, pixels_message
+from worker.run.safe_npz import NpzTooLargeError, UnsafeNpzError, check_npz
 from worker.service.protocol import ArtifactPublic, VideoTask, video_artifact_names
 
 Color = Annotated[str, StringConstraints(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -163,6 +168,7 @@ def request(db: Database, store: ArtifactStore, settings: Settings,
             draws.append(draw_of(meta, f"replay {a.id}"))
         except VideoError as exc:
             raise ReplayUnreadableError(str(exc)) from None
+    _check_renderable(store, settings, arts, cfg, body)
     for a, d in zip(arts[1:], draws[1:], strict=True):
         if d != draws[0]:
             raise InvalidInputError(
@@ -180,6 +186,34 @@ def request(db: Database, store: ArtifactStore, settings: Settings,
         with db.read() as s:
             video = s.scalars(sa.select(Video).where(Video.key == key)).one()
             return public(video), False
+
+
+def _check_renderable(store: ArtifactStore, settings: Settings, arts: Sequence[Artifact],
+                      cfg: VideoConfig, body: VideoRequest) -> None:
+    """What the worker would refuse, refused here before a job is queued: a replay that
+    unpacks to more than this service reads or whose headers declare more than it holds
+    (409, as ``GET /api/replays/{id}``), and more frames x pixels than
+    ``HDDRL_MAX_VIDEO_PIXELS`` (422 naming the resolution, or the replays at the default
+    one). Reads the files' zip directories and ``.npy`` headers only."""
+    frames = 0
+    for a in arts:
+        path = store.file_of(a)
+        if path is None:
+            raise ReplayUnreadableError(f"replay {a.id} ({a.name}): its file is missing")
+        try:
+            shapes = check_npz(path, settings.max_replay_bytes)
+        except NpzTooLargeError as exc:
+            raise ReplayTooLargeError(f"replay {a.id}: {exc} (HDDRL_MAX_REPLAY_BYTES)"
+                                      ) from None
+        except UnsafeNpzError as exc:
+            raise ReplayUnreadableError(f"replay {a.id} is not a readable replay: {exc}"
+                                        ) from None
+        qpos = shapes.get("qpos") or (0,)
+        frames = max(frames, qpos[0])
+    why = pixels_message(frames, cfg.width, cfg.height, settings.max_video_pixels)
+    if why is not None:
+        field = "width" if body.width is not None or body.height is not None else "replay_ids"
+        raise InvalidInputError(f"{field}: {why}", field=field)
 
 
 def for_watch(db: Database, store: ArtifactStore, settings: Settings, watch_id: int,
@@ -287,14 +321,17 @@ def latest_for(session: Session, arts: Sequence[Artifact]) -> dict[int, VideoPub
 # ---------------------------------------------------------------------------- the job
 
 
-def task(session: Session, job: Job) -> VideoTask:
-    """What the worker that claimed ``job`` renders."""
+def task(session: Session, settings: Settings, job: Job) -> VideoTask:
+    """What the worker that claimed ``job`` renders, with this service's limits (the
+    worker checks them again before it inflates or renders anything)."""
     video = _get(session, int(job.video_id or 0))
     arts = [session.get(Artifact, i) for i in video.replay_ids]
     return VideoTask(video_id=video.id,
                      replays=[artifacts.public(a) for a in arts if a is not None],
                      colors=video.settings.get("colors"),
-                     config=dict(video.settings.get("config") or {}))
+                     config=dict(video.settings.get("config") or {}),
+                     max_replay_bytes=settings.max_replay_bytes,
+                     max_pixels=settings.max_video_pixels)
 
 
 def mirror(session: Session, job: Job, to: JobState, error: str | None,

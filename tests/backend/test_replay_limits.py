@@ -4,39 +4,12 @@ is allocated."""
 
 from __future__ import annotations
 
-import io
-import zipfile
 from pathlib import Path
-from typing import Any
-
-import numpy as np
-from numpy.lib import format as npy
 
 from backend.services.replay_files import MAX_META_BYTES, MetaCache
 from tests.backend.replay_fixtures import claim_own
 from tests.backend.server import ProtocolWorker, create_run, running_server
-from worker.run.replay import REPLAY_VERSION, Recording
-
-
-def _replay(path: Path, meta_pad: int = 0, steps: int = 10) -> Path:
-    meta: dict[str, Any] = {"version": REPLAY_VERSION, "task": 1, "arch": "cen", "seed": 3,
-                            "smoothness": 1.0, "index": 0, "length": steps, "pad": "x" * meta_pad}
-    Recording(qpos=[np.zeros(15, np.float32)] * (steps + 1),
-              actions=[np.zeros(8, np.float32)] * steps, power=[0.0] * steps).save(path, meta)
-    return path
-
-
-def _forged(path: Path, good: Path) -> Path:
-    """``good`` with its qpos header declaring (2^32, 15) over 60 bytes of data."""
-    header = io.BytesIO()
-    npy.write_array_header_1_0(header, {"descr": "<f4", "fortran_order": False,
-                                        "shape": (2**32, 15)})
-    with zipfile.ZipFile(good) as src, zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as dst:
-        for info in src.infolist():
-            data = src.read(info)
-            dst.writestr(info.filename, header.getvalue() + b"\0" * 60
-                         if info.filename == "qpos.npy" else data)
-    return path
+from tests.planted_replays import forged_header, planted_replay
 
 
 def _rss_kib(pid: int) -> int:
@@ -48,7 +21,7 @@ def _rss_kib(pid: int) -> int:
 
 def test_the_meta_cache_is_bounded_by_bytes(tmp_path: Path) -> None:
     cache = MetaCache(max_bytes=64 * 1024)
-    paths = [_replay(tmp_path / f"r{i}.npz", meta_pad=10_000) for i in range(20)]
+    paths = [planted_replay(tmp_path / f"r{i}.npz", meta_pad=10_000) for i in range(20)]
     for i, p in enumerate(paths):
         meta = cache.get(p, f"sha{i}")
         assert meta is not None and meta["task"] == 1 and len(meta["pad"]) == 10_000
@@ -61,8 +34,8 @@ def test_the_meta_cache_is_bounded_by_bytes(tmp_path: Path) -> None:
 
 
 def test_big_metas_and_forged_headers_are_refused_unread(tmp_path: Path) -> None:
-    big = [_replay(tmp_path / f"big{i}.npz", meta_pad=2**20) for i in range(12)]
-    forged = _forged(tmp_path / "forged.npz", _replay(tmp_path / "good.npz"))
+    big = [planted_replay(tmp_path / f"big{i}.npz", meta_pad=2**20) for i in range(12)]
+    forged = forged_header(tmp_path / "forged.npz", planted_replay(tmp_path / "good.npz"))
     with running_server(tmp_path / "data") as server, server.client() as c:
         assert server.proc is not None
         job = claim_own(c, create_run(c, seed=4242))

@@ -22,8 +22,19 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final
 
+import numpy as np
+
 from worker.render.encode import Progress, VideoFiles, render
-from worker.render.spec import RendererUnavailableError, VideoConfig, VideoError, actors_of
+from worker.render.spec import (
+    MAX_VIDEO_PIXELS,
+    RendererUnavailableError,
+    VideoConfig,
+    VideoError,
+    actors_of,
+    check_replay_files,
+    pixels_message,
+)
+from worker.run.replay import MAX_REPLAY_BYTES
 
 if TYPE_CHECKING:
     pass
@@ -61,6 +72,10 @@ class RenderRequest:
     config: dict[str, Any] = field(default_factory=dict)
     colors: list[str] | None = None
     names: list[str] | None = None
+    max_replay_bytes: int = MAX_REPLAY_BYTES
+    """Most bytes one replay may unpack to (checked before it is inflated)."""
+    max_pixels: int = MAX_VIDEO_PIXELS
+    """Most frames x width x height (checked before anything renders)."""
 
 
 def render_in_subprocess(request: RenderRequest, *, progress: Progress | None = None,
@@ -70,7 +85,12 @@ def render_in_subprocess(request: RenderRequest, *, progress: Progress | None = 
     backend, trying EGL, then OSMesa. Raises :class:`VideoError` for bad inputs (not
     retried with another backend) and :class:`RendererUnavailableError` when no backend
     works (with each one's reason)."""
-    VideoConfig.from_dict(request.config)  # bad settings fail here, not in the child
+    cfg = VideoConfig.from_dict(request.config)  # bad settings fail here, not in the child
+    # So do replays no reader may inflate, and too many pixels: at once, with the reason
+    # (in the child, a MemoryError would read as "no backend works").
+    check_replay_files([Path(p) for p in request.replays], cfg,
+                       max_bytes=request.max_replay_bytes, max_pixels=request.max_pixels,
+                       names=request.names)
     failures = []
     for backend in gl_backends():
         kind, message, files = _child(request, backend, progress, should_stop, timeout_s)
@@ -162,13 +182,20 @@ def _main(argv: Sequence[str]) -> int:
         replays = []
         for path in req.replays:
             try:
-                replays.append(load_replay(Path(path)))
+                replays.append(load_replay(Path(path), req.max_replay_bytes))
             except (OSError, ValueError, KeyError) as exc:
                 raise VideoError(f"{Path(path).name} is not a readable replay: {exc}") from None
         draw_of_first = actors_of(replays, req.colors, req.names)  # inputs before GL
         del draw_of_first
+        frames = max(int(np.shape(r["qpos"])[0]) for r in replays)
+        why = pixels_message(frames, cfg.width, cfg.height, req.max_pixels)
+        if why is not None:
+            raise VideoError(why)
     except (VideoError, TypeError, ValueError) as exc:
         say({"error": str(exc), "kind": "input"})
+        return 2
+    except MemoryError:  # the inputs' fault, not GL's: no other backend is tried
+        say({"error": "out of memory reading the replays", "kind": "input"})
         return 2
     try:
         import mujoco

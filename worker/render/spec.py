@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, fields
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
@@ -21,6 +22,10 @@ MAX_ACTORS: Final = 4
 """Most replays one video shows together (the side-by-side view shows two to four)."""
 MAX_FRAMES: Final = 20_000
 """Most frames one video renders (Task 3's 1600 steps fit many times over)."""
+MAX_VIDEO_PIXELS: Final = 4_000_000_000
+"""Most frames x width x height one video renders where no limit is given (the service's
+default, ``HDDRL_MAX_VIDEO_PIXELS``): a whole Task-3 episode (1,601 frames) at 1920x1080
+is 3.3 G; 20,000 frames at 1920x1080, 41 G, would hold a worker for an hour."""
 DEFAULT_COLORS: Final[tuple[str, ...]] = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd")
 """Robot colours of a video of several replays when the caller names none."""
 MP4_NAME: Final = "video.mp4"
@@ -182,3 +187,41 @@ def actors_of(replays: Sequence[Mapping[str, Any]], colors: Sequence[str] | None
             color = parse_color(DEFAULT_COLORS[i])
         actors.append(Actor(qpos=q, target_xy=target, color=color))
     return draws[0], actors
+
+
+def pixels_message(frames: int, width: int, height: int, max_pixels: int) -> str | None:
+    """Why a video of ``frames`` frames at ``width`` x ``height`` is too large to render
+    (None: it is not)."""
+    pixels = frames * width * height
+    if pixels <= max_pixels:
+        return None
+    most = max_pixels // max(frames, 1)
+    return (f"{frames:,} frames at {width}x{height} are {pixels:,} pixels; a video renders "
+            f"at most {max_pixels:,} (HDDRL_MAX_VIDEO_PIXELS): choose a resolution of at "
+            f"most {most:,} pixels a frame, or a shorter replay")
+
+
+def check_replay_files(paths: Sequence[Path], cfg: VideoConfig, *, max_bytes: int,
+                       max_pixels: int, names: Sequence[str] | None = None) -> int:
+    """The frames a video of these replay files has, checked before anything is inflated:
+    each file as :func:`worker.run.safe_npz.check_npz` reads it (its unpacked size, its
+    ``.npy`` headers against the bytes present) and frames x pixels within
+    ``max_pixels``. Raises :class:`VideoError` saying which replay and why."""
+    from worker.run.safe_npz import UnsafeNpzError, check_npz
+
+    labels = list(names) if names is not None else [p.name for p in paths]
+    frames = 0
+    for label, path in zip(labels, paths, strict=True):
+        try:
+            shapes = check_npz(path, max_bytes)
+        except UnsafeNpzError as exc:
+            raise VideoError(f"{label} is not a readable replay: {exc} (at most "
+                             f"{max_bytes:,} bytes unpacked)") from None
+        qpos = shapes.get("qpos")
+        if qpos is None or len(qpos) != 2 or qpos[0] < 1:
+            raise VideoError(f"{label}: qpos must be (T+1) x {C.NQ}, got {qpos}")
+        frames = max(frames, qpos[0])
+    why = pixels_message(frames, cfg.width, cfg.height, max_pixels)
+    if why is not None:
+        raise VideoError(why)
+    return frames

@@ -18,6 +18,7 @@ from typing import Any, Final, NamedTuple
 
 import numpy as np
 
+from worker.run.safe_npz import check_npz
 from worker.sim.constants import LATENT_DIM, NU
 
 REPLAY_VERSION: Final = 1
@@ -91,9 +92,18 @@ def decode_meta(raw: Any) -> Any:
     return json.loads(bytes(raw).decode("utf-8"))
 
 
-def load_replay(path: Path) -> dict[str, Any]:
-    """A replay file as arrays plus its ``meta`` dict (trusted files; the service reads
-    uploads with its own size limits)."""
+MAX_REPLAY_BYTES: Final = 64 << 20
+"""Most bytes a replay may unpack to where no limit is given (the service's default,
+``HDDRL_MAX_REPLAY_BYTES``): a Task-3 episode is well under 1 MiB."""
+
+
+def load_replay(path: Path, max_bytes: int = MAX_REPLAY_BYTES) -> dict[str, Any]:
+    """A replay file as arrays plus its ``meta`` dict. The file is checked first
+    (:func:`worker.run.safe_npz.check_npz`): a replay that unpacks to more than
+    ``max_bytes``, or whose ``.npy`` headers declare more than the file holds, raises
+    :class:`~worker.run.safe_npz.UnsafeNpzError` (a ValueError) before anything is
+    inflated or allocated."""
+    check_npz(path, max_bytes)
     with np.load(path, allow_pickle=False) as z:
         out: dict[str, Any] = {k: z[k] for k in z.files if k != META_KEY}
         out[META_KEY] = decode_meta(z[META_KEY])

@@ -31,11 +31,11 @@ class NpzTooLargeError(UnsafeNpzError):
 
 
 def check_npz(path: Path, max_bytes: int, keys: Collection[str] | None = None,
-              limits: dict[str, int] | None = None) -> None:
+              limits: dict[str, int] | None = None) -> dict[str, tuple[int, ...]]:
     """Raise :class:`UnsafeNpzError` unless the arrays ``keys`` (all: None) of ``path``
     unpack to at most ``max_bytes`` together (``limits``: at most that many each, by key)
     and each ``.npy`` header's shape and dtype account exactly for the bytes stored.
-    Reads the zip directory and the headers only."""
+    Reads the zip directory and the headers only. Returns each array's shape, by key."""
     try:
         with zipfile.ZipFile(path) as zf:
             infos = [i for i in zf.infolist()
@@ -50,14 +50,17 @@ def check_npz(path: Path, max_bytes: int, keys: Collection[str] | None = None,
             if total > max_bytes:
                 raise NpzTooLargeError(f"{path.name} unpacks to {total} bytes; at most "
                                        f"{max_bytes} are read")
+            shapes = {}
             for info in infos:
                 with zf.open(info) as fh:
-                    _check_header(path.name, info, fh)
+                    shapes[info.filename.removesuffix(".npy")] = _check_header(path.name,
+                                                                               info, fh)
+            return shapes
     except (zipfile.BadZipFile, OSError, EOFError) as exc:
         raise UnsafeNpzError(f"{path.name} is not a readable .npz: {exc}") from None
 
 
-def _check_header(name: str, info: zipfile.ZipInfo, fh: IO[bytes]) -> None:
+def _check_header(name: str, info: zipfile.ZipInfo, fh: IO[bytes]) -> tuple[int, ...]:
     key = info.filename.removesuffix(".npy")
     try:
         version = npy.read_magic(fh)
@@ -75,3 +78,4 @@ def _check_header(name: str, info: zipfile.ZipInfo, fh: IO[bytes]) -> None:
         raise UnsafeNpzError(
             f"{name}: {key} declares shape {tuple(shape)} of {np.dtype(dtype).name} "
             f"({declared} bytes) but holds {present} bytes of data")
+    return tuple(int(n) for n in shape)

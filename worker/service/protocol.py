@@ -146,6 +146,12 @@ class VideoTask(BaseModel):
     """One ``#rrggbb`` per replay; None: the model's colour (one replay) or a palette."""
     config: dict[str, Any] = Field(default_factory=dict)
     """``worker.render.spec.VideoConfig`` fields (resolution, ...)."""
+    max_replay_bytes: int | None = None
+    """The service's limit on what one replay may unpack to (None: the worker's default,
+    ``worker.run.replay.MAX_REPLAY_BYTES``), checked before the worker inflates it."""
+    max_pixels: int | None = None
+    """The service's limit on frames x width x height (None: the worker's default,
+    ``worker.render.spec.MAX_VIDEO_PIXELS``), checked before anything renders."""
 
 
 def video_artifact_names(video_id: int) -> tuple[str, str]:

@@ -2907,6 +2907,10 @@ export interface components {
             config?: {
                 [key: string]: unknown;
             };
+            /** Max Pixels */
+            max_pixels?: number | null;
+            /** Max Replay Bytes */
+            max_replay_bytes?: number | null;
             /** Replays */
             replays: components["schemas"]["ArtifactPublic"][];
             /** Video Id */

@@ -4,11 +4,13 @@ process (EGL, else OSMesa), encoded as MP4 and GIF, read back with the decoder w
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 from PIL import Image
 
+from tests.planted_replays import forged_header, planted_replay, zip_bomb
 from worker.render.child import RenderRequest, gl_backends, render_in_subprocess
 from worker.render.encode import iter_frames_mp4, probe_mp4
 from worker.render.scene import Patch
@@ -16,6 +18,7 @@ from worker.render.spec import RendererUnavailableError, VideoConfig, VideoError
 from worker.render.stage import terrain_texture
 from worker.run.replay import load_replay
 from worker.run.replay import record_random as record
+from worker.run.safe_npz import UnsafeNpzError
 from worker.sim import terrain as T
 
 pytestmark = pytest.mark.slow
@@ -138,3 +141,38 @@ def _has_osmesa() -> bool:
     import ctypes.util
 
     return ctypes.util.find_library("OSMesa") is not None
+
+
+def test_replays_no_reader_may_inflate_fail_at_once_with_the_reason(tmp_path: Path) -> None:
+    """Issue 24.3-24.5, the worker's side: before anything is inflated or rendered, each
+    replay is checked as the API checks it (its unpacked size, its ``.npy`` headers against
+    the bytes present) and frames x pixels against the limit: a VideoError saying why, not a
+    MemoryError or "no offscreen OpenGL backend works". Small planted files only."""
+    good = planted_replay(tmp_path / "good.npz")
+    forged = forged_header(tmp_path / "forged.npz", good)
+    bomb = zip_bomb(tmp_path / "bomb.npz", good, mib=80)
+    long = planted_replay(tmp_path / "long.npz", steps=20_000)
+    assert forged.stat().st_size < 10_000 and bomb.stat().st_size < 1_000_000
+
+    def render(path: Path, **extra: Any) -> None:
+        render_in_subprocess(RenderRequest(replays=[str(path)], out_dir=str(tmp_path / "out"),
+                                           config=extra.pop("config", SMALL), **extra))
+
+    with pytest.raises(VideoError, match=r"declares shape \(4294967296, 15\)") as info:
+        render(forged)
+    assert not isinstance(info.value, RendererUnavailableError)
+    with pytest.raises(VideoError, match=r"unpacks to 8\d,\d*|unpacks to \d+ bytes"):
+        render(bomb)
+    with pytest.raises(VideoError, match="unpacks to"):
+        render(good, max_replay_bytes=1024)  # the service's limit, as the job carries it
+    with pytest.raises(VideoError, match=r"20,001 frames at 1920x1080 .* at most "
+                                         r"4,000,000,000 \(HDDRL_MAX_VIDEO_PIXELS\)"):
+        render(long, config={"width": 1920, "height": 1080})
+    with pytest.raises(VideoError, match=r"HDDRL_MAX_VIDEO_PIXELS"):
+        render(good, max_pixels=1000)
+    # The loader itself checks too (the child's own read; any other caller's).
+    with pytest.raises(UnsafeNpzError, match="declares shape"):
+        load_replay(forged)
+    with pytest.raises(UnsafeNpzError, match="unpacks to"):
+        load_replay(bomb)
+    assert load_replay(long)["qpos"].shape == (20_001, 15)

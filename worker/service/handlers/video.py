@@ -16,7 +16,8 @@ log = logging.getLogger("hddrl.worker")
 
 def run(ctx: JobContext, job: Job) -> None:
     from worker.render.child import RenderRequest, render_in_subprocess
-    from worker.render.spec import RendererUnavailableError, VideoError
+    from worker.render.spec import MAX_VIDEO_PIXELS, RendererUnavailableError, VideoError
+    from worker.run.replay import MAX_REPLAY_BYTES
 
     task = job.claim.video
     if task is None or not task.replays:
@@ -34,7 +35,9 @@ def run(ctx: JobContext, job: Job) -> None:
     try:
         files = render_in_subprocess(
             RenderRequest(replays=paths, out_dir=str(out_dir), config=task.config,
-                          colors=task.colors, names=[f"replay {a.id}" for a in task.replays]),
+                          colors=task.colors, names=[f"replay {a.id}" for a in task.replays],
+                          max_replay_bytes=task.max_replay_bytes or MAX_REPLAY_BYTES,
+                          max_pixels=task.max_pixels or MAX_VIDEO_PIXELS),
             progress=reporter, should_stop=job.should_stop)
     except RendererUnavailableError as exc:
         ctx.finish(job, Outcome.FAILED, error=f"worker {ctx.opts.name}: {exc}")
