@@ -1,14 +1,16 @@
 """Training throughput of every architecture against stock SB3 PPO("MlpPolicy").
 
 Same task (hddrl/Navigate-v0), hyperparameters (batch, minibatch, epochs, lr) and number of
-environments, in the same run. Goal (issue 3): every architecture >= 1.0x the stock
-baseline. Prints a table; the last line is one JSON object.
+environments, in the same run (the baseline before and after ours). Goals: every
+architecture >= 1.0x the stock baseline (issue 3), >= 1.3x (issue 27). Prints a table; the
+last line is one JSON object.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -64,18 +66,26 @@ def main() -> None:
     a = p.parse_args()
     steps = a.batch_size * a.iterations
     args = (steps, a.batch_size, a.minibatch_size, a.epochs, a.n_envs, a.threads)
-    base = stock_sps(*args)
+    load0 = os.getloadavg()[0]
+    # The baseline before and after ours (the machine's load drifts): ratios use the mean.
+    before = stock_sps(*args)
+    ours = {arch: ours_sps(arch, *args) for arch in a.archs}
+    after = stock_sps(*args)
+    base = (before + after) / 2
+    print(f"load average {load0:.1f} -> {os.getloadavg()[0]:.1f}")
     print(f"{'architecture':<14}{'steps/s':>10}{'x stock':>10}")
-    print(f"{'stock SB3':<14}{base:>10.0f}{1.0:>10.2f}")
-    results: dict[str, float] = {"stock_sps": round(base, 1)}
-    for arch in a.archs:
-        sps = ours_sps(arch, *args)
+    print(f"{'stock SB3':<14}{base:>10.0f}{1.0:>10.2f}   ({before:.0f} before, {after:.0f} after)")
+    results: dict[str, float] = {"stock_sps": round(base, 1),
+                                 "stock_before_sps": round(before, 1),
+                                 "stock_after_sps": round(after, 1)}
+    for arch, sps in ours.items():
         results[f"{arch}_sps"] = round(sps, 1)
         results[f"{arch}_ratio"] = round(sps / base, 3)
         print(f"{arch:<14}{sps:>10.0f}{sps / base:>10.2f}")
     results["min_ratio"] = min(v for k, v in results.items() if k.endswith("_ratio"))
     results.update(batch_size=a.batch_size, iterations=a.iterations, n_envs=a.n_envs,
-                   threads=a.threads)
+                   threads=a.threads, load_before=round(load0, 2),
+                   load_after=round(os.getloadavg()[0], 2))
     print(json.dumps(results))
 
 
