@@ -32,6 +32,12 @@ class ViewerSettings(BaseSettings):
     """How often live mode asks the API for a newer live episode."""
     fps: float = Field(default=30.0, gt=0, le=120)
     """Pose updates per second sent to each browser while it plays."""
+    max_unauthenticated: int = Field(default=64, ge=1, le=10_000)
+    """Connections at once that have not shown a valid token (in the handshake or at the
+    token form); more are closed at once (1013, try again later)."""
+    handshake_timeout_s: float = Field(default=10.0, gt=0, le=300)
+    """How long a new connection may take to answer the handshake (the page's query string
+    and token) before it is closed. It holds no thread meanwhile."""
     rendering: Literal["full", "light"] = "full"
     """``light``: no environment map and no shadows, for browsers without a GPU (software
     WebGL renders the full scene slowly)."""

@@ -13,12 +13,14 @@ viewer itself reads the API with the read-only token.
 
 from __future__ import annotations
 
+import asyncio
 import gc
 import hashlib
 import json
 import logging
 import threading
 import time
+import uuid
 from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -42,12 +44,15 @@ from backend.viewer.session import Session
 
 log = logging.getLogger(__name__)
 
-QUERY_TIMEOUT_S: Final = 10.0
 STORAGE_PREFIX: Final = "hddrl-query-"
 TOKEN_KEY: Final = "hddrl.viewer-token"
 """Where the page keeps a handed-over token (its own origin's local storage)."""
 TOKEN_TTL_S: Final = 300.0
 POLICY_VIOLATION: Final = 1008
+TRY_AGAIN_LATER: Final = 1013
+HANDSHAKE_WORKERS: Final = 4
+"""Threads that check answered handshakes' tokens and open their sessions (viser's own 32
+never wait on a browser)."""
 GROUP_CACHE: Final = 4
 """Watches whose episodes stay built."""
 # Runs in the page: take a handed-over token (keeping it for reloads), then put the query
@@ -78,6 +83,11 @@ class Viewer:
             {host_name(host)} if host not in ("", "0.0.0.0", "::") else set())
         """Names the viewer answers to: the API's allowed hosts."""
         self._tokens: dict[str, float] = {}
+        self._unauthenticated: dict[int, float | None] = {}
+        """Connections not yet shown a run, by client id: the deadline of their handshake
+        (None: the page answered and shows the token form)."""
+        self._handshakes = ThreadPoolExecutor(max_workers=HANDSHAKE_WORKERS,
+                                              thread_name_prefix="viewer-handshake")
         self.cache = EpisodeCache()
         self._groups: OrderedDict[tuple[int, ...], list[Episode]] = OrderedDict()
         """Watches' episodes by replay ids (an evaluation's replay never changes)."""
@@ -101,6 +111,7 @@ class Viewer:
         # viser has no public hook on the websocket handshake; its connection callbacks
         # run before anything is sent, which is early enough to refuse a foreign page.
         self.server._websock_server.on_client_connect(self._check_origin)
+        self.server._websock_server.on_client_disconnect(self._forget)
         self.server.on_client_connect(self._connect)
         self.server.on_client_disconnect(self._disconnect)
         self._guard_framing()
@@ -116,6 +127,7 @@ class Viewer:
         self._stopped.set()
         self._clock.join(5.0)
         self._background.shutdown(wait=True, cancel_futures=True)
+        self._handshakes.shutdown(wait=True, cancel_futures=True)
         self.server.stop()
         self.api.close()
 
@@ -221,6 +233,48 @@ class Viewer:
             log.warning("viewer: refused a websocket from origin %r (host %r)",
                         headers.get("Origin"), headers.get("Host"))
             await ws.close(POLICY_VIOLATION, "origin not allowed")
+            return
+        # Every connection starts unauthenticated: at most so many at once, each given so
+        # long to answer the handshake (it holds no thread meanwhile).
+        with self._lock:
+            full = len(self._unauthenticated) >= self.settings.max_unauthenticated
+            if not full:
+                self._unauthenticated[conn.client_id] = (
+                    time.monotonic() + self.settings.handshake_timeout_s)
+        if full:
+            log.warning("viewer: refused a websocket: %d connections are unauthenticated "
+                        "(HDDRL_VIEWER_MAX_UNAUTHENTICATED)", self.settings.max_unauthenticated)
+            await ws.close(TRY_AGAIN_LATER, "too many unauthenticated connections")
+
+    async def _forget(self, conn: Any) -> None:
+        with self._lock:
+            self._unauthenticated.pop(conn.client_id, None)
+
+    def _drop(self, client_id: int, why: str) -> None:
+        """Close a connection from any thread (viser's loop owns the socket)."""
+        ws = self.server._websock_server._live_connections.get(client_id)
+        loop = self.server._event_loop
+        if ws is not None and loop is not None and not loop.is_closed():
+            asyncio.run_coroutine_threadsafe(ws.close(POLICY_VIOLATION, why), loop)
+
+    def unauthenticated(self) -> int:
+        """Connections not yet shown a run (in the handshake or at the token form)."""
+        with self._lock:
+            return len(self._unauthenticated)
+
+    def _expire_handshakes(self, now: float) -> None:
+        with self._lock:
+            for cid, session in self.sessions.items():
+                if session.unlocked:
+                    self._unauthenticated.pop(cid, None)
+            late = [cid for cid, deadline in self._unauthenticated.items()
+                    if deadline is not None and now > deadline]
+            for cid in late:
+                del self._unauthenticated[cid]
+        for cid in late:
+            log.info("viewer client %d: no handshake within %g s; closed", cid,
+                     self.settings.handshake_timeout_s)
+            self._drop(cid, "no handshake")
 
     def authorized(self, token: str) -> bool:
         """Whether the API accepts ``token`` (remembered for a few minutes)."""
@@ -240,11 +294,16 @@ class Viewer:
         session = Session(self, client)
         with self._lock:
             self.sessions[client.client_id] = session
-        query, token = self._query(client)
+        self._ask_query(client, lambda raw: self._handshakes.submit(self._admit, session, raw))
+
+    def _admit(self, session: Session, raw: str | None) -> None:
+        """A page answered the handshake: show it its run, or the token form."""
+        query, token = _parse_query(raw, session.client.client_id)
         try:
             ok = bool(token) and self.authorized(token)
         except ViewerError as exc:
-            log.warning("viewer client %d: cannot check its token (%s)", client.client_id, exc)
+            log.warning("viewer client %d: cannot check its token (%s)",
+                        session.client.client_id, exc)
             ok = False
         if ok:
             session.open(query)
@@ -255,27 +314,38 @@ class Viewer:
         with self._lock:
             self.sessions.pop(client.client_id, None)
 
-    def _query(self, client: viser.ClientHandle) -> tuple[Query, str]:
-        """The page's query string and token: viser's websocket URL drops both, so the
-        page is asked to put them where the server can read them (its localStorage,
-        under a key of its own).
+    def _ask_query(self, client: viser.ClientHandle,
+                   answered: Callable[[str | None], Any]) -> None:
+        """Ask the page for its query string and token: viser's websocket URL drops both,
+        so the page puts them where the server can read them (its localStorage, under a key
+        of its own). Waits for nothing: ``answered`` gets the value when the page sends it
+        (a client that never does is closed by the clock after the handshake timeout), so
+        no thread is held by a connection that stays silent.
         """
         key = f"{STORAGE_PREFIX}{client.client_id}"
+        conn = client._websock_connection
+        request_uuid = uuid.uuid4().hex
+
+        def got(_client_id: int, message: _messages.LocalStorageGetItemResponseMessage) -> None:
+            if message.request_uuid != request_uuid:
+                return
+            conn.unregister_handler(_messages.LocalStorageGetItemResponseMessage, got)
+            with self._lock:  # a page: no longer on the handshake's clock
+                if client.client_id in self._unauthenticated:
+                    self._unauthenticated[client.client_id] = None
+            client.local_storage.remove_item(key)
+            answered(message.value if message.error is None else None)
+
+        conn.register_handler(_messages.LocalStorageGetItemResponseMessage, got)
         # viser has no public call for running page code; its plotting support uses this
-        # message the same way.
-        client._websock_connection.queue_message(_messages.RunJavascriptMessage(
+        # message the same way. Its get_item() waits on a thread for the answer: this asks
+        # with the same message and is told.
+        conn.queue_message(_messages.RunJavascriptMessage(
             source=_QUERY_JS.format(key=json.dumps(f"viser-user:{key}"),
                                     token_key=json.dumps(TOKEN_KEY))))
-        try:
-            raw = client.local_storage.get_item(key, timeout=QUERY_TIMEOUT_S) or "{}"
-            client.local_storage.remove_item(key)
-            data = json.loads(raw)
-        except (RuntimeError, TimeoutError, ValueError) as exc:
-            log.info("viewer client %d: no query string (%s)", client.client_id, exc)
-            data = {}
-        if not isinstance(data, dict):
-            data = {}
-        return Query.parse(str(data.get("search", ""))), str(data.get("token", ""))
+        conn.queue_message(_messages.LocalStorageGetItemRequestMessage(
+            key=key, request_uuid=request_uuid))
+        client.flush()
 
     def _run_clock(self) -> None:
         period = 1.0 / self.settings.fps
@@ -283,11 +353,24 @@ class Viewer:
             with self._lock:
                 sessions = list(self.sessions.values())
             now = time.monotonic()
+            self._expire_handshakes(now)
             for s in sessions:
                 try:
                     s.tick(now)
                 except Exception:  # a broken session must not stop the others
                     log.exception("viewer session %d failed", s.client.client_id)
+
+
+def _parse_query(raw: str | None, client_id: int) -> tuple[Query, str]:
+    """What the page put in its localStorage: its query string and token."""
+    try:
+        data = json.loads(raw or "{}")
+    except ValueError as exc:
+        log.info("viewer client %d: no query string (%s)", client_id, exc)
+        data = {}
+    if not isinstance(data, dict):
+        data = {}
+    return Query.parse(str(data.get("search", ""))), str(data.get("token", ""))
 
 
 def start_viewer(api_url: str, token_file: Path | None, host: str, port: int,

@@ -13,6 +13,7 @@ import json
 import os
 import shutil
 import subprocess
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -366,3 +367,116 @@ def test_a_browser_watches_two_runs_side_by_side(viewer: Viewer, server: ServerP
             assert not reply["errors"], reply["errors"]
         finally:
             browser.close()
+
+
+class _Page:
+    """A viewer page as the websocket sees it (viser's messages, no browser): it sends a
+    camera message, as viser's page does on connecting, and answers the handshake's
+    localStorage request, or stays silent."""
+
+    def __init__(self, port: int) -> None:
+        import viser
+        from websockets.sync.client import connect
+
+        self.ws = connect(f"ws://127.0.0.1:{port}", origin=f"http://localhost:{port}",
+                          subprotocols=[f"viser-v{viser.__version__}"], open_timeout=60,
+                          max_size=None)
+
+    def camera(self) -> float:
+        import msgspec
+        from viser import _messages
+
+        sent = time.monotonic()
+        self.ws.send(msgspec.msgpack.encode(_messages.ViewerCameraMessage(
+            wxyz=(1.0, 0.0, 0.0, 0.0), position=(0.0, -3.0, 2.0), fov=1.0, near=0.01,
+            far=100.0, image_height=480, image_width=640, look_at=(0.0, 0.0, 0.0),
+            up_direction=(0.0, 0.0, 1.0)).as_serializable_dict()))
+        return sent
+
+    def handshake(self, timeout: float) -> dict[str, Any]:
+        """The server's localStorage request: its first reply to the page's camera."""
+        import msgspec
+        import zstandard
+
+        deadline = time.monotonic() + timeout
+        while True:
+            raw = self.ws.recv(timeout=max(0.1, deadline - time.monotonic()))
+            assert isinstance(raw, bytes)
+            inner, size = int.from_bytes(raw[:8], "little"), int.from_bytes(raw[8:16], "little")
+            payload = zstandard.ZstdDecompressor().decompress(raw[16:16 + size],
+                                                              max_output_size=inner)
+            for msg in msgspec.msgpack.decode(payload)["messages"]:
+                if msg["type"] == "LocalStorageGetItemRequestMessage":
+                    return dict(msg)
+
+    def answer(self, request: dict[str, Any], token: str) -> None:
+        import msgspec
+        from viser import _messages
+
+        self.ws.send(msgspec.msgpack.encode(_messages.LocalStorageGetItemResponseMessage(
+            value=json.dumps({"search": "", "token": token}), error=None,
+            request_uuid=request["request_uuid"]).as_serializable_dict()))
+
+    def first_reply_s(self, token: str) -> float:
+        sent = self.camera()
+        request = self.handshake(timeout=120)
+        took = time.monotonic() - sent
+        self.answer(request, token)
+        return took
+
+
+def test_unauthenticated_websockets_do_not_stall_the_viewer(server: ServerProcess) -> None:
+    """Issue 24.6: 40 clients without a token, each sending one camera message, used to hold
+    one of viser's 32 threads each for 10 s while the viewer waited for their pages' local
+    storage, and a new client's first reply waited with them. The handshake now holds no
+    thread; silent clients are closed after the handshake timeout, and at most so many
+    connections may be unauthenticated at once."""
+    from websockets.exceptions import ConnectionClosed
+
+    settings = ViewerSettings(poll_s=0.3, rendering="light", handshake_timeout_s=6.0,
+                              max_unauthenticated=48)
+    read_token = (server.data_dir / "token.read").read_text().strip()
+    v = Viewer(ApiClient(server.url, read_token), settings, "127.0.0.1", 0)
+    pages: list[_Page] = []
+    try:
+        first = _Page(v.port)
+        baseline = first.first_reply_s(server.token)
+        wait_for(lambda: v.unauthenticated() == 0, 60, "the first page to be let in")
+        silent = [_Page(v.port) for _ in range(40)]
+        pages += silent
+        for page in silent:
+            page.camera()
+        wait_for(lambda: v.unauthenticated() >= 40, 60, "the silent clients to connect")
+        time.sleep(1.0)  # their connect callbacks have run: before, each held a thread
+        late = _Page(v.port)
+        pages.append(late)
+        loaded = late.first_reply_s(server.token)
+        # Before, this waited for a thread: up to the 10 s handshake wait.
+        assert loaded < max(10 * baseline, 2.0), (baseline, loaded)
+        # The count is bounded: past it, new connections are closed at once (1013).
+        wait_for(lambda: v.unauthenticated() == 40, 60, "the late page to be let in")
+        extra = [_Page(v.port) for _ in range(10)]
+        pages += extra
+        codes = []
+        for page in extra:
+            try:
+                page.ws.recv(timeout=2.0)
+                codes.append(None)
+            except ConnectionClosed as closed:
+                codes.append(closed.rcvd.code if closed.rcvd is not None else -1)
+            except TimeoutError:
+                codes.append(None)
+        assert codes.count(1013) == 2, codes
+        assert v.unauthenticated() <= settings.max_unauthenticated
+        # A client that never answers is closed after the handshake timeout.
+        wait_for(lambda: v.unauthenticated() == 0, 60, "the silent clients to be closed")
+        with pytest.raises(ConnectionClosed) as closed:
+            for _ in range(10_000):
+                silent[0].ws.recv(timeout=30)
+        assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
+        # The pages that answered with a token were let in and stay connected.
+        assert late.ws.protocol.state.name == "OPEN"
+    finally:
+        for page in pages:
+            page.ws.close()
+        v.stop()
