@@ -115,7 +115,8 @@ def test_a_cell_pools_one_protocol(study: tuple[ServerProcess, Any]) -> None:
     assert qdec["runs"] == [made["dec"][0]] and qdec["terrains"]["1.0"]["episodes"] == 5
     assert quick["protocol"]["label"].startswith("5 deterministic episodes on 1.0")
     assert len(quick["unevaluated"]) == 11 and made["dec"][0] not in quick["unevaluated"]
-    assert bad.status_code == 422 and "protocol" in bad.text
+    # Any string is a key by the schema: one that names no protocol is not found (404).
+    assert bad.status_code == 404 and "protocol" in bad.text
 
 
 def test_findings_compare_what_the_paper_compares(study: tuple[ServerProcess, Any]) -> None:
