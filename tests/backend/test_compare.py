@@ -498,3 +498,38 @@ def test_reproduction_at_a_common_budget(study: tuple[ServerProcess, Any]) -> No
     f1 = by[("F1", 1)]  # training curves: the Cen run has not trained that far
     assert f1["groups"][1]["missing_at_budget"] == cen and f1["groups"][1]["runs"] == []
     assert f"{10 * done:,} physics steps" in f1["statistic"]
+
+
+def test_joint_rows_say_when_they_mix_reward_schemes(tmp_path: Path) -> None:
+    """Joint runs from before the per-motor control cost (issue 20.8) were rewarded
+    differently: a row pooling them with newer ones lists both schemes; other rows none."""
+    from worker.run.provenance import collect
+    from worker.sim.rewards import REWARD_SCHEME
+
+    assert collect("mujoco", "cpu")["reward_scheme"] == REWARD_SCHEME
+    with running_server(tmp_path / "data") as server, server.client() as c:
+        w = ProtocolWorker(c, "schemes")
+        runs = {r["id"]: r for r in (create_run(c, arch="joint", seed=0),
+                                     create_run(c, arch="joint", seed=1),
+                                     create_run(c, arch="dec", seed=0))}
+        while (job := w.claim()) is not None:
+            rid = job["run"]["id"]
+            if job["kind"] == "train":
+                if runs[rid]["seed"] == 1:  # seed 0 stands for a run trained before
+                    prov = {"provenance": {"versions": {"mujoco": "4.0.1"},
+                                           "reward_scheme": REWARD_SCHEME}}
+                    assert w.upload(job, "config.json", json.dumps(prov).encode(),
+                                    kind="file").status_code == 201
+                w.complete_training(job)
+                assert c.post(f"/api/runs/{rid}/evaluations",
+                              json={"episodes": 4, "smoothness": [1.0]}).status_code == 201
+            else:
+                eps = _episodes(4, 0.5, 0.0)
+                eps = [e for e in eps if e["smoothness"] == 1.0]
+                r = w.finish(job, "succeeded",
+                             result={"terrains": {"1.0": {"episodes": 4}}, "episodes": eps})
+                assert r.status_code == 200, r.text
+        rows = {r["arch"]: r for r in c.get("/api/compare", params={"task": 1}).json()["rows"]
+                if r["runs"]}
+    assert rows["joint"]["reward_schemes"] == ["not recorded", f"reward scheme {REWARD_SCHEME}"]
+    assert rows["dec"]["reward_schemes"] == []

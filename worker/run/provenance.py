@@ -13,6 +13,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any, Final
 
+from worker.sim.rewards import REWARD_SCHEME
+
 PACKAGES: Final = ("hddrl", "mujoco", "mujoco-warp", "warp-lang", "torch", "numpy",
                    "gymnasium", "stable-baselines3")
 """The distributions whose versions a run records (None: not installed)."""
@@ -76,10 +78,18 @@ def collect(backend: str, device: str) -> dict[str, Any]:
         "backend": backend,
         "device": device,
         "gpu": gpu_name(device),
+        "reward_scheme": REWARD_SCHEME,
     }
 
 
 NOT_RECORDED: Final = "not recorded"
+
+
+def reward_scheme_key(prov: dict[str, Any] | None) -> str:
+    """The reward scheme a run trained with (:data:`worker.sim.rewards.REWARD_SCHEME`), as
+    Compare names it; runs recorded before it was: "not recorded"."""
+    scheme = (prov or {}).get("reward_scheme")
+    return f"reward scheme {scheme}" if scheme is not None else NOT_RECORDED
 
 
 def physics_key(prov: dict[str, Any] | None) -> str | None:

@@ -37,6 +37,11 @@ CTRL_ACTUATOR: Final[dict[str, int]] = {
 }
 """The action index (actuator order) each control-cost term is paid for."""
 
+REWARD_SCHEME: Final = 2
+"""Version of how rewards reach the controllers, recorded in each run's provenance: 2 since
+the control cost is paid per motor (issue 20.8; 1 before: per leg, so a Joint / C_J joint
+paid its whole leg's cost). Bump it whenever a controller's reward changes."""
+
 TERM_NAMES: Final[tuple[str, ...]] = (
     VELOCITY,
     SUCCESS_BONUS,

@@ -1329,6 +1329,8 @@ export interface components {
             paper_steps: number | null;
             /** Physics */
             physics?: string[];
+            /** Reward Schemes */
+            reward_schemes?: string[];
             /** Runs */
             runs: number[];
             /** Seeds */
