@@ -553,11 +553,6 @@ class CompareRow(BaseModel):
     """The MuJoCo versions and backends the row's evaluated runs trained on
     (``worker.run.provenance.physics_key``; "not recorded" for runs from before): more than one
     means the row mixes physics that differ."""
-    reward_schemes: list[str] = Field(default_factory=list)
-    """Joint and C_J rows only (whose rewards changed in issue 20.8; empty for the others):
-    the reward schemes the row's evaluated runs trained with
-    (``worker.run.provenance.reward_scheme_key``); more than one means the row mixes runs
-    whose controllers were paid differently."""
 
 
 class Estimate(BaseModel):

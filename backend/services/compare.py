@@ -61,10 +61,10 @@ from backend.services.rows import RowKey, deduplicated, row_keys
 from backend.services.runs import tags_of
 from backend.services.watch import is_watch_rollout
 from hddrl.stats import verdict
-from worker.agents.architectures import ARCH_CODES, ARCH_LABELS, ARCHITECTURES, HIERARCHICAL
+from worker.agents.architectures import ARCH_CODES, ARCH_LABELS, HIERARCHICAL
 from worker.config.eval import CONDITIONS
 from worker.config.train import default_steps
-from worker.run.provenance import NOT_RECORDED, physics_key, reward_scheme_key
+from worker.run.provenance import NOT_RECORDED, physics_key
 from worker.run.rundir import MILESTONE_TOLERANCE, near_enough
 
 BOOTSTRAP_SAMPLES: Final = 2000
@@ -79,9 +79,6 @@ CACHE_BYTES: Final = 64 * 2**20
 FArray = npt.NDArray[np.float64]
 
 __all__ = ["GRID_POINTS", "ROLLUP_KEYS", "CompareCache", "compare", "nice_span"]
-
-_JOINT_LOW: Final = frozenset(a.code for a in ARCHITECTURES if a.low == "joint")
-"""Architectures whose rewards changed with the per-motor control cost (issue 20.8)."""
 
 
 @dataclass(frozen=True)
@@ -301,8 +298,6 @@ def compare(
             paper_steps=default_steps(key.arch) if paper and key.arch in ARCH_LABELS else None,
             paper_seeds=PAPER_TRIALS if paper else None,
             physics=sorted({physics_key(r.provenance) or NOT_RECORDED for r in evaluated}),
-            reward_schemes=sorted({reward_scheme_key(r.provenance) for r in evaluated})
-            if key.arch in _JOINT_LOW else [],
         ))
     iqm_, improvement, profile = stats
     return CompareResponse(

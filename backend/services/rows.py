@@ -8,7 +8,9 @@ The budget (``total_steps``) is a difference only where each run's final evaluat
 compared; at a common budget every run is judged at the same step. Settings that change how
 fast a run goes or what it keeps (threads, device, CUDA graphs, rollout loop, milestones) are
 not differences. A transfer run's source is its source run's row (so seeds that each transfer
-from their own Task-1 run stay one row).
+from their own Task-1 run stay one row). A Joint or C_J run rewarded under an older reward
+scheme (its provenance's ``reward_scheme``; none recorded: scheme 1, from before each joint
+paid only its own motor's control cost) is a row of its own, "Joint · reward scheme 1".
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Final
 
-from worker.agents.architectures import ARCH_LABELS
+from worker.agents.architectures import ARCH_LABELS, ARCHITECTURES
 from worker.agents.ppo.settings import PPO_ALIASES
 from worker.config.train import (
     OUTPUT_FIELDS,
@@ -29,11 +31,14 @@ from worker.config.train import (
     default_lr,
     default_steps,
 )
+from worker.sim.rewards import REWARD_SCHEME
 
 NOT_SETTINGS: Final = frozenset({"task", "arch", "seed", "llc_from", "init_from", "steps_rule",
                                  "rollout", *RUNTIME_FIELDS, *OUTPUT_FIELDS})
 """Config fields that never make runs unlike (or are the row's other parts)."""
 STEPS: Final = "total_steps"
+JOINT_LOW: Final = frozenset(a.code for a in ARCHITECTURES if a.low == "joint")
+"""Architectures whose controllers' rewards changed with the reward scheme (issue 20.8)."""
 _FLAT_NAME: Final = {v: k for k, v in PPO_ALIASES.items()}
 
 
@@ -144,8 +149,19 @@ def row_keys(runs: Sequence[Any], sources: Mapping[int, Any], with_steps: bool
                 src.arch, _variant(src), "", settings_of(int(src.task), src.arch, src.config,
                                                          True)).label)
         out[int(r.id)] = RowKey(r.arch, _variant(r), source,
-                                settings_of(int(r.task), r.arch, r.config, with_steps))
+                                settings_of(int(r.task), r.arch, r.config, with_steps)
+                                + scheme_of(r.arch, getattr(r, "provenance", None)))
     return out
+
+
+def scheme_of(arch: str, provenance: Mapping[str, Any] | None) -> tuple[tuple[str, str], ...]:
+    """("reward scheme", N) for a Joint / C_J run rewarded under an older scheme than
+    today's; runs that recorded none predate the scheme (1). Other architectures' rewards are
+    the same sums under every scheme."""
+    if arch not in JOINT_LOW:
+        return ()
+    scheme = (provenance or {}).get("reward_scheme", 1)
+    return () if scheme == REWARD_SCHEME else (("reward scheme", _show(scheme)),)
 
 
 def _variant(r: Any) -> str:

@@ -500,9 +500,9 @@ def test_reproduction_at_a_common_budget(study: tuple[ServerProcess, Any]) -> No
     assert f"{10 * done:,} physics steps" in f1["statistic"]
 
 
-def test_joint_rows_say_when_they_mix_reward_schemes(tmp_path: Path) -> None:
+def test_joint_runs_of_an_older_reward_scheme_are_a_row_of_their_own(tmp_path: Path) -> None:
     """Joint runs from before the per-motor control cost (issue 20.8) were rewarded
-    differently: a row pooling them with newer ones lists both schemes; other rows none."""
+    differently: they are not pooled with newer ones; other architectures are unaffected."""
     from worker.run.provenance import collect
     from worker.sim.rewards import REWARD_SCHEME
 
@@ -511,11 +511,12 @@ def test_joint_rows_say_when_they_mix_reward_schemes(tmp_path: Path) -> None:
         w = ProtocolWorker(c, "schemes")
         runs = {r["id"]: r for r in (create_run(c, arch="joint", seed=0),
                                      create_run(c, arch="joint", seed=1),
-                                     create_run(c, arch="dec", seed=0))}
+                                     create_run(c, arch="dec", seed=0),
+                                     create_run(c, arch="dec", seed=1))}
         while (job := w.claim()) is not None:
             rid = job["run"]["id"]
             if job["kind"] == "train":
-                if runs[rid]["seed"] == 1:  # seed 0 stands for a run trained before
+                if runs[rid]["seed"] == 1:  # seed 0 stands for runs trained before
                     prov = {"provenance": {"versions": {"mujoco": "4.0.1"},
                                            "reward_scheme": REWARD_SCHEME}}
                     assert w.upload(job, "config.json", json.dumps(prov).encode(),
@@ -524,12 +525,14 @@ def test_joint_rows_say_when_they_mix_reward_schemes(tmp_path: Path) -> None:
                 assert c.post(f"/api/runs/{rid}/evaluations",
                               json={"episodes": 4, "smoothness": [1.0]}).status_code == 201
             else:
-                eps = _episodes(4, 0.5, 0.0)
-                eps = [e for e in eps if e["smoothness"] == 1.0]
+                eps = [e for e in _episodes(4, 0.5, 0.0) if e["smoothness"] == 1.0]
                 r = w.finish(job, "succeeded",
                              result={"terrains": {"1.0": {"episodes": 4}}, "episodes": eps})
                 assert r.status_code == 200, r.text
-        rows = {r["arch"]: r for r in c.get("/api/compare", params={"task": 1}).json()["rows"]
-                if r["runs"]}
-    assert rows["joint"]["reward_schemes"] == ["not recorded", f"reward scheme {REWARD_SCHEME}"]
-    assert rows["dec"]["reward_schemes"] == []
+        rows = [r for r in c.get("/api/compare", params={"task": 1}).json()["rows"]
+                if r["runs"]]
+    joint = {("reward scheme 1" in r["settings"]): r for r in rows if r["arch"] == "joint"}
+    assert len(joint) == 2 and joint[True]["seeds"] == [0] and joint[False]["seeds"] == [1]
+    assert " · reward scheme 1" in joint[True]["label"]
+    dec = [r for r in rows if r["arch"] == "dec"]
+    assert len(dec) == 1 and dec[0]["seeds"] == [0, 1]

@@ -85,12 +85,6 @@ def collect(backend: str, device: str) -> dict[str, Any]:
 NOT_RECORDED: Final = "not recorded"
 
 
-def reward_scheme_key(prov: dict[str, Any] | None) -> str:
-    """The reward scheme a run trained with (:data:`worker.sim.rewards.REWARD_SCHEME`), as
-    Compare names it; runs recorded before it was: "not recorded"."""
-    scheme = (prov or {}).get("reward_scheme")
-    return f"reward scheme {scheme}" if scheme is not None else NOT_RECORDED
-
 
 def physics_key(prov: dict[str, Any] | None) -> str | None:
     """What must agree for two runs' physics to be the same: the MuJoCo version and the

@@ -1329,8 +1329,6 @@ export interface components {
             paper_steps: number | null;
             /** Physics */
             physics?: string[];
-            /** Reward Schemes */
-            reward_schemes?: string[];
             /** Runs */
             runs: number[];
             /** Seeds */

@@ -46,8 +46,6 @@ export interface TableRow {
   cells: Record<string, Record<MetricKey, CellValue>>;
   /** MuJoCo versions and backends of the row's runs (ours): more than one mixes physics. */
   physics?: string[];
-  /** Joint / C_J rows: the reward schemes of their runs; more than one mixes rewards. */
-  reward_schemes?: string[];
 }
 
 export interface CompareTable {
@@ -89,7 +87,6 @@ export interface RowLike {
   steps?: number[];
   paper_steps?: number | null;
   physics?: string[];
-  reward_schemes?: string[];
 }
 
 const EMPTY: CellValue = { mean: null, std: null, ci: null };
@@ -118,8 +115,7 @@ export function buildTable(task: number, rows: readonly RowLike[], terrains: rea
     const label = r.label ?? archLabel(r.arch, r.variant);
     const key = r.key ?? `${r.arch}/${r.variant}/${label}`;
     out.push({ arch: r.arch, variant: r.variant, label, key, source: "ours",
-      seeds: r.seeds, runs: r.runs, duplicates: r.duplicates ?? [], steps: r.steps ?? [], episodes, cells, physics: r.physics ?? [],
-      reward_schemes: r.reward_schemes ?? [] });
+      seeds: r.seeds, runs: r.runs, duplicates: r.duplicates ?? [], steps: r.steps ?? [], episodes, cells, physics: r.physics ?? [] });
     if (r.paper) {
       const pc: TableRow["cells"] = {};
       for (const t of terrains) {

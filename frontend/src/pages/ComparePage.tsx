@@ -59,8 +59,6 @@ function TableView({ table, showPaper, showCi, notes }: { table: CompareTable; s
                   {!paper && <RowNote note={notes.get(r.key)} />}
                   {(r.physics?.length ?? 0) > 1 && <span className="tag warn" data-testid="mixed-physics"
                     title={`This row pools runs trained on different physics: ${r.physics?.join("; ")}. Their results are not directly comparable.`}>mixed physics</span>}
-                  {(r.reward_schemes?.length ?? 0) > 1 && <span className="tag warn" data-testid="mixed-rewards"
-                    title={`This row pools runs whose joint controllers were rewarded differently: ${r.reward_schemes?.join("; ")} (since reward scheme 2 each joint pays only its own motor's control cost). Their results are not directly comparable.`}>mixed rewards</span>}
                 </th>
                 <td className="num" title={paper ? "10 seeds x 100 episodes per terrain" : r.seeds.length ? `seeds ${r.seeds.join(", ")}; runs ${r.runs.map((x) => `#${x}`).join(", ")}${r.duplicates?.length ? `; left out (a second run of a seed): ${r.duplicates.map((x) => `#${x}`).join(", ")}` : ""}` : "no evaluated run"}>
                   {paper ? <span className="muted">10</span> : r.seeds.length || <span className="muted">0</span>}
