@@ -316,7 +316,8 @@ def compare(
 
 
 RUN_COLUMNS: Final = (Run.id, Run.task, Run.arch, Run.variant, Run.seed, Run.steps_done,
-                      Run.metrics_version, Run.config, Run.llc_from_run_id, Run.provenance)
+                      Run.metrics_version, Run.config, Run.llc_from_run_id, Run.provenance,
+                      Run.status)
 """What a comparison reads of each run."""
 
 

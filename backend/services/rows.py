@@ -10,7 +10,8 @@ fast a run goes or what it keeps (threads, device, CUDA graphs, rollout loop, mi
 not differences. A transfer run's source is its source run's row (so seeds that each transfer
 from their own Task-1 run stay one row). A Joint or C_J run rewarded under an older reward
 scheme (its provenance's ``reward_scheme``; none recorded: scheme 1, from before each joint
-paid only its own motor's control cost) is a row of its own, "Joint · reward scheme 1".
+paid only its own motor's control cost) is a row of its own, "Joint · reward scheme 1" (a run
+still training has sent no provenance yet and is not split).
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from worker.config.train import (
     default_lr,
     default_steps,
 )
+from worker.service.protocol import TERMINAL_STATES
 from worker.sim.rewards import REWARD_SCHEME
 
 NOT_SETTINGS: Final = frozenset({"task", "arch", "seed", "llc_from", "init_from", "steps_rule",
@@ -150,15 +152,20 @@ def row_keys(runs: Sequence[Any], sources: Mapping[int, Any], with_steps: bool
                                                          True)).label)
         out[int(r.id)] = RowKey(r.arch, _variant(r), source,
                                 settings_of(int(r.task), r.arch, r.config, with_steps)
-                                + scheme_of(r.arch, getattr(r, "provenance", None)))
+                                + scheme_of(r.arch, getattr(r, "provenance", None),
+                                            getattr(r, "status", None)))
     return out
 
 
-def scheme_of(arch: str, provenance: Mapping[str, Any] | None) -> tuple[tuple[str, str], ...]:
+def scheme_of(arch: str, provenance: Mapping[str, Any] | None, status: Any = None
+              ) -> tuple[tuple[str, str], ...]:
     """("reward scheme", N) for a Joint / C_J run rewarded under an older scheme than
-    today's; runs that recorded none predate the scheme (1). Other architectures' rewards are
-    the same sums under every scheme."""
+    today's; a finished run that recorded none predates the scheme (1). A run still
+    training has sent no provenance yet (it comes with the run's end): today's code, not
+    split. Other architectures' rewards are the same sums under every scheme."""
     if arch not in JOINT_LOW:
+        return ()
+    if provenance is None and status is not None and status not in TERMINAL_STATES:
         return ()
     scheme = (provenance or {}).get("reward_scheme", 1)
     return () if scheme == REWARD_SCHEME else (("reward scheme", _show(scheme)),)

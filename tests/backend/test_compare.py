@@ -536,3 +536,17 @@ def test_joint_runs_of_an_older_reward_scheme_are_a_row_of_their_own(tmp_path: P
     assert " · reward scheme 1" in joint[True]["label"]
     dec = [r for r in rows if r["arch"] == "dec"]
     assert len(dec) == 1 and dec[0]["seeds"] == [0, 1]
+
+
+def test_the_reward_scheme_rule() -> None:
+    from backend.services.rows import scheme_of
+    from worker.service.protocol import JobState
+    from worker.sim.rewards import REWARD_SCHEME
+
+    now = {"reward_scheme": REWARD_SCHEME}
+    assert scheme_of("joint", now, JobState.SUCCEEDED) == ()
+    assert scheme_of("cj", {"versions": {}}, JobState.SUCCEEDED) == (("reward scheme", "1"),)
+    assert scheme_of("joint", None, JobState.CANCELLED) == (("reward scheme", "1"),)
+    # Still training: its provenance comes when it ends, and it runs today's code.
+    assert scheme_of("joint", None, JobState.RUNNING) == ()
+    assert scheme_of("dec", None, JobState.SUCCEEDED) == ()
