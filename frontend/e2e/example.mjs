@@ -11,24 +11,17 @@ import { spawn } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
-import { fileURLToPath } from "node:url";
 import { parseArgs } from "node:util";
-import { CHROMIUM, launch } from "./browser.mjs";
+import { launch } from "./browser.mjs";
 import { check } from "./report.mjs";
-import { freePort, stopServer, waitHealthy } from "./service.mjs";
+import { artifactsDir, FRONTEND, freePort, HDDRL, prepare, ROOT, stopServer, waitHealthy } from "./serve.mjs";
 
-const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
-const ROOT = resolve(FRONTEND, "..");
-const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e-example");
-const HDDRL = process.env.HDDRL_BIN ?? join(ROOT, ".venv", "bin", "hddrl");
+const ARTIFACTS = artifactsDir("e2e-example");
 const { values } = parseArgs({ options: { screenshot: { type: "string" } } });
 
 
-check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);
-check(existsSync(join(FRONTEND, "dist", "index.html")), "frontend/dist is missing: run `npm run build` first");
+prepare(ARTIFACTS);
 check(existsSync(join(ROOT, "examples", "task1-cen-dec.tar")), "examples/task1-cen-dec.tar is missing");
-rmSync(ARTIFACTS, { recursive: true, force: true });
-mkdirSync(ARTIFACTS, { recursive: true });
 const data = mkdtempSync(join(tmpdir(), "hddrl-example-"));
 const port = await freePort();
 const base = `http://127.0.0.1:${port}`;

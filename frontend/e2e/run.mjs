@@ -9,28 +9,20 @@
 //   npm run e2e            (needs `npm run build` and /usr/bin/chromium)
 //   HDDRL_BIN=... HDDRL_E2E_KEEP=1 npm run e2e     (other hddrl; keep the data directory)
 import { spawn } from "node:child_process";
-import { existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { mkdtempSync, openSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
-import { dirname, join, resolve } from "node:path";
-import { fileURLToPath } from "node:url";
-import { CHROMIUM, launch } from "./browser.mjs";
+import { join } from "node:path";
+import { launch } from "./browser.mjs";
 import { check, log, started } from "./report.mjs";
-import { freePort, stopServer, waitHealthy } from "./service.mjs";
+import { artifactsDir, FRONTEND, freePort, HDDRL, prepare, ROOT, stopServer, waitHealthy } from "./serve.mjs";
 
-const FRONTEND = resolve(dirname(fileURLToPath(import.meta.url)), "..");
-const ROOT = resolve(FRONTEND, "..");
-const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e");
-const HDDRL = process.env.HDDRL_BIN ?? join(ROOT, ".venv", "bin", "hddrl");
+const ARTIFACTS = artifactsDir("e2e");
 const TRAIN_TIMEOUT_MS = Number(process.env.HDDRL_E2E_TRAIN_TIMEOUT_MS ?? 300_000);
 
 const steps = [];
 
 async function main() {
-  check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);
-  check(existsSync(join(FRONTEND, "dist", "index.html")), "frontend/dist is missing: run `npm run build` first");
-  check(existsSync(HDDRL), `${HDDRL} is missing (set up the Python environment first)`);
-  rmSync(ARTIFACTS, { recursive: true, force: true });
-  mkdirSync(ARTIFACTS, { recursive: true });
+  prepare(ARTIFACTS);
 
   const data = mkdtempSync(join(tmpdir(), "hddrl-e2e-"));
   const port = await freePort();

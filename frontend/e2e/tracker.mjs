@@ -6,21 +6,17 @@
 // run's notes, resume, archive, restore and delete with the storage it frees. Screenshots go to test-artifacts/e2e-tracker/.
 //
 //   npm run e2e:tracker      (needs `npm run build` and /usr/bin/chromium)
-import { existsSync, mkdirSync, rmSync, writeFileSync } from "node:fs";
-import { join, resolve } from "node:path";
-import { CHROMIUM, launch } from "./browser.mjs";
+import { rmSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
+import { launch } from "./browser.mjs";
 import { check, log, started } from "./report.mjs";
-import { FRONTEND, HDDRL, ROOT, startService, stopServer } from "./serve.mjs";
+import { artifactsDir, prepare, startService, stopServer } from "./serve.mjs";
 
-const ARTIFACTS = resolve(ROOT, "test-artifacts", "e2e-tracker");
+const ARTIFACTS = artifactsDir("e2e-tracker");
 const TINY = { batch_size: 200, minibatch_size: 64, epochs: 1, n_envs: 2 };
 
 async function main() {
-  check(existsSync(CHROMIUM), `${CHROMIUM} is missing (apt-get install chromium)`);
-  check(existsSync(join(FRONTEND, "dist", "index.html")), "frontend/dist is missing: run `npm run build` first");
-  check(existsSync(HDDRL), `${HDDRL} is missing (set up the Python environment first)`);
-  rmSync(ARTIFACTS, { recursive: true, force: true });
-  mkdirSync(ARTIFACTS, { recursive: true });
+  prepare(ARTIFACTS);
   const svc = await startService({ workers: 0, logFile: join(ARTIFACTS, "server.log") });
   const { base, token } = svc;
   const auth = { Authorization: `Bearer ${token}`, "Content-Type": "application/json" };
