@@ -77,6 +77,19 @@ def claim_own(client: httpx.Client, run: dict[str, Any], kind: str = "train") ->
     raise AssertionError(f"no {kind} job of run {run['id']} to claim")
 
 
+def trained_with_replay(client: httpx.Client, replay: Path, seed: int
+                        ) -> tuple[dict[str, Any], int]:
+    """A run trained through the worker protocol with ``replay`` as its one live replay: the
+    run and the replay's id."""
+    run = create_run(client, seed=seed)
+    job = claim_own(client, run)
+    w = ProtocolWorker(client)
+    r = w.upload(job, live_name(0), replay.read_bytes(), kind="replay", step=1)
+    assert r.status_code == 201, r.text
+    w.complete_training(job)
+    return run, int(client.get(f"/api/runs/{run['id']}/replays").json()[0]["id"])
+
+
 def upload_live(client: httpx.Client, job: dict[str, Any], slot: int, rec: Recorded) -> None:
     r = ProtocolWorker(client).upload(job, live_name(slot), rec.path.read_bytes(),
                                       kind="replay", step=400 * (slot + 1))

@@ -17,7 +17,7 @@ import httpx
 import pytest
 
 from tests.backend.postgres import DATABASES, database_env
-from tests.backend.replay_fixtures import claim_own
+from tests.backend.replay_fixtures import claim_own, trained_with_replay
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, running_server
 
 CAPS = {"HDDRL_MAX_ACTIVE_VIDEOS_PER_RUN": "3", "HDDRL_MAX_ACTIVE_WATCH_ROLLOUTS_PER_RUN": "1",
@@ -271,13 +271,7 @@ def test_queue_lists_positions_that_claims_follow_and_training_is_not_starved(
     from worker.run.replay import record_random as record
 
     record(tmp_path / "a.npz", 12, seed=3)
-    src = create_run(c, seed=51)
-    job = claim_own(c, src)
-    w = ProtocolWorker(c)
-    assert w.upload(job, "live/00.npz", (tmp_path / "a.npz").read_bytes(), kind="replay",
-                    step=1).status_code == 201
-    w.complete_training(job)
-    replay = c.get(f"/api/runs/{src['id']}/replays").json()[0]["id"]
+    _, replay = trained_with_replay(c, tmp_path / "a.npz", seed=51)
     first = create_run(c, seed=52)
     videos = [err(c.post("/api/videos", json={"replay_ids": [replay], "width": 64 + 2 * k}),
                   202) for k in range(3)]
@@ -297,6 +291,7 @@ def test_queue_lists_positions_that_claims_follow_and_training_is_not_starved(
     assert order.index(("train", later["id"])) < 4
     # Claims follow the listed order.
     claimed = []
+    w = ProtocolWorker(c)
     while (j := w.claim()) is not None:
         claimed.append((j["kind"], j["run"]["id"] if j["kind"] == "train"
                         else j["video"]["video_id"]))

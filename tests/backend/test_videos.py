@@ -12,7 +12,7 @@ import httpx
 import pytest
 from PIL import Image
 
-from tests.backend.replay_fixtures import claim_own
+from tests.backend.replay_fixtures import claim_own, trained_with_replay
 from tests.backend.server import ProtocolWorker, ServerProcess, create_run, wait_for
 from worker.engine.evaluate import episode_seed
 from worker.render.encode import probe_mp4
@@ -243,13 +243,7 @@ def test_a_cancelled_video_stops_its_worker_within_frames(
         own_client: httpx.Client, own_server: ServerProcess, tmp_path: Path) -> None:
     # A long replay (3001 frames); cancelled once the worker has reported frames.
     record(tmp_path / "long.npz", 3000, seed=5)
-    run = create_run(own_client, seed=78)
-    job = claim_own(own_client, run)
-    w = ProtocolWorker(own_client)
-    assert w.upload(job, "live/00.npz", (tmp_path / "long.npz").read_bytes(), kind="replay",
-                    step=1).status_code == 201
-    w.complete_training(job)
-    rid = own_client.get(f"/api/runs/{run['id']}/replays").json()[0]["id"]
+    run, rid = trained_with_replay(own_client, tmp_path / "long.npz", seed=78)
     video = own_client.post(f"/api/replays/{rid}/video", json=SIZE).json()
     thread = work(own_server, tmp_path / "work", 1)
     wait_for(lambda: own_client.get(f"/api/videos/{video['id']}").json()["frames_done"] > 0,
