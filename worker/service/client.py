@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any, Final
 import httpx
 from pydantic import ValidationError
 
+from worker.run.bundle import sha256_file
 from worker.service.errors import LeaseLostError, RefusedError, StoppedError, TransientError
 from worker.service.options import WorkerOptions
 from worker.service.protocol import (
@@ -140,14 +141,6 @@ def _detail(resp: httpx.Response) -> str:
         return str(resp.json().get("detail", resp.text))
     except (ValueError, AttributeError):
         return resp.text[:500]
-
-
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with path.open("rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def upload(api: Api, job_id: int, lease: str, path: Path, name: str, kind: str,

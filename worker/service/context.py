@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TypeVar
 
+from worker.run.bundle import sha256_file
 from worker.run.rundir import (
     CHECKPOINT_NAME,
     CONFIG_FILE,
@@ -22,7 +23,7 @@ from worker.run.rundir import (
     RUN_FILES,
     milestone_name,
 )
-from worker.service.client import Api, sha256_file, upload
+from worker.service.client import Api, upload
 from worker.service.errors import LeaseLostError, RefusedError, StoppedError, WorkerError
 from worker.service.options import WorkerOptions
 from worker.service.protocol import (
