@@ -2,15 +2,24 @@
 // process group (the service and its workers).
 import { createServer } from "node:net";
 
-export function freePort() {
-  return new Promise((res, rej) => {
+function listenOn(port) {
+  return new Promise((res) => {
     const srv = createServer();
-    srv.once("error", rej);
-    srv.listen(0, "127.0.0.1", () => {
-      const { port } = srv.address();
-      srv.close(() => res(port));
+    srv.once("error", () => res(null));
+    srv.listen(port, "127.0.0.1", () => {
+      const got = srv.address().port;
+      srv.close(() => res(got));
     });
   });
+}
+
+/** A free port whose next one is free too: `hddrl up` serves the viewer on port + 1. */
+export async function freePort() {
+  for (let i = 0; i < 50; i++) {
+    const port = await listenOn(0);
+    if (port !== null && port < 65535 && (await listenOn(port + 1)) !== null) return port;
+  }
+  throw new Error("no free pair of ports (the API's and the viewer's)");
 }
 
 export async function waitHealthy(base, proc, timeoutMs = 120_000) {
